@@ -1,0 +1,97 @@
+"""The outcome of one evaluation: a value that every part of the system passes around.
+
+Failures are values: a result always carries a status, and a failed evaluation has fitness
+0 and a message in ``error``. The GP ranks every non-``ok`` result below every ``ok`` one.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import enum
+import math
+from collections.abc import Mapping
+from typing import Any
+
+import numpy as np
+
+
+class Status(enum.StrEnum):
+    """How an evaluation ended."""
+
+    OK = "ok"
+    INVALID_GENOTYPE = "invalid_genotype"
+    UNSTABLE = "unstable"
+    TIMEOUT = "timeout"
+    ERROR = "error"
+
+
+@dataclasses.dataclass(frozen=True)
+class EvalResult:
+    """Fitness and measurements of one genotype's trial.
+
+    Attributes:
+        status: How the evaluation ended.
+        fitness: 50 x displacement / body length for ``ok`` results, else 0.
+        displacement_m: Distance the centre of mass moved over the ground, metres.
+        heading_deg: Angle between the displacement and the initial body axis (head
+            direction), 0..180 degrees; about 90 means sidewinding.
+        sim_seconds: Simulated time covered.
+        wall_seconds: Wall-clock time the evaluation took.
+        error: What went wrong, empty when ``status`` is ``ok``.
+        com_path: Centre-of-mass positions (x, y, z) at every control step, shape
+            (steps + 1, 3), or ``None`` when no trial ran.
+    """
+
+    status: Status
+    fitness: float = 0.0
+    displacement_m: float = 0.0
+    heading_deg: float = 0.0
+    sim_seconds: float = 0.0
+    wall_seconds: float = 0.0
+    error: str = ""
+    com_path: np.ndarray | None = dataclasses.field(default=None, compare=False, repr=False)
+
+    @property
+    def ok(self) -> bool:
+        """Whether the evaluation succeeded."""
+        return self.status is Status.OK
+
+    @classmethod
+    def failure(cls, status: Status, error: str, wall_seconds: float = 0.0,
+                sim_seconds: float = 0.0) -> EvalResult:
+        """A failed evaluation: worst fitness, with the reason."""
+        return cls(status=status, error=error, wall_seconds=wall_seconds,
+                   sim_seconds=sim_seconds)
+
+    def summary(self) -> dict[str, Any]:
+        """The scalar fields as a JSON-ready dict (no path)."""
+        return {
+            "status": self.status.value,
+            "fitness": _clean(self.fitness),
+            "displacement_m": _clean(self.displacement_m),
+            "heading_deg": _clean(self.heading_deg),
+            "sim_seconds": _clean(self.sim_seconds),
+            "wall_seconds": _clean(self.wall_seconds),
+            "error": self.error,
+        }
+
+    @classmethod
+    def from_summary(cls, data: Mapping[str, Any]) -> EvalResult:
+        """Rebuild a result from :meth:`summary` output.
+
+        Raises:
+            ValueError: When a field is missing or of the wrong kind.
+        """
+        try:
+            return cls(status=Status(data["status"]), fitness=float(data["fitness"]),
+                       displacement_m=float(data["displacement_m"]),
+                       heading_deg=float(data["heading_deg"]),
+                       sim_seconds=float(data["sim_seconds"]),
+                       wall_seconds=float(data["wall_seconds"]), error=str(data["error"]))
+        except (KeyError, TypeError, ValueError) as exc:
+            raise ValueError(f"not an evaluation result: {exc}") from None
+
+
+def _clean(value: float) -> float:
+    value = float(value)
+    return value if math.isfinite(value) else 0.0

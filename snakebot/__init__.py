@@ -1,0 +1,1 @@
+"""The ``snakebot`` command line: one entry point, one subcommand per capability."""

@@ -1,0 +1,91 @@
+"""``snakebot evaluate FILE.xml``: simulate one genotype and say how far and which way it went."""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from common.config import ConfigError, SimConfig
+from common.result import EvalResult
+from snakebot.options import add_config_options, config_from_args
+from worker.evaluate import evaluate_xml
+from worker.model import ModelCache
+
+EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT = 0, 1, 2
+
+
+def add_parser(commands: argparse._SubParsersAction) -> None:
+    """Register the ``evaluate`` subcommand."""
+    parser = commands.add_parser(
+        "evaluate", help="simulate one genotype and print its fitness",
+        description="Simulate one genotype (an XML file) for one trial and print fitness, "
+                    "displacement, heading and status. Exit status: 0 ok, 1 the trial "
+                    "failed (unstable, timeout), 2 bad input.")
+    parser.add_argument("file", type=Path, metavar="FILE.xml",
+                        help="genotype document ('-' reads standard input)")
+    parser.add_argument("--json", action="store_true", help="print one JSON object")
+    parser.add_argument("--forward", action="store_true",
+                        help="count only displacement along the head direction")
+    parser.add_argument("--trajectory", type=Path, metavar="OUT.csv",
+                        help="write the centre-of-mass path (one row per control step)")
+    add_config_options(parser)
+    parser.set_defaults(run=run)
+
+
+def _read(path: Path) -> bytes:
+    if str(path) == "-":
+        return sys.stdin.buffer.read()
+    return path.read_bytes()
+
+
+def write_trajectory(path: Path, result: EvalResult, sim: SimConfig) -> None:
+    """Write the centre-of-mass path as CSV: step, time_s, x_m, y_m, z_m."""
+    com = result.com_path if result.com_path is not None else np.empty((0, 3))
+    with path.open("w", newline="", encoding="utf-8") as handle:
+        writer = csv.writer(handle)
+        writer.writerow(["step", "time_s", "x_m", "y_m", "z_m"])
+        for step, (x, y, z) in enumerate(com):
+            writer.writerow([step, f"{step * sim.control_dt:.6g}", f"{x:.6f}", f"{y:.6f}",
+                             f"{z:.6f}"])
+
+
+def _print_human(result: EvalResult, name: str) -> None:
+    print(f"{name}: {result.status.value}")
+    if result.ok:
+        print(f"  fitness       {result.fitness:10.2f}")
+        print(f"  displacement  {result.displacement_m:10.3f} m")
+        print(f"  heading       {result.heading_deg:10.1f} deg  (90 = sideways, 0 = head first)")
+    else:
+        print(f"  error         {result.error}")
+    print(f"  simulated     {result.sim_seconds:10.2f} s in {result.wall_seconds:.3f} s wall")
+
+
+def run(args: argparse.Namespace) -> int:
+    """Evaluate the file named on the command line."""
+    try:
+        config = config_from_args(args, ["sim.forward_only=true"] if args.forward else [])
+    except ConfigError as exc:
+        print(f"snakebot evaluate: {exc}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    try:
+        text = _read(args.file)
+    except OSError as exc:
+        print(f"snakebot evaluate: cannot read {args.file}: {exc.strerror}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    result = evaluate_xml(text, config.sim, ModelCache(), config.genotype)
+    if args.trajectory is not None and result.com_path is not None:
+        write_trajectory(args.trajectory, result, config.sim)
+    if args.json:
+        print(json.dumps(result.summary()))
+    else:
+        _print_human(result, str(args.file))
+    if result.status.value == "invalid_genotype":
+        if not args.json:
+            print(f"snakebot evaluate: {args.file}: {result.error}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    return EXIT_OK if result.ok else EXIT_FAILED

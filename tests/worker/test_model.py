@@ -1,0 +1,66 @@
+"""The generated MuJoCo model: structure and the joint-angle convention."""
+
+from __future__ import annotations
+
+import dataclasses
+
+import mujoco
+import numpy as np
+import pytest
+
+from common.config import SimConfig
+from worker.model import ModelCache, build_model
+
+
+def test_model_has_a_middle_free_joint_and_two_servos_per_joint(sim):
+    snake = build_model(sim)
+    m = snake.model
+    assert m.nu == 2 * sim.joints == 28
+    assert m.nq == 7 + 28
+    free = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, "root")
+    assert m.jnt_bodyid[free] == snake.root_body == snake.segment_bodies[7]
+    assert m.opt.timestep == pytest.approx(0.008)
+    assert m.body_subtreemass[snake.root_body] == pytest.approx(7.5)
+
+
+def test_robot_does_not_collide_with_itself(sim):
+    m = build_model(sim).model
+    robot = [g for g in range(m.ngeom) if m.geom_bodyid[g] != 0]
+    for a in robot:
+        for b in robot:
+            assert not (m.geom_contype[a] & m.geom_conaffinity[b])
+
+
+@pytest.mark.parametrize("axis", ["yaw", "pitch"])
+def test_same_angle_on_every_joint_bends_both_halves_the_same_way(sim, axis):
+    """Joint i's angle is segment i+1 relative to segment i on both sides of the root."""
+    snake = build_model(sim)
+    m = snake.model
+    d = mujoco.MjData(m)
+    for j in range(sim.joints):
+        jid = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, f"{axis}{j}")
+        d.qpos[m.jnt_qposadr[jid]] = 0.2
+    mujoco.mj_kinematics(m, d)
+    pos = d.xpos[list(snake.segment_bodies)]
+    # Heading of each link from segment i+1 to segment i (tail to head direction).
+    vec = pos[:-1] - pos[1:]
+    plane = (0, 1) if axis == "yaw" else (0, 2)
+    angles = np.unwrap(np.arctan2(vec[:, plane[1]], vec[:, plane[0]]))
+    turns = np.diff(angles)
+    # A uniform arc: every neighbour pair turns by the same angle, in the same sense.
+    np.testing.assert_allclose(np.abs(turns), 0.2, atol=1e-9)
+    assert len(set(np.sign(turns).tolist())) == 1
+
+
+def test_cache_compiles_a_model_once_per_model_relevant_config(sim):
+    cache = ModelCache()
+    first = cache.get(sim)
+    assert cache.get(dataclasses.replace(sim, duration=4.0, forward_only=True)) is first
+    assert cache.get(dataclasses.replace(sim, kp=40.0)) is not first
+
+
+def test_model_follows_its_config():
+    sim = SimConfig(segments=9, diameter=0.2, joint_limit_deg=30.0)
+    m = build_model(sim).model
+    assert m.nu == 16
+    assert m.jnt_range[1] == pytest.approx(np.radians([-30, 30]))

@@ -1,0 +1,45 @@
+"""Fitness from a trial's centre-of-mass path."""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import numpy as np
+
+from common.config import SimConfig
+
+
+@dataclasses.dataclass(frozen=True)
+class Movement:
+    """How far and which way the robot went.
+
+    Attributes:
+        displacement_m: Ground-plane distance from the first to the last centre of mass.
+        heading_deg: Angle of that displacement to the initial head direction (+x),
+            0..180 degrees: 0 = head first, 180 = tail first, 90 = sideways.
+        fitness: 50 x distance / body length (100 = two body lengths in the trial); with
+            ``forward_only`` the distance is the displacement along +x, floored at 0.
+    """
+
+    displacement_m: float
+    heading_deg: float
+    fitness: float
+
+
+def measure(com_path: np.ndarray, sim: SimConfig) -> Movement:
+    """Displacement, heading and fitness of a complete path.
+
+    Args:
+        com_path: Centre-of-mass positions, shape (n, 3), first and last rows finite.
+        sim: Gives the body length and the fitness direction.
+
+    Returns:
+        The movement.
+    """
+    dx, dy = (com_path[-1, :2] - com_path[0, :2]).tolist()
+    distance = math.hypot(dx, dy)
+    heading = math.degrees(math.atan2(abs(dy), dx)) if distance > 0 else 0.0
+    counted = max(dx, 0.0) if sim.forward_only else distance
+    return Movement(displacement_m=distance, heading_deg=heading,
+                    fitness=50.0 * counted / sim.body_length)

@@ -1,0 +1,188 @@
+"""The Snakebot as a MuJoCo model, generated from a :class:`~common.config.SimConfig`.
+
+Segments are spheres in a chain along the x axis, the head (segment 0) at +x. Neighbours
+are linked by a universal joint made of two hinges (yaw about z, pitch about y), each
+driven by a position servo. Joint ``i`` links segment ``i`` and ``i + 1``; its angles are
+the rotation of segment ``i + 1`` relative to segment ``i``, whichever side of the root the
+joint lies on, so a constant angle on every joint bends the body into a uniform arc.
+
+Two choices keep the simulation stable (see the brief): the free joint sits on the middle
+segment, so neither kinematic chain is deeper than half the body, and the servos carry
+geared-motor armature and damping.
+"""
+
+from __future__ import annotations
+
+import collections
+import dataclasses
+
+import mujoco
+from lxml import etree
+
+from common.config import SimConfig
+
+ROBOT_CONTYPE = 1  # robot geoms collide with the world, never with each other
+WORLD_CONAFFINITY = 1
+
+
+@dataclasses.dataclass(frozen=True)
+class SnakeModel:
+    """A compiled model and the indices the trial needs.
+
+    Attributes:
+        model: The compiled MuJoCo model.
+        root_body: Body id of the middle (free) segment: its subtree is the whole robot.
+        segment_bodies: Body ids of segments 0..n-1, head first.
+        mjcf: The MJCF text the model was compiled from.
+    """
+
+    model: mujoco.MjModel
+    root_body: int
+    segment_bodies: tuple[int, ...]
+    mjcf: str
+
+
+def _fmt(*values: float) -> str:
+    return " ".join(repr(float(v)) for v in values)
+
+
+def _add_universal_joint(body: etree._Element, joint: int, toward_x: float,
+                         head_side: bool) -> None:
+    # On the head side the child is segment i and its parent segment i+1, so axes flip and
+    # the hinge order reverses to keep "rotation of i+1 relative to i" on both sides.
+    sign = -1.0 if head_side else 1.0
+    hinges = [("yaw", (0.0, 0.0, sign)), ("pitch", (0.0, sign, 0.0))]
+    if head_side:
+        hinges.reverse()
+    for axis_name, axis in hinges:
+        etree.SubElement(body, "joint", name=f"{axis_name}{joint}", type="hinge",
+                         pos=_fmt(toward_x, 0, 0), axis=_fmt(*axis))
+
+
+def _segment(parent: etree._Element, index: int, x: float) -> etree._Element:
+    body = etree.SubElement(parent, "body", name=f"seg{index}", pos=_fmt(x, 0, 0))
+    return body
+
+
+def mjcf_text(sim: SimConfig) -> str:
+    """The MJCF document of the robot on flat ground.
+
+    Args:
+        sim: Model and trial parameters.
+
+    Returns:
+        MJCF XML text.
+    """
+    radius = sim.diameter / 2
+    limit = sim.joint_limit
+    root = etree.Element("mujoco", model="snakebot")
+    etree.SubElement(root, "compiler", angle="radian", autolimits="true")
+    etree.SubElement(root, "option", timestep=repr(sim.timestep), integrator=sim.integrator,
+                     solver=sim.solver, cone="pyramidal")
+    visual = etree.SubElement(root, "visual")
+    etree.SubElement(visual, "global", offwidth="1280", offheight="720")
+    asset = etree.SubElement(root, "asset")
+    etree.SubElement(asset, "texture", name="grid", type="2d", builtin="checker",
+                     rgb1=".82 .80 .74", rgb2=".70 .68 .62", width="512", height="512")
+    etree.SubElement(asset, "material", name="ground", texture="grid", texrepeat="20 20")
+    default = etree.SubElement(root, "default")
+    etree.SubElement(default, "joint", armature=repr(sim.armature), damping=repr(sim.damping),
+                     range=_fmt(-limit, limit))
+    etree.SubElement(default, "geom", type="sphere", size=repr(radius),
+                     mass=repr(sim.segment_mass), friction=_fmt(sim.friction, 0.005, 0.0001),
+                     condim="3", contype=str(ROBOT_CONTYPE), conaffinity="0",
+                     rgba=".25 .45 .75 1")
+    etree.SubElement(default, "position", kp=repr(sim.kp),
+                     forcerange=_fmt(-sim.torque_limit, sim.torque_limit),
+                     ctrlrange=_fmt(-limit, limit))
+    world = etree.SubElement(root, "worldbody")
+    etree.SubElement(world, "light", pos="0 0 4", dir="0 0 -1", directional="true")
+    etree.SubElement(world, "geom", name="floor", type="plane", size="0 0 0.05",
+                     material="ground", contype="0", conaffinity=str(WORLD_CONAFFINITY),
+                     friction=_fmt(sim.friction, 0.005, 0.0001))
+
+    n = sim.segments
+    middle = n // 2
+    spacing = sim.diameter
+    root_body = etree.SubElement(world, "body", name=f"seg{middle}",
+                                 pos=_fmt((middle - middle) * spacing, 0, radius))
+    etree.SubElement(root_body, "freejoint", name="root")
+    etree.SubElement(root_body, "geom", name=f"geom{middle}", rgba=".85 .35 .25 1")
+    # Head side: segments middle-1 .. 0, each one step further along +x.
+    parent = root_body
+    for index in range(middle - 1, -1, -1):
+        body = _segment(parent, index, spacing)
+        _add_universal_joint(body, joint=index, toward_x=-radius, head_side=True)
+        etree.SubElement(body, "geom", name=f"geom{index}",
+                         **({"rgba": ".95 .75 .2 1"} if index == 0 else {}))
+        parent = body
+    # Tail side: segments middle+1 .. n-1, each one step further along -x.
+    parent = root_body
+    for index in range(middle + 1, n):
+        body = _segment(parent, index, -spacing)
+        _add_universal_joint(body, joint=index - 1, toward_x=radius, head_side=False)
+        etree.SubElement(body, "geom", name=f"geom{index}")
+        parent = body
+
+    actuators = etree.SubElement(root, "actuator")
+    for joint in range(sim.joints):
+        for axis_name in ("yaw", "pitch"):
+            etree.SubElement(actuators, "position", name=f"{axis_name}{joint}_servo",
+                             joint=f"{axis_name}{joint}")
+    etree.indent(root, space="  ")
+    return etree.tostring(root, encoding="unicode")
+
+
+# Fields of SimConfig that only concern the trial or the fitness, not the compiled model.
+_TRIAL_ONLY = frozenset({"control_dt", "duration", "forward_only", "max_com_speed",
+                         "max_com_height"})
+
+
+def model_key(sim: SimConfig) -> tuple[tuple[str, object], ...]:
+    """The part of a config that decides the compiled model (a hashable key)."""
+    return tuple((f.name, getattr(sim, f.name)) for f in dataclasses.fields(sim)
+                 if f.name not in _TRIAL_ONLY)
+
+
+class ModelCache:
+    """Compiled models by model-relevant config, least recently used dropped first.
+
+    A worker owns one, so that each model is compiled once and reused across trials.
+    """
+
+    def __init__(self, capacity: int = 8) -> None:
+        self._capacity = capacity
+        self._models: collections.OrderedDict[tuple, SnakeModel] = collections.OrderedDict()
+
+    def get(self, sim: SimConfig) -> SnakeModel:
+        """The compiled model for ``sim``, compiling it on first use."""
+        key = model_key(sim)
+        model = self._models.get(key)
+        if model is None:
+            model = build_model(sim)
+            self._models[key] = model
+            while len(self._models) > self._capacity:
+                self._models.popitem(last=False)
+        else:
+            self._models.move_to_end(key)
+        return model
+
+
+def build_model(sim: SimConfig) -> SnakeModel:
+    """Compile the model for a config.
+
+    Args:
+        sim: Model and trial parameters.
+
+    Returns:
+        The compiled model with its body indices. Treat it as read-only.
+
+    Raises:
+        ValueError: When MuJoCo refuses the generated model.
+    """
+    text = mjcf_text(sim)
+    model = mujoco.MjModel.from_xml_string(text)
+    segment_bodies = tuple(
+        mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, f"seg{i}") for i in range(sim.segments))
+    return SnakeModel(model=model, root_body=segment_bodies[sim.segments // 2],
+                      segment_bodies=segment_bodies, mjcf=text)

@@ -1,0 +1,133 @@
+"""One trial of the Snakebot: step the physics under a controller, record the path.
+
+The simulator knows controllers only through :class:`Controller`. A sensorless program is a
+:class:`TableController` (the whole trial's targets computed in one call beforehand); a
+closed-loop controller receives sensor readings every control step and implements the same
+interface, without any change here.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import time
+from typing import Protocol
+
+import mujoco
+import numpy as np
+
+from common.config import SimConfig
+from common.result import Status
+from worker.model import SnakeModel
+
+_DIVERGENCE_WARNINGS = (mujoco.mjtWarning.mjWARN_BADQACC, mujoco.mjtWarning.mjWARN_BADQPOS,
+                        mujoco.mjtWarning.mjWARN_BADQVEL)
+_DEADLINE_CHECK_EVERY = 25  # control steps between wall-clock checks
+
+
+class Controller(Protocol):
+    """Chooses the actuator targets of each control step.
+
+    ``targets`` returns an array of length ``2 * joints``: joint ``i``'s horizontal (yaw)
+    target at index ``2 i``, its vertical (pitch) target at ``2 i + 1``, in radians.
+    """
+
+    def targets(self, step: int, sim_time: float) -> np.ndarray:
+        """Targets for control step ``step`` at simulated time ``sim_time``."""
+        ...
+
+
+@dataclasses.dataclass(frozen=True)
+class TableController:
+    """Open-loop control from a precomputed (steps, 2 * joints) table."""
+
+    table: np.ndarray
+
+    def targets(self, step: int, sim_time: float) -> np.ndarray:
+        """Row ``step`` of the table."""
+        return self.table[step]
+
+
+@dataclasses.dataclass(frozen=True)
+class TrialOutcome:
+    """What a trial produced, before any fitness is computed.
+
+    Attributes:
+        status: ``ok``, ``unstable`` (the state diverged) or ``timeout`` (wall limit hit).
+        com_path: Centre of mass at the start of every control step and at the end,
+            shape (steps + 1, 3); rows after an early stop are NaN.
+        sim_seconds: Simulated time covered.
+        error: Why the trial did not end ``ok``.
+    """
+
+    status: Status
+    com_path: np.ndarray
+    sim_seconds: float
+    error: str = ""
+
+
+def control_times(sim: SimConfig) -> np.ndarray:
+    """The instants (seconds) at which the controller is sampled."""
+    return np.arange(sim.control_steps) * sim.control_dt
+
+
+def run_trial(snake: SnakeModel, sim: SimConfig, controller: Controller,
+              deadline: float | None = None) -> TrialOutcome:
+    """Simulate one trial from the resting straight pose.
+
+    Args:
+        snake: The compiled model (read-only; a fresh ``MjData`` is used).
+        sim: Trial parameters (duration, control period).
+        controller: Supplies the actuator targets.
+        deadline: ``time.monotonic()`` value after which the trial stops as ``timeout``.
+
+    Returns:
+        The outcome, never raising for a diverging simulation.
+    """
+    model = snake.model
+    data = mujoco.MjData(model)
+    mujoco.mj_forward(model, data)
+    steps = sim.control_steps
+    substeps = sim.substeps
+    root = snake.root_body
+    com = data.subtree_com[root]
+    ctrl = data.ctrl
+    path = np.full((steps + 1, 3), np.nan)
+    status, error = Status.OK, ""
+    for step in range(steps):
+        ctrl[:] = controller.targets(step, data.time)
+        # step1 computes positions at the current state: the exact centre of mass now.
+        mujoco.mj_step1(model, data)
+        path[step] = com
+        mujoco.mj_step2(model, data)
+        if substeps > 1:
+            mujoco.mj_step(model, data, substeps - 1)
+        if deadline is not None and step % _DEADLINE_CHECK_EVERY == 0 \
+                and time.monotonic() > deadline:
+            status, error = Status.TIMEOUT, f"wall-clock limit reached at step {step + 1}"
+            break
+    else:
+        mujoco.mj_kinematics(model, data)
+        mujoco.mj_comPos(model, data)
+        path[steps] = com
+    if status is Status.OK:
+        status, error = _check_stability(data, path, sim)
+    return TrialOutcome(status=status, com_path=path, sim_seconds=float(data.time), error=error)
+
+
+def _check_stability(data: mujoco.MjData, path: np.ndarray,
+                     sim: SimConfig) -> tuple[Status, str]:
+    for warning in _DIVERGENCE_WARNINGS:
+        if data.warning[warning].number > 0:
+            return Status.UNSTABLE, f"simulation diverged ({warning.name})"
+    if not (np.isfinite(path).all() and np.isfinite(data.qpos).all()
+            and np.isfinite(data.qvel).all()):
+        return Status.UNSTABLE, "simulation state became non-finite"
+    speeds = np.linalg.norm(np.diff(path, axis=0), axis=1) / sim.control_dt
+    if speeds.max() > sim.max_com_speed:
+        return Status.UNSTABLE, (f"centre of mass moved at {speeds.max():.3g} m/s, "
+                                 f"over sim.max_com_speed = {sim.max_com_speed}")
+    height = path[:, 2].max()
+    if height > sim.max_com_height:
+        return Status.UNSTABLE, (f"centre of mass rose to {height:.3g} m, "
+                                 f"over sim.max_com_height = {sim.max_com_height}")
+    return Status.OK, ""
