@@ -34,12 +34,15 @@ class SnakeModel:
         root_body: Body id of the middle (free) segment: its subtree is the whole robot.
         segment_bodies: Body ids of segments 0..n-1, head first.
         mjcf: The MJCF text the model was compiled from.
+        workspace: A scratch ``MjData`` that trials reset and reuse (one trial at a time
+            per process: a worker is single-threaded).
     """
 
     model: mujoco.MjModel
     root_body: int
     segment_bodies: tuple[int, ...]
     mjcf: str
+    workspace: mujoco.MjData = dataclasses.field(repr=False, compare=False)
 
 
 def _fmt(*values: float) -> str:
@@ -185,4 +188,4 @@ def build_model(sim: SimConfig) -> SnakeModel:
     segment_bodies = tuple(
         mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, f"seg{i}") for i in range(sim.segments))
     return SnakeModel(model=model, root_body=segment_bodies[sim.segments // 2],
-                      segment_bodies=segment_bodies, mjcf=text)
+                      segment_bodies=segment_bodies, mjcf=text, workspace=mujoco.MjData(model))

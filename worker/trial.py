@@ -75,7 +75,7 @@ def run_trial(snake: SnakeModel, sim: SimConfig, controller: Controller,
     """Simulate one trial from the resting straight pose.
 
     Args:
-        snake: The compiled model (read-only; a fresh ``MjData`` is used).
+        snake: The compiled model; its workspace ``MjData`` is reset and reused.
         sim: Trial parameters (duration, control period).
         controller: Supplies the actuator targets.
         deadline: ``time.monotonic()`` value after which the trial stops as ``timeout``.
@@ -84,7 +84,8 @@ def run_trial(snake: SnakeModel, sim: SimConfig, controller: Controller,
         The outcome, never raising for a diverging simulation.
     """
     model = snake.model
-    data = mujoco.MjData(model)
+    data = snake.workspace
+    mujoco.mj_resetData(model, data)  # also clears the warning counters
     mujoco.mj_forward(model, data)
     steps = sim.control_steps
     substeps = sim.substeps

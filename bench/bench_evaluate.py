@@ -1,0 +1,206 @@
+"""Benchmark: ``evaluate`` in process against bare MuJoCo physics on the same trials.
+
+For the same model, trial length and genotypes (the hand-written sidewinder plus fixed-seed
+random programs), it measures, in one process and interleaved over several rounds:
+
+1. bare physics: precomputed control tables stepped with a plain ``mj_step`` loop;
+2. ``mujoco.rollout`` of the same tables (MuJoCo's own C loop);
+3. ``worker.evaluate.evaluate_xml`` from XML text (parse, validate, compile, simulate, score).
+
+Methods are interleaved genotype by genotype in a rotating order and timed in CPU seconds
+of this process (pinned to one core); each method's best round is reported. It prints
+physics steps/s and evaluations/s of each, and the ratio of (3) to the faster of (1) and
+(2). Results also go to ``bench/out/evaluate.json``.
+
+With ``--instructions`` it also counts instructions per trial of (1) and (3) under valgrind's
+callgrind: a figure that the load of a shared machine cannot disturb.
+
+Usage: ``python bench/bench_evaluate.py [--genotypes N] [--rounds R] [--instructions]``
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import platform
+import re
+import shutil
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import mujoco
+import numpy as np
+from mujoco import rollout
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))
+
+from common.compiler import compile_genotype, control_table  # noqa: E402
+from common.config import SimConfig  # noqa: E402
+from common.genotype import Genotype, Node, const, parse, serialise, terminal  # noqa: E402
+from worker.evaluate import evaluate_xml  # noqa: E402
+from worker.model import ModelCache  # noqa: E402
+from worker.trial import control_times  # noqa: E402
+
+FUNCTIONS = {"add": 2, "sub": 2, "mul": 2, "div": 2, "sin": 1, "cos": 1}
+
+
+def random_tree(rng: np.random.Generator, depth: int, adf: bool) -> Node:
+    """A grown random expression (benchmark population, fixed seed)."""
+    leaves = ["time", "segment", "pi", "const"] + (["adf"] if adf else [])
+    if depth <= 1 or rng.random() < 0.3:
+        leaf = leaves[rng.integers(len(leaves))]
+        return const(float(rng.uniform(0, 2))) if leaf == "const" else terminal(leaf)
+    name = list(FUNCTIONS)[rng.integers(len(FUNCTIONS))]
+    return Node(name, tuple(random_tree(rng, depth - 1, adf) for _ in range(FUNCTIONS[name])))
+
+
+def genotypes(count: int) -> list[str]:
+    """The benchmark's genotype texts: the sidewinder and ``count - 1`` random programs."""
+    rng = np.random.default_rng(2024)
+    texts = [(ROOT / "examples" / "sidewinder.xml").read_text()]
+    while len(texts) < count:
+        texts.append(serialise(Genotype(random_tree(rng, 6, False), random_tree(rng, 6, True))))
+    return texts
+
+
+def bare_loop(model: mujoco.MjModel, data: mujoco.MjData, table: np.ndarray,
+              substeps: int) -> None:
+    """Step one precomputed table with a plain mj_step loop."""
+    mujoco.mj_resetData(model, data)
+    ctrl = data.ctrl
+    for row in table:
+        ctrl[:] = row
+        mujoco.mj_step(model, data, substeps)
+
+
+def bare_rollout(model: mujoco.MjModel, data: mujoco.MjData, state0: np.ndarray,
+                 control: np.ndarray) -> None:
+    """Run one precomputed (1, steps, nu) control array through mujoco.rollout."""
+    rollout.rollout(model, data, state0[None], control)
+
+
+def _instructions_child(mode: str, index: int, repeats: int) -> None:
+    """Run one method ``repeats`` times under valgrind (``none`` = start-up only)."""
+    sim, models = SimConfig(), ModelCache()
+    snake = models.get(sim)
+    text = genotypes(index + 1)[index]
+    table = control_table(compile_genotype(parse(text)), control_times(sim), sim.joints,
+                          sim.joint_limit)
+    data = mujoco.MjData(snake.model)
+    evaluate_xml(text, sim, models)  # warm caches in every mode alike
+    bare_loop(snake.model, data, table, sim.substeps)
+    for _ in range(repeats if mode != "none" else 0):
+        if mode == "bare":
+            bare_loop(snake.model, data, table, sim.substeps)
+        else:
+            evaluate_xml(text, sim, models)
+
+
+def instruction_counts(genotype_index: int = 8, repeats: int = 3) -> dict[str, int]:
+    """Instructions of bare stepping and of evaluate, counted by callgrind (noise-free).
+
+    Returns:
+        Instructions per trial of each method (start-up subtracted).
+    """
+    counts = {}
+    for mode in ("none", "bare", "eval"):
+        out = ROOT / "bench" / "out" / f"callgrind.{mode}"
+        proc = subprocess.run(
+            ["valgrind", "--tool=callgrind", f"--callgrind-out-file={out}", sys.executable,
+             __file__, "--child", mode, str(genotype_index), str(repeats)],
+            capture_output=True, text=True, check=True)
+        match = re.search(r"Collected : (\d+)", proc.stderr)
+        counts[mode] = int(match.group(1)) if match else 0
+    return {mode: (counts[mode] - counts["none"]) // repeats for mode in ("bare", "eval")}
+
+
+def main() -> int:
+    """Run the benchmark and print its table."""
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--genotypes", type=int, default=20)
+    parser.add_argument("--rounds", type=int, default=6)
+    parser.add_argument("--instructions", action="store_true",
+                        help="also count instructions per trial with valgrind (about 2 min)")
+    parser.add_argument("--child", nargs=3, help=argparse.SUPPRESS)
+    args = parser.parse_args()
+    if args.child:
+        _instructions_child(args.child[0], int(args.child[1]), int(args.child[2]))
+        return 0
+    if hasattr(os, "sched_setaffinity"):
+        os.sched_setaffinity(0, {min(os.sched_getaffinity(0))})  # one core: steadier numbers
+
+    sim = SimConfig()
+    models = ModelCache()
+    snake = models.get(sim)
+    texts = genotypes(args.genotypes)
+    times = control_times(sim)
+    tables = [control_table(compile_genotype(parse(t)), times, sim.joints, sim.joint_limit)
+              for t in texts]
+    steps_per_trial = sim.control_steps * sim.substeps
+    n = len(texts)
+    model, data = snake.model, mujoco.MjData(snake.model)
+    spec = mujoco.mjtState.mjSTATE_FULLPHYSICS
+    state0 = np.empty(mujoco.mj_stateSize(model, spec))
+    mujoco.mj_getState(model, data, state0, spec)
+    controls = [np.repeat(t, sim.substeps, axis=0)[None] for t in tables]
+    methods = {
+        "mj_step loop": lambda i: bare_loop(model, data, tables[i], sim.substeps),
+        "mujoco.rollout": lambda i: bare_rollout(model, data, state0, controls[i]),
+        "evaluate (in process)": lambda i: evaluate_xml(texts[i], sim, models),
+    }
+    names = list(methods)
+    seconds: dict[str, list[float]] = {name: [] for name in names}
+    for i in range(2):  # warm-up
+        for name in names:
+            methods[name](i)
+    for round_index in range(args.rounds):
+        spent = dict.fromkeys(names, 0.0)
+        # Interleave per genotype, rotating the order, and count CPU time of this process:
+        # slow drifts and time spent descheduled on a shared machine cancel out.
+        for i in range(n):
+            shift = (i + round_index) % len(names)
+            for name in names[shift:] + names[:shift]:
+                started = time.process_time()
+                methods[name](i)
+                spent[name] += time.process_time() - started
+        for name in names:
+            seconds[name].append(spent[name])
+        print(f"round {round_index + 1}/{args.rounds}: "
+              + ", ".join(f"{k} {v[-1]:.2f}s" for k, v in seconds.items()), file=sys.stderr)
+
+    # Best round of each method: the least disturbed by the rest of a shared machine.
+    rates = {k: n / min(v) for k, v in seconds.items()}
+    bare = max(rates["mj_step loop"], rates["mujoco.rollout"])
+    ratio = rates["evaluate (in process)"] / bare
+    print(f"\nSnakebot evaluate benchmark: {n} genotypes x {args.rounds} rounds, "
+          f"{sim.duration:g} s trials, {steps_per_trial} physics steps each "
+          f"(MuJoCo {mujoco.__version__}, {platform.processor() or platform.machine()})\n")
+    print(f"| {'method':24} | {'physics steps/s':>15} | {'evaluations/s':>13} |")
+    print(f"|{'-' * 26}|{'-' * 17}|{'-' * 15}|")
+    for name, rate in rates.items():
+        print(f"| {name:24} | {rate * steps_per_trial:15,.0f} | {rate:13.2f} |")
+    print(f"\nevaluate / bare physics (best of loop and rollout): {ratio:.3f}  (target >= 0.95)")
+    out = ROOT / "bench" / "out"
+    out.mkdir(parents=True, exist_ok=True)
+    report = {"genotypes": n, "rounds": args.rounds, "steps_per_trial": steps_per_trial,
+              "evaluations_per_s": rates, "ratio_evaluate_to_bare": ratio,
+              "mujoco": mujoco.__version__}
+    if args.instructions:
+        if shutil.which("valgrind") is None:
+            print("--instructions needs valgrind (apt-get install valgrind)", file=sys.stderr)
+        else:
+            counts = instruction_counts()
+            report["instructions_per_trial"] = counts
+            print(f"instructions per trial (callgrind, genotype 8): bare {counts['bare']:,}, "
+                  f"evaluate {counts['eval']:,}, bare/evaluate "
+                  f"{counts['bare'] / counts['eval']:.3f}")
+    (out / "evaluate.json").write_text(json.dumps(report, indent=2))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
