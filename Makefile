@@ -14,12 +14,14 @@ $(STAMP): pyproject.toml
 
 run: $(STAMP)
 	$(BIN)/snakebot evaluate examples/sidewinder.xml
+	$(BIN)/snakebot evolve --config configs/quick.toml --workers 2
 
 test: $(STAMP)
 	$(BIN)/python -m pytest
 
 bench: $(STAMP)
 	$(BIN)/python bench/bench_evaluate.py
+	$(BIN)/python bench/bench_evolve.py
 
 lint: $(STAMP)
 	$(BIN)/ruff check .

@@ -140,12 +140,119 @@ class SimConfig:
         return math.radians(self.joint_limit_deg)
 
 
+BLOAT_CONTROLS = ("none", "parsimony")
+
+
+@dataclasses.dataclass(frozen=True)
+class GPConfig:
+    """The genetic-programming engine (the papers' Table 1 as defaults).
+
+    How the papers' ratios are read (see docs/gp.md): after the elites, each child is a
+    crossover of two binary-tournament winners with probability ``reproduction_ratio``,
+    else (``selection_ratio``) a tournament winner copied unchanged; every child is then
+    mutated with probability ``mutation_ratio``.
+
+    Attributes:
+        population: Individuals per generation.
+        generations: Generation budget: generations evaluated, the initial one included.
+        target_fitness: Stop when an ``ok`` individual's raw fitness reaches this.
+        init_min_depth: Shallowest tree of ramped half-and-half initialisation.
+        init_max_depth: Deepest tree of ramped half-and-half initialisation.
+        const_min: Lower bound of random constants.
+        const_max: Upper bound of random constants.
+        tournament_size: Contestants per tournament (2 = binary).
+        elites: Best individuals copied unchanged into the next generation.
+        selection_ratio: Share of children that are copies of tournament winners.
+        reproduction_ratio: Share of children made by crossover.
+        mutation_ratio: Probability that a child is mutated.
+        internal_node_prob: Probability that a crossover or mutation point is a function
+            node rather than a terminal (Koza's 90/10), where the branch has one.
+        mutation_max_depth: Deepest subtree that mutation grows.
+        max_depth: Deepest tree a child may have; a larger child is replaced by its parent.
+        max_nodes: Most nodes (both branches) a child may have.
+        duplicate_retries: A non-elite child equal to one already in the next population is
+            mutated up to this many times until it is new (0 = keep duplicates, the papers'
+            plain scheme); this keeps small populations from collapsing onto one program.
+        bloat_control: ``none`` or ``parsimony``.
+        parsimony_coefficient: Selection score = fitness - coefficient x nodes (parsimony).
+    """
+
+    population: int = 200
+    generations: int = 80
+    target_fitness: float = 100.0
+    init_min_depth: int = 2
+    init_max_depth: int = 6
+    const_min: float = 0.0
+    const_max: float = 2.0
+    tournament_size: int = 2
+    elites: int = 4
+    selection_ratio: float = 0.1
+    reproduction_ratio: float = 0.9
+    mutation_ratio: float = 0.01
+    internal_node_prob: float = 0.9
+    mutation_max_depth: int = 4
+    max_depth: int = 17
+    max_nodes: int = 1000
+    duplicate_retries: int = 3
+    bloat_control: str = "none"
+    parsimony_coefficient: float = 0.1
+
+    def __post_init__(self) -> None:
+        _require(self.population >= 2, "gp.population must be at least 2")
+        _require(self.generations >= 1, "gp.generations must be >= 1")
+        _require(1 <= self.init_min_depth <= self.init_max_depth,
+                 "gp.init_min_depth must be in 1..gp.init_max_depth")
+        _require(self.init_max_depth <= self.max_depth, "gp.init_max_depth must be <= gp.max_depth")
+        _require(math.isfinite(self.const_min) and math.isfinite(self.const_max)
+                 and self.const_min <= self.const_max, "gp.const_min must be <= gp.const_max")
+        _require(self.tournament_size >= 1, "gp.tournament_size must be >= 1")
+        _require(0 <= self.elites < self.population, "gp.elites must be in 0..population-1")
+        for name in ("selection_ratio", "reproduction_ratio", "mutation_ratio",
+                     "internal_node_prob"):
+            value = getattr(self, name)
+            _require(0.0 <= value <= 1.0, f"gp.{name} must be in [0, 1]")
+        _require(abs(self.selection_ratio + self.reproduction_ratio - 1.0) < 1e-9,
+                 "gp.selection_ratio + gp.reproduction_ratio must be 1")
+        _require(self.mutation_max_depth >= 1, "gp.mutation_max_depth must be >= 1")
+        _require(self.max_nodes >= 2, "gp.max_nodes must be >= 2")
+        _require(self.duplicate_retries >= 0, "gp.duplicate_retries must be >= 0")
+        _require(self.bloat_control in BLOAT_CONTROLS,
+                 f"gp.bloat_control must be one of {', '.join(BLOAT_CONTROLS)}")
+        _require(self.parsimony_coefficient >= 0, "gp.parsimony_coefficient must be >= 0")
+
+
+@dataclasses.dataclass(frozen=True)
+class RunConfig:
+    """One evolution run: seed, evaluation resources, output.
+
+    Attributes:
+        seed: Seed of the run's one random generator.
+        workers: Local evaluation processes (0 = evaluate in the master process).
+        eval_wall_limit_s: Wall-clock bound of one evaluation in a worker.
+        eval_retries: Times a failed or lost evaluation is retried before it scores worst.
+        out: Run directory ("" = runs/<date>-<time>-seed<seed>).
+    """
+
+    seed: int = 1
+    workers: int = 2
+    eval_wall_limit_s: float = 30.0
+    eval_retries: int = 2
+    out: str = ""
+
+    def __post_init__(self) -> None:
+        _require(self.workers >= 0, "run.workers must be >= 0")
+        _require(self.eval_wall_limit_s > 0, "run.eval_wall_limit_s must be positive")
+        _require(self.eval_retries >= 0, "run.eval_retries must be >= 0")
+
+
 @dataclasses.dataclass(frozen=True)
 class Config:
     """A whole resolved configuration: one attribute per section."""
 
     sim: SimConfig = dataclasses.field(default_factory=SimConfig)
     genotype: GenotypeLimits = dataclasses.field(default_factory=GenotypeLimits)
+    gp: GPConfig = dataclasses.field(default_factory=GPConfig)
+    run: RunConfig = dataclasses.field(default_factory=RunConfig)
 
 
 def _require(condition: bool, message: str) -> None:
@@ -294,3 +401,25 @@ def load_config(path: Path | None = None, overrides: Iterable[str] = ()) -> Conf
 def config_to_dict(config: Any) -> dict[str, Any]:
     """A plain nested dict of a config (for writing the resolved config of a run)."""
     return dataclasses.asdict(config)
+
+
+def _toml_value(value: Any) -> str:
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, (int, float)):
+        return repr(value)
+    if isinstance(value, str):
+        return '"' + value.replace("\\", "\\\\").replace('"', '\\"') + '"'
+    if isinstance(value, (list, tuple)):
+        return "[" + ", ".join(_toml_value(v) for v in value) + "]"
+    raise ConfigError(f"cannot write {value!r} as TOML")
+
+
+def config_to_toml(config: Config) -> str:
+    """The config as TOML text that :func:`load_config` reads back to an equal config."""
+    lines = []
+    for section, values in config_to_dict(config).items():
+        lines.append(f"[{section}]")
+        lines.extend(f"{key} = {_toml_value(value)}" for key, value in values.items())
+        lines.append("")
+    return "\n".join(lines)

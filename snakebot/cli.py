@@ -6,7 +6,7 @@ import argparse
 import sys
 from collections.abc import Sequence
 
-from snakebot import evaluate_command, info_commands
+from snakebot import evaluate_command, evolve_command, info_commands
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -16,6 +16,7 @@ def build_parser() -> argparse.ArgumentParser:
         description="Evolve Snakebot locomotion by distributed genetic programming.")
     commands = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
     evaluate_command.add_parser(commands)
+    evolve_command.add_parser(commands)
     info_commands.add_parsers(commands)
     return parser
 

@@ -1,0 +1,145 @@
+"""The GP engine as a pure ask/tell core over an explicit state and random generator.
+
+::
+
+    state = init(gp)
+    while not done(state, gp):
+        population = ask(state, gp, rng)        # genotypes to evaluate
+        fitness = <evaluate them, any way>      # float, or None for a failed evaluation
+        state = tell(state, gp, population, fitness)
+
+The engine never knows how fitness is computed. Every random choice is drawn from ``rng``
+inside :func:`ask`, so the same seed and config give the same run whatever evaluates it.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Sequence
+
+import numpy as np
+
+from common.config import GPConfig
+from common.genotype import Genotype
+from master.operators import crossover, mutate, ramped_half_and_half
+from master.selection import WORST, elite_indices, selection_score, tournament
+
+
+@dataclasses.dataclass(frozen=True)
+class Individual:
+    """An evaluated genotype.
+
+    Attributes:
+        genotype: The program.
+        fitness: Raw fitness, ``None`` when its evaluation failed.
+        score: What selection compares (fitness with any parsimony pressure; -inf failed).
+        generation: Generation in which it was evaluated.
+    """
+
+    genotype: Genotype
+    fitness: float | None
+    score: float
+    generation: int
+
+
+@dataclasses.dataclass(frozen=True)
+class GPState:
+    """Where a run stands.
+
+    Attributes:
+        generation: Number of generations evaluated so far.
+        parents: The last evaluated population (empty before the first ``tell``).
+        best: Best individual of the run by score, ``None`` before the first ``tell``.
+    """
+
+    generation: int = 0
+    parents: tuple[Individual, ...] = ()
+    best: Individual | None = None
+
+
+def init(gp: GPConfig) -> GPState:
+    """The state of a new run (the first :func:`ask` draws the initial population)."""
+    del gp  # the state does not depend on the config yet; kept for a uniform API
+    return GPState()
+
+
+def ask(state: GPState, gp: GPConfig, rng: np.random.Generator) -> list[Genotype]:
+    """The next population to evaluate.
+
+    Generation 0 is ramped half-and-half; later generations are the elites, then children
+    of binary tournaments: crossover with probability ``reproduction_ratio``, else a copy
+    of a winner, each child then mutated with probability ``mutation_ratio``; a child that
+    duplicates one already chosen is mutated again (up to ``duplicate_retries`` times).
+
+    Args:
+        state: The current state.
+        gp: Operator parameters.
+        rng: The run's generator (advanced).
+
+    Returns:
+        ``gp.population`` genotypes, elites first.
+    """
+    if not state.parents:
+        return ramped_half_and_half(rng, gp, gp.population)
+    parents = state.parents
+    scores = [p.score for p in parents]
+    children = [parents[i].genotype for i in elite_indices(scores, gp.elites)]
+    seen = set(children)
+    while len(children) < gp.population:
+        if rng.random() < gp.reproduction_ratio:
+            mother = parents[tournament(rng, scores, gp.tournament_size)].genotype
+            father = parents[tournament(rng, scores, gp.tournament_size)].genotype
+            offspring = list(crossover(rng, mother, father, gp))
+        else:
+            offspring = [parents[tournament(rng, scores, gp.tournament_size)].genotype]
+        for child in offspring:
+            if len(children) == gp.population:
+                break
+            if rng.random() < gp.mutation_ratio:
+                child = mutate(rng, child, gp)
+            for _ in range(gp.duplicate_retries):
+                if child not in seen:
+                    break
+                child = mutate(rng, child, gp)
+            seen.add(child)
+            children.append(child)
+    return children
+
+
+def tell(state: GPState, gp: GPConfig, population: Sequence[Genotype],
+         fitness: Sequence[float | None]) -> GPState:
+    """Record the evaluated population and move to the next generation.
+
+    Args:
+        state: The state :func:`ask` was called with.
+        gp: Gives the selection score (bloat control).
+        population: What :func:`ask` returned, in the same order.
+        fitness: Raw fitness of each, ``None`` for a failed evaluation (scored worst).
+
+    Returns:
+        The new state.
+
+    Raises:
+        ValueError: When the lengths differ.
+    """
+    if len(population) != len(fitness):
+        raise ValueError(f"{len(population)} genotypes but {len(fitness)} fitness values")
+    individuals = tuple(
+        Individual(genotype=g, fitness=f, score=selection_score(f, g, gp),
+                   generation=state.generation)
+        for g, f in zip(population, fitness, strict=True))
+    best = state.best
+    for individual in individuals:
+        if individual.score > WORST and (best is None or individual.score > best.score):
+            best = individual
+    return GPState(generation=state.generation + 1, parents=individuals, best=best)
+
+
+def reached_target(state: GPState, gp: GPConfig) -> bool:
+    """Whether an individual of the last generation reached the target raw fitness."""
+    return any(p.fitness is not None and p.fitness >= gp.target_fitness for p in state.parents)
+
+
+def done(state: GPState, gp: GPConfig) -> bool:
+    """Whether the run should stop: budget spent or target reached."""
+    return state.generation >= gp.generations or reached_target(state, gp)

@@ -1,0 +1,121 @@
+"""Evaluators: turn a batch of genotype documents into results, in order.
+
+The evolution loop talks only to the :class:`Evaluator` protocol. Two implementations live
+here: in the master's own process (for tests and debugging) and a local pool of worker
+processes (spawn context). Failures are results, never exceptions: a worker process that
+dies costs a retry, and a job that keeps failing comes back as a failed result.
+"""
+
+from __future__ import annotations
+
+import concurrent.futures
+import multiprocessing
+from collections.abc import Sequence
+from concurrent.futures.process import BrokenProcessPool
+from typing import Protocol
+
+from common.config import GenotypeLimits, SimConfig
+from common.result import EvalResult, Status
+from master import pool_worker
+from worker.evaluate import evaluate_xml
+from worker.model import ModelCache
+
+
+class Evaluator(Protocol):
+    """Evaluates batches of genotype XML documents under one simulation setting."""
+
+    def evaluate(self, documents: Sequence[str]) -> list[EvalResult]:
+        """One result per document, in the same order."""
+        ...
+
+    def close(self) -> None:
+        """Release processes and connections."""
+        ...
+
+
+class InProcessEvaluator:
+    """Evaluates in the calling process, one genotype after another."""
+
+    def __init__(self, sim: SimConfig, limits: GenotypeLimits = GenotypeLimits(),
+                 wall_limit_s: float | None = None) -> None:
+        self._sim, self._limits, self._wall_limit_s = sim, limits, wall_limit_s
+        self._models = ModelCache()
+
+    def evaluate(self, documents: Sequence[str]) -> list[EvalResult]:
+        """Evaluate every document (paths dropped: the GP needs only the numbers)."""
+        return [pool_worker.without_path(
+            evaluate_xml(d, self._sim, self._models, self._limits, self._wall_limit_s))
+            for d in documents]
+
+    def close(self) -> None:
+        """Nothing to release."""
+
+    def __enter__(self) -> InProcessEvaluator:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+
+class LocalPoolEvaluator:
+    """Evaluates on ``workers`` local processes started with the spawn context.
+
+    A process that dies mid-batch breaks the pool; the pool is restarted and the jobs that
+    did not come back are resubmitted, up to ``retries`` times, then reported as ``error``.
+    """
+
+    def __init__(self, sim: SimConfig, workers: int, limits: GenotypeLimits = GenotypeLimits(),
+                 wall_limit_s: float | None = None, retries: int = 2) -> None:
+        if workers < 1:
+            raise ValueError("a local pool needs at least one worker")
+        self._init_args = (sim, limits, wall_limit_s)
+        self._workers = workers
+        self._retries = retries
+        self._pool = self._start()
+
+    def _start(self) -> concurrent.futures.ProcessPoolExecutor:
+        return concurrent.futures.ProcessPoolExecutor(
+            max_workers=self._workers, mp_context=multiprocessing.get_context("spawn"),
+            initializer=pool_worker.initialise, initargs=self._init_args)
+
+    def evaluate(self, documents: Sequence[str]) -> list[EvalResult]:
+        """Evaluate every document on the pool; results in input order."""
+        results: list[EvalResult | None] = [None] * len(documents)
+        pending = list(range(len(documents)))
+        for _attempt in range(self._retries + 1):
+            if not pending:
+                break
+            pending = self._run_once(documents, pending, results)
+        for index in pending:
+            results[index] = EvalResult.failure(
+                Status.ERROR, f"worker process died {self._retries + 1} times on this genotype")
+        return [r for r in results if r is not None]
+
+    def _run_once(self, documents: Sequence[str], pending: list[int],
+                  results: list[EvalResult | None]) -> list[int]:
+        """Submit the pending jobs once; return those lost to a dead process."""
+        lost: list[int] = []
+        try:
+            futures = {self._pool.submit(pool_worker.evaluate, documents[i]): i
+                       for i in pending}
+            for future in concurrent.futures.as_completed(futures):
+                try:
+                    results[futures[future]] = future.result()
+                except BrokenProcessPool:
+                    lost.append(futures[future])
+        except BrokenProcessPool:  # a process died between batches: nothing was submitted
+            lost = [i for i in pending if results[i] is None]
+        if lost:
+            self._pool.shutdown(wait=True, cancel_futures=True)
+            self._pool = self._start()
+        return sorted(lost)
+
+    def close(self) -> None:
+        """Stop the worker processes."""
+        self._pool.shutdown(wait=True, cancel_futures=True)
+
+    def __enter__(self) -> LocalPoolEvaluator:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()

@@ -1,0 +1,153 @@
+"""The evolution loop: drive the ask/tell engine with an evaluator, record every generation."""
+
+from __future__ import annotations
+
+import dataclasses
+import statistics
+import time
+from collections.abc import Callable, Sequence
+from typing import Any
+
+import numpy as np
+
+from common.config import Config
+from common.genotype import Genotype, serialise, size
+from common.result import EvalResult
+from master import engine
+from master.cache import FitnessCache, sim_key
+from master.evaluators import Evaluator
+from master.rundir import RunDirectory
+
+
+@dataclasses.dataclass(frozen=True)
+class RunOutcome:
+    """How a run ended.
+
+    Attributes:
+        generations: Generations evaluated.
+        stop_reason: ``target``, ``budget`` or ``interrupted``.
+        best: The best-of-run individual.
+        best_result: Its evaluation result.
+        records: The log records, one per generation.
+    """
+
+    generations: int
+    stop_reason: str
+    best: engine.Individual | None
+    best_result: EvalResult | None
+    records: tuple[dict[str, Any], ...]
+
+
+class BatchEvaluation:
+    """Evaluates one generation through the cache: duplicates and elites simulate once."""
+
+    def __init__(self, evaluator: Evaluator, cache: FitnessCache, settings: str) -> None:
+        self._evaluator, self._cache, self._settings = evaluator, cache, settings
+
+    def __call__(self, documents: Sequence[str]) -> tuple[list[EvalResult], int, int]:
+        """Results in order, the number of simulations run and the number of cache hits."""
+        found: dict[str, EvalResult] = {}
+        hits = 0
+        for document in documents:
+            if document in found:
+                hits += 1  # a duplicate within this generation
+                continue
+            cached = self._cache.get(document, self._settings)
+            if cached is not None:
+                found[document] = cached
+                hits += 1
+        missing = [d for d in dict.fromkeys(documents) if d not in found]
+        for document, result in zip(missing, self._evaluator.evaluate(missing), strict=True):
+            found[document] = result
+            self._cache.put(document, self._settings, result)
+        return [found[d] for d in documents], len(missing), hits
+
+
+def generation_record(generation: int, population: Sequence[Genotype],
+                      results: Sequence[EvalResult], state: engine.GPState,
+                      simulated: int, hits: int, wall: float) -> dict[str, Any]:
+    """The ``log.jsonl`` line of one generation."""
+    ok = [r.fitness for r in results if r.ok]
+    best_index = max(range(len(results)), key=lambda i: (results[i].ok, results[i].fitness))
+    best = results[best_index]
+    return {
+        "generation": generation,
+        "best": best.fitness if best.ok else None,
+        "mean": statistics.fmean(ok) if ok else None,
+        "median": statistics.median(ok) if ok else None,
+        "best_so_far": state.best.fitness if state.best else None,
+        "best_heading_deg": best.heading_deg if best.ok else None,
+        "best_displacement_m": best.displacement_m if best.ok else None,
+        "best_nodes": size(population[best_index]),
+        "mean_nodes": statistics.fmean(size(g) for g in population),
+        "evaluations": simulated,
+        "cache_hits": hits,
+        "failures": sum(1 for r in results if not r.ok),
+        "wall_s": round(wall, 4),
+        "evals_per_s": round(simulated / wall, 3) if wall > 0 else None,
+    }
+
+
+def evolve(config: Config, evaluator: Evaluator, run_dir: RunDirectory | None = None,
+           progress: Callable[[dict[str, Any]], None] | None = None,
+           should_stop: Callable[[], bool] = lambda: False) -> RunOutcome:
+    """Run the GP until the target fitness, the generation budget or a stop request.
+
+    Args:
+        config: The resolved configuration (``gp``, ``sim`` and ``run.seed`` are used).
+        evaluator: Evaluates batches of genotype documents.
+        run_dir: Where to write the run's files (``None`` writes nothing).
+        progress: Called with each generation's log record.
+        should_stop: Polled after each generation; ``True`` ends the run there.
+
+    Returns:
+        How the run ended.
+    """
+    gp = config.gp
+    rng = np.random.default_rng(config.run.seed)
+    state = engine.init(gp)
+    cache = FitnessCache()
+    batch = BatchEvaluation(evaluator, cache, sim_key(config.sim))
+    records: list[dict[str, Any]] = []
+    if run_dir is not None:
+        run_dir.write_config(config)
+    stop_reason = "budget"
+    while not engine.done(state, gp):
+        started = time.monotonic()
+        population = engine.ask(state, gp, rng)
+        documents = [serialise(g) for g in population]
+        results, simulated, hits = batch(documents)
+        fitness = [r.fitness if r.ok else None for r in results]
+        generation = state.generation
+        state = engine.tell(state, gp, population, fitness)
+        record = generation_record(generation, population, results, state, simulated, hits,
+                                   time.monotonic() - started)
+        records.append(record)
+        if run_dir is not None:
+            run_dir.append_log(record)
+            if state.best is not None:
+                run_dir.write_best(state.best)
+        if progress is not None:
+            progress(record)
+        if engine.reached_target(state, gp):
+            stop_reason = "target"
+        elif should_stop() and not engine.done(state, gp):
+            stop_reason = "interrupted"
+            break
+    best_result = (cache.peek(serialise(state.best.genotype), sim_key(config.sim))
+                   if state.best else None)
+    if run_dir is not None:
+        run_dir.write_population(state.parents, state.generation - 1)
+        run_dir.write_summary({
+            "generations": state.generation, "stop_reason": stop_reason,
+            "seed": config.run.seed,
+            "best": None if best_result is None else {
+                "generation": state.best.generation, "nodes": size(state.best.genotype),
+                **best_result.summary()},
+            "evaluations": sum(r["evaluations"] for r in records),
+            "cache_hits": sum(r["cache_hits"] for r in records),
+            "failures": sum(r["failures"] for r in records),
+            "wall_s": round(sum(r["wall_s"] for r in records), 3),
+        })
+    return RunOutcome(generations=state.generation, stop_reason=stop_reason, best=state.best,
+                      best_result=best_result, records=tuple(records))

@@ -1,0 +1,45 @@
+"""The code a local pool process runs: the pure evaluate function and its per-process state.
+
+Each spawned process calls :func:`initialise` once; its model cache then lives for the life
+of that process, so each model is compiled once per worker.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import signal
+
+from common.config import GenotypeLimits, SimConfig
+from common.result import EvalResult
+from worker.evaluate import evaluate_xml
+from worker.model import ModelCache
+
+
+@dataclasses.dataclass(frozen=True)
+class _WorkerContext:
+    sim: SimConfig
+    limits: GenotypeLimits
+    wall_limit_s: float | None
+    models: ModelCache
+
+
+_context: list[_WorkerContext] = []  # one entry, set once per pool process
+
+
+def initialise(sim: SimConfig, limits: GenotypeLimits, wall_limit_s: float | None) -> None:
+    """Set up a pool process: its settings and model cache; Ctrl-C is the master's to handle."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    _context.clear()
+    _context.append(_WorkerContext(sim, limits, wall_limit_s, ModelCache()))
+
+
+def without_path(result: EvalResult) -> EvalResult:
+    """The result without its centre-of-mass path (cheaper to send and keep)."""
+    return dataclasses.replace(result, com_path=None)
+
+
+def evaluate(document: str) -> EvalResult:
+    """Evaluate one genotype document in this pool process."""
+    context = _context[0]
+    return without_path(evaluate_xml(document, context.sim, context.models, context.limits,
+                                     context.wall_limit_s))

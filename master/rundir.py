@@ -1,0 +1,90 @@
+"""The files of a run directory: what a person reads and plots after (and during) a run.
+
+- ``config.toml``: the resolved configuration (``snakebot evolve --config`` reads it back);
+- ``log.jsonl``: one JSON object per generation;
+- ``best.xml``: the best-of-run genotype, with ``fitness`` and ``generation`` attributes;
+- ``population.xml``: the final population, one ``<genotype>`` per individual;
+- ``summary.json``: how the run ended and its best individual's measurements.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+from collections.abc import Mapping, Sequence
+from pathlib import Path
+from typing import Any
+
+from lxml import etree
+
+from common.config import Config, config_to_toml
+from common.genotype import serialise, to_element
+from master.engine import Individual
+
+
+class RunDirectoryError(RuntimeError):
+    """A run directory that cannot be used."""
+
+
+def _write_atomic(path: Path, text: str) -> None:
+    temporary = path.with_name(path.name + ".tmp")
+    temporary.write_text(text, encoding="utf-8")
+    os.replace(temporary, path)
+
+
+class RunDirectory:
+    """Writes one run's files into a directory that it creates.
+
+    Raises:
+        RunDirectoryError: When the directory exists and is not empty.
+    """
+
+    def __init__(self, path: Path) -> None:
+        self.path = Path(path)
+        if self.path.exists() and any(self.path.iterdir()):
+            raise RunDirectoryError(f"run directory {self.path} exists and is not empty; "
+                                    f"choose another --out")
+        self.path.mkdir(parents=True, exist_ok=True)
+        self._log = (self.path / "log.jsonl").open("a", encoding="utf-8")
+
+    def write_config(self, config: Config) -> None:
+        """Write the resolved configuration."""
+        _write_atomic(self.path / "config.toml", config_to_toml(config))
+
+    def append_log(self, record: Mapping[str, Any]) -> None:
+        """Append one generation's record to ``log.jsonl`` (flushed at once)."""
+        self._log.write(json.dumps(record) + "\n")
+        self._log.flush()
+
+    def write_best(self, best: Individual) -> None:
+        """Write ``best.xml``: the best-of-run genotype with its fitness and generation."""
+        text = serialise(best.genotype, {"fitness": float(best.fitness or 0.0),
+                                         "generation": best.generation}, pretty=True)
+        _write_atomic(self.path / "best.xml", text)
+
+    def write_population(self, individuals: Sequence[Individual], generation: int) -> None:
+        """Write ``population.xml``: every individual of the final generation."""
+        root = etree.Element("population", generation=str(generation),
+                             size=str(len(individuals)))
+        for individual in individuals:
+            metadata: dict[str, object] = {"generation": individual.generation}
+            if individual.fitness is not None:
+                metadata["fitness"] = float(individual.fitness)
+            root.append(to_element(individual.genotype, metadata))
+        etree.indent(root, space="  ")
+        _write_atomic(self.path / "population.xml",
+                      etree.tostring(root, encoding="unicode") + "\n")
+
+    def write_summary(self, summary: Mapping[str, Any]) -> None:
+        """Write ``summary.json``."""
+        _write_atomic(self.path / "summary.json", json.dumps(summary, indent=2) + "\n")
+
+    def close(self) -> None:
+        """Close the log."""
+        self._log.close()
+
+    def __enter__(self) -> RunDirectory:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()

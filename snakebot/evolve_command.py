@@ -1,0 +1,102 @@
+"""``snakebot evolve``: breed Snakebot gaits on this machine."""
+
+from __future__ import annotations
+
+import argparse
+import datetime
+import sys
+from pathlib import Path
+from typing import Any
+
+from common.config import Config, ConfigError
+from master.evaluators import Evaluator, InProcessEvaluator, LocalPoolEvaluator
+from master.evolve import evolve
+from master.rundir import RunDirectory, RunDirectoryError
+from master.shutdown import GracefulStop
+from snakebot.options import add_config_options, config_from_args
+
+EXIT_OK, EXIT_BAD_INPUT, EXIT_INTERRUPTED = 0, 2, 130
+
+
+def add_parser(commands: argparse._SubParsersAction) -> None:
+    """Register the ``evolve`` subcommand."""
+    parser = commands.add_parser(
+        "evolve", help="evolve gaits by genetic programming",
+        description="Run the GP: a population of XML programs evaluated on local worker "
+                    "processes. Writes config.toml, log.jsonl, best.xml, population.xml and "
+                    "summary.json into the run directory. Ctrl-C once stops after the "
+                    "current generation; twice aborts.")
+    add_config_options(parser)
+    parser.add_argument("--seed", type=int, help="seed of the run (run.seed)")
+    parser.add_argument("--generations", type=int, help="generation budget (gp.generations)")
+    parser.add_argument("--population", type=int, help="population size (gp.population)")
+    parser.add_argument("--workers", type=int,
+                        help="local worker processes, 0 = in this process (run.workers)")
+    parser.add_argument("--out", type=Path, help="run directory (run.out)")
+    parser.set_defaults(run=run)
+
+
+def _shorthand_overrides(args: argparse.Namespace) -> list[str]:
+    pairs = [("run.seed", args.seed), ("gp.generations", args.generations),
+             ("gp.population", args.population), ("run.workers", args.workers)]
+    overrides = [f"{key}={value}" for key, value in pairs if value is not None]
+    if args.out is not None:
+        overrides.append(f"run.out={str(args.out)!r}")
+    return overrides
+
+
+def default_run_dir(config: Config) -> Path:
+    """``runs/<date>-<time>-seed<seed>`` unless ``run.out`` names one."""
+    if config.run.out:
+        return Path(config.run.out)
+    stamp = datetime.datetime.now().strftime("%Y%m%d-%H%M%S")
+    return Path("runs") / f"{stamp}-seed{config.run.seed}"
+
+
+def make_evaluator(config: Config) -> Evaluator:
+    """The local evaluator the config asks for."""
+    if config.run.workers == 0:
+        return InProcessEvaluator(config.sim, config.genotype, config.run.eval_wall_limit_s)
+    return LocalPoolEvaluator(config.sim, config.run.workers, config.genotype,
+                              config.run.eval_wall_limit_s, config.run.eval_retries)
+
+
+def _fmt(value: Any, spec: str) -> str:
+    return "-" if value is None else format(value, spec)
+
+
+def progress_line(generations: int) -> Any:
+    """A function printing one line per generation."""
+    def show(record: dict[str, Any]) -> None:
+        print(f"gen {record['generation'] + 1:>3}/{generations}  "
+              f"best {_fmt(record['best'], '7.2f')}  mean {_fmt(record['mean'], '7.2f')}  "
+              f"heading {_fmt(record['best_heading_deg'], '5.1f')}  "
+              f"nodes {record['mean_nodes']:6.1f}  evals {record['evaluations']:>4} "
+              f"(hits {record['cache_hits']}, failed {record['failures']})  "
+              f"{_fmt(record['evals_per_s'], '6.2f')} ev/s  {record['wall_s']:6.1f} s",
+              flush=True)
+    return show
+
+
+def run(args: argparse.Namespace) -> int:
+    """Evolve with the configuration named on the command line."""
+    try:
+        config = config_from_args(args, _shorthand_overrides(args))
+        run_dir = RunDirectory(default_run_dir(config))
+    except (ConfigError, RunDirectoryError) as exc:
+        print(f"snakebot evolve: {exc}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    print(f"snakebot evolve: run directory {run_dir.path}  (population {config.gp.population}, "
+          f"{config.gp.generations} generations, {config.run.workers} workers, "
+          f"seed {config.run.seed})", flush=True)
+    with run_dir, GracefulStop() as stop, make_evaluator(config) as evaluator:
+        outcome = evolve(config, evaluator, run_dir, progress_line(config.gp.generations),
+                         should_stop=lambda: stop.requested)
+    best = outcome.best_result
+    if best is not None:
+        print(f"best of run: fitness {best.fitness:.2f}, heading {best.heading_deg:.1f} deg, "
+              f"displacement {best.displacement_m:.2f} m (generation "
+              f"{outcome.best.generation if outcome.best else '-'}); stopped: "
+              f"{outcome.stop_reason}")
+    print(f"results in {run_dir.path}/ (best.xml, log.jsonl, population.xml, summary.json)")
+    return EXIT_INTERRUPTED if outcome.stop_reason == "interrupted" else EXIT_OK
