@@ -227,7 +227,10 @@ class RunConfig:
 
     Attributes:
         seed: Seed of the run's one random generator.
-        workers: Local evaluation processes (0 = evaluate in the master process).
+        workers: Local evaluation processes (0 = evaluate in the master process); ignored
+            when ``transport.connect`` names a router (the workers are elsewhere).
+        evaluator: ``zenoh`` (an embedded router and worker processes, the default) or
+            ``pool`` (a plain local process pool, no Zenoh).
         eval_wall_limit_s: Wall-clock bound of one evaluation in a worker.
         eval_retries: Times a failed or lost evaluation is retried before it scores worst.
         out: Run directory ("" = runs/<date>-<time>-seed<seed>).
@@ -235,14 +238,46 @@ class RunConfig:
 
     seed: int = 1
     workers: int = 2
+    evaluator: str = "zenoh"
     eval_wall_limit_s: float = 30.0
     eval_retries: int = 2
     out: str = ""
 
     def __post_init__(self) -> None:
         _require(self.workers >= 0, "run.workers must be >= 0")
+        _require(self.evaluator in ("zenoh", "pool"), "run.evaluator must be zenoh or pool")
         _require(self.eval_wall_limit_s > 0, "run.eval_wall_limit_s must be positive")
         _require(self.eval_retries >= 0, "run.eval_retries must be >= 0")
+
+
+@dataclasses.dataclass(frozen=True)
+class TransportConfig:
+    """The Zenoh transport between masters and workers.
+
+    Attributes:
+        connect: Router endpoints to connect to; empty = start an embedded local router.
+        listen: The router's listen endpoint (``snakebot router``).
+        zenoh_config: A JSON5 Zenoh config file for sessions ("" = the built-in default,
+            the same as deploy/zenoh/client.json5); ``connect`` overrides its endpoints.
+        query_timeout_s: Bound of one evaluation query; keep it above the workers' wall
+            limit per evaluation.
+        key_prefix: First chunk of every key, so that deployments can share a router.
+        connect_patience_s: How long a client keeps trying to reach the router at start.
+    """
+
+    connect: tuple[str, ...] = ()
+    listen: str = "tcp/127.0.0.1:7447"
+    zenoh_config: str = ""
+    query_timeout_s: float = 60.0
+    key_prefix: str = "snakebot"
+    connect_patience_s: float = 30.0
+
+    def __post_init__(self) -> None:
+        _require(self.connect_patience_s >= 0, "transport.connect_patience_s must be >= 0")
+        _require(self.query_timeout_s > 0, "transport.query_timeout_s must be positive")
+        _require(bool(self.key_prefix) and "/" not in self.key_prefix
+                 and not any(c in self.key_prefix for c in "*$?#"),
+                 "transport.key_prefix must be one key chunk without wildcards")
 
 
 @dataclasses.dataclass(frozen=True)
@@ -253,6 +288,7 @@ class Config:
     genotype: GenotypeLimits = dataclasses.field(default_factory=GenotypeLimits)
     gp: GPConfig = dataclasses.field(default_factory=GPConfig)
     run: RunConfig = dataclasses.field(default_factory=RunConfig)
+    transport: TransportConfig = dataclasses.field(default_factory=TransportConfig)
 
 
 def _require(condition: bool, message: str) -> None:

@@ -22,6 +22,7 @@ class Status(enum.StrEnum):
     INVALID_GENOTYPE = "invalid_genotype"
     UNSTABLE = "unstable"
     TIMEOUT = "timeout"
+    BAD_REQUEST = "bad_request"
     ERROR = "error"
 
 

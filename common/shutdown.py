@@ -27,6 +27,10 @@ class GracefulStop:
         """Whether a stop was asked for."""
         return self._event.is_set()
 
+    def request(self) -> None:
+        """Ask for a stop from code (as the first signal would, without the message)."""
+        self._event.set()
+
     def wait(self, timeout: float | None = None) -> bool:
         """Block until a stop is asked for or ``timeout`` passes; return whether it was."""
         return self._event.wait(timeout)

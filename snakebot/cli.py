@@ -6,7 +6,7 @@ import argparse
 import sys
 from collections.abc import Sequence
 
-from snakebot import evaluate_command, evolve_command, info_commands
+from snakebot import evaluate_command, evolve_command, info_commands, service_commands
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -18,6 +18,7 @@ def build_parser() -> argparse.ArgumentParser:
     evaluate_command.add_parser(commands)
     evolve_command.add_parser(commands)
     info_commands.add_parsers(commands)
+    service_commands.add_parsers(commands)
     return parser
 
 
@@ -33,6 +34,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     try:
         return args.run(args)
+    except KeyboardInterrupt:  # the second Ctrl-C of a two-stage shutdown
+        print(f"snakebot {args.command}: interrupted", file=sys.stderr)
+        return 130
     except BrokenPipeError:  # output piped into head and the like
         sys.stderr.close()
         return 0

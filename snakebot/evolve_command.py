@@ -9,23 +9,38 @@ from pathlib import Path
 from typing import Any
 
 from common.config import Config, ConfigError
-from master.evaluators import Evaluator, InProcessEvaluator, LocalPoolEvaluator
+from common.proctitle import set_process_name
+from common.shutdown import GracefulStop
+from common.transport import TransportError
+from master.evaluation import open_evaluator
 from master.evolve import evolve
 from master.rundir import RunDirectory, RunDirectoryError
-from master.shutdown import GracefulStop
 from snakebot.options import add_config_options, config_from_args
 
-EXIT_OK, EXIT_BAD_INPUT, EXIT_INTERRUPTED = 0, 2, 130
+EXIT_OK, EXIT_BAD_INPUT, EXIT_NO_ROUTER, EXIT_INTERRUPTED = 0, 2, 3, 130
 
 
 def add_parser(commands: argparse._SubParsersAction) -> None:
-    """Register the ``evolve`` subcommand."""
+    """Register the ``evolve`` and ``master`` subcommands."""
     parser = commands.add_parser(
         "evolve", help="evolve gaits by genetic programming",
-        description="Run the GP: a population of XML programs evaluated on local worker "
-                    "processes. Writes config.toml, log.jsonl, best.xml, population.xml and "
-                    "summary.json into the run directory. Ctrl-C once stops after the "
+        description="Run the GP. With no --connect this is the embedded default: a local "
+                    "Zenoh router and --workers worker processes are started and stopped "
+                    "with the run. Writes config.toml, log.jsonl, best.xml, population.xml "
+                    "and summary.json into the run directory. Ctrl-C once stops after the "
                     "current generation; twice aborts.")
+    _add_run_options(parser)
+    parser.set_defaults(run=run, role="evolve")
+    master = commands.add_parser(
+        "master", help="run the GP against workers on a Zenoh router",
+        description="The GP loop of 'evolve', evaluating on the workers of a running "
+                    "router (snakebot router / zenohd) given by --connect.")
+    _add_run_options(master)
+    master.add_argument("--island", default="main", help="this master's name")
+    master.set_defaults(run=run, role="master")
+
+
+def _add_run_options(parser: argparse.ArgumentParser) -> None:
     add_config_options(parser)
     parser.add_argument("--seed", type=int, help="seed of the run (run.seed)")
     parser.add_argument("--generations", type=int, help="generation budget (gp.generations)")
@@ -33,7 +48,8 @@ def add_parser(commands: argparse._SubParsersAction) -> None:
     parser.add_argument("--workers", type=int,
                         help="local worker processes, 0 = in this process (run.workers)")
     parser.add_argument("--out", type=Path, help="run directory (run.out)")
-    parser.set_defaults(run=run)
+    parser.add_argument("--connect", action="append", default=[], metavar="ENDPOINT",
+                        help="router endpoint of an existing deployment (transport.connect)")
 
 
 def _shorthand_overrides(args: argparse.Namespace) -> list[str]:
@@ -42,6 +58,8 @@ def _shorthand_overrides(args: argparse.Namespace) -> list[str]:
     overrides = [f"{key}={value}" for key, value in pairs if value is not None]
     if args.out is not None:
         overrides.append(f"run.out={str(args.out)!r}")
+    if args.connect:
+        overrides.append(f"transport.connect={list(args.connect)!r}")
     return overrides
 
 
@@ -51,14 +69,6 @@ def default_run_dir(config: Config) -> Path:
         return Path(config.run.out)
     stamp = datetime.datetime.now().strftime("%Y%m%d-%H%M%S")
     return Path("runs") / f"{stamp}-seed{config.run.seed}"
-
-
-def make_evaluator(config: Config) -> Evaluator:
-    """The local evaluator the config asks for."""
-    if config.run.workers == 0:
-        return InProcessEvaluator(config.sim, config.genotype, config.run.eval_wall_limit_s)
-    return LocalPoolEvaluator(config.sim, config.run.workers, config.genotype,
-                              config.run.eval_wall_limit_s, config.run.eval_retries)
 
 
 def _fmt(value: Any, spec: str) -> str:
@@ -80,18 +90,30 @@ def progress_line(generations: int) -> Any:
 
 def run(args: argparse.Namespace) -> int:
     """Evolve with the configuration named on the command line."""
+    island = getattr(args, "island", "")
+    set_process_name(f"sb-master-{island}" if island else "snakebot-evolve")
     try:
         config = config_from_args(args, _shorthand_overrides(args))
+        if args.role == "master" and not config.transport.connect:
+            raise ConfigError("snakebot master needs --connect ENDPOINT (or "
+                              "transport.connect); for a local run use snakebot evolve")
         run_dir = RunDirectory(default_run_dir(config))
     except (ConfigError, RunDirectoryError) as exc:
-        print(f"snakebot evolve: {exc}", file=sys.stderr)
+        print(f"snakebot {args.role}: {exc}", file=sys.stderr)
         return EXIT_BAD_INPUT
-    print(f"snakebot evolve: run directory {run_dir.path}  (population {config.gp.population}, "
-          f"{config.gp.generations} generations, {config.run.workers} workers, "
+    where = (f"workers on {', '.join(config.transport.connect)}" if config.transport.connect
+             else f"{config.run.workers} local workers")
+    print(f"snakebot {args.role}: run directory {run_dir.path}  (population "
+          f"{config.gp.population}, {config.gp.generations} generations, {where}, "
           f"seed {config.run.seed})", flush=True)
-    with run_dir, GracefulStop() as stop, make_evaluator(config) as evaluator:
-        outcome = evolve(config, evaluator, run_dir, progress_line(config.gp.generations),
-                         should_stop=lambda: stop.requested)
+    try:
+        with run_dir, GracefulStop() as stop, \
+                open_evaluator(config, run_dir.path / "logs", name=island) as evaluator:
+            outcome = evolve(config, evaluator, run_dir, progress_line(config.gp.generations),
+                             should_stop=lambda: stop.requested)
+    except TransportError as exc:
+        print(f"snakebot {args.role}: {exc}", file=sys.stderr)
+        return EXIT_NO_ROUTER
     best = outcome.best_result
     if best is not None:
         print(f"best of run: fitness {best.fitness:.2f}, heading {best.heading_deg:.1f} deg, "

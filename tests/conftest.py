@@ -10,6 +10,8 @@ import pytest
 from common.config import SimConfig
 from worker.model import ModelCache
 
+pytest_plugins = ["tests.zenoh_fixtures"]  # the `deployment` fixture: router + workers
+
 ROOT = Path(__file__).resolve().parent.parent
 EXAMPLES = ROOT / "examples"
 

@@ -1,0 +1,104 @@
+"""Zenoh sessions for every snakebot process: configs from JSON5, explicit endpoints.
+
+Defaults match ``deploy/zenoh/client.json5`` and ``deploy/zenoh/router.json5``: client mode
+(or router mode), multicast scouting off, explicit endpoints. A file given in the config or
+on the command line replaces the default; ``--connect``/``--listen`` replace its endpoints.
+"""
+
+from __future__ import annotations
+
+import json
+import socket
+import sys
+import time
+from collections.abc import Sequence
+
+import zenoh
+
+from common.config import TransportConfig
+
+DEFAULT_CLIENT = {"mode": "client", "scouting": {"multicast": {"enabled": False}},
+                  "connect": {"endpoints": ["tcp/127.0.0.1:7447"]}}
+DEFAULT_ROUTER = {"mode": "router", "scouting": {"multicast": {"enabled": False}},
+                  "listen": {"endpoints": ["tcp/127.0.0.1:7447"]}}
+
+
+class TransportError(RuntimeError):
+    """A Zenoh session that cannot be configured or opened; the message says why."""
+
+
+def _load(path: str, default: dict) -> zenoh.Config:
+    try:
+        if path:
+            return zenoh.Config.from_file(path)
+        return zenoh.Config.from_json5(json.dumps(default))
+    except (zenoh.ZError, OSError, ValueError) as exc:
+        raise TransportError(f"cannot load Zenoh config {path or '(built-in)'}: {exc}") from None
+
+
+def _set_endpoints(config: zenoh.Config, key: str, endpoints: Sequence[str]) -> None:
+    try:
+        config.insert_json5(key, json.dumps(list(endpoints)))
+    except (zenoh.ZError, ValueError) as exc:
+        raise TransportError(f"bad Zenoh endpoint(s) {list(endpoints)}: {exc}") from None
+
+
+def client_config(transport: TransportConfig, connect: Sequence[str] = ()) -> zenoh.Config:
+    """A client session config: the file or default, with ``connect`` endpoints if given."""
+    config = _load(transport.zenoh_config, DEFAULT_CLIENT)
+    endpoints = list(connect) or list(transport.connect)
+    if endpoints:
+        _set_endpoints(config, "connect/endpoints", endpoints)
+    return config
+
+
+def router_config(path: str = "", listen: Sequence[str] = ()) -> zenoh.Config:
+    """A router config: the file or default, with ``listen`` endpoints if given."""
+    config = _load(path, DEFAULT_ROUTER)
+    if listen:
+        _set_endpoints(config, "listen/endpoints", listen)
+    return config
+
+
+def open_session(config: zenoh.Config, what: str, patience_s: float = 30.0,
+                 should_stop=lambda: False) -> zenoh.Session:
+    """Open a session, retrying while the router is not (yet) reachable.
+
+    A client's ``open`` fails at once when no router answers; this retries with a clear
+    message until ``patience_s`` has passed.
+
+    Args:
+        config: The session config (consumed by a successful open).
+        what: Who is connecting, for messages (``worker w1``).
+        patience_s: How long to keep trying.
+        should_stop: Polled between tries; ``True`` gives up at once.
+
+    Returns:
+        The open session (close it, or use it in a ``with``).
+
+    Raises:
+        TransportError: When no router answered in time.
+    """
+    deadline = time.monotonic() + patience_s
+    delay, told = 0.1, False
+    config_text = str(config)
+    while True:
+        try:
+            return zenoh.open(zenoh.Config.from_json5(config_text))
+        except zenoh.ZError as exc:
+            if time.monotonic() + delay > deadline or should_stop():
+                raise TransportError(f"{what}: cannot reach a Zenoh router ({exc}); "
+                                     f"is `snakebot router` running?") from None
+            if not told:
+                print(f"{what}: waiting for a Zenoh router ({exc})", file=sys.stderr,
+                      flush=True)
+                told = True
+            time.sleep(delay)  # back-off between connection attempts, not synchronisation
+            delay = min(delay * 2, 1.0)
+
+
+def free_loopback_endpoint() -> str:
+    """A ``tcp/127.0.0.1:PORT`` endpoint on a port that was free a moment ago."""
+    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as probe:
+        probe.bind(("127.0.0.1", 0))
+        return f"tcp/127.0.0.1:{probe.getsockname()[1]}"

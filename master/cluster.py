@@ -1,0 +1,121 @@
+"""The embedded local default: a Zenoh router and N workers as child processes of the master.
+
+Children are separate ``snakebot router`` / ``snakebot worker`` commands (so ``ps`` shows
+each role), in their own session so that a Ctrl-C at the terminal reaches only the master,
+which then stops them in order: workers first (each finishes its evaluation), the router
+last. On Linux each child also gets SIGTERM if the master dies, so none is left behind.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import ctypes
+import ctypes.util
+import signal
+import subprocess
+import sys
+from pathlib import Path
+
+from common.transport import free_loopback_endpoint
+
+_PR_SET_PDEATHSIG = 1
+STOP_GRACE_S = 10.0
+
+
+def _die_with_parent() -> None:  # runs in the child between fork and exec
+    libc_path = ctypes.util.find_library("c")
+    if sys.platform.startswith("linux") and libc_path:
+        ctypes.CDLL(libc_path).prctl(_PR_SET_PDEATHSIG, signal.SIGTERM, 0, 0, 0)
+
+
+def snakebot_command(*args: str) -> list[str]:
+    """The command line that runs ``snakebot ARGS`` with this interpreter."""
+    return [sys.executable, "-m", "snakebot", *args]
+
+
+class LocalCluster:
+    """A router and ``workers`` worker processes on this machine, for one ``with`` block.
+
+    Args:
+        workers: Number of worker processes.
+        wall_limit_s: Each worker's bound on one evaluation.
+        log_dir: Where each child's output goes (``router.log``, ``worker-<i>.log``);
+            ``None`` discards it.
+        endpoint: Router endpoint (default: a free loopback port).
+        prefix: First key chunk.
+
+    Attributes:
+        endpoint: The router's endpoint, for clients to connect to.
+        worker_ids: Ids of the workers started.
+    """
+
+    def __init__(self, workers: int, wall_limit_s: float = 30.0, log_dir: Path | None = None,
+                 endpoint: str = "", prefix: str = "snakebot") -> None:
+        self.endpoint = endpoint or free_loopback_endpoint()
+        self.worker_ids = [f"local-{i + 1}" for i in range(workers)]
+        self._wall_limit_s = wall_limit_s
+        self._log_dir = log_dir
+        self._prefix = prefix
+        self.router: subprocess.Popen | None = None
+        self.workers: dict[str, subprocess.Popen] = {}
+        self._logs: list = []
+
+    def _spawn(self, name: str, args: list[str]) -> subprocess.Popen:
+        if self._log_dir is not None:
+            self._log_dir.mkdir(parents=True, exist_ok=True)
+            out = (self._log_dir / f"{name}.log").open("ab")
+            self._logs.append(out)
+        else:
+            out = subprocess.DEVNULL
+        return subprocess.Popen(snakebot_command(*args), stdout=out, stderr=subprocess.STDOUT,
+                                stdin=subprocess.DEVNULL, start_new_session=True,
+                                preexec_fn=_die_with_parent)
+
+    def start_router(self) -> None:
+        """Start (or restart) the router on the cluster's endpoint."""
+        self.router = self._spawn("router", ["router", "--listen", self.endpoint])
+
+    def start_worker(self, worker_id: str) -> subprocess.Popen:
+        """Start one worker connected to the cluster's router."""
+        process = self._spawn(f"worker-{worker_id}", [
+            "worker", "--id", worker_id, "--connect", self.endpoint,
+            "--wall-limit", repr(self._wall_limit_s), "--set",
+            f"transport.key_prefix={self._prefix!r}"])
+        self.workers[worker_id] = process
+        return process
+
+    def __enter__(self) -> LocalCluster:
+        self.start_router()
+        for worker_id in self.worker_ids:
+            self.start_worker(worker_id)
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.stop()
+
+    def stop(self) -> None:
+        """Stop the workers (each finishes its evaluation), then the router."""
+        for process in self.workers.values():
+            _signal(process, signal.SIGINT)
+        for process in self.workers.values():
+            _reap(process)
+        if self.router is not None:
+            _signal(self.router, signal.SIGINT)
+            _reap(self.router)
+        for log in self._logs:
+            log.close()
+        self._logs.clear()
+
+
+def _signal(process: subprocess.Popen, signum: int) -> None:
+    if process.poll() is None:
+        with contextlib.suppress(ProcessLookupError):
+            process.send_signal(signum)
+
+
+def _reap(process: subprocess.Popen) -> None:
+    try:
+        process.wait(timeout=STOP_GRACE_S)
+    except subprocess.TimeoutExpired:
+        process.kill()
+        process.wait()

@@ -1,0 +1,71 @@
+"""Choose and set up the evaluator a config asks for, for the length of a ``with`` block."""
+
+from __future__ import annotations
+
+import contextlib
+import sys
+from collections.abc import Callable, Iterator
+from pathlib import Path
+
+from common.config import Config
+from common.transport import client_config, open_session
+from master.cluster import LocalCluster
+from master.dispatch import ZenohEvaluator
+from master.evaluators import Evaluator, InProcessEvaluator, LocalPoolEvaluator
+
+WORKER_START_PATIENCE_S = 120.0
+
+
+def _stderr(line: str) -> None:
+    print(line, file=sys.stderr, flush=True)
+
+
+@contextlib.contextmanager
+def open_evaluator(config: Config, log_dir: Path | None = None, name: str = "",
+                   notify: Callable[[str], None] = _stderr) -> Iterator[Evaluator]:
+    """The evaluator of a config, started and, at the end of the block, shut down.
+
+    - ``transport.connect`` set: a Zenoh evaluator on that router (workers are elsewhere);
+    - ``run.workers = 0``: in the master's own process;
+    - ``run.evaluator = "pool"``: a local process pool;
+    - otherwise the embedded default: a local router and ``run.workers`` worker processes.
+
+    Args:
+        config: The resolved configuration.
+        log_dir: Where embedded children write their output.
+        name: This master's name in query tags.
+        notify: Receives notable events as text.
+
+    Yields:
+        The evaluator.
+
+    Raises:
+        TransportError: When no router can be reached.
+    """
+    run, transport = config.run, config.transport
+    if not transport.connect and run.workers == 0:
+        with InProcessEvaluator(config.sim, config.genotype, run.eval_wall_limit_s) as local:
+            yield local
+        return
+    if not transport.connect and run.evaluator == "pool":
+        with LocalPoolEvaluator(config.sim, run.workers, config.genotype, run.eval_wall_limit_s,
+                                run.eval_retries) as pool:
+            yield pool
+        return
+    with contextlib.ExitStack() as stack:
+        endpoints = list(transport.connect)
+        if not endpoints:
+            cluster = stack.enter_context(LocalCluster(
+                run.workers, run.eval_wall_limit_s, log_dir, prefix=transport.key_prefix))
+            endpoints = [cluster.endpoint]
+        session = stack.enter_context(open_session(client_config(transport, endpoints),
+                                                   f"master {name}".strip(),
+                                                   transport.connect_patience_s))
+        evaluator = stack.enter_context(ZenohEvaluator(
+            session, config.sim, transport.query_timeout_s, run.eval_retries,
+            transport.key_prefix, name=name, notify=notify))
+        if not transport.connect and not evaluator.wait_for_workers(
+                run.workers, WORKER_START_PATIENCE_S):
+            notify(f"only {len(evaluator.live_workers)} of {run.workers} local workers "
+                   f"started; going on with those")
+        yield evaluator

@@ -1,0 +1,152 @@
+"""The Zenoh dispatcher with real router and worker processes over loopback."""
+
+from __future__ import annotations
+
+import os
+import signal
+
+import numpy as np
+import pytest
+
+from common.config import GPConfig, SimConfig
+from common.genotype import serialise
+from common.result import Status
+from master.evaluators import InProcessEvaluator
+from master.operators import ramped_half_and_half
+from tests.conftest import example
+
+SIM = SimConfig(duration=2.0)
+WAIT_S = 60.0
+
+
+def documents(count: int, seed: int = 11) -> list[str]:
+    population = ramped_half_and_half(np.random.default_rng(seed), GPConfig(), count - 1)
+    return [example("sidewinder"), *(serialise(g) for g in population)]
+
+
+def reference(docs: list[str], sim: SimConfig = SIM):
+    with InProcessEvaluator(sim) as local:
+        return [(r.status, r.fitness) for r in local.evaluate(docs)]
+
+
+def test_generation_on_two_workers_equals_the_in_process_evaluator(deployment):
+    for worker_id in ("a", "b"):
+        deployment.start_worker(worker_id)
+    docs = documents(16)
+    with deployment.session() as session, deployment.evaluator(session, SIM) as evaluator:
+        assert evaluator.wait_for_workers(2, WAIT_S)
+        results = evaluator.evaluate(docs)
+        assert [(r.status, r.fitness) for r in results] == reference(docs)
+        assert set(evaluator.stats.per_worker) == {"a", "b"}  # both took work
+        assert evaluator.stats.sent == len(docs)  # no resubmission when nothing fails
+
+
+def test_worker_killed_mid_generation_costs_a_resubmission_not_a_result(deployment):
+    for worker_id in ("a", "b"):
+        deployment.start_worker(worker_id)
+    docs = documents(14)
+    sim = SimConfig(duration=4.0)
+    with deployment.session() as session, deployment.evaluator(session, sim) as evaluator:
+        assert evaluator.wait_for_workers(2, WAIT_S)
+        killed = []
+
+        def kill_the_other(index, result, worker):
+            if len(evaluator.stats.per_worker) and not killed and sum(
+                    evaluator.stats.per_worker.values()) == 3:
+                victim = "b" if worker == "a" else "a"
+                os.kill(deployment.workers[victim].pid, signal.SIGKILL)
+                killed.append(victim)
+
+        evaluator.on_result = kill_the_other
+        results = evaluator.evaluate(docs)
+    assert killed
+    assert len(results) == len(docs)  # exactly one result per genotype
+    assert [(r.status, r.fitness) for r in results] == reference(docs, sim)
+
+
+def test_hung_worker_times_out_and_its_job_is_redone_elsewhere(deployment):
+    for worker_id in ("a", "b"):
+        deployment.start_worker(worker_id)
+    docs = documents(10)
+    with deployment.session() as session, \
+            deployment.evaluator(session, SIM, query_timeout_s=2.0) as evaluator:
+        assert evaluator.wait_for_workers(2, WAIT_S)
+        stopped = []
+
+        def stop_one(index, result, worker):
+            if not stopped:
+                os.kill(deployment.workers["b"].pid, signal.SIGSTOP)
+                stopped.append("b")
+
+        evaluator.on_result = stop_one
+        try:
+            results = evaluator.evaluate(docs)
+        finally:
+            os.kill(deployment.workers["b"].pid, signal.SIGCONT)
+        assert evaluator.stats.timeouts >= 1 and evaluator.stats.resubmitted >= 1
+    assert [(r.status, r.fitness) for r in results] == reference(docs)
+
+
+def test_a_job_that_keeps_failing_is_retried_a_bounded_number_of_times_then_scored_worst(
+        deployment):
+    deployment.start_worker("a")
+    with deployment.session() as session, \
+            deployment.evaluator(session, SIM, query_timeout_s=1.5, retries=1) as evaluator:
+        assert evaluator.wait_for_workers(1, WAIT_S)
+        os.kill(deployment.workers["a"].pid, signal.SIGSTOP)
+        try:
+            (result,) = evaluator.evaluate([example("zero")])
+        finally:
+            os.kill(deployment.workers["a"].pid, signal.SIGCONT)
+        assert result.status is Status.TIMEOUT and "2 attempts" in result.error
+        assert evaluator.stats.sent == 2
+
+
+def test_a_worker_started_late_joins_and_receives_work(deployment):
+    deployment.start_worker("early")
+    docs = documents(8)
+    with deployment.session() as session, deployment.evaluator(session, SIM) as evaluator:
+        assert evaluator.wait_for_workers(1, WAIT_S)
+        evaluator.evaluate(docs)
+        assert set(evaluator.stats.per_worker) == {"early"}
+        deployment.start_worker("late")
+        assert evaluator.wait_for_workers(2, WAIT_S)
+        results = evaluator.evaluate(docs)
+        assert evaluator.stats.per_worker.get("late", 0) > 0
+    assert [(r.status, r.fitness) for r in results] == reference(docs)
+
+
+def test_the_run_carries_on_when_the_router_is_killed_and_restarted(deployment):
+    for worker_id in ("a", "b"):
+        deployment.start_worker(worker_id)
+    docs = documents(12)
+    with deployment.session() as session, deployment.evaluator(session, SIM) as evaluator:
+        assert evaluator.wait_for_workers(2, WAIT_S)
+        first = evaluator.evaluate(docs)
+        restarted = []
+
+        def restart_router(index, result, worker):
+            if not restarted:
+                deployment.router.kill()
+                deployment.router.wait()
+                deployment.start_router()
+                restarted.append(True)
+
+        evaluator.on_result = restart_router
+        second = evaluator.evaluate(docs)
+        assert restarted
+        evaluator.on_result = None
+        third = evaluator.evaluate(docs)  # and the one after that, with workers back
+    expected = reference(docs)
+    for results in (first, second, third):
+        assert [(r.status, r.fitness) for r in results] == expected
+
+
+@pytest.mark.parametrize("workers", [1, 2])
+def test_same_results_whatever_the_number_of_workers(deployment, workers):
+    for i in range(workers):
+        deployment.start_worker(f"w{i}")
+    docs = documents(9, seed=3)
+    with deployment.session() as session, deployment.evaluator(session, SIM) as evaluator:
+        assert evaluator.wait_for_workers(workers, WAIT_S)
+        assert [(r.status, r.fitness) for r in evaluator.evaluate(docs)] == reference(docs)

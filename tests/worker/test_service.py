@@ -1,0 +1,92 @@
+"""The worker: the pure request handler, and the real process behind its Zenoh key."""
+
+from __future__ import annotations
+
+import signal
+import subprocess
+
+import msgpack
+import pytest
+
+from common.config import GenotypeLimits, SimConfig
+from common.protocol import Request, decode_reply, encode_request, worker_eval_key
+from common.result import Status
+from master.cluster import snakebot_command
+from tests.common.test_genotype import BILLION_LAUGHS, XXE
+from tests.conftest import example
+from worker.model import ModelCache
+from worker.service import handle_payload
+
+SHORT = {"duration": 1.0}
+
+
+def handle(payload: bytes):
+    return decode_reply(handle_payload(payload, "w", ModelCache(), GenotypeLimits(), 10.0))
+
+
+def good_request(request_id: str = "r1") -> bytes:
+    return encode_request(Request(request_id, example("sidewinder"), SHORT))
+
+
+BAD_PAYLOADS = {
+    "garbage": (b"\x00\x01\xc1 not msgpack", Status.BAD_REQUEST),
+    "truncated": (good_request()[:40], Status.BAD_REQUEST),
+    "wrong version": (msgpack.packb({"v": 2, "id": "r", "genotype": "", "sim": {}}),
+                      Status.BAD_REQUEST),
+    "unknown sim key": (encode_request(Request("r", example("zero"), {"gravity": 0})),
+                        Status.BAD_REQUEST),
+    "absurd trial length": (encode_request(Request("r", example("zero"), {"duration": 1e9})),
+                            Status.BAD_REQUEST),
+    "xxe": (encode_request(Request("r", XXE, SHORT)), Status.INVALID_GENOTYPE),
+    "billion laughs": (encode_request(Request("r", BILLION_LAUGHS, SHORT)),
+                       Status.INVALID_GENOTYPE),
+    "empty payload": (b"", Status.BAD_REQUEST),
+}
+
+
+@pytest.mark.parametrize("name", sorted(BAD_PAYLOADS))
+def test_handler_answers_bad_payloads_with_an_error_status(name):
+    payload, status = BAD_PAYLOADS[name]
+    reply = handle(payload)
+    assert reply.result.status is status and reply.result.error
+
+
+def test_handler_evaluates_a_good_request_and_echoes_its_id():
+    reply = handle(good_request("tag-7"))
+    assert reply.id == "tag-7" and reply.worker == "w" and reply.result.status is Status.OK
+
+
+def test_worker_process_replies_to_every_bad_payload_then_still_evaluates(deployment):
+    deployment.start_worker("solo")
+    with deployment.session() as session:
+        key = worker_eval_key("solo", deployment.prefix)
+        ready = deployment.evaluator(session, SimConfig())
+        assert ready.wait_for_workers(1, 60.0)
+        ready.close()
+        for name, (payload, status) in sorted(BAD_PAYLOADS.items()):
+            replies = list(session.get(key, payload=payload, timeout=30.0))
+            assert len(replies) == 1, name
+            reply = decode_reply(replies[0].ok.payload.to_bytes())
+            assert reply.result.status is status, name
+        (good,) = list(session.get(key, payload=good_request("after"), timeout=30.0))
+        reply = decode_reply(good.ok.payload.to_bytes())
+        assert reply.id == "after" and reply.result.status is Status.OK
+
+
+def test_worker_stops_cleanly_on_the_first_sigint(deployment):
+    process = deployment.start_worker("quitter")
+    with deployment.session() as session:
+        watcher = deployment.evaluator(session, SimConfig())
+        assert watcher.wait_for_workers(1, 60.0)
+        process.send_signal(signal.SIGINT)
+        assert process.wait(timeout=30) == 0
+        watcher.close()
+
+
+def test_worker_with_an_unreachable_router_exits_with_a_clear_message():
+    proc = subprocess.run(snakebot_command("worker", "--id", "lonely", "--connect",
+                                           "tcp/127.0.0.1:1", "--set",
+                                           "transport.connect_patience_s=1.0"),
+                          capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 3
+    assert "cannot reach a Zenoh router" in proc.stderr and "Traceback" not in proc.stderr

@@ -1,0 +1,134 @@
+"""The worker's thin Zenoh adapter around the pure :func:`worker.evaluate.evaluate_xml`.
+
+A worker declares its own queryable ``<prefix>/worker/<id>/eval`` and then its liveliness
+token ``<prefix>/worker/<id>``, and answers every query with exactly one reply, an error
+status for anything it cannot read. Queries are taken from Zenoh's FIFO channel on one
+thread: one evaluation at a time, as the master's credit (one query per worker) expects.
+
+Stopping: :meth:`WorkerService.stop` lets the evaluation under way finish and be answered,
+then withdraws the liveliness token and the queryable.
+"""
+
+from __future__ import annotations
+
+import queue
+import threading
+import time
+from collections.abc import Mapping
+from typing import Any
+
+import zenoh
+
+from common.config import ConfigError, GenotypeLimits, SimConfig, section_from_mapping
+from common.protocol import (
+    ProtocolError,
+    bad_request,
+    decode_request,
+    encode_reply,
+    request_id_of,
+    worker_eval_key,
+    worker_token_key,
+)
+from common.result import EvalResult, Status
+from worker.evaluate import evaluate_xml
+from worker.model import ModelCache
+
+MAX_CONTROL_STEPS = 100_000  # a request may not ask for more than this per trial
+
+
+def sim_from_request(overrides: Mapping[str, Any]) -> SimConfig:
+    """The simulation settings of a request: defaults with the request's ``sim`` keys.
+
+    Raises:
+        ConfigError: On an unknown key, a bad value, or a trial longer than the bound.
+    """
+    sim = section_from_mapping(SimConfig, overrides, "sim")
+    if sim.control_steps * sim.substeps > MAX_CONTROL_STEPS * 10:
+        raise ConfigError(f"a trial of {sim.control_steps * sim.substeps} physics steps is "
+                          f"over this worker's bound")
+    return sim
+
+
+def handle_payload(payload: bytes, worker_id: str, models: ModelCache,
+                   limits: GenotypeLimits, wall_limit_s: float) -> bytes:
+    """The reply to one request payload (pure: no Zenoh), never raising.
+
+    Args:
+        payload: The query payload as received (untrusted).
+        worker_id: This worker's id, echoed in the reply.
+        models: The worker's compiled models.
+        limits: Genotype document bounds.
+        wall_limit_s: Wall-clock bound of one evaluation.
+
+    Returns:
+        The msgpack reply payload.
+    """
+    started = time.monotonic()
+    try:
+        request = decode_request(payload)
+        sim = sim_from_request(request.sim)
+    except (ProtocolError, ConfigError) as exc:
+        return encode_reply(request_id_of(payload), bad_request(str(exc)), worker_id)
+    try:
+        result = evaluate_xml(request.genotype, sim, models, limits, wall_limit_s)
+    except Exception as exc:  # a worker never dies of its input: report and serve on
+        result = EvalResult.failure(Status.ERROR, f"{type(exc).__name__}: {exc}",
+                                    wall_seconds=time.monotonic() - started)
+    return encode_reply(request.id, result, worker_id)
+
+
+class WorkerService:
+    """Serves evaluation queries on an open session until stopped.
+
+    Zenoh's callback only queues each query; :meth:`serve` answers them one at a time on
+    its own thread. :meth:`stop` queues a sentinel: the evaluation under way finishes and
+    is answered, then the token and the queryable are undeclared (leaving their ``with``
+    blocks). Queries still queued behind the sentinel are dropped unanswered, which a
+    master sees as "no reply" and resubmits elsewhere.
+
+    Args:
+        session: An open Zenoh session (the caller closes it).
+        worker_id: This worker's id (one key chunk).
+        limits: Genotype document bounds.
+        wall_limit_s: Wall-clock bound of one evaluation.
+        prefix: First key chunk.
+    """
+
+    def __init__(self, session: zenoh.Session, worker_id: str,
+                 limits: GenotypeLimits = GenotypeLimits(), wall_limit_s: float = 30.0,
+                 prefix: str = "snakebot") -> None:
+        self._session = session
+        self.worker_id = worker_id
+        self._limits = limits
+        self._wall_limit_s = wall_limit_s
+        self._prefix = prefix
+        self._models = ModelCache()
+        self._queries: queue.Queue[zenoh.Query | None] = queue.Queue()
+        self.served = 0
+
+    def serve(self, ready: threading.Event | None = None) -> None:
+        """Declare the queryable, then the token, and answer queries until stopped."""
+        with self._session.declare_queryable(worker_eval_key(self.worker_id, self._prefix),
+                                             self._queries.put), \
+                self._session.liveliness().declare_token(
+                    worker_token_key(self.worker_id, self._prefix)):
+            if ready is not None:
+                ready.set()
+            while (query := self._queries.get()) is not None:
+                with query:  # the final reply goes out when the query is dropped
+                    self._answer(query)
+                self.served += 1
+        while not self._queries.empty():  # after the queryable is gone: drop the rest
+            leftover = self._queries.get_nowait()
+            if leftover is not None:
+                leftover.drop()
+
+    def _answer(self, query: zenoh.Query) -> None:
+        payload = query.payload.to_bytes() if query.payload is not None else b""
+        reply = handle_payload(payload, self.worker_id, self._models, self._limits,
+                               self._wall_limit_s)
+        query.reply(query.key_expr, reply)
+
+    def stop(self) -> None:
+        """Finish the current evaluation, then undeclare and return from :meth:`serve`."""
+        self._queries.put(None)
