@@ -4,18 +4,22 @@ The population is the engine's fixed-seed initial population (ramped half-and-ha
 the hand-written sidewinder. It is evaluated, without the fitness cache, by:
 
 1. ``InProcessEvaluator`` (the master's own process);
-2. ``LocalPoolEvaluator`` with 1 and with 2 spawned worker processes.
+2. ``LocalPoolEvaluator`` with 1 and with 2 spawned worker processes (no Zenoh);
+3. ``ZenohEvaluator`` on an embedded router with 1 and with 2 ``snakebot worker`` processes.
 
-It prints evaluations/s of each, the 2-vs-1 ratio and the 1-worker-vs-in-process ratio, and
-the master's CPU time per generation for the GP itself (ask + serialise + tell). Results
-also go to ``bench/out/evolve.json``.
+All are started first, then each evaluates the generation once per round, in an order
+that rotates from round to round (``--rounds``, default 3); each keeps its best round. It
+prints evaluations/s of each, the 2-vs-1 ratios, the 1-worker-vs-in-process ratios, and
+the master's CPU time per generation for the GP itself (ask + serialise + tell) and for
+Zenoh dispatch. Results also go to ``bench/out/evolve.json``.
 
-Usage: ``python bench/bench_evolve.py [--population 200]``
+Usage: ``python bench/bench_evolve.py [--population 200] [--rounds 3]``
 """
 
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import os
 import sys
@@ -27,18 +31,26 @@ import numpy as np
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from common.config import GPConfig, SimConfig  # noqa: E402
+from common.config import GPConfig, SimConfig, TransportConfig  # noqa: E402
 from common.genotype import parse, serialise  # noqa: E402
+from common.transport import client_config, open_session  # noqa: E402
 from master import engine  # noqa: E402
+from master.cluster import LocalCluster  # noqa: E402
+from master.dispatch import ZenohEvaluator  # noqa: E402
 from master.evaluators import InProcessEvaluator, LocalPoolEvaluator  # noqa: E402
 
 
-def timed(evaluator, documents: list[str]) -> float:
-    """Wall seconds to evaluate the documents once (after a short warm-up)."""
-    evaluator.evaluate(documents[:4])
-    started = time.perf_counter()
-    evaluator.evaluate(documents)
-    return time.perf_counter() - started
+def zenoh_evaluator(stack: contextlib.ExitStack, sim: SimConfig, workers: int):
+    """An embedded router with ``workers`` worker processes and a dispatcher on it."""
+    prefix = f"bench{workers}"
+    cluster = stack.enter_context(LocalCluster(workers, prefix=prefix))
+    session = stack.enter_context(open_session(
+        client_config(TransportConfig(key_prefix=prefix), [cluster.endpoint]), "bench"))
+    evaluator = stack.enter_context(ZenohEvaluator(session, sim, prefix=prefix,
+                                                   notify=lambda line: None))
+    if not evaluator.wait_for_workers(workers, 120.0):
+        raise RuntimeError("the benchmark's workers did not start")
+    return evaluator
 
 
 def master_cpu_per_generation(gp: GPConfig, population: list, repeats: int = 5) -> float:
@@ -58,6 +70,7 @@ def main() -> int:
     """Run the benchmark and print its table."""
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--population", type=int, default=200)
+    parser.add_argument("--rounds", type=int, default=3)
     args = parser.parse_args()
     sim = SimConfig()
     gp = GPConfig(population=args.population)
@@ -65,16 +78,33 @@ def main() -> int:
     population[-1] = parse((ROOT / "examples" / "sidewinder.xml").read_text())
     documents = [serialise(g) for g in population]
 
-    rates = {}
-    with InProcessEvaluator(sim) as evaluator:
-        rates["in process"] = len(documents) / timed(evaluator, documents)
-    for workers in (1, 2):
-        with LocalPoolEvaluator(sim, workers) as evaluator:
-            rates[f"local pool, {workers} worker{'s' * (workers > 1)}"] = \
-                len(documents) / timed(evaluator, documents)
-        print(f"  measured {workers} worker(s)", file=sys.stderr)
+    n = len(documents)
+    best: dict[str, tuple[float, float]] = {}
+    with contextlib.ExitStack() as stack:
+        evaluators = {"in process": stack.enter_context(InProcessEvaluator(sim))}
+        for workers in (1, 2):
+            label = f"{workers} worker{'s' * (workers > 1)}"
+            evaluators[f"local pool, {label}"] = stack.enter_context(
+                LocalPoolEvaluator(sim, workers))
+            evaluators[f"zenoh, {label}"] = zenoh_evaluator(stack, sim, workers)
+        for evaluator in evaluators.values():
+            evaluator.evaluate(documents[:4])  # warm-up: models compiled, workers seen
+        names = list(evaluators)
+        for round_index in range(args.rounds):
+            # Every evaluator once per round, the order rotating: drift cancels out.
+            shift = round_index % len(names)
+            for name in names[shift:] + names[:shift]:
+                started, cpu_started = time.perf_counter(), time.process_time()
+                evaluators[name].evaluate(documents)
+                measured = (time.perf_counter() - started, time.process_time() - cpu_started)
+                best[name] = min(best.get(name, (float("inf"), 0.0)), measured)
+            print(f"  round {round_index + 1}/{args.rounds} done", file=sys.stderr)
+    order = ["in process", "local pool, 1 worker", "zenoh, 1 worker", "local pool, 2 workers",
+             "zenoh, 2 workers"]
+    rates = {name: n / best[name][0] for name in order}
+    master_cpu = {name: best[name][1] for name in order}
     cpu = master_cpu_per_generation(gp, population)
-    generation_s = len(documents) / rates["local pool, 2 workers"]
+    generation_s = n / rates["zenoh, 2 workers"]
 
     print(f"\nOne generation of {len(documents)} genotypes, 16 s trials, "
           f"{os.cpu_count()} cores\n")
@@ -82,18 +112,28 @@ def main() -> int:
     print(f"|{'-' * 26}|{'-' * 15}|")
     for name, rate in rates.items():
         print(f"| {name:24} | {rate:13.2f} |")
-    two_vs_one = rates["local pool, 2 workers"] / rates["local pool, 1 worker"]
-    one_vs_in = rates["local pool, 1 worker"] / rates["in process"]
-    print(f"\n2 workers / 1 worker: {two_vs_one:.3f}")
-    print(f"1 worker / in process: {one_vs_in:.3f}")
-    print(f"master CPU per generation (ask + serialise + tell): {cpu * 1000:.1f} ms = "
-          f"{100 * cpu / generation_s:.2f}% of the generation's wall time with 2 workers")
+    ratios = {
+        "zenoh 2 workers / 1 worker (target >= 1.85)":
+            rates["zenoh, 2 workers"] / rates["zenoh, 1 worker"],
+        "zenoh 1 worker / in process (target >= 0.95)":
+            rates["zenoh, 1 worker"] / rates["in process"],
+        "pool 2 workers / 1 worker": rates["local pool, 2 workers"] / rates["local pool, 1 worker"],
+        "pool 1 worker / in process": rates["local pool, 1 worker"] / rates["in process"],
+    }
+    print()
+    for name, value in ratios.items():
+        print(f"{name}: {value:.3f}")
+    print(f"master CPU per generation, GP (ask + serialise + tell): {cpu * 1000:.1f} ms = "
+          f"{100 * cpu / generation_s:.2f}% of a generation on 2 Zenoh workers")
+    print(f"master CPU per generation, Zenoh dispatch with 2 workers: "
+          f"{master_cpu['zenoh, 2 workers'] * 1000:.1f} ms = "
+          f"{100 * master_cpu['zenoh, 2 workers'] / generation_s:.2f}%")
     out = ROOT / "bench" / "out"
     out.mkdir(parents=True, exist_ok=True)
     (out / "evolve.json").write_text(json.dumps({
-        "population": len(documents), "evaluations_per_s": rates,
-        "ratio_2_vs_1_workers": two_vs_one, "ratio_1_worker_vs_in_process": one_vs_in,
-        "master_cpu_s_per_generation": cpu}, indent=2))
+        "population": n, "evaluations_per_s": rates, "ratios": ratios,
+        "master_cpu_s_per_generation_gp": cpu,
+        "master_cpu_s_per_generation_dispatch": master_cpu}, indent=2))
     return 0
 
 

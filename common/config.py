@@ -8,6 +8,7 @@ in a config file never passes silently.
 from __future__ import annotations
 
 import dataclasses
+import functools
 import math
 import tomllib
 import types
@@ -330,6 +331,11 @@ def _coerce(value: Any, annotation: Any, where: str) -> Any:
     raise ConfigError(f"{where}: expected {annotation.__name__}, got {value!r}")
 
 
+@functools.cache
+def _type_hints(cls: type) -> dict[str, Any]:
+    return typing.get_type_hints(cls)
+
+
 def section_from_mapping(cls: type[T], mapping: Mapping[str, Any], section: str) -> T:
     """Build one frozen config section from a mapping, refusing unknown keys.
 
@@ -344,7 +350,7 @@ def section_from_mapping(cls: type[T], mapping: Mapping[str, Any], section: str)
     Raises:
         ConfigError: On an unknown key, a wrongly typed value or a failed check.
     """
-    hints = typing.get_type_hints(cls)
+    hints = _type_hints(cls)
     fields = {f.name for f in dataclasses.fields(cls)}  # type: ignore[arg-type]
     unknown = sorted(set(mapping) - fields)
     if unknown:

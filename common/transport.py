@@ -11,7 +11,7 @@ import json
 import socket
 import sys
 import time
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 
 import zenoh
 
@@ -95,6 +95,16 @@ def open_session(config: zenoh.Config, what: str, patience_s: float = 30.0,
                 told = True
             time.sleep(delay)  # back-off between connection attempts, not synchronisation
             delay = min(delay * 2, 1.0)
+
+
+def direct_callback(callback: Callable, drop: Callable[[], None] | None = None):
+    """A Zenoh callback run on Zenoh's own thread, not on a new Python thread per call.
+
+    Use it only for callbacks that return at once (ours put an event on a queue); the
+    default (``indirect=True``) starts a Python thread per call. ``indirect`` is marked
+    unstable in zenoh-python 1.10.
+    """
+    return zenoh.handlers.Callback(callback, drop, indirect=False)
 
 
 def free_loopback_endpoint() -> str:

@@ -39,6 +39,7 @@ from common.protocol import (
     worker_tokens_selector,
 )
 from common.result import EvalResult, Status
+from common.transport import direct_callback
 
 NO_WORKER_NOTICE_S = 10.0
 
@@ -125,7 +126,7 @@ class ZenohEvaluator:
         self.stats = DispatchStats()
         self.on_result: Callable[[int, EvalResult, str], None] | None = None
         self._subscriber = session.liveliness().declare_subscriber(
-            worker_tokens_selector(prefix), self._on_token, history=True)
+            worker_tokens_selector(prefix), direct_callback(self._on_token), history=True)
 
     # -- Zenoh callbacks: only queue events --------------------------------------------
 
@@ -144,8 +145,7 @@ class ZenohEvaluator:
         payload = encode_request(Request(id=tag, genotype=document, sim=self._sim_map))
         self._session.get(worker_eval_key(worker, self._prefix), payload=payload,
                           timeout=self._timeout,
-                          handler=zenoh.handlers.Callback(
-                              on_reply, drop=lambda: self._events.put(_Ended(tag))))
+                          handler=direct_callback(on_reply, lambda: self._events.put(_Ended(tag))))
         self.stats.sent += 1
 
     # -- bookkeeping on the evaluating thread ----------------------------------------
@@ -241,7 +241,10 @@ class ZenohEvaluator:
                     quiet_since = time.monotonic()
                 continue
             self._apply(event, inflight)
-            if isinstance(event, _Ended) and event.tag in inflight:
+            flight = inflight.get(getattr(event, "tag", ""))
+            # A valid reply completes the job at once (the worker has finished with it and
+            # takes the next job); a query that ends with none is a failed attempt.
+            if flight is not None and (flight.reply is not None or isinstance(event, _Ended)):
                 self._finish(inflight.pop(event.tag), results, attempts, waiting)
         return [r for r in results if r is not None]
 

@@ -30,6 +30,7 @@ from common.protocol import (
     worker_token_key,
 )
 from common.result import EvalResult, Status
+from common.transport import direct_callback
 from worker.evaluate import evaluate_xml
 from worker.model import ModelCache
 
@@ -49,8 +50,36 @@ def sim_from_request(overrides: Mapping[str, Any]) -> SimConfig:
     return sim
 
 
+class SimSettingsCache:
+    """Requests' ``sim`` maps already checked, so repeated settings cost a lookup."""
+
+    def __init__(self, capacity: int = 64) -> None:
+        self._capacity = capacity
+        self._settings: dict[tuple, SimConfig] = {}
+
+    def get(self, overrides: Mapping[str, Any]) -> SimConfig:
+        """The settings of ``overrides`` (see :func:`sim_from_request`).
+
+        Raises:
+            ConfigError: As :func:`sim_from_request`.
+        """
+        try:
+            key = tuple(sorted(overrides.items()))
+            hash(key)
+        except TypeError:  # unhashable values (lists...): check them every time
+            return sim_from_request(overrides)
+        sim = self._settings.get(key)
+        if sim is None:
+            sim = sim_from_request(overrides)
+            if len(self._settings) >= self._capacity:
+                self._settings.clear()
+            self._settings[key] = sim
+        return sim
+
+
 def handle_payload(payload: bytes, worker_id: str, models: ModelCache,
-                   limits: GenotypeLimits, wall_limit_s: float) -> bytes:
+                   limits: GenotypeLimits, wall_limit_s: float,
+                   settings: SimSettingsCache | None = None) -> bytes:
     """The reply to one request payload (pure: no Zenoh), never raising.
 
     Args:
@@ -59,6 +88,7 @@ def handle_payload(payload: bytes, worker_id: str, models: ModelCache,
         models: The worker's compiled models.
         limits: Genotype document bounds.
         wall_limit_s: Wall-clock bound of one evaluation.
+        settings: Checked ``sim`` maps of earlier requests.
 
     Returns:
         The msgpack reply payload.
@@ -66,7 +96,7 @@ def handle_payload(payload: bytes, worker_id: str, models: ModelCache,
     started = time.monotonic()
     try:
         request = decode_request(payload)
-        sim = sim_from_request(request.sim)
+        sim = (settings or SimSettingsCache()).get(request.sim)
     except (ProtocolError, ConfigError) as exc:
         return encode_reply(request_id_of(payload), bad_request(str(exc)), worker_id)
     try:
@@ -103,13 +133,14 @@ class WorkerService:
         self._wall_limit_s = wall_limit_s
         self._prefix = prefix
         self._models = ModelCache()
+        self._settings = SimSettingsCache()
         self._queries: queue.Queue[zenoh.Query | None] = queue.Queue()
         self.served = 0
 
     def serve(self, ready: threading.Event | None = None) -> None:
         """Declare the queryable, then the token, and answer queries until stopped."""
         with self._session.declare_queryable(worker_eval_key(self.worker_id, self._prefix),
-                                             self._queries.put), \
+                                             direct_callback(self._queries.put)), \
                 self._session.liveliness().declare_token(
                     worker_token_key(self.worker_id, self._prefix)):
             if ready is not None:
@@ -126,7 +157,7 @@ class WorkerService:
     def _answer(self, query: zenoh.Query) -> None:
         payload = query.payload.to_bytes() if query.payload is not None else b""
         reply = handle_payload(payload, self.worker_id, self._models, self._limits,
-                               self._wall_limit_s)
+                               self._wall_limit_s, self._settings)
         query.reply(query.key_expr, reply)
 
     def stop(self) -> None:
