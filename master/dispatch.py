@@ -9,8 +9,11 @@ is ignored.
 
 A query that ends without a valid reply (worker killed: ~1 ms; worker hung: the timeout)
 costs a resubmission to another worker, up to ``retries`` times, after which the job scores
-worst with status ``timeout`` or ``error``. Each job gets exactly one result. All Zenoh
-callbacks only put events on one queue; the evaluating thread does all the bookkeeping.
+worst with status ``timeout`` or ``error``. The worker concerned rests meanwhile (one
+timeout after a timeout; 1 s, doubling to 10 s, after a query lost without a reply) unless
+its liveliness token is declared anew, so that a router restart does not burn the attempts.
+Each job gets exactly one result. All Zenoh callbacks only put events on one queue; the
+evaluating thread does all the bookkeeping.
 """
 
 from __future__ import annotations
@@ -42,6 +45,8 @@ from common.result import EvalResult, Status
 from common.transport import direct_callback
 
 NO_WORKER_NOTICE_S = 10.0
+FIRST_BACKOFF_S = 1.0
+MAX_BACKOFF_S = 10.0
 
 
 @dataclasses.dataclass(frozen=True)
@@ -122,6 +127,7 @@ class ZenohEvaluator:
         self._live: set[str] = set()
         self._busy: set[str] = set()
         self._resting: dict[str, float] = {}  # worker -> monotonic time it may work again
+        self._backoff: dict[str, float] = {}  # worker -> its next rest after a lost query
         self._incompatible: set[str] = set()
         self.stats = DispatchStats()
         self.on_result: Callable[[int, EvalResult, str], None] | None = None
@@ -178,9 +184,10 @@ class ZenohEvaluator:
 
     def _apply(self, event: _Live | _Answer | _Ended, inflight: dict[str, _InFlight]) -> None:
         if isinstance(event, _Live):
-            if event.alive:
+            if event.alive:  # a (re)declared token: a fresh start for that worker
                 self._live.add(event.worker)
                 self._resting.pop(event.worker, None)
+                self._backoff.pop(event.worker, None)
             else:
                 self._live.discard(event.worker)
             return
@@ -257,6 +264,7 @@ class ZenohEvaluator:
                 waiting: deque[int]) -> None:
         self._busy.discard(flight.worker)
         if flight.reply is not None:
+            self._backoff.pop(flight.worker, None)
             results[flight.index] = flight.reply.result
             self.stats.per_worker[flight.worker] = self.stats.per_worker.get(flight.worker, 0) + 1
             if self.on_result is not None:
@@ -269,6 +277,13 @@ class ZenohEvaluator:
             self._resting[flight.worker] = time.monotonic() + self._timeout
             self._notify(f"worker {flight.worker} did not answer in {self._timeout:g} s; "
                          f"resubmitting")
+        else:
+            # Ended with no reply: the worker died, or the route is down (a router
+            # restart). Rest it, doubling each time, so that attempts are not spent while
+            # the network recovers; a re-declared token ends the rest at once.
+            rest = self._backoff.get(flight.worker, FIRST_BACKOFF_S)
+            self._resting[flight.worker] = time.monotonic() + rest
+            self._backoff[flight.worker] = min(2 * rest, MAX_BACKOFF_S)
         attempts[flight.index] += 1
         if attempts[flight.index] <= self._retries:
             self.stats.resubmitted += 1

@@ -71,19 +71,14 @@ def test_hung_worker_times_out_and_its_job_is_redone_elsewhere(deployment):
     with deployment.session() as session, \
             deployment.evaluator(session, SIM, query_timeout_s=2.0) as evaluator:
         assert evaluator.wait_for_workers(2, WAIT_S)
-        stopped = []
-
-        def stop_one(index, result, worker):
-            if not stopped:
-                os.kill(deployment.workers["b"].pid, signal.SIGSTOP)
-                stopped.append("b")
-
-        evaluator.on_result = stop_one
+        # Hung but still live (its lease has not expired): it is sent a job and never answers.
+        os.kill(deployment.workers["b"].pid, signal.SIGSTOP)
         try:
             results = evaluator.evaluate(docs)
         finally:
             os.kill(deployment.workers["b"].pid, signal.SIGCONT)
         assert evaluator.stats.timeouts >= 1 and evaluator.stats.resubmitted >= 1
+        assert evaluator.stats.per_worker == {"a": len(docs)}
     assert [(r.status, r.fitness) for r in results] == reference(docs)
 
 
