@@ -34,7 +34,7 @@ from common.transport import direct_callback
 from worker.evaluate import evaluate_xml
 from worker.model import ModelCache
 
-MAX_CONTROL_STEPS = 100_000  # a request may not ask for more than this per trial
+MAX_PHYSICS_STEPS = 1_000_000  # a request may not ask for more than this per trial
 
 
 def sim_from_request(overrides: Mapping[str, Any]) -> SimConfig:
@@ -44,7 +44,7 @@ def sim_from_request(overrides: Mapping[str, Any]) -> SimConfig:
         ConfigError: On an unknown key, a bad value, or a trial longer than the bound.
     """
     sim = section_from_mapping(SimConfig, overrides, "sim")
-    if sim.control_steps * sim.substeps > MAX_CONTROL_STEPS * 10:
+    if sim.control_steps * sim.substeps > MAX_PHYSICS_STEPS:
         raise ConfigError(f"a trial of {sim.control_steps * sim.substeps} physics steps is "
                           f"over this worker's bound")
     return sim

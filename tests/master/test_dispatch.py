@@ -5,12 +5,15 @@ from __future__ import annotations
 import os
 import signal
 
+import msgpack
 import numpy as np
 import pytest
 
 from common.config import GPConfig, SimConfig
 from common.genotype import serialise
+from common.protocol import worker_eval_key, worker_token_key
 from common.result import Status
+from common.transport import direct_callback
 from master.evaluators import InProcessEvaluator
 from master.operators import ramped_half_and_half
 from tests.conftest import example
@@ -145,3 +148,30 @@ def test_same_results_whatever_the_number_of_workers(deployment, workers):
     with deployment.session() as session, deployment.evaluator(session, SIM) as evaluator:
         assert evaluator.wait_for_workers(workers, WAIT_S)
         assert [(r.status, r.fitness) for r in evaluator.evaluate(docs)] == reference(docs)
+
+
+def test_a_worker_speaking_another_protocol_version_is_refused_and_its_jobs_redone(
+        deployment):
+    deployment.start_worker("good")
+    notices: list[str] = []
+    docs = documents(6)
+    with deployment.session() as session:
+        # A worker of a future version: it answers every query with v = 2.
+        def answer(query):
+            with query:
+                query.reply(query.key_expr, msgpack.packb({
+                    "v": 2, "id": "?", "status": "ok", "fitness": 1.0, "displacement_m": 0.0,
+                    "heading_deg": 0.0, "sim_seconds": 0.0, "wall_seconds": 0.0,
+                    "worker": "future", "error": ""}))
+
+        with session.declare_queryable(worker_eval_key("future", deployment.prefix),
+                                       direct_callback(answer)), \
+                session.liveliness().declare_token(worker_token_key("future",
+                                                                    deployment.prefix)), \
+                deployment.evaluator(session, SIM) as evaluator:
+            evaluator._notify = notices.append
+            assert evaluator.wait_for_workers(2, WAIT_S)
+            results = evaluator.evaluate(docs)
+            assert "future" not in evaluator.stats.per_worker
+    assert [(r.status, r.fitness) for r in results] == reference(docs)
+    assert any("refusing worker future" in n and "version 2" in n for n in notices)
