@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import os
 import signal
+import threading
 
 import msgpack
 import numpy as np
@@ -175,3 +176,22 @@ def test_a_worker_speaking_another_protocol_version_is_refused_and_its_jobs_redo
             assert "future" not in evaluator.stats.per_worker
     assert [(r.status, r.fitness) for r in results] == reference(docs)
     assert any("refusing worker future" in n and "version 2" in n for n in notices)
+
+
+def test_two_masters_share_the_same_workers_and_both_get_their_results(deployment):
+    for worker_id in ("a", "b"):
+        deployment.start_worker(worker_id)
+    docs_one, docs_two = documents(12, seed=1), documents(12, seed=2)
+    outcomes: dict[str, list] = {}
+    with deployment.session() as session_one, deployment.session() as session_two, \
+            deployment.evaluator(session_one, SIM, name="one") as one, \
+            deployment.evaluator(session_two, SIM, name="two") as two:
+        assert one.wait_for_workers(2, WAIT_S) and two.wait_for_workers(2, WAIT_S)
+        thread = threading.Thread(target=lambda: outcomes.update(two=two.evaluate(docs_two)))
+        thread.start()
+        outcomes["one"] = one.evaluate(docs_one)
+        thread.join()
+        # Each master held at most one query per worker, so both used both workers.
+        assert set(one.stats.per_worker) == set(two.stats.per_worker) == {"a", "b"}
+    assert [(r.status, r.fitness) for r in outcomes["one"]] == reference(docs_one)
+    assert [(r.status, r.fitness) for r in outcomes["two"]] == reference(docs_two)
