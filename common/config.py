@@ -281,15 +281,62 @@ class TransportConfig:
                  "transport.key_prefix must be one key chunk without wildcards")
 
 
+TOPOLOGIES = ("ring", "full", "random")
+EMIGRANT_POLICIES = ("best", "tournament")
+
+
+@dataclasses.dataclass(frozen=True)
+class IslandsConfig:
+    """The island model: several masters that migrate their best programs.
+
+    Attributes:
+        count: Islands that ``snakebot evolve --islands`` starts (1 = no islands).
+        interval: Generations between emigrations (an island publishes after generations
+            interval - 1, 2 interval - 1, ...).
+        migrants: Programs per emigration (k).
+        topology: Whom an island takes immigrants from: ``ring`` (its predecessor in name
+            order among the live islands), ``full`` (every other island) or ``random``
+            (``degree`` others, chosen from a seed).
+        degree: Sources per island for the ``random`` topology.
+        emigrants: ``best`` (the k best by score) or ``tournament`` (k tournament winners).
+        topology_seed: Seed of the ``random`` topology.
+    """
+
+    count: int = 1
+    interval: int = 5
+    migrants: int = 4
+    topology: str = "ring"
+    degree: int = 2
+    emigrants: str = "best"
+    topology_seed: int = 0
+
+    def __post_init__(self) -> None:
+        _require(self.count >= 1, "islands.count must be >= 1")
+        _require(self.interval >= 1, "islands.interval must be >= 1")
+        _require(self.migrants >= 1, "islands.migrants must be >= 1")
+        _require(self.topology in TOPOLOGIES,
+                 f"islands.topology must be one of {', '.join(TOPOLOGIES)}")
+        _require(self.degree >= 1, "islands.degree must be >= 1")
+        _require(self.emigrants in EMIGRANT_POLICIES,
+                 f"islands.emigrants must be one of {', '.join(EMIGRANT_POLICIES)}")
+
+
 @dataclasses.dataclass(frozen=True)
 class Config:
-    """A whole resolved configuration: one attribute per section."""
+    """A whole resolved configuration: one attribute per section.
+
+    ``island`` holds per-island overrides, ``{name: {section: {key: value}}}``, read from
+    ``[island.NAME.SECTION]`` tables; :func:`for_island` applies them.
+    """
 
     sim: SimConfig = dataclasses.field(default_factory=SimConfig)
     genotype: GenotypeLimits = dataclasses.field(default_factory=GenotypeLimits)
     gp: GPConfig = dataclasses.field(default_factory=GPConfig)
     run: RunConfig = dataclasses.field(default_factory=RunConfig)
     transport: TransportConfig = dataclasses.field(default_factory=TransportConfig)
+    islands: IslandsConfig = dataclasses.field(default_factory=IslandsConfig)
+    island: Mapping[str, Mapping[str, Mapping[str, Any]]] = dataclasses.field(
+        default_factory=dict)
 
 
 def _require(condition: bool, message: str) -> None:
@@ -389,6 +436,16 @@ def merge_overrides(data: Mapping[str, Any], overrides: Iterable[str]) -> dict[s
                               for k, v in data.items()}
     for text in overrides:
         section, key, value = parse_override(text)
+        if section == "island":  # island.NAME.SECTION.KEY=value
+            name, _, rest = key.partition(".")
+            inner, _, leaf = rest.partition(".")
+            if not name or not inner or not leaf:
+                raise ConfigError(f"override {text!r} is not of the form "
+                                  f"island.NAME.section.key=value")
+            islands = merged.setdefault("island", {})
+            islands[name] = {k: dict(v) for k, v in islands.get(name, {}).items()}
+            islands[name].setdefault(inner, {})[leaf] = value
+            continue
         merged.setdefault(section, {})
         if not isinstance(merged[section], dict):
             raise ConfigError(f"override {text!r}: {section} is not a section")
@@ -407,13 +464,51 @@ def config_from_mapping(data: Mapping[str, Any]) -> Config:
     if unknown:
         raise ConfigError(f"unknown config section(s): {', '.join(unknown)} "
                           f"(known: {', '.join(sections)})")
-    hints = typing.get_type_hints(Config)
-    built = {}
+    hints = _type_hints(Config)
+    built: dict[str, Any] = {}
     for name, value in data.items():
         if not isinstance(value, Mapping):
             raise ConfigError(f"[{name}] must be a table of keys")
-        built[name] = section_from_mapping(hints[name], value, name)
-    return Config(**built)
+        if name == "island":
+            built[name] = _island_overrides(value)
+        else:
+            built[name] = section_from_mapping(hints[name], value, name)
+    config = Config(**built)
+    for island in config.island:
+        for_island(config, island)  # refuse a bad per-island override now, not mid-run
+    return config
+
+
+def _island_overrides(value: Mapping[str, Any]) -> dict[str, dict[str, dict[str, Any]]]:
+    overrides: dict[str, dict[str, dict[str, Any]]] = {}
+    for island, sections in value.items():
+        if not isinstance(sections, Mapping) or not all(
+                isinstance(v, Mapping) for v in sections.values()):
+            raise ConfigError(f"[island.{island}] must hold tables such as "
+                              f"[island.{island}.gp]")
+        if "island" in sections or "islands" in sections:
+            raise ConfigError(f"[island.{island}] cannot override the island settings")
+        overrides[str(island)] = {k: dict(v) for k, v in sections.items()}
+    return overrides
+
+
+def for_island(config: Config, name: str) -> Config:
+    """The config of one island: the shared sections with its ``[island.NAME]`` overrides.
+
+    Raises:
+        ConfigError: When an override is refused.
+    """
+    data = config_to_dict(config)
+    overrides = data.pop("island").get(name, {})
+    for section, values in overrides.items():
+        if section not in data:
+            raise ConfigError(f"[island.{name}.{section}]: unknown config section")
+        data[section] = {**data[section], **values}
+    try:
+        resolved = config_from_mapping(data)
+    except ConfigError as exc:
+        raise ConfigError(f"[island.{name}]: {exc}") from None
+    return dataclasses.replace(resolved, island=config.island)
 
 
 def load_config(path: Path | None = None, overrides: Iterable[str] = ()) -> Config:
@@ -460,8 +555,15 @@ def _toml_value(value: Any) -> str:
 def config_to_toml(config: Config) -> str:
     """The config as TOML text that :func:`load_config` reads back to an equal config."""
     lines = []
-    for section, values in config_to_dict(config).items():
+    data = config_to_dict(config)
+    islands = data.pop("island")
+    for section, values in data.items():
         lines.append(f"[{section}]")
         lines.extend(f"{key} = {_toml_value(value)}" for key, value in values.items())
         lines.append("")
+    for island, sections in islands.items():
+        for section, values in sections.items():
+            lines.append(f"[island.{_toml_value(island)}.{section}]")
+            lines.extend(f"{key} = {_toml_value(value)}" for key, value in values.items())
+            lines.append("")
     return "\n".join(lines)

@@ -143,3 +143,54 @@ def reached_target(state: GPState, gp: GPConfig) -> bool:
 def done(state: GPState, gp: GPConfig) -> bool:
     """Whether the run should stop: budget spent or target reached."""
     return state.generation >= gp.generations or reached_target(state, gp)
+
+
+def emigrants(state: GPState, gp: GPConfig, count: int, policy: str,
+              rng: np.random.Generator) -> list[Individual]:
+    """Individuals to send to other islands: the ``count`` best, or tournament winners.
+
+    Failed individuals are never sent.
+
+    Args:
+        state: The current state (its last evaluated population).
+        gp: Gives the tournament size.
+        count: How many to send.
+        policy: ``best`` or ``tournament``.
+        rng: The run's generator (used by ``tournament`` only).
+
+    Returns:
+        Up to ``count`` individuals, best first for ``best``.
+    """
+    candidates = [p for p in state.parents if p.score > WORST]
+    if not candidates:
+        return []
+    scores = [p.score for p in candidates]
+    if policy == "best":
+        return [candidates[i] for i in elite_indices(scores, count)]
+    return [candidates[tournament(rng, scores, gp.tournament_size)]
+            for _ in range(min(count, len(candidates)))]
+
+
+def replace_worst(state: GPState, gp: GPConfig,
+                  immigrants: Sequence[Individual]) -> GPState:
+    """The state with immigrants in place of the worst individuals, never the elites.
+
+    Args:
+        state: The current state.
+        gp: Gives the number of elites.
+        immigrants: Evaluated newcomers (scored under this island's settings).
+
+    Returns:
+        The new state; surplus immigrants (more than the non-elite places) are dropped.
+    """
+    parents = list(state.parents)
+    scores = [p.score for p in parents]
+    protected = set(elite_indices(scores, gp.elites))
+    worst_first = sorted((i for i in range(len(parents)) if i not in protected),
+                         key=lambda i: (scores[i], -i))
+    best = state.best
+    for slot, newcomer in zip(worst_first, immigrants, strict=False):
+        parents[slot] = newcomer
+        if newcomer.score > WORST and (best is None or newcomer.score > best.score):
+            best = newcomer
+    return dataclasses.replace(state, parents=tuple(parents), best=best)

@@ -16,6 +16,7 @@ from common.result import EvalResult
 from master import engine
 from master.cache import FitnessCache, sim_key
 from master.evaluators import Evaluator
+from master.islands import IslandMigration
 from master.rundir import RunDirectory
 
 
@@ -90,7 +91,8 @@ def generation_record(generation: int, population: Sequence[Genotype],
 
 def evolve(config: Config, evaluator: Evaluator, run_dir: RunDirectory | None = None,
            progress: Callable[[dict[str, Any]], None] | None = None,
-           should_stop: Callable[[], bool] = lambda: False) -> RunOutcome:
+           should_stop: Callable[[], bool] = lambda: False,
+           migration: IslandMigration | None = None) -> RunOutcome:
     """Run the GP until the target fitness, the generation budget or a stop request.
 
     Args:
@@ -99,6 +101,8 @@ def evolve(config: Config, evaluator: Evaluator, run_dir: RunDirectory | None = 
         run_dir: Where to write the run's files (``None`` writes nothing).
         progress: Called with each generation's log record.
         should_stop: Polled after each generation; ``True`` ends the run there.
+        migration: This island's migration, for island runs (emigrants out every
+            ``islands.interval`` generations, immigrants in as they arrive).
 
     Returns:
         How the run ended.
@@ -107,7 +111,8 @@ def evolve(config: Config, evaluator: Evaluator, run_dir: RunDirectory | None = 
     rng = np.random.default_rng(config.run.seed)
     state = engine.init(gp)
     cache = FitnessCache()
-    batch = BatchEvaluation(evaluator, cache, sim_key(config.sim))
+    settings = sim_key(config.sim)
+    batch = BatchEvaluation(evaluator, cache, settings)
     records: list[dict[str, Any]] = []
     if run_dir is not None:
         run_dir.write_config(config)
@@ -120,8 +125,15 @@ def evolve(config: Config, evaluator: Evaluator, run_dir: RunDirectory | None = 
         fitness = [r.fitness if r.ok else None for r in results]
         generation = state.generation
         state = engine.tell(state, gp, population, fitness)
+        counts: dict[str, int] = {}
+        if migration is not None:
+            state, counts = migration.step(
+                state, gp, generation, rng, batch,
+                remember=lambda doc, result: cache.put(doc, settings, result),
+                recall=lambda doc: cache.peek(doc, settings))
         record = generation_record(generation, population, results, state, simulated, hits,
                                    time.monotonic() - started)
+        record.update(counts)
         records.append(record)
         if run_dir is not None:
             run_dir.append_log(record)
@@ -134,7 +146,7 @@ def evolve(config: Config, evaluator: Evaluator, run_dir: RunDirectory | None = 
         elif should_stop() and not engine.done(state, gp):
             stop_reason = "interrupted"
             break
-    best_result = (cache.peek(serialise(state.best.genotype), sim_key(config.sim))
+    best_result = (cache.peek(serialise(state.best.genotype), settings)
                    if state.best else None)
     if run_dir is not None:
         run_dir.write_population(state.parents, state.generation - 1)

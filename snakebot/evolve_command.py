@@ -3,17 +3,24 @@
 from __future__ import annotations
 
 import argparse
+import contextlib
 import datetime
 import sys
+from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
-from common.config import Config, ConfigError
+from common.config import Config, ConfigError, for_island
 from common.proctitle import set_process_name
 from common.shutdown import GracefulStop
-from common.transport import TransportError
+from common.transport import TransportError, client_config, open_session
+from master.archipelago import run_archipelago
+from master.cache import sim_key
 from master.evaluation import open_evaluator
 from master.evolve import evolve
+from master.island_link import IslandLink
+from master.islands import IslandMigration, MigrationLog
+from master.migrants import sim_digest
 from master.rundir import RunDirectory, RunDirectoryError
 from snakebot.options import add_config_options, config_from_args
 
@@ -36,8 +43,14 @@ def add_parser(commands: argparse._SubParsersAction) -> None:
         description="The GP loop of 'evolve', evaluating on the workers of a running "
                     "router (snakebot router / zenohd) given by --connect.")
     _add_run_options(master)
-    master.add_argument("--island", default="main", help="this master's name")
+    master.add_argument("--island", default="main",
+                        help="this master's island name; its [island.NAME] overrides apply")
+    master.add_argument("--run", dest="run_id", default="",
+                        help="run id shared by the islands that migrate to each other "
+                             "(none: no migration)")
     master.set_defaults(run=run, role="master")
+    parser.add_argument("--islands", type=int, metavar="K",
+                        help="run K islands (masters) on the embedded router (islands.count)")
 
 
 def _add_run_options(parser: argparse.ArgumentParser) -> None:
@@ -54,7 +67,8 @@ def _add_run_options(parser: argparse.ArgumentParser) -> None:
 
 def _shorthand_overrides(args: argparse.Namespace) -> list[str]:
     pairs = [("run.seed", args.seed), ("gp.generations", args.generations),
-             ("gp.population", args.population), ("run.workers", args.workers)]
+             ("gp.population", args.population), ("run.workers", args.workers),
+             ("islands.count", getattr(args, "islands", None))]
     overrides = [f"{key}={value}" for key, value in pairs if value is not None]
     if args.out is not None:
         overrides.append(f"run.out={str(args.out)!r}")
@@ -63,27 +77,53 @@ def _shorthand_overrides(args: argparse.Namespace) -> list[str]:
     return overrides
 
 
-def default_run_dir(config: Config) -> Path:
-    """``runs/<date>-<time>-seed<seed>`` unless ``run.out`` names one."""
+def default_run_dir(config: Config, run_id: str = "", island: str = "") -> Path:
+    """``runs/<date>-<time>-seed<seed>`` (``runs/<run>/<island>`` for an island) unless
+    ``run.out`` names one."""
     if config.run.out:
         return Path(config.run.out)
+    if run_id:
+        return Path("runs") / run_id / island
     stamp = datetime.datetime.now().strftime("%Y%m%d-%H%M%S")
     return Path("runs") / f"{stamp}-seed{config.run.seed}"
+
+
+@contextlib.contextmanager
+def island_migration(config: Config, island: str, run_id: str,
+                     run_dir: Path) -> Iterator[IslandMigration | None]:
+    """This island's migration for the length of a run (``None`` without a run id)."""
+    if not run_id:
+        yield None
+        return
+    session_config = client_config(config.transport)
+    with open_session(session_config, f"island {island}",
+                      config.transport.connect_patience_s) as session, \
+            IslandLink(session, run_id, island, config.transport.key_prefix) as link:
+        log = MigrationLog(run_dir / "migrations.jsonl")
+        try:
+            yield IslandMigration(island, run_id, config.islands, link, log,
+                                  sim_digest(sim_key(config.sim)), config.genotype)
+        finally:
+            log.close()
 
 
 def _fmt(value: Any, spec: str) -> str:
     return "-" if value is None else format(value, spec)
 
 
-def progress_line(generations: int) -> Any:
-    """A function printing one line per generation."""
+def progress_line(generations: int, label: str = "") -> Any:
+    """A function printing one line per generation (prefixed by ``label``, if any)."""
+    prefix = f"[{label}] " if label else ""
+
     def show(record: dict[str, Any]) -> None:
-        print(f"gen {record['generation'] + 1:>3}/{generations}  "
+        migrated = (f"  migrants out {record['emigrants']} in {record['immigrants']}"
+                    if "immigrants" in record else "")
+        print(f"{prefix}gen {record['generation'] + 1:>3}/{generations}  "
               f"best {_fmt(record['best'], '7.2f')}  mean {_fmt(record['mean'], '7.2f')}  "
               f"heading {_fmt(record['best_heading_deg'], '5.1f')}  "
               f"nodes {record['mean_nodes']:6.1f}  evals {record['evaluations']:>4} "
               f"(hits {record['cache_hits']}, failed {record['failures']})  "
-              f"{_fmt(record['evals_per_s'], '6.2f')} ev/s  {record['wall_s']:6.1f} s",
+              f"{_fmt(record['evals_per_s'], '6.2f')} ev/s  {record['wall_s']:6.1f} s{migrated}",
               flush=True)
     return show
 
@@ -91,13 +131,27 @@ def progress_line(generations: int) -> Any:
 def run(args: argparse.Namespace) -> int:
     """Evolve with the configuration named on the command line."""
     island = getattr(args, "island", "")
+    run_id = getattr(args, "run_id", "")
     set_process_name(f"sb-master-{island}" if island else "snakebot-evolve")
     try:
         config = config_from_args(args, _shorthand_overrides(args))
+        if island:
+            config = for_island(config, island)
         if args.role == "master" and not config.transport.connect:
             raise ConfigError("snakebot master needs --connect ENDPOINT (or "
                               "transport.connect); for a local run use snakebot evolve")
-        run_dir = RunDirectory(default_run_dir(config))
+        if args.role == "evolve" and config.islands.count > 1:
+            if config.transport.connect:
+                raise ConfigError("--islands runs on the embedded router; on a deployment "
+                                  "start one 'snakebot master --island NAME --run RUN' each")
+            stamp = datetime.datetime.now().strftime("%Y%m%d-%H%M%S")
+            run_id = f"{stamp}-seed{config.run.seed}"
+            root = Path(config.run.out) if config.run.out else Path("runs") / run_id
+            if root.exists() and any(root.iterdir()):
+                raise RunDirectoryError(f"run directory {root} exists and is not empty; "
+                                        f"choose another --out")
+            return run_archipelago(config, root, run_id)
+        run_dir = RunDirectory(default_run_dir(config, run_id, island))
     except (ConfigError, RunDirectoryError) as exc:
         print(f"snakebot {args.role}: {exc}", file=sys.stderr)
         return EXIT_BAD_INPUT
@@ -108,9 +162,11 @@ def run(args: argparse.Namespace) -> int:
           f"seed {config.run.seed})", flush=True)
     try:
         with run_dir, GracefulStop() as stop, \
-                open_evaluator(config, run_dir.path / "logs", name=island) as evaluator:
-            outcome = evolve(config, evaluator, run_dir, progress_line(config.gp.generations),
-                             should_stop=lambda: stop.requested)
+                open_evaluator(config, run_dir.path / "logs", name=island) as evaluator, \
+                island_migration(config, island, run_id, run_dir.path) as migration:
+            outcome = evolve(config, evaluator, run_dir,
+                             progress_line(config.gp.generations, island if run_id else ""),
+                             should_stop=lambda: stop.requested, migration=migration)
     except TransportError as exc:
         print(f"snakebot {args.role}: {exc}", file=sys.stderr)
         return EXIT_NO_ROUTER

@@ -1,0 +1,82 @@
+"""``snakebot evolve --islands K``: one router, N workers and K master processes locally.
+
+Each island is a separate ``snakebot master --island NAME --run RUN`` process sharing the
+embedded router and workers; the islands find each other through liveliness and migrate
+over pub/sub. Island ``island-i`` gets seed ``run.seed + i - 1`` unless its
+``[island.island-i.run]`` table says otherwise. A Ctrl-C reaches every master, which
+finishes its generation; the workers and the router are stopped after the masters.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import subprocess
+import sys
+from pathlib import Path
+from typing import Any
+
+from common.config import Config, config_to_toml
+from common.shutdown import GracefulStop
+from master.cluster import LocalCluster, snakebot_command
+
+
+def island_names(count: int) -> list[str]:
+    """The names of an embedded archipelago's islands."""
+    return [f"island-{i + 1}" for i in range(count)]
+
+
+def with_island_seeds(config: Config, names: list[str]) -> Config:
+    """The config with a distinct seed per island, where none is set."""
+    island: dict[str, dict[str, dict[str, Any]]] = {
+        n: {s: dict(v) for s, v in config.island.get(n, {}).items()} for n in names}
+    for offset, name in enumerate(names):
+        run = island[name].setdefault("run", {})
+        run.setdefault("seed", config.run.seed + offset)
+    return dataclasses.replace(config, island={**config.island, **island})
+
+
+def run_archipelago(config: Config, root: Path, run_id: str) -> int:
+    """Run the islands to the end; return the exit status (130 if interrupted).
+
+    Args:
+        config: The shared configuration (``islands.count`` islands).
+        root: The run directory; each island writes into ``root/<island>``.
+        run_id: The run id that the islands share.
+    """
+    names = island_names(config.islands.count)
+    config = with_island_seeds(config, names)
+    root.mkdir(parents=True, exist_ok=True)
+    (root / "config.toml").write_text(config_to_toml(config), encoding="utf-8")
+    print(f"snakebot evolve: {len(names)} islands, {config.run.workers} local workers, run "
+          f"{run_id} in {root}", flush=True)
+    codes: dict[str, int] = {}
+    with LocalCluster(config.run.workers, config.run.eval_wall_limit_s, root / "logs",
+                      prefix=config.transport.key_prefix) as cluster, \
+            GracefulStop("the islands stop after their current generation "
+                         "(Ctrl-C again to abort)"):
+        masters = {name: subprocess.Popen(snakebot_command(
+            "master", "--island", name, "--run", run_id, "--connect", cluster.endpoint,
+            "--config", str(root / "config.toml"), "--out", str(root / name)),
+            stdin=subprocess.DEVNULL) for name in names}
+        try:
+            for name, process in masters.items():
+                codes[name] = process.wait()
+        except KeyboardInterrupt:
+            for process in masters.values():
+                process.kill()
+            raise
+    summaries = {}
+    for name in names:
+        path = root / name / "summary.json"
+        summaries[name] = json.loads(path.read_text()) if path.exists() else None
+    (root / "summary.json").write_text(json.dumps(
+        {"run": run_id, "islands": summaries, "exit_codes": codes}, indent=2) + "\n")
+    for name, summary in summaries.items():
+        best = (summary or {}).get("best") or {}
+        print(f"{name}: best fitness {best.get('fitness', float('nan')):.2f}, heading "
+              f"{best.get('heading_deg', float('nan')):.1f} deg, exit {codes.get(name)}",
+              file=sys.stdout)
+    print(f"results in {root}/ (one folder per island, migrations.jsonl in each)", flush=True)
+    return 130 if any(code == 130 for code in codes.values()) else max(codes.values(),
+                                                                          default=0)

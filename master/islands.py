@@ -1,0 +1,185 @@
+"""Migration between islands: what to send, what to accept, and the record of both.
+
+:class:`IslandMigration` is the logic; it talks to the network only through a channel with
+``publish(bytes)``, ``received() -> [(sender, bytes)]`` and ``live_islands`` (the Zenoh
+:class:`master.island_link.IslandLink`, or anything else in tests). It is called by the
+evolution loop once per generation and never blocks: emigrants go out every ``interval``
+generations; whatever has arrived is validated, scored under this island's settings and
+put in place of the worst individuals.
+"""
+
+from __future__ import annotations
+
+import datetime
+import json
+from collections.abc import Callable, Sequence
+from pathlib import Path
+from typing import Any, Protocol
+
+import numpy as np
+
+from common.config import GenotypeLimits, GPConfig, IslandsConfig
+from common.genotype import serialise
+from common.result import EvalResult, Status
+from master import engine
+from master.migrants import (
+    Migrant,
+    MigrantsError,
+    genotype_hash,
+    migrants_document,
+    parse_migrants,
+    sources,
+)
+
+BatchEvaluate = Callable[[Sequence[str]], tuple[list[EvalResult], int, int]]
+
+
+class Channel(Protocol):
+    """Where migrant documents go out and come in."""
+
+    live_islands: frozenset[str]
+
+    def publish(self, document: bytes) -> None:
+        """Send one document to every island."""
+        ...
+
+    def received(self) -> list[tuple[str, bytes]]:
+        """Documents that arrived since the last call, with their senders."""
+        ...
+
+
+class MigrationLog:
+    """``migrations.jsonl``: one line per migrant sent or received (and why refused)."""
+
+    def __init__(self, path: Path | None) -> None:
+        self._handle = None if path is None else path.open("a", encoding="utf-8")
+        self.records: list[dict[str, Any]] = []
+
+    def write(self, **record: Any) -> None:
+        """Append one record (time added)."""
+        record = {"time": datetime.datetime.now(datetime.UTC).isoformat(timespec="milliseconds"),
+                  **record}
+        self.records.append(record)
+        if self._handle is not None:
+            self._handle.write(json.dumps(record) + "\n")
+            self._handle.flush()
+
+    def close(self) -> None:
+        """Close the file."""
+        if self._handle is not None:
+            self._handle.close()
+
+
+class IslandMigration:
+    """One island's side of migration.
+
+    Args:
+        island: This island's name.
+        run: The run id (documents of another run are refused).
+        islands: Interval, number of migrants, topology, emigrant policy.
+        channel: The network side.
+        log: Where every migrant sent and received is recorded.
+        digest: Digest of this island's simulation settings.
+        limits: Bounds of each received genotype.
+    """
+
+    def __init__(self, island: str, run: str, islands: IslandsConfig, channel: Channel,
+                 log: MigrationLog, digest: str, limits: GenotypeLimits = GenotypeLimits()) -> None:
+        self.island, self.run = island, run
+        self._cfg, self._channel, self._log = islands, channel, log
+        self._digest, self._limits = digest, limits
+
+    def step(self, state: engine.GPState, gp: GPConfig, generation: int,
+             rng: np.random.Generator, evaluate: BatchEvaluate,
+             remember: Callable[[str, EvalResult], None],
+             recall: Callable[[str], EvalResult | None]
+             ) -> tuple[engine.GPState, dict[str, int]]:
+        """Emigrate if it is time, then take in whatever has arrived.
+
+        Args:
+            state: The state after this generation's ``tell``.
+            gp: Operator parameters (elites, tournament size).
+            generation: The generation just evaluated.
+            rng: The island's generator (tournament emigrants only).
+            evaluate: Scores genotype documents under this island's settings (cached).
+            remember: Puts a result in the cache (for migrants whose settings match ours).
+            recall: The cached result of a genotype document (for emigrants' numbers).
+
+        Returns:
+            The new state and counts for the generation's log line.
+        """
+        sent = self._emigrate(state, gp, generation, rng, recall)
+        arrivals = self._arrivals(generation)
+        if not arrivals:
+            return state, {"emigrants": sent, "immigrants": 0}
+        documents = [serialise(m.genotype) for m, _ in arrivals]
+        for (migrant, trusted), document in zip(arrivals, documents, strict=True):
+            if trusted:  # same settings: the sender's numbers are the ones we would get
+                remember(document, EvalResult(
+                    status=Status.OK, fitness=migrant.fitness, heading_deg=migrant.heading_deg,
+                    displacement_m=migrant.displacement_m))
+        results, _simulated, _hits = evaluate(documents)
+        newcomers = [engine.Individual(
+            genotype=m.genotype, fitness=r.fitness if r.ok else None,
+            score=engine.selection_score(r.fitness if r.ok else None, m.genotype, gp),
+            generation=generation) for (m, _), r in zip(arrivals, results, strict=True)]
+        return engine.replace_worst(state, gp, newcomers), {"emigrants": sent,
+                                                             "immigrants": len(newcomers)}
+
+    def _emigrate(self, state: engine.GPState, gp: GPConfig, generation: int,
+                  rng: np.random.Generator,
+                  recall: Callable[[str], EvalResult | None]) -> int:
+        if (generation + 1) % self._cfg.interval != 0:
+            return 0
+        chosen = engine.emigrants(state, gp, self._cfg.migrants, self._cfg.emigrants, rng)
+        if not chosen:
+            return 0
+        migrants = []
+        for individual in chosen:
+            result = recall(serialise(individual.genotype))
+            migrants.append(Migrant(
+                genotype=individual.genotype, fitness=float(individual.fitness or 0.0),
+                heading_deg=result.heading_deg if result else 0.0,
+                displacement_m=result.displacement_m if result else 0.0))
+        self._channel.publish(migrants_document(self.run, self.island, generation,
+                                                self._digest, migrants))
+        for migrant in migrants:
+            self._log.write(event="sent", **{"from": self.island}, to="*",
+                            generation=generation, hash=genotype_hash(migrant.genotype),
+                            fitness=migrant.fitness, accepted=True, reason="")
+        return len(migrants)
+
+    def _arrivals(self, generation: int) -> list[tuple[Migrant, bool]]:
+        accepted: list[tuple[Migrant, bool]] = []
+        live = self._channel.live_islands
+        allowed = sources(self.island, sorted(live), self._cfg.topology, self._cfg.degree,
+                          self._cfg.topology_seed)
+        for sender, data in self._channel.received():
+            try:
+                migration = parse_migrants(data, self._limits)
+                if migration.run != self.run:
+                    raise MigrantsError(f"document of run {migration.run!r}, not {self.run!r}")
+                if migration.sender != sender:
+                    raise MigrantsError(f"published on {sender!r}'s key but signed "
+                                        f"{migration.sender!r}")
+            except MigrantsError as exc:
+                self._log.write(event="received", **{"from": sender}, to=self.island,
+                                generation=generation, hash="", fitness=None, accepted=False,
+                                reason=f"document refused: {exc}")
+                continue
+            for index, reason in migration.refused:
+                self._log.write(event="received", **{"from": sender}, to=self.island,
+                                generation=generation, hash=f"#{index}", fitness=None,
+                                accepted=False, reason=f"migrant refused: {reason}")
+            in_topology = sender in allowed
+            trusted = migration.sim_digest == self._digest
+            for migrant in migration.migrants:
+                self._log.write(
+                    event="received", **{"from": sender}, to=self.island,
+                    generation=generation, hash=genotype_hash(migrant.genotype),
+                    fitness=migrant.fitness, accepted=in_topology,
+                    reason="" if in_topology else f"{sender} is not a source of "
+                                                  f"{self.island} in the {self._cfg.topology}")
+                if in_topology:
+                    accepted.append((migrant, trusted))
+        return accepted
