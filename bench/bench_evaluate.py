@@ -39,31 +39,22 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
 from common.compiler import compile_genotype, control_table  # noqa: E402
-from common.config import SimConfig  # noqa: E402
-from common.genotype import Genotype, Node, const, parse, serialise, terminal  # noqa: E402
+from common.config import GPConfig, SimConfig  # noqa: E402
+from common.genotype import Genotype, parse, serialise  # noqa: E402
+from master.operators import random_tree  # noqa: E402
 from worker.evaluate import evaluate_xml  # noqa: E402
 from worker.model import ModelCache  # noqa: E402
 from worker.trial import control_times  # noqa: E402
-
-FUNCTIONS = {"add": 2, "sub": 2, "mul": 2, "div": 2, "sin": 1, "cos": 1}
-
-
-def random_tree(rng: np.random.Generator, depth: int, adf: bool) -> Node:
-    """A grown random expression (benchmark population, fixed seed)."""
-    leaves = ["time", "segment", "pi", "const"] + (["adf"] if adf else [])
-    if depth <= 1 or rng.random() < 0.3:
-        leaf = leaves[rng.integers(len(leaves))]
-        return const(float(rng.uniform(0, 2))) if leaf == "const" else terminal(leaf)
-    name = list(FUNCTIONS)[rng.integers(len(FUNCTIONS))]
-    return Node(name, tuple(random_tree(rng, depth - 1, adf) for _ in range(FUNCTIONS[name])))
 
 
 def genotypes(count: int) -> list[str]:
     """The benchmark's genotype texts: the sidewinder and ``count - 1`` random programs."""
     rng = np.random.default_rng(2024)
+    gp = GPConfig()
     texts = [(ROOT / "examples" / "sidewinder.xml").read_text()]
     while len(texts) < count:
-        texts.append(serialise(Genotype(random_tree(rng, 6, False), random_tree(rng, 6, True))))
+        texts.append(serialise(Genotype(random_tree(rng, "horizontal", 6, "grow", gp),
+                                        random_tree(rng, "vertical", 6, "grow", gp))))
     return texts
 
 

@@ -219,6 +219,36 @@ def _hardened_parser() -> etree.XMLParser:
                            remove_pis=True, collect_ids=False)
 
 
+def parse_untrusted_xml(text: str | bytes, max_bytes: int,
+                        error: type[ValueError]) -> etree._Element:
+    """Parse untrusted XML text safely: size bound, no DTD, no entities, no network.
+
+    Args:
+        text: The document.
+        max_bytes: Largest accepted document.
+        error: The exception class to raise (its message names the problem).
+
+    Returns:
+        The root element.
+
+    Raises:
+        ValueError: Of class ``error``, when the text is too big, not well-formed, or
+            carries a DTD or entity declarations.
+    """
+    data = text.encode("utf-8") if isinstance(text, str) else bytes(text)
+    if len(data) > max_bytes:
+        raise error(f"document is {len(data)} bytes, over the limit of {max_bytes}")
+    if b"<!DOCTYPE" in data or b"<!ENTITY" in data:
+        raise error("DTDs and entity declarations are not allowed")
+    try:
+        root = etree.fromstring(data, _hardened_parser())
+    except etree.XMLSyntaxError as exc:
+        raise error(f"not well-formed XML: {exc}") from None
+    if root.getroottree().docinfo.doctype:  # a DTD in another encoding (UTF-16...)
+        raise error("DTDs and entity declarations are not allowed")
+    return root
+
+
 def parse_document(text: str | bytes,
                    limits: GenotypeLimits = GenotypeLimits()) -> tuple[Genotype, dict[str, str]]:
     """Parse and validate a genotype document, keeping its metadata attributes.
@@ -233,17 +263,7 @@ def parse_document(text: str | bytes,
     Raises:
         GenotypeError: When the text is not a valid genotype; the message names why.
     """
-    data = text.encode("utf-8") if isinstance(text, str) else bytes(text)
-    if len(data) > limits.max_bytes:
-        raise GenotypeError(f"document is {len(data)} bytes, over the limit of {limits.max_bytes}")
-    if b"<!DOCTYPE" in data or b"<!ENTITY" in data:
-        raise GenotypeError("DTDs and entity declarations are not allowed in a genotype")
-    try:
-        root = etree.fromstring(data, _hardened_parser())
-    except etree.XMLSyntaxError as exc:
-        raise GenotypeError(f"not well-formed XML: {exc}") from None
-    if root.getroottree().docinfo.doctype:
-        raise GenotypeError("DTDs and entity declarations are not allowed in a genotype")
+    root = parse_untrusted_xml(text, limits.max_bytes, GenotypeError)
     if root.tag != "genotype":
         raise GenotypeError(f"root element is <{root.tag}>, expected <genotype>")
     if root.get("version") != VERSION:

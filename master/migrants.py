@@ -26,7 +26,14 @@ import numpy as np
 from lxml import etree
 
 from common.config import GenotypeLimits
-from common.genotype import Genotype, GenotypeError, from_element, serialise, to_element
+from common.genotype import (
+    Genotype,
+    GenotypeError,
+    from_element,
+    parse_untrusted_xml,
+    serialise,
+    to_element,
+)
 
 VERSION = "1"
 MAX_MIGRANTS = 1000
@@ -98,11 +105,6 @@ def migrants_document(run: str, sender: str, generation: int, digest: str,
     return etree.tostring(root, xml_declaration=False, encoding="utf-8")
 
 
-def _parser() -> etree.XMLParser:
-    return etree.XMLParser(resolve_entities=False, no_network=True, load_dtd=False,
-                           huge_tree=False, remove_comments=True, remove_pis=True)
-
-
 def _finite(element: etree._Element, name: str) -> float:
     try:
         value = float(element.get(name, "nan"))
@@ -126,14 +128,7 @@ def parse_migrants(data: bytes, limits: GenotypeLimits = GenotypeLimits()) -> Mi
     Raises:
         MigrantsError: When the document as a whole is unusable.
     """
-    if len(data) > limits.max_bytes * 4:
-        raise MigrantsError(f"document is {len(data)} bytes, over the limit")
-    if b"<!DOCTYPE" in data or b"<!ENTITY" in data:
-        raise MigrantsError("DTDs and entity declarations are not allowed")
-    try:
-        root = etree.fromstring(data, _parser())
-    except etree.XMLSyntaxError as exc:
-        raise MigrantsError(f"not well-formed XML: {exc}") from None
+    root = parse_untrusted_xml(data, limits.max_bytes * 4, MigrantsError)
     if root.tag != "migrants":
         raise MigrantsError(f"root element is <{root.tag}>, expected <migrants>")
     if root.get("version") != VERSION:
