@@ -1,20 +1,31 @@
-"""Small read-only subcommands: ``snakebot schema`` and ``snakebot model``."""
+"""Small read-only subcommands: ``snakebot schema``, ``show`` and ``model``."""
 
 from __future__ import annotations
 
 import argparse
 import sys
+from pathlib import Path
 
 from common.config import ConfigError
-from common.genotype import schema_text
+from common.formula import formulas
+from common.genotype import GenotypeError, depth, parse_document, schema_text, size
 from snakebot.options import add_config_options, config_from_args
 from worker.model import mjcf_text
 
 
 def add_parsers(commands: argparse._SubParsersAction) -> None:
-    """Register ``schema`` and ``model``."""
+    """Register ``schema``, ``show`` and ``model``."""
     schema = commands.add_parser("schema", help="print the genotype XML Schema")
     schema.set_defaults(run=lambda args: _print(schema_text()))
+    show = commands.add_parser(
+        "show", help="print a genotype as algebraic formulas",
+        description="Print GenH and GenV simplified (constants folded, trivial identities "
+                    "removed). t = time (s), i = joint index from the head, ADF = GenH; "
+                    "'/' is the protected division (1 when the divisor is below 1e-6).")
+    show.add_argument("file", type=Path, metavar="FILE.xml")
+    show.add_argument("--digits", type=int, default=6,
+                      help="significant digits of constants (17 = exact)")
+    show.set_defaults(run=_run_show)
     model = commands.add_parser("model", help="print the MJCF model of the robot")
     add_config_options(model)
     model.set_defaults(run=_run_model)
@@ -23,6 +34,27 @@ def add_parsers(commands: argparse._SubParsersAction) -> None:
 def _print(text: str) -> int:
     sys.stdout.write(text if text.endswith("\n") else text + "\n")
     return 0
+
+
+def _run_show(args: argparse.Namespace) -> int:
+    try:
+        genotype, metadata = parse_document(args.file.read_bytes())
+    except OSError as exc:
+        print(f"snakebot show: cannot read {args.file}: {exc.strerror}", file=sys.stderr)
+        return 2
+    except GenotypeError as exc:
+        print(f"snakebot show: {args.file}: {exc}", file=sys.stderr)
+        return 2
+    gen_h, gen_v = formulas(genotype, args.digits)
+    lines = [f"GenH = {gen_h}", f"GenV = {gen_v}"]
+    if genotype.sensor is not None:
+        sensor = genotype.sensor
+        lines.append(f"LRF: orientation {sensor.orientation:g} rad, range {sensor.range:g} m, "
+                     f"threshold {sensor.threshold:g} rad")
+    extra = ", ".join(f"{k} {v}" for k, v in metadata.items())
+    lines.append(f"({size(genotype)} nodes, depth {depth(genotype)}"
+                 f"{', ' + extra if extra else ''})")
+    return _print("\n".join(lines))
 
 
 def _run_model(args: argparse.Namespace) -> int:

@@ -1,0 +1,163 @@
+"""Genotypes as algebraic formulas for people: simplified, printed, and read back.
+
+:func:`simplify` rewrites a tree without changing what it computes under the genotype's
+rules (protected division, non-finite values become 0): constant subtrees are folded with
+the compiler itself, and identities are removed (``x + 0``, ``x * 1``, ``x * 0``, ``x - x``,
+``x / 1``, ``x / x``, ``sin``/``cos`` of constants). :func:`to_text` prints infix with the
+fewest parentheses; ``/`` in the text is the protected division. :func:`evaluate_text`
+reads such a formula back with a small safe parser (``ast``, never ``eval``), so that a
+printed formula can be checked against the XML it came from.
+"""
+
+from __future__ import annotations
+
+import ast
+import math
+
+import numpy as np
+
+from common.compiler import CompiledExpression
+from common.genotype import Genotype, Node
+
+_NAMES = {"time": "t", "segment": "i", "pi": "pi", "adf": "ADF", "lrf": "LRF"}
+_SYMBOLS = {"add": "+", "sub": "-", "mul": "*", "div": "/"}
+_PRECEDENCE = {"add": 1, "sub": 1, "mul": 2, "div": 2}
+
+
+def _constant_value(tree: Node) -> float | None:
+    if tree.tag == "const":
+        return tree.value
+    if tree.tag == "pi":
+        return math.pi
+    return None
+
+
+def _is_constant(tree: Node) -> bool:
+    return tree.tag in ("const", "pi") or (
+        bool(tree.children) and all(_is_constant(c) for c in tree.children))
+
+
+def _fold(tree: Node) -> Node:
+    """A constant subtree as one constant, computed by the compiler (same semantics)."""
+    value = CompiledExpression.from_tree(tree)(np.zeros((1, 1)), np.zeros((1, 1)))
+    return Node("const", (), float(value[0, 0]))
+
+
+def _is(tree: Node, value: float) -> bool:
+    return tree.tag == "const" and tree.value == value
+
+
+def simplify(tree: Node) -> Node:
+    """An equivalent, usually smaller tree (bottom-up rewriting; ``pi`` alone is kept)."""
+    if not tree.children:
+        return tree
+    children = tuple(simplify(c) for c in tree.children)
+    node = Node(tree.tag, children, tree.value)
+    if all(_is_constant(c) for c in children):
+        return _fold(node)
+    if node.tag in ("add", "sub"):
+        left, right = children
+        if _is(right, 0.0):
+            return left
+        if node.tag == "add" and _is(left, 0.0):
+            return right
+        if node.tag == "sub" and left == right:
+            return Node("const", (), 0.0)
+    if node.tag == "mul":
+        left, right = children
+        if _is(left, 0.0) or _is(right, 0.0):
+            return Node("const", (), 0.0)  # the other factor is finite by the rules
+        if _is(left, 1.0):
+            return right
+        if _is(right, 1.0):
+            return left
+    if node.tag == "div":
+        left, right = children
+        if _is(right, 1.0):
+            return left
+        if left == right:
+            return Node("const", (), 1.0)  # x / x is 1, and protected x ~ 0 gives 1 too
+    return node
+
+
+def _number(value: float, digits: int) -> str:
+    if value == math.pi:
+        return "pi"
+    text = repr(value) if digits >= 17 else f"{value:.{digits}g}"
+    return f"({text})" if value < 0 else text
+
+
+def to_text(tree: Node, digits: int = 6, parent_precedence: int = 0,
+            right_side: bool = False) -> str:
+    """Infix text of a tree, parenthesised only where needed.
+
+    Args:
+        tree: The expression.
+        digits: Significant digits of constants (17 or more: exact, round-trip).
+        parent_precedence: Used by the recursion.
+        right_side: Used by the recursion.
+    """
+    if tree.tag == "const":
+        return _number(tree.value, digits)  # type: ignore[arg-type]
+    if tree.tag in _NAMES:
+        return _NAMES[tree.tag]
+    if tree.tag in ("sin", "cos"):
+        return f"{tree.tag}({to_text(tree.children[0], digits)})"
+    precedence = _PRECEDENCE[tree.tag]
+    left = to_text(tree.children[0], digits, precedence)
+    right = to_text(tree.children[1], digits, precedence, right_side=True)
+    text = f"{left} {_SYMBOLS[tree.tag]} {right}"
+    # a - (b - c) and a / (b * c) need parentheses on the right even at equal precedence
+    needs = precedence < parent_precedence or (right_side and precedence == parent_precedence)
+    return f"({text})" if needs else text
+
+
+def formulas(genotype: Genotype, digits: int = 6) -> tuple[str, str]:
+    """``(GenH, GenV)`` as simplified formulas."""
+    return (to_text(simplify(genotype.horizontal), digits),
+            to_text(simplify(genotype.vertical), digits))
+
+
+# ---------------------------------------------------------------------------------------
+# Reading a formula back (for checks): a tiny evaluator over Python's own parser.
+
+def _finite(x: np.ndarray) -> np.ndarray:
+    return np.where(np.isfinite(x), x, 0.0)
+
+
+def evaluate_text(text: str, t: np.ndarray, i: np.ndarray, adf: np.ndarray | float = 0.0,
+                  lrf: np.ndarray | float = 0.0) -> np.ndarray:
+    """Evaluate a printed formula with the genotype's rules (no ``eval``).
+
+    Raises:
+        ValueError: When the text uses anything but the formula grammar.
+    """
+    names = {"t": t, "i": i, "ADF": adf, "LRF": lrf, "pi": math.pi}
+
+    def walk(node: ast.AST) -> np.ndarray:
+        if isinstance(node, ast.Expression):
+            return walk(node.body)
+        if isinstance(node, ast.Constant) and isinstance(node.value, (int, float)):
+            return np.float64(node.value)
+        if isinstance(node, ast.Name) and node.id in names:
+            return np.asarray(names[node.id], dtype=np.float64)
+        if isinstance(node, ast.UnaryOp) and isinstance(node.op, ast.USub):
+            return -walk(node.operand)
+        if isinstance(node, ast.Call) and isinstance(node.func, ast.Name) \
+                and node.func.id in ("sin", "cos") and len(node.args) == 1:
+            return getattr(np, node.func.id)(walk(node.args[0]))
+        if isinstance(node, ast.BinOp):
+            a, b = walk(node.left), walk(node.right)
+            if isinstance(node.op, ast.Add):
+                return _finite(a + b)
+            if isinstance(node.op, ast.Sub):
+                return _finite(a - b)
+            if isinstance(node.op, ast.Mult):
+                return _finite(a * b)
+            if isinstance(node.op, ast.Div):
+                small = np.abs(b) < 1e-6
+                return _finite(np.where(small, 1.0, a / np.where(small, 1.0, b)))
+        raise ValueError(f"not part of the formula grammar: {ast.dump(node)[:60]}")
+
+    with np.errstate(all="ignore"):
+        return np.asarray(walk(ast.parse(text, mode="eval")), dtype=np.float64)
