@@ -42,6 +42,10 @@ class FitnessCache:
             self.hits += 1
         return result
 
+    def items(self):
+        """``((xml, settings), result)`` pairs held (for checkpoints)."""
+        return self._results.items()
+
     def peek(self, xml: str, settings: str) -> EvalResult | None:
         """The cached result without counting a lookup."""
         return self._results.get((xml, settings))

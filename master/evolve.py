@@ -13,7 +13,7 @@ import numpy as np
 from common.config import Config
 from common.genotype import Genotype, serialise, size
 from common.result import EvalResult
-from master import engine
+from master import checkpoint, engine
 from master.cache import FitnessCache, sim_key
 from master.evaluators import Evaluator
 from master.islands import IslandMigration
@@ -92,7 +92,8 @@ def generation_record(generation: int, population: Sequence[Genotype],
 def evolve(config: Config, evaluator: Evaluator, run_dir: RunDirectory | None = None,
            progress: Callable[[dict[str, Any]], None] | None = None,
            should_stop: Callable[[], bool] = lambda: False,
-           migration: IslandMigration | None = None) -> RunOutcome:
+           migration: IslandMigration | None = None,
+           resume: checkpoint.Checkpoint | None = None) -> RunOutcome:
     """Run the GP until the target fitness, the generation budget or a stop request.
 
     Args:
@@ -103,19 +104,24 @@ def evolve(config: Config, evaluator: Evaluator, run_dir: RunDirectory | None = 
         should_stop: Polled after each generation; ``True`` ends the run there.
         migration: This island's migration, for island runs (emigrants out every
             ``islands.interval`` generations, immigrants in as they arrive).
+        resume: A checkpoint to continue from (its run directory's log is cut to match).
 
     Returns:
         How the run ended.
     """
     gp = config.gp
-    rng = np.random.default_rng(config.run.seed)
-    state = engine.init(gp)
-    cache = FitnessCache()
+    if resume is None:
+        rng, state, cache = np.random.default_rng(config.run.seed), engine.init(gp), FitnessCache()
+    else:
+        rng, state, cache = resume.generator(), resume.state, resume.cache
     settings = sim_key(config.sim)
     batch = BatchEvaluation(evaluator, cache, settings)
     records: list[dict[str, Any]] = []
     if run_dir is not None:
-        run_dir.write_config(config)
+        if resume is None:
+            run_dir.write_config(config)
+        else:
+            records = run_dir.keep_log(state.generation)
     stop_reason = "budget"
     while not engine.done(state, gp):
         started = time.monotonic()
@@ -139,6 +145,7 @@ def evolve(config: Config, evaluator: Evaluator, run_dir: RunDirectory | None = 
             run_dir.append_log(record)
             if state.best is not None:
                 run_dir.write_best(state.best)
+            checkpoint.save(run_dir.path / checkpoint.NAME, state, rng, cache)
         if progress is not None:
             progress(record)
         if engine.reached_target(state, gp):

@@ -39,13 +39,32 @@ class RunDirectory:
         RunDirectoryError: When the directory exists and is not empty.
     """
 
-    def __init__(self, path: Path) -> None:
+    def __init__(self, path: Path, resume: bool = False) -> None:
         self.path = Path(path)
-        if self.path.exists() and any(self.path.iterdir()):
+        if resume:
+            if not (self.path / "config.toml").exists():
+                raise RunDirectoryError(f"{self.path} is not a run directory (no config.toml)")
+        elif self.path.exists() and any(self.path.iterdir()):
             raise RunDirectoryError(f"run directory {self.path} exists and is not empty; "
-                                    f"choose another --out")
+                                    f"choose another --out, or --resume it")
         self.path.mkdir(parents=True, exist_ok=True)
         self._log = (self.path / "log.jsonl").open("a", encoding="utf-8")
+
+    def keep_log(self, generations: int) -> list[dict[str, Any]]:
+        """Cut ``log.jsonl`` to its first ``generations`` lines (a resumed run goes on from
+        its checkpoint, which may be a line behind the log) and return those records."""
+        self._log.close()
+        path = self.path / "log.jsonl"
+        lines = path.read_text(encoding="utf-8").splitlines()[:generations]
+        records = []
+        for line in lines:
+            try:
+                records.append(json.loads(line))
+            except ValueError:
+                break  # a line torn by a kill: the checkpoint is behind it anyway
+        _write_atomic(path, "".join(json.dumps(r) + "\n" for r in records))
+        self._log = path.open("a", encoding="utf-8")
+        return records
 
     def write_config(self, config: Config) -> None:
         """Write the resolved configuration."""

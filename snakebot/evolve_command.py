@@ -10,10 +10,11 @@ from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
-from common.config import Config, ConfigError, for_island
+from common.config import Config, ConfigError, for_island, load_config
 from common.proctitle import set_process_name
 from common.shutdown import GracefulStop
 from common.transport import TransportError, client_config, open_session
+from master import checkpoint
 from master.archipelago import run_archipelago
 from master.cache import sim_key
 from master.evaluation import open_evaluator
@@ -63,6 +64,9 @@ def _add_run_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--out", type=Path, help="run directory (run.out)")
     parser.add_argument("--connect", action="append", default=[], metavar="ENDPOINT",
                         help="router endpoint of an existing deployment (transport.connect)")
+    parser.add_argument("--resume", type=Path, metavar="RUN_DIR",
+                        help="continue an interrupted run from its checkpoint, with its own "
+                             "config.toml (--generations may extend the budget)")
 
 
 def _shorthand_overrides(args: argparse.Namespace) -> list[str]:
@@ -128,12 +132,37 @@ def progress_line(generations: int, label: str = "") -> Any:
     return show
 
 
+def _resume(args: argparse.Namespace) -> int:
+    """``--resume RUN_DIR``: the run's own config, its checkpoint, the same directory."""
+    run_dir_path = args.resume
+    overrides = [f"run.out={str(run_dir_path)!r}"]
+    if args.generations is not None:
+        overrides.append(f"gp.generations={args.generations}")
+    run_dir = RunDirectory(run_dir_path, resume=True)
+    config = load_config(run_dir_path / "config.toml", overrides)
+    try:
+        saved = checkpoint.load(run_dir.path / checkpoint.NAME, config.genotype)
+    except checkpoint.CheckpointError as exc:
+        print(f"snakebot {args.role}: {exc}; starting the run again from generation 0",
+              file=sys.stderr)
+        saved = None
+    done = saved.state.generation if saved else 0
+    print(f"snakebot {args.role}: resuming {run_dir.path} after generation {done} of "
+          f"{config.gp.generations}", flush=True)
+    if saved is None:
+        run_dir.keep_log(0)
+    return _evolve_in(args, config, run_dir, "", "", saved)
+
+
 def run(args: argparse.Namespace) -> int:
     """Evolve with the configuration named on the command line."""
     island = getattr(args, "island", "")
     run_id = getattr(args, "run_id", "")
     set_process_name(f"sb-master-{island}" if island else "snakebot-evolve")
+    resume = None
     try:
+        if args.resume is not None:
+            return _resume(args)
         config = config_from_args(args, _shorthand_overrides(args))
         if island:
             config = for_island(config, island)
@@ -155,6 +184,12 @@ def run(args: argparse.Namespace) -> int:
     except (ConfigError, RunDirectoryError) as exc:
         print(f"snakebot {args.role}: {exc}", file=sys.stderr)
         return EXIT_BAD_INPUT
+    return _evolve_in(args, config, run_dir, island, run_id, resume)
+
+
+def _evolve_in(args: argparse.Namespace, config: Config, run_dir: RunDirectory, island: str,
+               run_id: str, resume: checkpoint.Checkpoint | None) -> int:
+    """Run (or continue) the GP in ``run_dir`` and report the outcome."""
     where = (f"workers on {', '.join(config.transport.connect)}" if config.transport.connect
              else f"{config.run.workers} local workers")
     print(f"snakebot {args.role}: run directory {run_dir.path}  (population "
@@ -166,7 +201,8 @@ def run(args: argparse.Namespace) -> int:
                 island_migration(config, island, run_id, run_dir.path) as migration:
             outcome = evolve(config, evaluator, run_dir,
                              progress_line(config.gp.generations, island if run_id else ""),
-                             should_stop=lambda: stop.requested, migration=migration)
+                             should_stop=lambda: stop.requested, migration=migration,
+                             resume=resume)
     except TransportError as exc:
         print(f"snakebot {args.role}: {exc}", file=sys.stderr)
         return EXIT_NO_ROUTER
