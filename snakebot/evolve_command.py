@@ -24,6 +24,7 @@ from master.islands import IslandMigration, MigrationLog
 from master.migrants import sim_digest
 from master.rundir import RunDirectory, RunDirectoryError
 from snakebot.options import add_config_options, config_from_args
+from snakebot.progress import Progress
 
 EXIT_OK, EXIT_BAD_INPUT, EXIT_NO_ROUTER, EXIT_INTERRUPTED = 0, 2, 3, 130
 
@@ -111,25 +112,13 @@ def island_migration(config: Config, island: str, run_id: str,
             log.close()
 
 
-def _fmt(value: Any, spec: str) -> str:
-    return "-" if value is None else format(value, spec)
+def progress_line(generations: int, label: str = "", evaluator: Any = None) -> Progress:
+    """The per-generation progress display (live workers shown where the evaluator knows)."""
+    def live() -> int | None:
+        workers = getattr(evaluator, "live_workers", None)
+        return None if workers is None else len(workers)
 
-
-def progress_line(generations: int, label: str = "") -> Any:
-    """A function printing one line per generation (prefixed by ``label``, if any)."""
-    prefix = f"[{label}] " if label else ""
-
-    def show(record: dict[str, Any]) -> None:
-        migrated = (f"  migrants out {record['emigrants']} in {record['immigrants']}"
-                    if "immigrants" in record else "")
-        print(f"{prefix}gen {record['generation'] + 1:>3}/{generations}  "
-              f"best {_fmt(record['best'], '7.2f')}  mean {_fmt(record['mean'], '7.2f')}  "
-              f"heading {_fmt(record['best_heading_deg'], '5.1f')}  "
-              f"nodes {record['mean_nodes']:6.1f}  evals {record['evaluations']:>4} "
-              f"(hits {record['cache_hits']}, failed {record['failures']})  "
-              f"{_fmt(record['evals_per_s'], '6.2f')} ev/s  {record['wall_s']:6.1f} s{migrated}",
-              flush=True)
-    return show
+    return Progress(generations, label, live)
 
 
 def _resume(args: argparse.Namespace) -> int:
@@ -200,7 +189,8 @@ def _evolve_in(args: argparse.Namespace, config: Config, run_dir: RunDirectory, 
                 open_evaluator(config, run_dir.path / "logs", name=island) as evaluator, \
                 island_migration(config, island, run_id, run_dir.path) as migration:
             outcome = evolve(config, evaluator, run_dir,
-                             progress_line(config.gp.generations, island if run_id else ""),
+                             progress_line(config.gp.generations, island if run_id else "",
+                                           evaluator),
                              should_stop=lambda: stop.requested, migration=migration,
                              resume=resume)
     except TransportError as exc:

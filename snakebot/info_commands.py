@@ -26,6 +26,16 @@ def add_parsers(commands: argparse._SubParsersAction) -> None:
     show.add_argument("--digits", type=int, default=6,
                       help="significant digits of constants (17 = exact)")
     show.set_defaults(run=_run_show)
+    report = commands.add_parser(
+        "report", help="plots and an HTML page of one or more runs",
+        description="Fitness convergence, program size, probability of success and "
+                    "computational effort (several runs), per-island curves (island runs) "
+                    "and the best gait seen from above, as PNG files and index.html.")
+    report.add_argument("runs", nargs="+", type=Path, metavar="RUN_DIR")
+    report.add_argument("--out", type=Path, default=Path("report"), help="report folder")
+    report.add_argument("--target", type=float,
+                        help="target fitness for success (default: the run's gp.target_fitness)")
+    report.set_defaults(run=_run_report)
     model = commands.add_parser("model", help="print the MJCF model of the robot")
     add_config_options(model)
     model.set_defaults(run=_run_model)
@@ -55,6 +65,17 @@ def _run_show(args: argparse.Namespace) -> int:
     lines.append(f"({size(genotype)} nodes, depth {depth(genotype)}"
                  f"{', ' + extra if extra else ''})")
     return _print("\n".join(lines))
+
+
+def _run_report(args: argparse.Namespace) -> int:
+    from analysis.report import build_report  # matplotlib only when a report is made
+
+    try:
+        index = build_report(args.runs, args.out, args.target)
+    except (ValueError, ConfigError) as exc:
+        print(f"snakebot report: {exc}", file=sys.stderr)
+        return 2
+    return _print(f"report: {index}")
 
 
 def _run_model(args: argparse.Namespace) -> int:

@@ -57,12 +57,15 @@ class TrialOutcome:
             shape (steps + 1, 3); rows after an early stop are NaN.
         sim_seconds: Simulated time covered.
         error: Why the trial did not end ``ok``.
+        segment_paths: Centre of every segment at the same instants, shape
+            (steps + 1, segments, 3), when recorded (``record_segments``), else ``None``.
     """
 
     status: Status
     com_path: np.ndarray
     sim_seconds: float
     error: str = ""
+    segment_paths: np.ndarray | None = None
 
 
 def control_times(sim: SimConfig) -> np.ndarray:
@@ -71,7 +74,7 @@ def control_times(sim: SimConfig) -> np.ndarray:
 
 
 def run_trial(snake: SnakeModel, sim: SimConfig, controller: Controller,
-              deadline: float | None = None) -> TrialOutcome:
+              deadline: float | None = None, record_segments: bool = False) -> TrialOutcome:
     """Simulate one trial from the resting straight pose.
 
     Args:
@@ -79,6 +82,7 @@ def run_trial(snake: SnakeModel, sim: SimConfig, controller: Controller,
         sim: Trial parameters (duration, control period).
         controller: Supplies the actuator targets.
         deadline: ``time.monotonic()`` value after which the trial stops as ``timeout``.
+        record_segments: Also record every segment's position (for pictures of the gait).
 
     Returns:
         The outcome, never raising for a diverging simulation.
@@ -93,12 +97,16 @@ def run_trial(snake: SnakeModel, sim: SimConfig, controller: Controller,
     com = data.subtree_com[root]
     ctrl = data.ctrl
     path = np.full((steps + 1, 3), np.nan)
+    bodies = list(snake.segment_bodies)
+    segments = np.full((steps + 1, len(bodies), 3), np.nan) if record_segments else None
     status, error = Status.OK, ""
     for step in range(steps):
         ctrl[:] = controller.targets(step, data.time)
         # step1 computes positions at the current state: the exact centre of mass now.
         mujoco.mj_step1(model, data)
         path[step] = com
+        if segments is not None:
+            segments[step] = data.xpos[bodies]
         mujoco.mj_step2(model, data)
         if substeps > 1:
             mujoco.mj_step(model, data, substeps - 1)
@@ -110,9 +118,12 @@ def run_trial(snake: SnakeModel, sim: SimConfig, controller: Controller,
         mujoco.mj_kinematics(model, data)
         mujoco.mj_comPos(model, data)
         path[steps] = com
+        if segments is not None:
+            segments[steps] = data.xpos[bodies]
     if status is Status.OK:
         status, error = _check_stability(data, path, sim)
-    return TrialOutcome(status=status, com_path=path, sim_seconds=float(data.time), error=error)
+    return TrialOutcome(status=status, com_path=path, sim_seconds=float(data.time), error=error,
+                        segment_paths=segments)
 
 
 def _check_stability(data: mujoco.MjData, path: np.ndarray,

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import contextlib
 import json
 import random
 import signal
@@ -41,10 +42,8 @@ def test_run_killed_at_a_random_moment_resumes_to_the_same_log(tmp_path, seed):
         for line in proc.stdout:
             if line.startswith(f"gen {generation:>3}/"):
                 break
-        try:
+        with contextlib.suppress(subprocess.TimeoutExpired):
             proc.wait(timeout=extra)  # let it run on for a random moment
-        except subprocess.TimeoutExpired:
-            pass
         proc.send_signal(signal.SIGKILL)
         proc.wait()
     finally:

@@ -1,0 +1,1 @@
+"""Reading run directories back: statistics, plots, reports and pictures of gaits."""

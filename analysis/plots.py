@@ -1,0 +1,131 @@
+"""The report's figures, drawn with matplotlib (Agg: no display needed)."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+import numpy as np
+
+from analysis.gait import Gait
+from analysis.runs import RunData, best_so_far
+
+DPI = 110
+
+
+def _save(figure: plt.Figure, path: Path) -> Path:
+    figure.tight_layout()
+    figure.savefig(path, dpi=DPI)
+    plt.close(figure)
+    return path
+
+
+def fitness_convergence(groups: Sequence[Sequence[RunData]], path: Path) -> Path:
+    """Best and mean fitness per generation; mean and min-max band over several runs."""
+    figure, axis = plt.subplots(figsize=(7, 4))
+    curves = [best_so_far(g) for g in groups]
+    means = [[np.mean([r.log[i]["mean"] or 0.0 for r in g])
+              for i in range(min(len(r.log) for r in g))] for g in groups]
+    if len(groups) == 1:
+        axis.plot(curves[0], label="best so far", color="C0", lw=2)
+        axis.plot(means[0], label="population mean", color="C1")
+    else:
+        # A run that stopped early (target reached) keeps its last value to the end.
+        length = max(len(c) for c in curves)
+        best = np.array([list(c) + [c[-1]] * (length - len(c)) for c in curves])
+        mean = np.array([list(m) + [m[-1]] * (length - len(m)) for m in means])
+        generations = np.arange(length)
+        axis.plot(generations, best.mean(axis=0), color="C0", lw=2,
+                  label=f"best so far, mean of {len(groups)} runs")
+        axis.fill_between(generations, best.min(axis=0), best.max(axis=0), color="C0",
+                          alpha=0.2, label="best so far, min-max")
+        axis.plot(generations, mean.mean(axis=0), color="C1", label="population mean")
+    axis.set_xlabel("generation")
+    axis.set_ylabel("fitness (100 = two body lengths)")
+    axis.set_title("Fitness convergence")
+    axis.grid(alpha=0.3)
+    axis.legend()
+    return _save(figure, path)
+
+
+def program_size(groups: Sequence[Sequence[RunData]], path: Path) -> Path:
+    """Mean program size (nodes) per generation, one line per run."""
+    figure, axis = plt.subplots(figsize=(7, 3.5))
+    for group in groups:
+        for run in group:
+            axis.plot([r["mean_nodes"] for r in run.log], label=run.name, lw=1.2)
+    axis.set_xlabel("generation")
+    axis.set_ylabel("mean nodes")
+    axis.set_title("Mean program size")
+    axis.grid(alpha=0.3)
+    if sum(len(g) for g in groups) <= 12:
+        axis.legend(fontsize=8)
+    return _save(figure, path)
+
+
+def success(probabilities: Sequence[float], efforts: Sequence[float], target: float,
+            path: Path) -> Path:
+    """Probability of success by generation and Koza's I(M, i, z) curve."""
+    figure, left = plt.subplots(figsize=(7, 3.8))
+    left.plot(probabilities, color="C2", lw=2, label=f"P(success), target {target:g}")
+    left.set_ylim(-0.02, 1.02)
+    left.set_xlabel("generation")
+    left.set_ylabel("probability of success")
+    right = left.twinx()
+    finite = [e if np.isfinite(e) else np.nan for e in efforts]
+    right.plot(finite, color="C3", ls="--", label="I(M, i, 0.99)")
+    right.set_ylabel("individuals to process")
+    left.set_title("Probability of success and computational effort")
+    left.grid(alpha=0.3)
+    lines = left.get_legend_handles_labels()[0] + right.get_legend_handles_labels()[0]
+    labels = left.get_legend_handles_labels()[1] + right.get_legend_handles_labels()[1]
+    left.legend(lines, labels, fontsize=8, loc="center right")
+    return _save(figure, path)
+
+
+def islands(group: Sequence[RunData], path: Path) -> Path:
+    """Per-island best-so-far curves, with a tick where each island took immigrants in."""
+    figure, axis = plt.subplots(figsize=(7, 4))
+    for index, run in enumerate(group):
+        curve = [r["best_so_far"] or 0.0 for r in run.log]
+        color = f"C{index % 10}"
+        axis.plot(curve, color=color, label=run.name.split("/")[-1])
+        arrivals = sorted({m["generation"] for m in run.migrations
+                           if m["event"] == "received" and m["accepted"]})
+        arrivals = [g for g in arrivals if g < len(curve)]
+        axis.plot(arrivals, [curve[g] for g in arrivals], "v", color=color, ms=5)
+    axis.set_xlabel("generation")
+    axis.set_ylabel("best so far")
+    axis.set_title("Islands (triangles: immigrants accepted)")
+    axis.grid(alpha=0.3)
+    axis.legend(fontsize=8)
+    return _save(figure, path)
+
+
+def top_view(gait: Gait, path: Path, title: str) -> Path:
+    """The gait from above: centre-of-mass path and the segments' ground-contact traces."""
+    figure, axis = plt.subplots(figsize=(6.5, 6.5))
+    segments = gait.segment_paths
+    count = segments.shape[1]
+    colors = plt.cm.viridis(np.linspace(0, 1, count))
+    for index in range(count):
+        touching = gait.contacts[:, index]
+        axis.plot(segments[touching, index, 0], segments[touching, index, 1], ".", ms=1.5,
+                  color=colors[index], alpha=0.6)
+    axis.plot(gait.com_path[:, 0], gait.com_path[:, 1], color="crimson", lw=2,
+              label="centre of mass")
+    for row, style in ((0, "k-"), (-1, "k--")):
+        axis.plot(segments[row, :, 0], segments[row, :, 1], style, lw=3, alpha=0.8,
+                  label="body at start" if row == 0 else "body at end")
+        axis.plot(segments[row, 0, 0], segments[row, 0, 1], "o", color="gold", ms=7)
+    axis.set_aspect("equal", adjustable="datalim")
+    axis.set_xlabel("x (m)  [head points +x at the start]")
+    axis.set_ylabel("y (m)")
+    axis.set_title(title)
+    axis.grid(alpha=0.3)
+    axis.legend(fontsize=8, loc="best")
+    return _save(figure, path)

@@ -1,0 +1,109 @@
+"""``snakebot report``: PNG figures and one HTML page over one or several run directories."""
+
+from __future__ import annotations
+
+import html
+import math
+from collections.abc import Sequence
+from pathlib import Path
+
+from analysis import plots
+from analysis.gait import record_gait
+from analysis.runs import (
+    RunData,
+    best_so_far,
+    computational_effort,
+    load_runs,
+    success_probability,
+)
+from common.formula import formulas
+from common.genotype import parse_document
+
+
+def _best_of(groups: Sequence[Sequence[RunData]]) -> RunData | None:
+    runs = [r for g in groups for r in g if (r.path / "best.xml").exists() and r.summary
+            and r.summary.get("best")]
+    return max(runs, key=lambda r: r.summary["best"]["fitness"], default=None)
+
+
+def build_report(paths: Sequence[Path], out: Path, target: float | None = None) -> Path:
+    """Write the figures and ``index.html`` into ``out``.
+
+    Args:
+        paths: Run directories (single runs, or island runs holding island folders).
+        out: The report directory (created).
+        target: Target fitness for the probability of success (default: the first run's
+            ``gp.target_fitness``).
+
+    Returns:
+        The HTML page.
+
+    Raises:
+        ValueError: When a path holds no run.
+    """
+    groups = load_runs(paths)
+    out.mkdir(parents=True, exist_ok=True)
+    target = target if target is not None else groups[0][0].config.gp.target_fitness
+    figures: list[tuple[str, str]] = [
+        (plots.fitness_convergence(groups, out / "fitness.png").name, "Fitness convergence"),
+        (plots.program_size(groups, out / "size.png").name, "Mean program size"),
+    ]
+    rows = []
+    curves = [best_so_far(g) for g in groups]
+    for group, curve in zip(groups, curves, strict=True):
+        best = max(curve) if curve else float("nan")
+        rows.append((group[0].name.split("/")[0], len(group), len(curve), best,
+                     sum(r["evaluations"] for run in group for r in run.log)))
+    effort_text = ""
+    if len(groups) > 1:
+        probabilities = success_probability(curves, target)
+        population = groups[0][0].config.gp.population * len(groups[0])
+        # I(M, i, z) at each generation alone: the effort curve whose minimum is E.
+        efforts = [computational_effort([0.0] * g + [p], population)[0]
+                   for g, p in enumerate(probabilities)]
+        effort, at = computational_effort(probabilities, population)
+        figures.append((plots.success(probabilities, efforts, target, out / "success.png").name,
+                        "Probability of success and computational effort"))
+        effort_text = (f"Computational effort E = {effort:,.0f} individuals (at generation {at})"
+                       if math.isfinite(effort) else
+                       f"No run reached the target {target:g}: the effort is unbounded.")
+    for group in groups:
+        if len(group) > 1:
+            name = group[0].name.split("/")[0]
+            figures.append((plots.islands(group, out / f"islands-{name}.png").name,
+                            f"Islands of {name}"))
+    best_run = _best_of(groups)
+    best_html = ""
+    if best_run is not None:
+        genotype, metadata = parse_document((best_run.path / "best.xml").read_bytes())
+        gait = record_gait(genotype, best_run.config.sim)
+        summary = best_run.summary["best"]
+        title = (f"Best gait ({best_run.name}): fitness {summary['fitness']:.1f}, "
+                 f"heading {summary['heading_deg']:.0f} deg")
+        figures.append((plots.top_view(gait, out / "gait-top.png", title).name,
+                        "Best gait from above"))
+        gen_h, gen_v = formulas(genotype)
+        best_html = (f"<h2>Best program</h2><p>{html.escape(best_run.name)}, generation "
+                     f"{html.escape(metadata.get('generation', '?'))}, fitness "
+                     f"{summary['fitness']:.2f}, heading {summary['heading_deg']:.1f} deg, "
+                     f"displacement {summary['displacement_m']:.2f} m</p>"
+                     f"<pre>GenH = {html.escape(gen_h)}\nGenV = {html.escape(gen_v)}</pre>")
+    table = "".join(f"<tr><td>{html.escape(n)}</td><td>{k}</td><td>{g}</td><td>{b:.2f}</td>"
+                    f"<td>{e}</td></tr>" for n, k, g, b, e in rows)
+    images = "".join(f'<figure><img src="{html.escape(name)}" alt="{html.escape(caption)}">'
+                     f"<figcaption>{html.escape(caption)}</figcaption></figure>"
+                     for name, caption in figures)
+    page = f"""<!DOCTYPE html>
+<html lang="en"><head><meta charset="utf-8"><title>snakebot report</title>
+<style>body{{font-family:sans-serif;max-width:900px;margin:2em auto;color:#222}}
+table{{border-collapse:collapse}}td,th{{border:1px solid #bbb;padding:4px 8px}}
+figure{{margin:1.5em 0}}img{{max-width:100%}}pre{{background:#f4f4f4;padding:8px}}</style>
+</head><body><h1>snakebot report</h1>
+<table><tr><th>run</th><th>islands</th><th>generations</th><th>best fitness</th>
+<th>simulations</th></tr>{table}</table>
+<p>Target fitness {target:g}. {html.escape(effort_text)}</p>
+{best_html}{images}</body></html>
+"""
+    index = out / "index.html"
+    index.write_text(page, encoding="utf-8")
+    return index

@@ -1,0 +1,117 @@
+"""Run directories as data, and the statistics the papers use over several runs."""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import math
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+from common.config import Config, load_config
+
+
+@dataclasses.dataclass(frozen=True)
+class RunData:
+    """One run (or one island of an island run) read from its directory.
+
+    Attributes:
+        name: A label (the directory name, or ``run/island``).
+        path: The directory.
+        config: Its resolved config.
+        log: Its ``log.jsonl`` records.
+        migrations: Its ``migrations.jsonl`` records (island runs), else empty.
+        summary: Its ``summary.json``, when written.
+    """
+
+    name: str
+    path: Path
+    config: Config
+    log: tuple[dict[str, Any], ...]
+    migrations: tuple[dict[str, Any], ...]
+    summary: dict[str, Any] | None
+
+
+def _jsonl(path: Path) -> tuple[dict[str, Any], ...]:
+    if not path.exists():
+        return ()
+    records = []
+    for line in path.read_text(encoding="utf-8").splitlines():
+        try:
+            records.append(json.loads(line))
+        except ValueError:
+            break  # a torn last line of a killed run
+    return tuple(records)
+
+
+def load_run(path: Path, name: str = "") -> RunData:
+    """Read one run directory (one with ``config.toml`` and ``log.jsonl``).
+
+    Raises:
+        ValueError: When it is not a run directory.
+    """
+    path = Path(path)
+    if not (path / "config.toml").exists() or not (path / "log.jsonl").exists():
+        raise ValueError(f"{path} is not a run directory (no config.toml and log.jsonl)")
+    summary_path = path / "summary.json"
+    return RunData(name=name or path.name, path=path, config=load_config(path / "config.toml"),
+                   log=_jsonl(path / "log.jsonl"), migrations=_jsonl(path / "migrations.jsonl"),
+                   summary=json.loads(summary_path.read_text()) if summary_path.exists() else None)
+
+
+def load_runs(paths: Sequence[Path]) -> list[list[RunData]]:
+    """Each path as a group of runs: one run, or the islands of an island run.
+
+    Raises:
+        ValueError: When a path is neither.
+    """
+    groups = []
+    for path in map(Path, paths):
+        islands = sorted(p for p in path.glob("*/") if (p / "log.jsonl").exists())
+        if (path / "log.jsonl").exists():
+            groups.append([load_run(path)])
+        elif islands:
+            groups.append([load_run(p, f"{path.name}/{p.name}") for p in islands])
+        else:
+            raise ValueError(f"{path} holds no run (no log.jsonl in it or its sub-folders)")
+    return groups
+
+
+def best_so_far(group: Sequence[RunData]) -> list[float]:
+    """Best fitness found by each generation, over one run or all islands of one run."""
+    length = min(len(r.log) for r in group)
+    return [max((r.log[g]["best_so_far"] or 0.0) for r in group) for g in range(length)]
+
+
+def success_probability(curves: Sequence[Sequence[float]], target: float) -> list[float]:
+    """P(M, i): the share of runs whose best reached ``target`` by generation i.
+
+    Runs that ended early because they reached the target count as successes afterwards.
+    """
+    length = max(len(c) for c in curves)
+    probabilities = []
+    for g in range(length):
+        hits = sum(1 for c in curves if c and max(c[:g + 1]) >= target)
+        probabilities.append(hits / len(curves))
+    return probabilities
+
+
+def computational_effort(probabilities: Sequence[float], population: int,
+                         z: float = 0.99) -> tuple[float, int]:
+    """Koza's minimum computational effort E and the generation where it is reached.
+
+    I(M, i, z) = M (i + 1) ceil(ln(1 - z) / ln(1 - P(M, i))), minimised over i.
+
+    Returns:
+        ``(E, i*)``; ``(inf, -1)`` when no run succeeded.
+    """
+    best, where = math.inf, -1
+    for generation, p in enumerate(probabilities):
+        if p <= 0:
+            continue
+        runs = 1 if p >= 1 else math.ceil(math.log(1 - z) / math.log(1 - p))
+        effort = population * (generation + 1) * runs
+        if effort < best:
+            best, where = effort, generation
+    return best, where

@@ -1,0 +1,59 @@
+"""``snakebot report`` on small real runs: figures written, HTML pointing at them."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+
+import pytest
+from lxml import html as lxml_html
+
+from analysis.runs import computational_effort, success_probability
+
+RUN = ["--workers", "0", "--population", "8", "--generations", "4", "--set", "sim.duration=1.0"]
+
+
+def snakebot(*args: str) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "snakebot", *args], capture_output=True,
+                          text=True, timeout=300)
+
+
+@pytest.fixture(scope="module")
+def runs(tmp_path_factory):
+    root = tmp_path_factory.mktemp("runs")
+    for seed in (1, 2):
+        assert snakebot("evolve", *RUN, "--seed", str(seed), "--out",
+                        str(root / f"r{seed}")).returncode == 0
+    return root
+
+
+def test_report_of_several_runs_writes_the_figures_and_an_html_page_that_shows_them(
+        runs, tmp_path):
+    out = tmp_path / "report"
+    proc = snakebot("report", str(runs / "r1"), str(runs / "r2"), "--out", str(out),
+                    "--target", "5")
+    assert proc.returncode == 0, proc.stderr
+    page = lxml_html.parse(str(out / "index.html")).getroot()
+    sources = [img.get("src") for img in page.iter("img")]
+    assert {"fitness.png", "size.png", "success.png", "gait-top.png"} <= set(sources)
+    for source in sources:
+        image = out / source
+        assert image.exists() and image.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+        assert image.stat().st_size > 5000
+    text = page.text_content()
+    assert "GenH =" in text and "Target fitness 5" in text
+
+
+def test_report_refuses_a_folder_without_runs(tmp_path):
+    proc = snakebot("report", str(tmp_path), "--out", str(tmp_path / "out"))
+    assert proc.returncode == 2 and "holds no run" in proc.stderr
+
+
+def test_success_probability_and_koza_effort_follow_their_definitions():
+    curves = [[1, 5, 9], [1, 2, 3], [8, 8, 8], [1, 9, 9]]
+    probabilities = success_probability(curves, target=8)
+    assert probabilities == [0.25, 0.5, 0.75]
+    # I(M, i, 0.99) = M (i + 1) ceil(ln 0.01 / ln(1 - P)): at i = 2, ceil(3.32) = 4 runs.
+    effort, at = computational_effort(probabilities, population=10)
+    assert (effort, at) == (min(10 * 1 * 17, 10 * 2 * 7, 10 * 3 * 4), 2)
+    assert computational_effort([0.0, 0.0], 10) == (float("inf"), -1)
