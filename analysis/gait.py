@@ -24,6 +24,7 @@ class Gait:
         segment_paths: Every segment's centre, (steps + 1, segments, 3).
         contacts: Whether each segment touches the ground, (steps + 1, segments).
         times: Time of each row, seconds.
+        qpos_path: Joint state of each row (to render frames).
     """
 
     status: Status
@@ -31,6 +32,7 @@ class Gait:
     segment_paths: np.ndarray
     contacts: np.ndarray
     times: np.ndarray
+    qpos_path: np.ndarray
 
 
 def record_gait(genotype: Genotype, sim: SimConfig, models: ModelCache | None = None) -> Gait:
@@ -47,4 +49,5 @@ def record_gait(genotype: Genotype, sim: SimConfig, models: ModelCache | None = 
     contacts = outcome.segment_paths[:, :, 2] <= radius * 1.05
     times = np.arange(outcome.com_path.shape[0]) * sim.control_dt
     return Gait(status=outcome.status, com_path=outcome.com_path,
-                segment_paths=outcome.segment_paths, contacts=contacts, times=times)
+                segment_paths=outcome.segment_paths, contacts=contacts, times=times,
+                qpos_path=outcome.qpos_path)

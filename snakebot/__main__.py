@@ -1,5 +1,5 @@
 """``python -m snakebot``: the same as the ``snakebot`` command."""
 
-from snakebot.cli import main
+from snakebot.entry import main
 
 raise SystemExit(main())

@@ -3,10 +3,13 @@
 from __future__ import annotations
 
 import argparse
+import json
+import os
+import subprocess
 import sys
 from pathlib import Path
 
-from common.config import ConfigError
+from common.config import ConfigError, config_to_dict
 from common.formula import formulas
 from common.genotype import GenotypeError, depth, parse_document, schema_text, size
 from snakebot.options import add_config_options, config_from_args
@@ -36,6 +39,20 @@ def add_parsers(commands: argparse._SubParsersAction) -> None:
     report.add_argument("--target", type=float,
                         help="target fitness for success (default: the run's gp.target_fitness)")
     report.set_defaults(run=_run_report)
+    replay = commands.add_parser(
+        "replay", help="render a genotype's gait (gif, mp4, or a png strip)",
+        description="Simulate the genotype and render it offscreen with MuJoCo's renderer "
+                    "(EGL, else OSMesa; set MUJOCO_GL to choose). .gif and a .png strip of "
+                    "--frames stills work as installed; .mp4 needs imageio-ffmpeg.")
+    replay.add_argument("file", type=Path, metavar="FILE.xml")
+    replay.add_argument("--out", type=Path, required=True, metavar="OUT.gif|mp4|png")
+    replay.add_argument("--frames", type=int, default=0,
+                        help="still frames, evenly spaced (a strip; default 6 for .png)")
+    replay.add_argument("--fps", type=float, default=12.5, help="frames per second of video")
+    replay.add_argument("--width", type=int, default=480)
+    replay.add_argument("--height", type=int, default=360)
+    add_config_options(replay)
+    replay.set_defaults(run=_run_replay)
     model = commands.add_parser("model", help="print the MJCF model of the robot")
     add_config_options(model)
     model.set_defaults(run=_run_model)
@@ -76,6 +93,35 @@ def _run_report(args: argparse.Namespace) -> int:
         print(f"snakebot report: {exc}", file=sys.stderr)
         return 2
     return _print(f"report: {index}")
+
+
+def _run_replay(args: argparse.Namespace) -> int:
+    from analysis.render import RenderingUnavailable, usable_backend
+
+    try:
+        config = config_from_args(args)
+        parse_document(args.file.read_bytes())
+    except (ConfigError, GenotypeError) as exc:
+        print(f"snakebot replay: {exc}", file=sys.stderr)
+        return 2
+    except OSError as exc:
+        print(f"snakebot replay: cannot read {args.file}: {exc.strerror}", file=sys.stderr)
+        return 2
+    if args.out.suffix.lower() not in (".gif", ".mp4", ".png"):
+        print(f"snakebot replay: cannot write {args.out.name}: use .gif, .mp4 or .png",
+              file=sys.stderr)
+        return 2
+    try:
+        backend = usable_backend()
+    except RenderingUnavailable as exc:
+        print(f"snakebot replay: {exc}", file=sys.stderr)
+        return 3
+    env = {**os.environ, "MUJOCO_GL": backend, "PYOPENGL_PLATFORM": backend}
+    command = [sys.executable, "-m", "analysis.replay", str(args.file), "--out", str(args.out),
+               "--frames", str(args.frames), "--fps", str(args.fps), "--width",
+               str(args.width), "--height", str(args.height), "--sim",
+               json.dumps(config_to_dict(config.sim))]
+    return subprocess.run(command, env=env, check=False).returncode
 
 
 def _run_model(args: argparse.Namespace) -> int:

@@ -59,6 +59,8 @@ class TrialOutcome:
         error: Why the trial did not end ``ok``.
         segment_paths: Centre of every segment at the same instants, shape
             (steps + 1, segments, 3), when recorded (``record_segments``), else ``None``.
+        qpos_path: The joint state ``qpos`` at the same instants, when recorded (for
+            rendering), else ``None``.
     """
 
     status: Status
@@ -66,6 +68,7 @@ class TrialOutcome:
     sim_seconds: float
     error: str = ""
     segment_paths: np.ndarray | None = None
+    qpos_path: np.ndarray | None = None
 
 
 def control_times(sim: SimConfig) -> np.ndarray:
@@ -82,7 +85,8 @@ def run_trial(snake: SnakeModel, sim: SimConfig, controller: Controller,
         sim: Trial parameters (duration, control period).
         controller: Supplies the actuator targets.
         deadline: ``time.monotonic()`` value after which the trial stops as ``timeout``.
-        record_segments: Also record every segment's position (for pictures of the gait).
+        record_segments: Also record every segment's position and the joint state (for
+            pictures and videos of the gait).
 
     Returns:
         The outcome, never raising for a diverging simulation.
@@ -99,6 +103,7 @@ def run_trial(snake: SnakeModel, sim: SimConfig, controller: Controller,
     path = np.full((steps + 1, 3), np.nan)
     bodies = list(snake.segment_bodies)
     segments = np.full((steps + 1, len(bodies), 3), np.nan) if record_segments else None
+    qpos = np.full((steps + 1, model.nq), np.nan) if record_segments else None
     status, error = Status.OK, ""
     for step in range(steps):
         ctrl[:] = controller.targets(step, data.time)
@@ -107,6 +112,7 @@ def run_trial(snake: SnakeModel, sim: SimConfig, controller: Controller,
         path[step] = com
         if segments is not None:
             segments[step] = data.xpos[bodies]
+            qpos[step] = data.qpos
         mujoco.mj_step2(model, data)
         if substeps > 1:
             mujoco.mj_step(model, data, substeps - 1)
@@ -120,10 +126,11 @@ def run_trial(snake: SnakeModel, sim: SimConfig, controller: Controller,
         path[steps] = com
         if segments is not None:
             segments[steps] = data.xpos[bodies]
+            qpos[steps] = data.qpos
     if status is Status.OK:
         status, error = _check_stability(data, path, sim)
     return TrialOutcome(status=status, com_path=path, sim_seconds=float(data.time), error=error,
-                        segment_paths=segments)
+                        segment_paths=segments, qpos_path=qpos)
 
 
 def _check_stability(data: mujoco.MjData, path: np.ndarray,

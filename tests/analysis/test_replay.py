@@ -1,0 +1,69 @@
+"""``snakebot replay``: real offscreen frames where a backend exists, advice where none does."""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+
+import pytest
+from PIL import Image
+
+from analysis.render import RenderingUnavailable, usable_backend
+from tests.conftest import EXAMPLES
+
+SIDEWINDER = str(EXAMPLES / "sidewinder.xml")
+
+
+def replay(*args: str, env: dict | None = None) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "snakebot", "replay", SIDEWINDER, *args],
+                          capture_output=True, text=True, timeout=300, env=env)
+
+
+@pytest.fixture(scope="module")
+def backend() -> str:
+    try:
+        return usable_backend()
+    except RenderingUnavailable as exc:
+        pytest.skip(str(exc))
+
+
+def test_still_frames_make_a_strip_of_the_right_size(backend, tmp_path):
+    out = tmp_path / "strip.png"
+    proc = replay("--out", str(out), "--frames", "3", "--width", "160", "--height", "120",
+                  "--set", "sim.duration=2.0")
+    assert proc.returncode == 0, proc.stderr
+    with Image.open(out) as image:
+        assert image.size == (3 * 160, 120)
+        pixels = image.convert("L").getextrema()
+        assert pixels[1] - pixels[0] > 30  # a real picture, not a blank frame
+
+
+def test_gif_has_one_frame_per_sampled_step(backend, tmp_path):
+    out = tmp_path / "gait.gif"
+    proc = replay("--out", str(out), "--fps", "5", "--width", "96", "--height", "72",
+                  "--set", "sim.duration=2.0")
+    assert proc.returncode == 0, proc.stderr
+    with Image.open(out) as image:
+        assert image.size == (96, 72) and image.n_frames == 11  # 2 s at 5 fps, both ends
+
+
+def test_bad_output_names_and_files_are_refused(tmp_path):
+    proc = replay("--out", str(tmp_path / "gait.avi"))
+    assert proc.returncode == 2 and ".gif, .mp4 or .png" in proc.stderr
+    bad = tmp_path / "bad.xml"
+    bad.write_text("<genotype/>")
+    proc = subprocess.run([sys.executable, "-m", "snakebot", "replay", str(bad), "--out",
+                           str(tmp_path / "x.gif")], capture_output=True, text=True, timeout=60)
+    assert proc.returncode == 2 and "Traceback" not in proc.stderr
+
+
+def test_without_a_backend_it_says_what_to_install(tmp_path):
+    env = {**os.environ, "MUJOCO_GL": "osmesa", "PYOPENGL_PLATFORM": "osmesa"}
+    proc = replay("--out", str(tmp_path / "s.png"), "--frames", "1", "--width", "32",
+                  "--height", "24", "--set", "sim.duration=0.4", env=env)
+    if proc.returncode == 0:  # OSMesa is installed here: then it must have rendered
+        assert (tmp_path / "s.png").stat().st_size > 0
+    else:
+        assert proc.returncode == 3
+        assert "apt-get install" in proc.stderr and "MUJOCO_GL" in proc.stderr
