@@ -20,8 +20,8 @@ test: $(STAMP)
 	$(BIN)/python -m pytest
 
 bench: $(STAMP)
-	$(BIN)/python bench/bench_evaluate.py
-	$(BIN)/python bench/bench_evolve.py
+	$(BIN)/python -m pip install --quiet 'deap>=1.4'
+	$(BIN)/python bench/run_all.py
 
 lint: $(STAMP)
 	$(BIN)/ruff check .

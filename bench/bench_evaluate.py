@@ -38,24 +38,18 @@ from mujoco import rollout
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
+from bench.genotypes import benchmark_documents  # noqa: E402
 from common.compiler import compile_genotype, control_table  # noqa: E402
-from common.config import GPConfig, SimConfig  # noqa: E402
-from common.genotype import Genotype, parse, serialise  # noqa: E402
-from master.operators import random_tree  # noqa: E402
+from common.config import SimConfig  # noqa: E402
+from common.genotype import parse  # noqa: E402
 from worker.evaluate import evaluate_xml  # noqa: E402
 from worker.model import ModelCache  # noqa: E402
 from worker.trial import control_times  # noqa: E402
 
 
 def genotypes(count: int) -> list[str]:
-    """The benchmark's genotype texts: the sidewinder and ``count - 1`` random programs."""
-    rng = np.random.default_rng(2024)
-    gp = GPConfig()
-    texts = [(ROOT / "examples" / "sidewinder.xml").read_text()]
-    while len(texts) < count:
-        texts.append(serialise(Genotype(random_tree(rng, "horizontal", 6, "grow", gp),
-                                        random_tree(rng, "vertical", 6, "grow", gp))))
-    return texts
+    """The benchmark's genotype texts (see bench/genotypes.py)."""
+    return benchmark_documents(count)
 
 
 def bare_loop(model: mujoco.MjModel, data: mujoco.MjData, table: np.ndarray,
@@ -78,7 +72,7 @@ def _instructions_child(mode: str, index: int, repeats: int) -> None:
     """Run one method ``repeats`` times under valgrind (``none`` = start-up only)."""
     sim, models = SimConfig(), ModelCache()
     snake = models.get(sim)
-    text = genotypes(index + 1)[index]
+    text = genotypes(200)[index]
     table = control_table(compile_genotype(parse(text)), control_times(sim), sim.joints,
                           sim.joint_limit)
     data = mujoco.MjData(snake.model)
@@ -109,25 +103,29 @@ def instruction_counts(genotype_index: int = 8, repeats: int = 3) -> dict[str, i
     return {mode: (counts[mode] - counts["none"]) // repeats for mode in ("bare", "eval")}
 
 
-def main() -> int:
-    """Run the benchmark and print its table."""
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--genotypes", type=int, default=20)
-    parser.add_argument("--rounds", type=int, default=6)
-    parser.add_argument("--instructions", action="store_true",
-                        help="also count instructions per trial with valgrind (about 2 min)")
-    parser.add_argument("--child", nargs=3, help=argparse.SUPPRESS)
-    args = parser.parse_args()
-    if args.child:
-        _instructions_child(args.child[0], int(args.child[1]), int(args.child[2]))
-        return 0
+def measure(count: int = 200, rounds: int = 3) -> dict:
+    """Bare physics, rollout and in-process evaluate on the same genotypes (one core).
+
+    Returns:
+        ``evaluations_per_s`` of each method and ``ratio_evaluate_to_bare``.
+    """
+    pinned = None
     if hasattr(os, "sched_setaffinity"):
-        os.sched_setaffinity(0, {min(os.sched_getaffinity(0))})  # one core: steadier numbers
+        pinned = os.sched_getaffinity(0)
+        os.sched_setaffinity(0, {min(pinned)})  # one core: steadier numbers
+    try:
+        return _measure(count, rounds)
+    finally:
+        if pinned is not None:
+            os.sched_setaffinity(0, pinned)
+
+
+def _measure(count: int, rounds: int) -> dict:
 
     sim = SimConfig()
     models = ModelCache()
     snake = models.get(sim)
-    texts = genotypes(args.genotypes)
+    texts = genotypes(count)
     times = control_times(sim)
     tables = [control_table(compile_genotype(parse(t)), times, sim.joints, sim.joint_limit)
               for t in texts]
@@ -148,7 +146,7 @@ def main() -> int:
     for i in range(2):  # warm-up
         for name in names:
             methods[name](i)
-    for round_index in range(args.rounds):
+    for round_index in range(rounds):
         spent = dict.fromkeys(names, 0.0)
         # Interleave per genotype, rotating the order, and count CPU time of this process:
         # slow drifts and time spent descheduled on a shared machine cancel out.
@@ -160,26 +158,44 @@ def main() -> int:
                 spent[name] += time.process_time() - started
         for name in names:
             seconds[name].append(spent[name])
-        print(f"round {round_index + 1}/{args.rounds}: "
+        print(f"round {round_index + 1}/{rounds}: "
               + ", ".join(f"{k} {v[-1]:.2f}s" for k, v in seconds.items()), file=sys.stderr)
 
     # Best round of each method: the least disturbed by the rest of a shared machine.
     rates = {k: n / min(v) for k, v in seconds.items()}
     bare = max(rates["mj_step loop"], rates["mujoco.rollout"])
-    ratio = rates["evaluate (in process)"] / bare
+    return {"genotypes": n, "rounds": rounds, "steps_per_trial": steps_per_trial,
+            "evaluations_per_s": rates,
+            "physics_steps_per_s": {k: v * steps_per_trial for k, v in rates.items()},
+            "ratio_evaluate_to_bare": rates["evaluate (in process)"] / bare,
+            "mujoco": mujoco.__version__}
+
+
+def main() -> int:
+    """Run the benchmark and print its table."""
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--genotypes", type=int, default=200)
+    parser.add_argument("--rounds", type=int, default=3)
+    parser.add_argument("--instructions", action="store_true",
+                        help="also count instructions per trial with valgrind (about 2 min)")
+    parser.add_argument("--child", nargs=3, help=argparse.SUPPRESS)
+    args = parser.parse_args()
+    if args.child:
+        _instructions_child(args.child[0], int(args.child[1]), int(args.child[2]))
+        return 0
+    report = measure(args.genotypes, args.rounds)
+    rates, n = report["evaluations_per_s"], report["genotypes"]
     print(f"\nSnakebot evaluate benchmark: {n} genotypes x {args.rounds} rounds, "
-          f"{sim.duration:g} s trials, {steps_per_trial} physics steps each "
-          f"(MuJoCo {mujoco.__version__}, {platform.processor() or platform.machine()})\n")
+          f"{report['steps_per_trial']} physics steps per trial (MuJoCo {mujoco.__version__}, "
+          f"{platform.processor() or platform.machine()})\n")
     print(f"| {'method':24} | {'physics steps/s':>15} | {'evaluations/s':>13} |")
     print(f"|{'-' * 26}|{'-' * 17}|{'-' * 15}|")
     for name, rate in rates.items():
-        print(f"| {name:24} | {rate * steps_per_trial:15,.0f} | {rate:13.2f} |")
-    print(f"\nevaluate / bare physics (best of loop and rollout): {ratio:.3f}  (target >= 0.95)")
+        print(f"| {name:24} | {rate * report['steps_per_trial']:15,.0f} | {rate:13.2f} |")
+    print(f"\nevaluate / bare physics (best of loop and rollout): "
+          f"{report['ratio_evaluate_to_bare']:.3f}  (target >= 0.95)")
     out = ROOT / "bench" / "out"
     out.mkdir(parents=True, exist_ok=True)
-    report = {"genotypes": n, "rounds": args.rounds, "steps_per_trial": steps_per_trial,
-              "evaluations_per_s": rates, "ratio_evaluate_to_bare": ratio,
-              "mujoco": mujoco.__version__}
     if args.instructions:
         if shutil.which("valgrind") is None:
             print("--instructions needs valgrind (apt-get install valgrind)", file=sys.stderr)

@@ -31,6 +31,7 @@ import numpy as np
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
+from bench.genotypes import benchmark_documents  # noqa: E402
 from common.config import GPConfig, SimConfig, TransportConfig  # noqa: E402
 from common.genotype import parse, serialise  # noqa: E402
 from common.transport import client_config, open_session  # noqa: E402
@@ -50,6 +51,7 @@ def zenoh_evaluator(stack: contextlib.ExitStack, sim: SimConfig, workers: int):
                                                    notify=lambda line: None))
     if not evaluator.wait_for_workers(workers, 120.0):
         raise RuntimeError("the benchmark's workers did not start")
+    evaluator.cluster = cluster  # for the benchmark's memory readings
     return evaluator
 
 
@@ -66,17 +68,17 @@ def master_cpu_per_generation(gp: GPConfig, population: list, repeats: int = 5) 
     return (time.process_time() - started) / repeats
 
 
-def main() -> int:
-    """Run the benchmark and print its table."""
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--population", type=int, default=200)
-    parser.add_argument("--rounds", type=int, default=3)
-    args = parser.parse_args()
+def measure(count: int = 200, rounds: int = 3) -> dict:
+    """Evaluators on one generation of the benchmark genotypes, and the master's costs.
+
+    Returns:
+        ``evaluations_per_s`` per evaluator, ``ratios``, the master's CPU seconds per
+        generation for the GP and for dispatch, and the Zenoh workers' peak RSS in MB.
+    """
     sim = SimConfig()
-    gp = GPConfig(population=args.population)
-    population = engine.ask(engine.init(gp), gp, np.random.default_rng(2024))
-    population[-1] = parse((ROOT / "examples" / "sidewinder.xml").read_text())
-    documents = [serialise(g) for g in population]
+    gp = GPConfig(population=count)
+    documents = benchmark_documents(count)
+    population = [parse(d) for d in documents]
 
     n = len(documents)
     best: dict[str, tuple[float, float]] = {}
@@ -90,7 +92,7 @@ def main() -> int:
         for evaluator in evaluators.values():
             evaluator.evaluate(documents[:4])  # warm-up: models compiled, workers seen
         names = list(evaluators)
-        for round_index in range(args.rounds):
+        for round_index in range(rounds):
             # Every evaluator once per round, the order rotating: drift cancels out.
             shift = round_index % len(names)
             for name in names[shift:] + names[:shift]:
@@ -98,20 +100,14 @@ def main() -> int:
                 evaluators[name].evaluate(documents)
                 measured = (time.perf_counter() - started, time.process_time() - cpu_started)
                 best[name] = min(best.get(name, (float("inf"), 0.0)), measured)
-            print(f"  round {round_index + 1}/{args.rounds} done", file=sys.stderr)
+            print(f"  round {round_index + 1}/{rounds} done", file=sys.stderr)
+        worker_rss = {name: peak_rss_mb(pid) for name, pid in zenoh_worker_pids(evaluators)}
     order = ["in process", "local pool, 1 worker", "zenoh, 1 worker", "local pool, 2 workers",
              "zenoh, 2 workers"]
     rates = {name: n / best[name][0] for name in order}
     master_cpu = {name: best[name][1] for name in order}
     cpu = master_cpu_per_generation(gp, population)
     generation_s = n / rates["zenoh, 2 workers"]
-
-    print(f"\nOne generation of {len(documents)} genotypes, 16 s trials, "
-          f"{os.cpu_count()} cores\n")
-    print(f"| {'evaluator':24} | {'evaluations/s':>13} |")
-    print(f"|{'-' * 26}|{'-' * 15}|")
-    for name, rate in rates.items():
-        print(f"| {name:24} | {rate:13.2f} |")
     ratios = {
         "zenoh 2 workers / 1 worker (target >= 1.85)":
             rates["zenoh, 2 workers"] / rates["zenoh, 1 worker"],
@@ -120,20 +116,53 @@ def main() -> int:
         "pool 2 workers / 1 worker": rates["local pool, 2 workers"] / rates["local pool, 1 worker"],
         "pool 1 worker / in process": rates["local pool, 1 worker"] / rates["in process"],
     }
+    return {"population": n, "evaluations_per_s": rates, "ratios": ratios,
+            "master_cpu_s_per_generation_gp": cpu,
+            "master_cpu_s_per_generation_dispatch": master_cpu["zenoh, 2 workers"],
+            "generation_s_2_zenoh_workers": generation_s, "worker_peak_rss_mb": worker_rss}
+
+
+def zenoh_worker_pids(evaluators: dict) -> list[tuple[str, int]]:
+    """``(worker id, pid)`` of the benchmark's Zenoh worker processes."""
+    pids = []
+    for name, evaluator in evaluators.items():
+        cluster = getattr(evaluator, "cluster", None)
+        if cluster is not None:
+            pids += [(f"{name} / {wid}", p.pid) for wid, p in cluster.workers.items()]
+    return pids
+
+
+def peak_rss_mb(pid: int) -> float:
+    """Peak resident memory (VmHWM) of a live process, in MB."""
+    for line in Path(f"/proc/{pid}/status").read_text().splitlines():
+        if line.startswith("VmHWM:"):
+            return int(line.split()[1]) / 1024
+    return float("nan")
+
+
+def main() -> int:
+    """Run the benchmark and print its table."""
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--population", type=int, default=200)
+    parser.add_argument("--rounds", type=int, default=3)
+    args = parser.parse_args()
+    report = measure(args.population, args.rounds)
+    print(f"\nOne generation of {report['population']} genotypes, 16 s trials, "
+          f"{os.cpu_count()} cores\n")
+    print(f"| {'evaluator':24} | {'evaluations/s':>13} |")
+    print(f"|{'-' * 26}|{'-' * 15}|")
+    for name, rate in report["evaluations_per_s"].items():
+        print(f"| {name:24} | {rate:13.2f} |")
     print()
-    for name, value in ratios.items():
+    for name, value in report["ratios"].items():
         print(f"{name}: {value:.3f}")
-    print(f"master CPU per generation, GP (ask + serialise + tell): {cpu * 1000:.1f} ms = "
-          f"{100 * cpu / generation_s:.2f}% of a generation on 2 Zenoh workers")
-    print(f"master CPU per generation, Zenoh dispatch with 2 workers: "
-          f"{master_cpu['zenoh, 2 workers'] * 1000:.1f} ms = "
-          f"{100 * master_cpu['zenoh, 2 workers'] / generation_s:.2f}%")
+    print(f"master CPU per generation: GP {report['master_cpu_s_per_generation_gp'] * 1000:.1f}"
+          f" ms, Zenoh dispatch {report['master_cpu_s_per_generation_dispatch'] * 1000:.1f} ms"
+          f" (generation {report['generation_s_2_zenoh_workers']:.1f} s on 2 workers)")
+    print(f"worker peak RSS (MB): {report['worker_peak_rss_mb']}")
     out = ROOT / "bench" / "out"
     out.mkdir(parents=True, exist_ok=True)
-    (out / "evolve.json").write_text(json.dumps({
-        "population": n, "evaluations_per_s": rates, "ratios": ratios,
-        "master_cpu_s_per_generation_gp": cpu,
-        "master_cpu_s_per_generation_dispatch": master_cpu}, indent=2))
+    (out / "evolve.json").write_text(json.dumps(report, indent=2))
     return 0
 
 

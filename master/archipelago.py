@@ -2,8 +2,9 @@
 
 Each island is a separate ``snakebot master --island NAME --run RUN`` process sharing the
 embedded router and workers; the islands find each other through liveliness and migrate
-over pub/sub. Island ``island-i`` gets seed ``run.seed + i - 1`` unless its
-``[island.island-i.run]`` table says otherwise. A Ctrl-C reaches every master, which
+over pub/sub. Island ``island-i`` gets seed ``1000 x run.seed + i`` unless its
+``[island.island-i.run]`` table says otherwise, so that the islands of runs with different
+seeds never share a seed. A Ctrl-C reaches every master, which
 finishes its generation; the workers and the router are stopped after the masters.
 """
 
@@ -27,12 +28,12 @@ def island_names(count: int) -> list[str]:
 
 
 def with_island_seeds(config: Config, names: list[str]) -> Config:
-    """The config with a distinct seed per island, where none is set."""
+    """The config with a distinct seed per island (1000 x run.seed + i), where none is set."""
     island: dict[str, dict[str, dict[str, Any]]] = {
         n: {s: dict(v) for s, v in config.island.get(n, {}).items()} for n in names}
-    for offset, name in enumerate(names):
+    for index, name in enumerate(names, start=1):
         run = island[name].setdefault("run", {})
-        run.setdefault("seed", config.run.seed + offset)
+        run.setdefault("seed", 1000 * config.run.seed + index)
     return dataclasses.replace(config, island={**config.island, **island})
 
 
