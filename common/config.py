@@ -17,6 +17,8 @@ from collections.abc import Iterable, Mapping
 from pathlib import Path
 from typing import Any, TypeVar
 
+from common.damage import DamageError, parse_damage
+
 T = TypeVar("T")
 
 
@@ -70,7 +72,11 @@ class SimConfig:
         integrator: MuJoCo integrator name.
         solver: MuJoCo constraint solver name.
         forward_only: Fitness counts displacement along the head direction only.
-        env: Name of the environment (``flat``; more in later versions).
+        env: The world (see docs/environments.md): ``flat``, ``tunnel``, ``terrain``,
+            ``obstacles``, ``pen``, ``corridor``, ``pile``, ``burial`` or ``high-pen``.
+        env_seed: Seed of the environment's layout (the same seed, the same world).
+        pen_height_quarters: Height of the ``pen`` walls in quarter segment diameters.
+        damage: Damage of this trial (see common/damage.py), "" = intact.
         max_com_speed: Centre-of-mass speed in m/s above which the state counts as diverged.
         max_com_height: Centre-of-mass height in metres above which it counts as diverged.
     """
@@ -91,6 +97,9 @@ class SimConfig:
     solver: str = "Newton"
     forward_only: bool = False
     env: str = "flat"
+    env_seed: int = 0
+    pen_height_quarters: int = 1
+    damage: str = ""
     max_com_speed: float = 10.0
     max_com_height: float = 1.0
 
@@ -113,7 +122,13 @@ class SimConfig:
         _require(self.integrator in ("Euler", "implicit", "implicitfast", "RK4"),
                  "sim.integrator must be one of Euler, implicit, implicitfast, RK4")
         _require(self.solver in ("Newton", "CG", "PGS"), "sim.solver must be Newton, CG or PGS")
-        _require(self.env == "flat", f"sim.env {self.env!r} is unknown (known: flat)")
+        _require(self.env in ENVIRONMENTS,
+                 f"sim.env {self.env!r} is unknown (known: {', '.join(ENVIRONMENTS)})")
+        _require(self.pen_height_quarters >= 0, "sim.pen_height_quarters must be >= 0")
+        try:
+            parse_damage(self.damage, self.segments)
+        except DamageError as exc:
+            raise ConfigError(f"sim.damage: {exc}") from None
 
     @property
     def joints(self) -> int:
@@ -142,6 +157,8 @@ class SimConfig:
 
 
 BLOAT_CONTROLS = ("none", "parsimony")
+ENVIRONMENTS = ("flat", "tunnel", "terrain", "obstacles", "pen", "corridor", "pile", "burial",
+                "high-pen")
 
 
 @dataclasses.dataclass(frozen=True)
@@ -171,6 +188,8 @@ class GPConfig:
         mutation_max_depth: Deepest subtree that mutation grows.
         max_depth: Deepest tree a child may have; a larger child is replaced by its parent.
         max_nodes: Most nodes (both branches) a child may have.
+        sensing: Breed sensing robots: programs may read ``lrf`` and carry a range-finder
+            chromosome, which crossover and mutation also work on.
         duplicate_retries: A non-elite child equal to one already in the next population is
             mutated up to this many times until it is new (0 = keep duplicates, the papers'
             plain scheme); this keeps small populations from collapsing onto one program.
@@ -195,6 +214,7 @@ class GPConfig:
     max_depth: int = 17
     max_nodes: int = 1000
     duplicate_retries: int = 3
+    sensing: bool = False
     bloat_control: str = "none"
     parsimony_coefficient: float = 0.1
 

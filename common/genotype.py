@@ -29,6 +29,12 @@ FUNCTIONS = BINARY + UNARY
 ARITY: Mapping[str, int] = {**{t: 2 for t in BINARY}, **{t: 1 for t in UNARY},
                             **{t: 0 for t in TERMINALS}}
 BRANCHES = ("horizontal", "vertical")
+# Bounds of the range-finder chromosome's alleles, which the GP draws and mutates within.
+SENSOR_BOUNDS: Mapping[str, tuple[float, float]] = {
+    "orientation": (-math.pi / 2, math.pi / 2),  # radians from the segment's left axis
+    "range": (0.1, 2.0),                         # metres
+    "threshold": (0.0, math.pi / 4),             # radians of horizontal joint angle
+}
 METADATA = ("fitness", "generation", "origin")
 
 

@@ -14,7 +14,17 @@ import dataclasses
 import numpy as np
 
 from common.config import GPConfig
-from common.genotype import ARITY, BRANCHES, FUNCTIONS, Genotype, Node, depth, size
+from common.genotype import (
+    ARITY,
+    BRANCHES,
+    FUNCTIONS,
+    SENSOR_BOUNDS,
+    Genotype,
+    Node,
+    Sensor,
+    depth,
+    size,
+)
 from master.trees import Path, positions, replace_at
 
 _LEAVES = ("time", "segment", "pi", "const")
@@ -60,6 +70,12 @@ def random_tree(rng: np.random.Generator, branch: str, max_depth: int, method: s
                            for _ in range(ARITY[tag])))
 
 
+def random_sensor(rng: np.random.Generator) -> Sensor:
+    """A range-finder chromosome with every allele uniform within its bounds."""
+    return Sensor(**{name: float(rng.uniform(*SENSOR_BOUNDS[name]))
+                     for name in ("orientation", "range", "threshold")})
+
+
 def ramped_half_and_half(rng: np.random.Generator, gp: GPConfig, count: int,
                          max_attempts: int = 20) -> list[Genotype]:
     """The initial population: depths ramped over the configured range, half full, half grow.
@@ -78,7 +94,9 @@ def ramped_half_and_half(rng: np.random.Generator, gp: GPConfig, count: int,
         for attempt in range(max_attempts):
             if attempt == max_attempts - 1 and not fits(genotype, gp):
                 tree_depth, method = gp.init_min_depth, "grow"  # last try: small and sure
-            genotype = Genotype(*(random_tree(rng, b, tree_depth, method, gp) for b in BRANCHES))
+            genotype = Genotype(*(random_tree(rng, b, tree_depth, method, gp, gp.sensing)
+                                  for b in BRANCHES),
+                                sensor=random_sensor(rng) if gp.sensing else None)
             if genotype not in seen and fits(genotype, gp):
                 break
         seen.add(genotype)
@@ -110,7 +128,9 @@ def crossover(rng: np.random.Generator, mother: Genotype, father: Genotype,
 
     A branch is chosen at random; a point is chosen in the mother's branch, and a point with
     the same root tag in the father's same branch; the two subtrees are swapped. A child
-    over the size limits is replaced by its parent.
+    over the size limits is replaced by its parent. When both parents carry a range-finder
+    chromosome, the crossover point is chosen among the three components (chromosome,
+    horizontal, vertical); in the chromosome it is a one-point crossover of the alleles.
 
     Args:
         rng: The run's generator.
@@ -122,6 +142,8 @@ def crossover(rng: np.random.Generator, mother: Genotype, father: Genotype,
     Returns:
         Two children (copies of the parents when no swap was possible).
     """
+    if mother.sensor is not None and father.sensor is not None and rng.integers(3) == 0:
+        return _sensor_crossover(rng, mother, father)
     for _ in range(max_attempts):
         branch = BRANCHES[rng.integers(len(BRANCHES))]
         path_m, node_m = _pick_position(rng, positions(mother.branch(branch)), gp)
@@ -136,6 +158,18 @@ def crossover(rng: np.random.Generator, mother: Genotype, father: Genotype,
     return mother, father
 
 
+_ALLELES = ("orientation", "range", "threshold")
+
+
+def _sensor_crossover(rng: np.random.Generator, mother: Genotype,
+                      father: Genotype) -> tuple[Genotype, Genotype]:
+    cut = int(rng.integers(1, len(_ALLELES)))
+    m = [getattr(mother.sensor, a) for a in _ALLELES]
+    f = [getattr(father.sensor, a) for a in _ALLELES]
+    return (dataclasses.replace(mother, sensor=Sensor(*(m[:cut] + f[cut:]))),
+            dataclasses.replace(father, sensor=Sensor(*(f[:cut] + m[cut:]))))
+
+
 def mutate(rng: np.random.Generator, genotype: Genotype, gp: GPConfig,
            max_attempts: int = 10) -> Genotype:
     """Subtree mutation: a random node replaced by a random subtree grown from the grammar.
@@ -148,7 +182,15 @@ def mutate(rng: np.random.Generator, genotype: Genotype, gp: GPConfig,
 
     Returns:
         The mutant (or the parent when every try exceeded the limits).
+
+    With a range-finder chromosome, one time in three it is one allele that changes instead
+    (drawn anew within its bounds, ``common.genotype.SENSOR_BOUNDS``).
     """
+    if genotype.sensor is not None and rng.integers(3) == 0:
+        allele = _ALLELES[rng.integers(len(_ALLELES))]
+        value = float(rng.uniform(*SENSOR_BOUNDS[allele]))
+        return dataclasses.replace(genotype, sensor=dataclasses.replace(genotype.sensor,
+                                                                        **{allele: value}))
     for _ in range(max_attempts):
         branch = BRANCHES[rng.integers(len(BRANCHES))]
         tree = genotype.branch(branch)

@@ -33,6 +33,12 @@ def add_parser(commands: argparse._SubParsersAction) -> None:
                         help="count only displacement along the head direction")
     parser.add_argument("--trajectory", type=Path, metavar="OUT.csv",
                         help="write the centre-of-mass path (one row per control step)")
+    parser.add_argument("--env", metavar="NAME",
+                        help="environment: flat, tunnel, terrain, obstacles, pen, corridor, "
+                             "pile, burial, high-pen (sim.env)")
+    parser.add_argument("--damage", metavar="SPEC",
+                        help="damage, e.g. spread:4, dead:3+7, frozen:5, tail-frozen:6 "
+                             "(sim.damage)")
     add_config_options(parser)
     parser.set_defaults(run=run)
 
@@ -67,8 +73,13 @@ def _print_human(result: EvalResult, name: str) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Evaluate the file named on the command line."""
+    extra = ["sim.forward_only=true"] if args.forward else []
+    if args.env is not None:
+        extra.append(f"sim.env={args.env!r}")
+    if args.damage is not None:
+        extra.append(f"sim.damage={args.damage!r}")
     try:
-        config = config_from_args(args, ["sim.forward_only=true"] if args.forward else [])
+        config = config_from_args(args, extra)
     except ConfigError as exc:
         print(f"snakebot evaluate: {exc}", file=sys.stderr)
         return EXIT_BAD_INPUT

@@ -14,6 +14,7 @@ from common.genotype import Genotype, GenotypeError, parse
 from common.result import EvalResult, Status
 from worker.fitness import measure
 from worker.model import ModelCache
+from worker.sensing import RangeFinders, SensingController
 from worker.trial import TableController, control_times, run_trial
 
 
@@ -21,7 +22,8 @@ def evaluate_genotype(genotype: Genotype, sim: SimConfig, models: ModelCache,
                       wall_limit_s: float | None = None) -> EvalResult:
     """Simulate a validated genotype and score it.
 
-    Until sensing robots exist in the simulator, ``<lrf/>`` reads 0.
+    A sensorless genotype runs open loop from its precomputed control table; one that reads
+    its range finders (``<lrf/>`` with a ``<sensor>`` chromosome) runs closed loop.
 
     Args:
         genotype: A validated program.
@@ -36,9 +38,14 @@ def evaluate_genotype(genotype: Genotype, sim: SimConfig, models: ModelCache,
     deadline = None if wall_limit_s is None else started + wall_limit_s
     try:
         snake = models.get(sim)
-        table = control_table(compile_genotype(genotype), control_times(sim), sim.joints,
-                              sim.joint_limit)
-        outcome = run_trial(snake, sim, TableController(table), deadline=deadline)
+        compiled = compile_genotype(genotype)
+        if genotype.uses_sensor:
+            finders = RangeFinders(snake, genotype.sensor, sim.joints)
+            controller = SensingController(compiled, finders, snake.workspace, sim)
+        else:
+            controller = TableController(control_table(compiled, control_times(sim),
+                                                       sim.joints, sim.joint_limit))
+        outcome = run_trial(snake, sim, controller, deadline=deadline)
     except (ValueError, RuntimeError, FloatingPointError, MemoryError, RecursionError) as exc:
         return EvalResult.failure(Status.ERROR, f"{type(exc).__name__}: {exc}",
                                   wall_seconds=time.monotonic() - started)

@@ -20,6 +20,8 @@ import mujoco
 from lxml import etree
 
 from common.config import SimConfig
+from common.damage import parse_damage
+from worker.environments import add_environment
 
 ROBOT_CONTYPE = 1  # robot geoms collide with the world, never with each other
 WORLD_CONAFFINITY = 1
@@ -68,7 +70,7 @@ def _segment(parent: etree._Element, index: int, x: float) -> etree._Element:
 
 
 def mjcf_text(sim: SimConfig) -> str:
-    """The MJCF document of the robot on flat ground.
+    """The MJCF document of the robot in its environment, with its damage.
 
     Args:
         sim: Model and trial parameters.
@@ -103,6 +105,7 @@ def mjcf_text(sim: SimConfig) -> str:
     etree.SubElement(world, "geom", name="floor", type="plane", size="0 0 0.05",
                      material="ground", contype="0", conaffinity=str(WORLD_CONAFFINITY),
                      friction=_fmt(sim.friction, 0.005, 0.0001))
+    add_environment(world, sim)
 
     n = sim.segments
     middle = n // 2
@@ -127,11 +130,21 @@ def mjcf_text(sim: SimConfig) -> str:
         etree.SubElement(body, "geom", name=f"geom{index}")
         parent = body
 
+    damage = parse_damage(sim.damage, sim.segments)
+    dead = {"yaw": damage.dead_yaw | damage.frozen, "pitch": damage.dead_pitch | damage.frozen}
     actuators = etree.SubElement(root, "actuator")
     for joint in range(sim.joints):
         for axis_name in ("yaw", "pitch"):
-            etree.SubElement(actuators, "position", name=f"{axis_name}{joint}_servo",
-                             joint=f"{axis_name}{joint}")
+            servo = etree.SubElement(actuators, "position", name=f"{axis_name}{joint}_servo",
+                                     joint=f"{axis_name}{joint}")
+            if joint in dead[axis_name]:
+                servo.set("kp", "0")  # a dead actuator: no torque, the hinge swings free
+    if damage.frozen:
+        equality = etree.SubElement(root, "equality")
+        for joint in sorted(damage.frozen):
+            for axis_name in ("yaw", "pitch"):  # locked straight
+                etree.SubElement(equality, "joint", joint1=f"{axis_name}{joint}",
+                                 polycoef="0 0 0 0 0")
     etree.indent(root, space="  ")
     return etree.tostring(root, encoding="unicode")
 

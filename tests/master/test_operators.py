@@ -129,3 +129,26 @@ def test_replace_at_rebuilds_only_the_path(population):
     for path, node in positions(tree):
         assert subtree_at(tree, path) == node
         assert replace_at(tree, path, node) == tree
+
+
+def test_sensing_programs_carry_a_chromosome_that_crossover_and_mutation_work_on(rng):
+    from common.genotype import SENSOR_BOUNDS
+
+    sensing = dataclasses.replace(GP, sensing=True)
+    population = ramped_half_and_half(rng, sensing, 40)
+    assert all(g.sensor is not None for g in population)
+    assert any(n.tag == "lrf" for g in population for n in iter_nodes(g.horizontal))
+    swapped_alleles = mutated_alleles = 0
+    for _ in range(300):
+        a, b = (population[i] for i in rng.integers(len(population), size=2))
+        for child in crossover(rng, a, b, sensing) + (mutate(rng, a, sensing),):
+            assert_schema_valid(child)
+            for name, (low, high) in SENSOR_BOUNDS.items():
+                assert low <= getattr(child.sensor, name) <= high
+        child_a, _ = crossover(rng, a, b, sensing)
+        if child_a.sensor not in (a.sensor, b.sensor) and child_a.horizontal == a.horizontal:
+            swapped_alleles += 1
+        mutant = mutate(rng, a, sensing)
+        if mutant.sensor != a.sensor and mutant.horizontal == a.horizontal:
+            mutated_alleles += 1
+    assert swapped_alleles > 10 and mutated_alleles > 10

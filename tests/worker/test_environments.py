@@ -1,0 +1,155 @@
+"""The papers' worlds, damage and range finders, on the real simulator."""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import subprocess
+
+import mujoco
+import numpy as np
+import pytest
+
+from common.config import ENVIRONMENTS, ConfigError, SimConfig
+from common.damage import DamageError, parse_damage, spread
+from common.genotype import Genotype, Sensor, call, const, parse, serialise, terminal
+from common.result import Status
+from master.cluster import snakebot_command
+from tests.conftest import example
+from worker.evaluate import evaluate_xml
+from worker.model import ModelCache, build_model
+from worker.sensing import RangeFinders
+from worker.trial import TableController, control_times, run_trial
+
+
+@pytest.mark.parametrize("env", ENVIRONMENTS)
+def test_every_environment_builds_and_runs_a_short_trial(env, models):
+    result = evaluate_xml(example("sidewinder"), SimConfig(env=env, duration=1.0), models)
+    assert result.status is Status.OK, result.error
+    assert np.isfinite(result.fitness)
+
+
+def test_the_same_seed_gives_the_same_layout_in_two_processes():
+    def model_text(seed: int) -> str:
+        return subprocess.run(snakebot_command("model", "--set", "sim.env='terrain'", "--set",
+                                               f"sim.env_seed={seed}"),
+                              capture_output=True, text=True, check=True).stdout
+    assert model_text(5) == model_text(5)
+    assert model_text(5) != model_text(6)
+    assert model_text(5).count('name="rock') == 40
+
+
+def test_sidewinder_is_slower_on_terrain_than_on_flat_ground(sim, models):
+    flat = evaluate_xml(example("sidewinder"), sim, models)
+    terrain = evaluate_xml(example("sidewinder"), dataclasses.replace(sim, env="terrain"),
+                           models)
+    assert terrain.fitness < 0.95 * flat.fitness
+
+
+def test_damaging_eight_segments_slows_it_and_one_slows_it_less(sim, models):
+    intact = evaluate_xml(example("sidewinder"), sim, models).fitness
+    one = evaluate_xml(example("sidewinder"), dataclasses.replace(sim, damage="spread:1"),
+                       models).fitness
+    eight = evaluate_xml(example("sidewinder"), dataclasses.replace(sim, damage="spread:8"),
+                         models).fitness
+    assert eight < one < intact and eight < 0.5 * intact
+
+
+def test_a_frozen_joint_does_not_move_while_the_others_do():
+    sim = SimConfig(duration=4.0, damage="frozen:5")
+    snake = build_model(sim)
+    table = np.full((sim.control_steps, 2 * sim.joints), 0.4)
+    table[:, 0::2] *= np.sin(np.arange(sim.control_steps) * 0.3)[:, None]
+    outcome = run_trial(snake, sim, TableController(table), record_segments=True)
+    def angle(name: str) -> np.ndarray:
+        joint = mujoco.mj_name2id(snake.model, mujoco.mjtObj.mjOBJ_JOINT, name)
+        return outcome.qpos_path[:, snake.model.jnt_qposadr[joint]]
+    assert np.abs(angle("yaw5")).max() < 0.01 and np.abs(angle("pitch5")).max() < 0.01
+    assert np.abs(angle("yaw4")).max() > 0.3
+
+
+def test_damage_specs_and_their_shorthands():
+    assert spread(1, 15) == [7] and len(spread(8, 15)) == 8 and spread(2, 15) == [0, 13]
+    damage = parse_damage("dead:3+7, dead-yaw:1, frozen:9")
+    assert damage.dead_yaw == {1, 3, 7} and damage.dead_pitch == {3, 7}
+    assert damage.frozen == {9}
+    assert parse_damage("tail-frozen:6").frozen == frozenset(spread(6, 15))
+    assert parse_damage("").intact
+    for bad in ("dead:14", "dead:x", "melted:2", "spread:0", "dead"):
+        with pytest.raises(DamageError):
+            parse_damage(bad)
+    with pytest.raises(ConfigError, match="sim.damage"):
+        SimConfig(damage="dead:99")
+
+
+def test_range_finder_reads_higher_as_the_wall_gets_closer_and_zero_on_open_ground():
+    models = ModelCache()
+    for env, expect_hit in (("high-pen", True), ("flat", False)):
+        sim = SimConfig(env=env)
+        snake = models.get(sim)
+        data = snake.workspace
+        mujoco.mj_resetData(snake.model, data)
+        finders = RangeFinders(snake, Sensor(orientation=0.0, range=2.0, threshold=-1.0),
+                               sim.joints)
+        readings = []
+        for y in (0.0, 0.5, 1.0):  # the robot moved towards the north wall (y = 1.2)
+            data.qpos[1] = y
+            mujoco.mj_forward(snake.model, data)
+            readings.append(finders.readings(data))
+        if expect_hit:
+            assert np.all(readings[0] > 0) and np.all(np.diff([r[0] for r in readings]) > 0)
+        else:
+            assert all(np.all(r == 0) for r in readings)
+        silent = RangeFinders(snake, Sensor(0.0, 2.0, threshold=0.5), sim.joints)
+        assert np.all(silent.readings(data) == 0)  # not firing: the joint is straight
+
+
+def test_sensing_genotype_runs_closed_loop_and_reacts_to_what_it_sees(models):
+    program = call("sin", call("add", call("mul", terminal("time"), const(6.0)),
+                               call("mul", terminal("lrf"), const(3.0))))
+    sensing = Genotype(program, call("mul", terminal("adf"), const(0.5)),
+                       Sensor(orientation=0.0, range=2.0, threshold=-1.0))
+    blind = Genotype(call("sin", call("mul", terminal("time"), const(6.0))),
+                     call("mul", terminal("adf"), const(0.5)))
+    for env, same in (("flat", True), ("high-pen", False)):
+        sim = SimConfig(env=env, duration=4.0)
+        a = evaluate_xml(serialise(sensing), sim, models)
+        b = evaluate_xml(serialise(blind), sim, models)
+        assert a.status is b.status is Status.OK
+        # No obstacle: lrf reads 0 all along, and the closed loop drives the robot as the
+        # precomputed table does (to the last bits of numpy's vectorised sin).
+        close = abs(a.fitness - b.fitness) <= 1e-6 * max(1.0, b.fitness)
+        assert close is same
+
+
+def test_evaluate_command_takes_env_and_damage():
+    proc = subprocess.run(snakebot_command("evaluate", str(_example_path()), "--json", "--env",
+                                           "tunnel", "--damage", "spread:2", "--set",
+                                           "sim.duration=1.0"),
+                          capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 0 and json.loads(proc.stdout)["status"] == "ok"
+    proc = subprocess.run(snakebot_command("evaluate", str(_example_path()), "--env", "moon"),
+                          capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 2 and "moon" in proc.stderr
+
+
+@pytest.mark.parametrize("env", ENVIRONMENTS)
+def test_evolve_works_in_every_environment(env, tmp_path):
+    proc = subprocess.run(snakebot_command(
+        "evolve", "--workers", "0", "--population", "6", "--generations", "1", "--set",
+        f"sim.env={env!r}", "--set", "sim.duration=0.4", "--out", str(tmp_path / env)),
+        capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, proc.stderr
+    assert json.loads((tmp_path / env / "summary.json").read_text())["generations"] == 1
+
+
+def _example_path():
+    from tests.conftest import EXAMPLES
+    return EXAMPLES / "sidewinder.xml"
+
+
+def test_control_table_path_is_unchanged_for_sensorless_genotypes(models):
+    sim = SimConfig(duration=1.0)
+    genotype = parse(example("sidewinder"))
+    assert not genotype.uses_sensor
+    assert control_times(sim).shape == (sim.control_steps,)

@@ -1,0 +1,98 @@
+"""Range finders and the closed-loop controller of sensing genotypes.
+
+Every joint-bearing segment ``i`` (0..13) carries one laser range finder, fixed to it and
+oriented by the genotype's shared chromosome:
+
+- the ray lies in the segment's horizontal plane, ``orientation`` radians from the
+  segment's left axis (+y in its own frame) towards its forward axis (+x, the head);
+- it fires only while joint ``i``'s horizontal (yaw) angle exceeds ``threshold``;
+- it sees only obstacles (geom group 2): the ground and the robot itself never count;
+- the reading is ``(range - distance) / range`` for a hit within ``range`` metres (1 at
+  contact, falling to 0 at the range), and 0 for no hit, out of range, or not firing.
+
+Rays are cast with ``mujoco.mj_ray`` each control step. :class:`SensingController`
+implements the trial's ``Controller`` interface: it reads the finders and evaluates the
+compiled program on that step's readings, vectorised over the joints.
+"""
+
+from __future__ import annotations
+
+import math
+
+import mujoco
+import numpy as np
+
+from common.compiler import CompiledGenotype
+from common.config import SimConfig
+from common.genotype import Sensor
+from worker.environments import OBSTACLE_GROUP
+from worker.model import SnakeModel
+
+
+class RangeFinders:
+    """The robot's range finders under one chromosome.
+
+    Args:
+        snake: The compiled model.
+        sensor: The chromosome (orientation, range, threshold).
+        joints: Number of joints (one finder per joint-bearing segment).
+    """
+
+    def __init__(self, snake: SnakeModel, sensor: Sensor, joints: int) -> None:
+        model = snake.model
+        self._model = model
+        self._bodies = list(snake.segment_bodies[:joints])
+        self._yaw_qpos = np.array([
+            model.jnt_qposadr[mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, f"yaw{j}")]
+            for j in range(joints)])
+        self._local = np.array([math.sin(sensor.orientation), math.cos(sensor.orientation), 0.0])
+        self._range = sensor.range
+        self._threshold = sensor.threshold
+        self._groups = np.zeros(6, dtype=np.uint8)
+        self._groups[OBSTACLE_GROUP] = 1
+        self._hit = np.zeros(1, dtype=np.int32)
+
+    def distances(self, data: mujoco.MjData) -> np.ndarray:
+        """Distance to the first obstacle along each finder's ray (inf: none)."""
+        out = np.full(len(self._bodies), np.inf)
+        for index, body in enumerate(self._bodies):
+            direction = data.xmat[body].reshape(3, 3) @ self._local
+            distance = mujoco.mj_ray(self._model, data, data.xpos[body], direction,
+                                     self._groups, 1, -1, self._hit)
+            if distance >= 0:
+                out[index] = distance
+        return out
+
+    def readings(self, data: mujoco.MjData) -> np.ndarray:
+        """Each finder's reading now (see the module docstring)."""
+        distance = self.distances(data)
+        firing = data.qpos[self._yaw_qpos] > self._threshold
+        within = distance <= self._range
+        return np.where(firing & within, (self._range - np.minimum(distance, self._range))
+                        / self._range, 0.0)
+
+
+class SensingController:
+    """Closed-loop control: the program evaluated every step on that step's readings.
+
+    Args:
+        compiled: The compiled genotype.
+        finders: The range finders.
+        data: The ``MjData`` the trial steps (its current state is read).
+        sim: Joint count and limit.
+    """
+
+    def __init__(self, compiled: CompiledGenotype, finders: RangeFinders, data: mujoco.MjData,
+                 sim: SimConfig) -> None:
+        self._compiled, self._finders, self._data = compiled, finders, data
+        self._segments = np.arange(sim.joints, dtype=np.float64).reshape(1, -1)
+        self._limit = sim.joint_limit
+        self._targets = np.empty(2 * sim.joints)
+
+    def targets(self, step: int, sim_time: float) -> np.ndarray:
+        """Targets for this step from the current readings."""
+        readings = self._finders.readings(self._data).reshape(1, -1)
+        h, v = self._compiled.angles(np.array([[sim_time]]), self._segments, lrf=readings)
+        np.clip(h[0], -self._limit, self._limit, out=self._targets[0::2])
+        np.clip(v[0], -self._limit, self._limit, out=self._targets[1::2])
+        return self._targets
