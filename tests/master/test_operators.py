@@ -141,7 +141,7 @@ def test_sensing_programs_carry_a_chromosome_that_crossover_and_mutation_work_on
     swapped_alleles = mutated_alleles = 0
     for _ in range(300):
         a, b = (population[i] for i in rng.integers(len(population), size=2))
-        for child in crossover(rng, a, b, sensing) + (mutate(rng, a, sensing),):
+        for child in (*crossover(rng, a, b, sensing), mutate(rng, a, sensing)):
             assert_schema_valid(child)
             for name, (low, high) in SENSOR_BOUNDS.items():
                 assert low <= getattr(child.sensor, name) <= high

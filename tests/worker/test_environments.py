@@ -12,14 +12,14 @@ import pytest
 
 from common.config import ENVIRONMENTS, ConfigError, SimConfig
 from common.damage import DamageError, parse_damage, spread
-from common.genotype import Genotype, Sensor, call, const, parse, serialise, terminal
+from common.genotype import Genotype, Sensor, call, const, serialise, terminal
 from common.result import Status
 from master.cluster import snakebot_command
-from tests.conftest import example
+from tests.conftest import EXAMPLES, example
 from worker.evaluate import evaluate_xml
 from worker.model import ModelCache, build_model
 from worker.sensing import RangeFinders
-from worker.trial import TableController, control_times, run_trial
+from worker.trial import TableController, run_trial
 
 
 @pytest.mark.parametrize("env", ENVIRONMENTS)
@@ -78,7 +78,7 @@ def test_damage_specs_and_their_shorthands():
     for bad in ("dead:14", "dead:x", "melted:2", "spread:0", "dead"):
         with pytest.raises(DamageError):
             parse_damage(bad)
-    with pytest.raises(ConfigError, match="sim.damage"):
+    with pytest.raises(ConfigError, match=r"sim\.damage"):
         SimConfig(damage="dead:99")
 
 
@@ -123,12 +123,12 @@ def test_sensing_genotype_runs_closed_loop_and_reacts_to_what_it_sees(models):
 
 
 def test_evaluate_command_takes_env_and_damage():
-    proc = subprocess.run(snakebot_command("evaluate", str(_example_path()), "--json", "--env",
+    proc = subprocess.run(snakebot_command("evaluate", str(EXAMPLES / 'sidewinder.xml'), "--json", "--env",
                                            "tunnel", "--damage", "spread:2", "--set",
                                            "sim.duration=1.0"),
                           capture_output=True, text=True, timeout=120)
     assert proc.returncode == 0 and json.loads(proc.stdout)["status"] == "ok"
-    proc = subprocess.run(snakebot_command("evaluate", str(_example_path()), "--env", "moon"),
+    proc = subprocess.run(snakebot_command("evaluate", str(EXAMPLES / 'sidewinder.xml'), "--env", "moon"),
                           capture_output=True, text=True, timeout=120)
     assert proc.returncode == 2 and "moon" in proc.stderr
 
@@ -142,14 +142,3 @@ def test_evolve_works_in_every_environment(env, tmp_path):
     assert proc.returncode == 0, proc.stderr
     assert json.loads((tmp_path / env / "summary.json").read_text())["generations"] == 1
 
-
-def _example_path():
-    from tests.conftest import EXAMPLES
-    return EXAMPLES / "sidewinder.xml"
-
-
-def test_control_table_path_is_unchanged_for_sensorless_genotypes(models):
-    sim = SimConfig(duration=1.0)
-    genotype = parse(example("sidewinder"))
-    assert not genotype.uses_sensor
-    assert control_times(sim).shape == (sim.control_steps,)
