@@ -141,14 +141,14 @@ class ZenohEvaluator:
         if worker is not None:
             self._events.put(_Live(worker, sample.kind == zenoh.SampleKind.PUT))
 
-    def _send(self, tag: str, worker: str, document: str) -> None:
+    def _send(self, tag: str, worker: str, document: str, sim_map: dict) -> None:
         def on_reply(reply: zenoh.Reply) -> None:
             if reply.ok is not None:
                 self._events.put(_Answer(tag, reply.ok.payload.to_bytes(), ""))
             else:
                 self._events.put(_Answer(tag, None, reply.err.payload.to_string()))
 
-        payload = encode_request(Request(id=tag, genotype=document, sim=self._sim_map))
+        payload = encode_request(Request(id=tag, genotype=document, sim=sim_map))
         self._session.get(worker_eval_key(worker, self._prefix), payload=payload,
                           timeout=self._timeout,
                           handler=direct_callback(on_reply, lambda: self._events.put(_Ended(tag))))
@@ -218,11 +218,13 @@ class ZenohEvaluator:
                       if w not in self._busy and w not in self._incompatible
                       and self._resting.get(w, 0.0) <= now)
 
-    def evaluate(self, documents: Sequence[str]) -> list[EvalResult]:
+    def evaluate(self, documents: Sequence[str],
+                 sim: SimConfig | None = None) -> list[EvalResult]:
         """Evaluate every document on the live workers; results in input order.
 
         Blocks while no worker is live (with a notice every 10 s).
         """
+        sim_map = self._sim_map if sim is None else config_to_dict(sim)
         round_id = next(self._rounds)
         results: list[EvalResult | None] = [None] * len(documents)
         attempts = [0] * len(documents)
@@ -238,7 +240,7 @@ class ZenohEvaluator:
                 tag = f"{self._name}:{round_id}:{index}:{attempts[index]}"
                 inflight[tag] = _InFlight(index, worker)
                 self._busy.add(worker)
-                self._send(tag, worker, documents[index])
+                self._send(tag, worker, documents[index], sim_map)
             try:
                 event = self._events.get(timeout=self._wait_time())
             except queue.Empty:

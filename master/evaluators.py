@@ -24,8 +24,10 @@ from worker.model import ModelCache
 class Evaluator(Protocol):
     """Evaluates batches of genotype XML documents under one simulation setting."""
 
-    def evaluate(self, documents: Sequence[str]) -> list[EvalResult]:
-        """One result per document, in the same order."""
+    def evaluate(self, documents: Sequence[str],
+                 sim: SimConfig | None = None) -> list[EvalResult]:
+        """One result per document, in the same order, under ``sim`` (default: the
+        evaluator's own settings)."""
         ...
 
     def close(self) -> None:
@@ -41,10 +43,11 @@ class InProcessEvaluator:
         self._sim, self._limits, self._wall_limit_s = sim, limits, wall_limit_s
         self._models = ModelCache()
 
-    def evaluate(self, documents: Sequence[str]) -> list[EvalResult]:
+    def evaluate(self, documents: Sequence[str],
+                 sim: SimConfig | None = None) -> list[EvalResult]:
         """Evaluate every document (paths dropped: the GP needs only the numbers)."""
         return [pool_worker.without_path(
-            evaluate_xml(d, self._sim, self._models, self._limits, self._wall_limit_s))
+            evaluate_xml(d, sim or self._sim, self._models, self._limits, self._wall_limit_s))
             for d in documents]
 
     def close(self) -> None:
@@ -78,25 +81,26 @@ class LocalPoolEvaluator:
             max_workers=self._workers, mp_context=multiprocessing.get_context("spawn"),
             initializer=pool_worker.initialise, initargs=self._init_args)
 
-    def evaluate(self, documents: Sequence[str]) -> list[EvalResult]:
+    def evaluate(self, documents: Sequence[str],
+                 sim: SimConfig | None = None) -> list[EvalResult]:
         """Evaluate every document on the pool; results in input order."""
         results: list[EvalResult | None] = [None] * len(documents)
         pending = list(range(len(documents)))
         for _attempt in range(self._retries + 1):
             if not pending:
                 break
-            pending = self._run_once(documents, pending, results)
+            pending = self._run_once(documents, pending, results, sim)
         for index in pending:
             results[index] = EvalResult.failure(
                 Status.ERROR, f"worker process died {self._retries + 1} times on this genotype")
         return [r for r in results if r is not None]
 
     def _run_once(self, documents: Sequence[str], pending: list[int],
-                  results: list[EvalResult | None]) -> list[int]:
+                  results: list[EvalResult | None], sim: SimConfig | None) -> list[int]:
         """Submit the pending jobs once; return those lost to a dead process."""
         lost: list[int] = []
         try:
-            futures = {self._pool.submit(pool_worker.evaluate, documents[i]): i
+            futures = {self._pool.submit(pool_worker.evaluate, documents[i], sim): i
                        for i in pending}
             for future in concurrent.futures.as_completed(futures):
                 try:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import dataclasses
+import math
 import statistics
 import time
 from collections.abc import Callable, Sequence
@@ -10,7 +11,7 @@ from typing import Any
 
 import numpy as np
 
-from common.config import Config
+from common.config import Config, SimConfig
 from common.genotype import Genotype, serialise, size
 from common.result import EvalResult
 from master import checkpoint, engine
@@ -18,6 +19,7 @@ from master.cache import FitnessCache, sim_key
 from master.evaluators import Evaluator
 from master.islands import IslandMigration
 from master.rundir import RunDirectory
+from worker.environments import PEN_HALF_SIZE
 
 
 @dataclasses.dataclass(frozen=True)
@@ -40,10 +42,19 @@ class RunOutcome:
 
 
 class BatchEvaluation:
-    """Evaluates one generation through the cache: duplicates and elites simulate once."""
+    """Evaluates one generation through the cache: duplicates and elites simulate once.
 
-    def __init__(self, evaluator: Evaluator, cache: FitnessCache, settings: str) -> None:
-        self._evaluator, self._cache, self._settings = evaluator, cache, settings
+    Attributes:
+        sim: The simulation settings evaluations run under (the pen raises its walls).
+    """
+
+    def __init__(self, evaluator: Evaluator, cache: FitnessCache, sim: SimConfig) -> None:
+        self._evaluator, self._cache = evaluator, cache
+        self.sim = sim
+
+    @property
+    def _settings(self) -> str:
+        return sim_key(self.sim)
 
     def __call__(self, documents: Sequence[str]) -> tuple[list[EvalResult], int, int]:
         """Results in order, the number of simulations run and the number of cache hits."""
@@ -58,10 +69,20 @@ class BatchEvaluation:
                 found[document] = cached
                 hits += 1
         missing = [d for d in dict.fromkeys(documents) if d not in found]
-        for document, result in zip(missing, self._evaluator.evaluate(missing), strict=True):
+        results = self._evaluator.evaluate(missing, self.sim) if missing else []
+        for document, result in zip(missing, results, strict=True):
             found[document] = result
             self._cache.put(document, self._settings, result)
         return [found[d] for d in documents], len(missing), hits
+
+
+def escaped_pen(result: EvalResult) -> bool:
+    """Whether a trial ended outside the pen (its square of half-side PEN_HALF_SIZE)."""
+    if not result.ok:
+        return False
+    heading = math.radians(result.heading_deg)
+    return max(abs(result.displacement_m * math.cos(heading)),
+               abs(result.displacement_m * math.sin(heading))) > PEN_HALF_SIZE
 
 
 def generation_record(generation: int, population: Sequence[Genotype],
@@ -114,14 +135,18 @@ def evolve(config: Config, evaluator: Evaluator, run_dir: RunDirectory | None = 
         rng, state, cache = np.random.default_rng(config.run.seed), engine.init(gp), FitnessCache()
     else:
         rng, state, cache = resume.generator(), resume.state, resume.cache
-    settings = sim_key(config.sim)
-    batch = BatchEvaluation(evaluator, cache, settings)
+    batch = BatchEvaluation(evaluator, cache, config.sim)
     records: list[dict[str, Any]] = []
+    best_result: EvalResult | None = None
     if run_dir is not None:
         if resume is None:
             run_dir.write_config(config)
         else:
             records = run_dir.keep_log(state.generation)
+            if records and "pen_height_quarters" in records[-1]:  # the pen as it was raised
+                last = records[-1]
+                batch.sim = dataclasses.replace(batch.sim, pen_height_quarters=(
+                    last["pen_height_quarters"] + int(last["pen_cleared"])))
     stop_reason = "budget"
     while not engine.done(state, gp):
         started = time.monotonic()
@@ -135,11 +160,21 @@ def evolve(config: Config, evaluator: Evaluator, run_dir: RunDirectory | None = 
         if migration is not None:
             state, counts = migration.step(
                 state, gp, generation, rng, batch,
-                remember=lambda doc, result: cache.put(doc, settings, result),
-                recall=lambda doc: cache.peek(doc, settings))
+                remember=lambda doc, result: cache.put(doc, sim_key(batch.sim), result),
+                recall=lambda doc: cache.peek(doc, sim_key(batch.sim)))
         record = generation_record(generation, population, results, state, simulated, hits,
                                    time.monotonic() - started)
         record.update(counts)
+        if batch.sim.env == "pen":
+            # The papers' rising pen: when the best of a generation gets out, the walls of
+            # the next generation are a quarter diameter higher.
+            cleared = any(escaped_pen(r) for r in results)
+            record.update(pen_height_quarters=batch.sim.pen_height_quarters, pen_cleared=cleared)
+            if cleared:
+                batch.sim = dataclasses.replace(
+                    batch.sim, pen_height_quarters=batch.sim.pen_height_quarters + 1)
+        best_result = (cache.peek(serialise(state.best.genotype), sim_key(batch.sim))
+                       if state.best else None) or best_result
         records.append(record)
         if run_dir is not None:
             run_dir.append_log(record)
@@ -153,8 +188,6 @@ def evolve(config: Config, evaluator: Evaluator, run_dir: RunDirectory | None = 
         elif should_stop() and not engine.done(state, gp):
             stop_reason = "interrupted"
             break
-    best_result = (cache.peek(serialise(state.best.genotype), settings)
-                   if state.best else None)
     if run_dir is not None:
         run_dir.write_population(state.parents, state.generation - 1)
         run_dir.write_summary({
@@ -167,6 +200,9 @@ def evolve(config: Config, evaluator: Evaluator, run_dir: RunDirectory | None = 
             "cache_hits": sum(r["cache_hits"] for r in records),
             "failures": sum(r["failures"] for r in records),
             "wall_s": round(sum(r["wall_s"] for r in records), 3),
+            **({"highest_wall_cleared_quarters": max(
+                (r["pen_height_quarters"] for r in records if r.get("pen_cleared")),
+                default=None)} if config.sim.env == "pen" else {}),
         })
     return RunOutcome(generations=state.generation, stop_reason=stop_reason, best=state.best,
                       best_result=best_result, records=tuple(records))

@@ -38,8 +38,8 @@ def without_path(result: EvalResult) -> EvalResult:
     return dataclasses.replace(result, com_path=None)
 
 
-def evaluate(document: str) -> EvalResult:
-    """Evaluate one genotype document in this pool process."""
+def evaluate(document: str, sim: SimConfig | None = None) -> EvalResult:
+    """Evaluate one genotype document in this pool process (under ``sim`` if given)."""
     context = _context[0]
-    return without_path(evaluate_xml(document, context.sim, context.models, context.limits,
-                                     context.wall_limit_s))
+    return without_path(evaluate_xml(document, sim or context.sim, context.models,
+                                     context.limits, context.wall_limit_s))

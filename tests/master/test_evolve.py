@@ -130,3 +130,19 @@ def test_evolve_command_stops_cleanly_after_the_current_generation_on_ctrl_c(tmp
     assert summary["stop_reason"] == "interrupted"
     assert 1 <= summary["generations"] < 50
     assert (out / "best.xml").exists() and (out / "population.xml").exists()
+
+
+def test_pen_escapes_are_judged_on_real_trials_and_the_run_logs_the_wall_height():
+    from master.evolve import escaped_pen
+
+    with InProcessEvaluator(SimConfig(env="pen", pen_height_quarters=1)) as low:
+        assert escaped_pen(low.evaluate([example("sidewinder")])[0])
+    with InProcessEvaluator(SimConfig(env="pen", pen_height_quarters=4)) as high:
+        assert not escaped_pen(high.evaluate([example("sidewinder")])[0])
+    assert not escaped_pen(high.evaluate([example("zero")])[0])
+    config = dataclasses.replace(TINY, sim=SimConfig(env="pen", duration=1.0,
+                                                     pen_height_quarters=2))
+    with InProcessEvaluator(config.sim) as evaluator:
+        outcome = evolve(config, evaluator)
+    assert [r["pen_height_quarters"] for r in outcome.records] == [2, 2, 2]  # nobody got out
+    assert all(r["pen_cleared"] is False for r in outcome.records)
