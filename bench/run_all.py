@@ -24,7 +24,7 @@ sys.path.insert(0, str(ROOT))
 import mujoco  # noqa: E402
 import zenoh  # noqa: E402
 
-from bench import bench_deap, bench_evaluate, bench_evolve  # noqa: E402
+from bench import bench_deap, bench_evaluate, bench_evolve, bench_worlds  # noqa: E402
 from bench.genotypes import benchmark_documents  # noqa: E402
 
 GENERATIONS = 80
@@ -47,12 +47,14 @@ def main() -> int:
     parser.add_argument("--rounds", type=int, default=3)
     args = parser.parse_args()
     documents = benchmark_documents(200)
-    print("1/3 physics limit and evaluate in process ...", file=sys.stderr, flush=True)
+    print("1/4 physics limit and evaluate in process ...", file=sys.stderr, flush=True)
     physics = bench_evaluate.measure(len(documents), args.rounds)
-    print("2/3 evaluators, Zenoh, master costs ...", file=sys.stderr, flush=True)
+    print("2/4 evaluators, Zenoh, master costs ...", file=sys.stderr, flush=True)
     evolve = bench_evolve.measure(len(documents), args.rounds)
-    print("3/3 DEAP + Pool(2) ...", file=sys.stderr, flush=True)
+    print("3/4 DEAP + Pool(2) ...", file=sys.stderr, flush=True)
     deap = bench_deap.measure(documents, 2, args.rounds)
+    print("4/4 environments and sensing ...", file=sys.stderr, flush=True)
+    worlds = bench_worlds.measure()
 
     rates = evolve["evaluations_per_s"]
     generation_s = evolve["generation_s_2_zenoh_workers"]
@@ -76,7 +78,7 @@ def main() -> int:
         "machine": {"cpu": cpu_model(), "cores": os.cpu_count(),
                     "python": platform.python_version(), "mujoco": mujoco.__version__,
                     "zenoh": getattr(zenoh, "__version__", "1.x")},
-        "physics": physics, "evaluators": evolve, "deap": deap,
+        "physics": physics, "evaluators": evolve, "deap": deap, "worlds": worlds,
         "projected_80_generation_run_s": GENERATIONS * generation_s,
         "targets": [{"what": w, "value": v, "target": t,
                      "met": v <= t if w in lower_is_better else v >= t} for w, v, t in checks],
@@ -109,6 +111,16 @@ def main() -> int:
     for target in results["targets"]:
         lines.append(f"| {target['what']} | {target['value']:.3f} | {target['target']} | "
                      f"{'yes' if target['met'] else 'no'} |")
+    lines += ["", "## Environments and sensing", "",
+              f"In process, {worlds['genotypes']} of the genotypes, 16 s trials.", "",
+              "| environment | evaluations/s | cost relative to flat |", "| --- | --- | --- |"]
+    for env, rate in worlds["evaluations_per_s"].items():
+        lines.append(f"| {env} | {rate:.2f} | {worlds['cost_relative_to_flat'][env]:.2f} |")
+    lines += ["", "A sensing genotype (range finders cast every control step, the program "
+              "evaluated in the loop) costs "
+              + ", ".join(f"{v:.2f} x its sensorless twin on {env}"
+                          for env, v in worlds["sensing_cost_relative_to_sensorless"].items())
+              + "."]
     lines += [
         "", "## Run scale", "",
         f"- A generation of 200 on 2 Zenoh workers: {generation_s:.1f} s; an 80-generation "
