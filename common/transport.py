@@ -23,6 +23,9 @@ DEFAULT_ROUTER = {"mode": "router", "scouting": {"multicast": {"enabled": False}
                   "listen": {"endpoints": ["tcp/127.0.0.1:7447"]}}
 
 
+QUIET_START_S = 1.0  # a router that is starting up is not worth a message before this
+
+
 class TransportError(RuntimeError):
     """A Zenoh session that cannot be configured or opened; the message says why."""
 
@@ -79,18 +82,20 @@ def open_session(config: zenoh.Config, what: str, patience_s: float = 30.0,
     Raises:
         TransportError: When no router answered in time.
     """
-    deadline = time.monotonic() + patience_s
+    started = time.monotonic()
+    deadline = started + patience_s
     delay, told = 0.1, False
     config_text = str(config)
     while True:
         try:
             return zenoh.open(zenoh.Config.from_json5(config_text))
         except zenoh.ZError as exc:
+            reason = str(exc).split("  at ")[0].strip()  # without Zenoh's source location
             if time.monotonic() + delay > deadline or should_stop():
-                raise TransportError(f"{what}: cannot reach a Zenoh router ({exc}); "
+                raise TransportError(f"{what}: cannot reach a Zenoh router ({reason}); "
                                      f"is `snakebot router` running?") from None
-            if not told:
-                print(f"{what}: waiting for a Zenoh router ({exc})", file=sys.stderr,
+            if not told and time.monotonic() - started > QUIET_START_S:
+                print(f"{what}: waiting for a Zenoh router ({reason})", file=sys.stderr,
                       flush=True)
                 told = True
             time.sleep(delay)  # back-off between connection attempts, not synchronisation
