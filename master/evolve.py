@@ -137,7 +137,6 @@ def evolve(config: Config, evaluator: Evaluator, run_dir: RunDirectory | None = 
         rng, state, cache = resume.generator(), resume.state, resume.cache
     batch = BatchEvaluation(evaluator, cache, config.sim)
     records: list[dict[str, Any]] = []
-    best_result: EvalResult | None = None
     if run_dir is not None:
         if resume is None:
             run_dir.write_config(config)
@@ -147,6 +146,8 @@ def evolve(config: Config, evaluator: Evaluator, run_dir: RunDirectory | None = 
                 last = records[-1]
                 batch.sim = dataclasses.replace(batch.sim, pen_height_quarters=(
                     last["pen_height_quarters"] + int(last["pen_cleared"])))
+    best_result = (cache.peek(serialise(state.best.genotype), sim_key(batch.sim))
+                   if state.best else None)  # known already when resuming
     stop_reason = "budget"
     while not engine.done(state, gp):
         started = time.monotonic()
@@ -166,7 +167,7 @@ def evolve(config: Config, evaluator: Evaluator, run_dir: RunDirectory | None = 
                                    time.monotonic() - started)
         record.update(counts)
         if batch.sim.env == "pen":
-            # The papers' rising pen: when the best of a generation gets out, the walls of
+            # The papers' rising pen: when a program of a generation gets out, the walls of
             # the next generation are a quarter diameter higher.
             cleared = any(escaped_pen(r) for r in results)
             record.update(pen_height_quarters=batch.sim.pen_height_quarters, pen_cleared=cleared)
