@@ -35,6 +35,24 @@ class Gait:
     qpos_path: np.ndarray
 
 
+def body_relative_heading(gait: Gait) -> float:
+    """Angle between the displacement and the body's mean axis over the trial, degrees.
+
+    0..90: about 90 means the robot moved sideways to its own body (sidewinding), whatever
+    way the body turned; about 0 means it moved along its body (head or tail first). The
+    result's ``heading_deg`` measures against the *initial* axis instead.
+    """
+    axis = gait.segment_paths[:, 0, :2] - gait.segment_paths[:, -1, :2]  # tail to head
+    axis /= np.linalg.norm(axis, axis=1, keepdims=True)
+    mean_axis = axis.mean(axis=0)
+    displacement = gait.com_path[-1, :2] - gait.com_path[0, :2]
+    norms = np.linalg.norm(mean_axis) * np.linalg.norm(displacement)
+    if norms == 0:
+        return 0.0
+    cosine = abs(float(np.dot(displacement, mean_axis))) / norms
+    return float(np.degrees(np.arccos(min(1.0, cosine))))
+
+
 def record_gait(genotype: Genotype, sim: SimConfig, models: ModelCache | None = None) -> Gait:
     """Simulate a (sensorless) genotype once, recording every segment.
 

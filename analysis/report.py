@@ -8,7 +8,7 @@ from collections.abc import Sequence
 from pathlib import Path
 
 from analysis import plots
-from analysis.gait import record_gait
+from analysis.gait import body_relative_heading, record_gait
 from analysis.runs import (
     RunData,
     best_so_far,
@@ -86,7 +86,9 @@ def build_report(paths: Sequence[Path], out: Path, target: float | None = None) 
         best_html = (f"<h2>Best program</h2><p>{html.escape(best_run.name)}, generation "
                      f"{html.escape(metadata.get('generation', '?'))}, fitness "
                      f"{summary['fitness']:.2f}, heading {summary['heading_deg']:.1f} deg, "
-                     f"displacement {summary['displacement_m']:.2f} m</p>"
+                     f"displacement {summary['displacement_m']:.2f} m; "
+                     f"{body_relative_heading(gait):.0f} deg to its own mean body axis "
+                     f"(about 90 = sidewinding)</p>"
                      f"<pre>GenH = {html.escape(gen_h)}\nGenV = {html.escape(gen_v)}</pre>")
     table = "".join(f"<tr><td>{html.escape(n)}</td><td>{k}</td><td>{g}</td><td>{b:.2f}</td>"
                     f"<td>{e}</td></tr>" for n, k, g, b, e in rows)
