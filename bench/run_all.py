@@ -24,7 +24,13 @@ sys.path.insert(0, str(ROOT))
 import mujoco  # noqa: E402
 import zenoh  # noqa: E402
 
-from bench import bench_deap, bench_evaluate, bench_evolve, bench_worlds  # noqa: E402
+from bench import (  # noqa: E402
+    bench_deap,
+    bench_evaluate,
+    bench_evolve,
+    bench_timestep,
+    bench_worlds,
+)
 from bench.genotypes import benchmark_documents  # noqa: E402
 
 GENERATIONS = 80
@@ -47,14 +53,16 @@ def main() -> int:
     parser.add_argument("--rounds", type=int, default=3)
     args = parser.parse_args()
     documents = benchmark_documents(200)
-    print("1/4 physics limit and evaluate in process ...", file=sys.stderr, flush=True)
+    print("1/5 physics limit and evaluate in process ...", file=sys.stderr, flush=True)
     physics = bench_evaluate.measure(len(documents), args.rounds)
-    print("2/4 evaluators, Zenoh, master costs ...", file=sys.stderr, flush=True)
+    print("2/5 evaluators, Zenoh, master costs ...", file=sys.stderr, flush=True)
     evolve = bench_evolve.measure(len(documents), args.rounds)
-    print("3/4 DEAP + Pool(2) ...", file=sys.stderr, flush=True)
+    print("3/5 DEAP + Pool(2) ...", file=sys.stderr, flush=True)
     deap = bench_deap.measure(documents, 2, args.rounds)
-    print("4/4 environments and sensing ...", file=sys.stderr, flush=True)
+    print("4/5 environments and sensing ...", file=sys.stderr, flush=True)
     worlds = bench_worlds.measure()
+    print("5/5 the timestep lever ...", file=sys.stderr, flush=True)
+    steps_sweep = bench_timestep.measure()
 
     rates = evolve["evaluations_per_s"]
     generation_s = evolve["generation_s_2_zenoh_workers"]
@@ -79,6 +87,7 @@ def main() -> int:
                     "python": platform.python_version(), "mujoco": mujoco.__version__,
                     "zenoh": getattr(zenoh, "__version__", "1.x")},
         "physics": physics, "evaluators": evolve, "deap": deap, "worlds": worlds,
+        "timestep": steps_sweep,
         "projected_80_generation_run_s": GENERATIONS * generation_s,
         "targets": [{"what": w, "value": v, "target": t,
                      "met": v <= t if w in lower_is_better else v >= t} for w, v, t in checks],
@@ -121,6 +130,15 @@ def main() -> int:
               + ", ".join(f"{v:.2f} x its sensorless twin on {env}"
                           for env, v in worlds["sensing_cost_relative_to_sensorless"].items())
               + "."]
+    lines += ["", "## The timestep lever", "",
+              f"{steps_sweep['genotypes']} of the genotypes against a "
+              f"{steps_sweep['reference_ms']:g} ms reference step "
+              f"({steps_sweep['reference_evaluations_per_s']:.2f} evaluations/s), in process.",
+              "", "| step | evaluations/s | failed | median fitness error | rank correlation |",
+              "| --- | --- | --- | --- | --- |"]
+    for step, row in steps_sweep["candidates"].items():
+        lines.append(f"| {step} | {row['evaluations_per_s']:.2f} | {row['failed_share']:.0%} | "
+                     f"{row['median_relative_error']:.1%} | {row['rank_correlation']:.2f} |")
     lines += [
         "", "## Run scale", "",
         f"- A generation of 200 on 2 Zenoh workers: {generation_s:.1f} s; an 80-generation "
