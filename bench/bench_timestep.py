@@ -25,7 +25,7 @@ def _ranks(values: np.ndarray) -> np.ndarray:
     return np.argsort(np.argsort(values)).astype(float)
 
 
-def measure(count: int = 24) -> dict:
+def measure(count: int = 60) -> dict:
     """Per timestep: evaluations/s, failure share, median error, rank correlation."""
     documents = benchmark_documents(200)[:count]
     models = ModelCache()
@@ -48,6 +48,7 @@ def measure(count: int = 24) -> dict:
         error = np.abs(fitness[both] - reference[both]) / reference[both]
         rho = float(np.corrcoef(_ranks(fitness[both]), _ranks(reference[both]))[0, 1])
         rows[f"{step * 1000:g} ms"] = {"evaluations_per_s": rate, "failed_share": failed,
+                                      "compared": int(both.sum()),
                                       "median_relative_error": float(np.median(error)),
                                       "rank_correlation": rho}
     return {"genotypes": count, "reference_ms": REFERENCE * 1000,

@@ -134,11 +134,12 @@ def main() -> int:
               f"{steps_sweep['genotypes']} of the genotypes against a "
               f"{steps_sweep['reference_ms']:g} ms reference step "
               f"({steps_sweep['reference_evaluations_per_s']:.2f} evaluations/s), in process.",
-              "", "| step | evaluations/s | failed | median fitness error | rank correlation |",
-              "| --- | --- | --- | --- | --- |"]
+              "", "| step | evaluations/s | failed | moving programs compared | median fitness "
+              "error | rank correlation |", "| --- | --- | --- | --- | --- | --- |"]
     for step, row in steps_sweep["candidates"].items():
         lines.append(f"| {step} | {row['evaluations_per_s']:.2f} | {row['failed_share']:.0%} | "
-                     f"{row['median_relative_error']:.1%} | {row['rank_correlation']:.2f} |")
+                     f"{row['compared']} | {row['median_relative_error']:.1%} | "
+                     f"{row['rank_correlation']:.2f} |")
     lines += [
         "", "## Run scale", "",
         f"- A generation of 200 on 2 Zenoh workers: {generation_s:.1f} s; an 80-generation "
