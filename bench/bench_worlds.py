@@ -3,7 +3,8 @@
 The first ``count`` benchmark genotypes are evaluated in process (16 s trials) in every
 environment; then each gets a sensing twin (GenH + 0 x lrf, with a range-finder chromosome:
 the same motion, plus the rays and the per-step program evaluation of the closed loop),
-evaluated on flat ground and on terrain.
+evaluated on flat ground and on terrain. All are interleaved genotype by genotype, in a
+rotating order, and timed in CPU seconds, so that drift on a shared machine cancels out.
 """
 
 from __future__ import annotations
@@ -17,12 +18,21 @@ from worker.evaluate import evaluate_xml
 from worker.model import ModelCache
 
 
-def _seconds(documents: list[str], sim: SimConfig, models: ModelCache) -> float:
-    evaluate_xml(documents[0], sim, models)  # compile the model first
-    started = time.process_time()
-    for document in documents:
-        evaluate_xml(document, sim, models)
-    return time.process_time() - started
+def _interleaved(jobs: dict[str, tuple[list[str], SimConfig]],
+                 models: ModelCache) -> dict[str, float]:
+    """CPU seconds of each job, genotype by genotype in a rotating order (drift cancels)."""
+    for documents, sim in jobs.values():
+        evaluate_xml(documents[0], sim, models)  # compile every model first
+    names = list(jobs)
+    spent = dict.fromkeys(names, 0.0)
+    for index in range(len(next(iter(jobs.values()))[0])):
+        shift = index % len(names)
+        for name in names[shift:] + names[:shift]:
+            documents, sim = jobs[name]
+            started = time.process_time()
+            evaluate_xml(documents[index], sim, models)
+            spent[name] += time.process_time() - started
+    return spent
 
 
 def sensing_twin(document: str) -> str:
@@ -37,13 +47,13 @@ def sensing_twin(document: str) -> str:
 def measure(count: int = 10) -> dict:
     """Evaluations/s per environment and relative to flat; sensing cost factors."""
     documents = benchmark_documents(200)[:count]
-    models = ModelCache()
-    seconds = {env: _seconds(documents, SimConfig(env=env), models) for env in ENVIRONMENTS}
     twins = [sensing_twin(d) for d in documents]
-    sensing = {}
-    for env in ("flat", "terrain"):
-        sim = SimConfig(env=env)
-        sensing[env] = _seconds(twins, sim, models) / seconds[env]
+    models = ModelCache()
+    jobs = {env: (documents, SimConfig(env=env)) for env in ENVIRONMENTS}
+    jobs.update({f"sensing {env}": (twins, SimConfig(env=env)) for env in ("flat", "terrain")})
+    spent = _interleaved(jobs, models)
+    seconds = {env: spent[env] for env in ENVIRONMENTS}
+    sensing = {env: spent[f"sensing {env}"] / spent[env] for env in ("flat", "terrain")}
     return {"genotypes": count,
             "evaluations_per_s": {env: count / s for env, s in seconds.items()},
             "cost_relative_to_flat": {env: s / seconds["flat"] for env, s in seconds.items()},
