@@ -13,6 +13,7 @@ from analysis.runs import (
     RunData,
     best_so_far,
     computational_effort,
+    effort_at,
     load_runs,
     success_probability,
 )
@@ -58,9 +59,8 @@ def build_report(paths: Sequence[Path], out: Path, target: float | None = None) 
     if len(groups) > 1:
         probabilities = success_probability(curves, target)
         population = groups[0][0].config.gp.population * len(groups[0])
-        # I(M, i, z) at each generation alone: the effort curve whose minimum is E.
-        efforts = [computational_effort([0.0] * g + [p], population)[0]
-                   for g, p in enumerate(probabilities)]
+        # I(M, i, z) at each generation: the effort curve whose minimum is E.
+        efforts = [effort_at(p, g, population) for g, p in enumerate(probabilities)]
         effort, at = computational_effort(probabilities, population)
         figures.append((plots.success(probabilities, efforts, target, out / "success.png").name,
                         "Probability of success and computational effort"))

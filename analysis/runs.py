@@ -97,6 +97,14 @@ def success_probability(curves: Sequence[Sequence[float]], target: float) -> lis
     return probabilities
 
 
+def effort_at(probability: float, generation: int, population: int, z: float = 0.99) -> float:
+    """Koza's I(M, i, z) = M (i + 1) ceil(ln(1 - z) / ln(1 - P(M, i))); inf when P = 0."""
+    if probability <= 0:
+        return math.inf
+    runs = 1 if probability >= 1 else math.ceil(math.log(1 - z) / math.log(1 - probability))
+    return population * (generation + 1) * runs
+
+
 def computational_effort(probabilities: Sequence[float], population: int,
                          z: float = 0.99) -> tuple[float, int]:
     """Koza's minimum computational effort E and the generation where it is reached.
@@ -108,10 +116,7 @@ def computational_effort(probabilities: Sequence[float], population: int,
     """
     best, where = math.inf, -1
     for generation, p in enumerate(probabilities):
-        if p <= 0:
-            continue
-        runs = 1 if p >= 1 else math.ceil(math.log(1 - z) / math.log(1 - p))
-        effort = population * (generation + 1) * runs
+        effort = effort_at(p, generation, population, z)
         if effort < best:
             best, where = effort, generation
     return best, where

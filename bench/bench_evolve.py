@@ -41,8 +41,9 @@ from master.dispatch import ZenohEvaluator  # noqa: E402
 from master.evaluators import InProcessEvaluator, LocalPoolEvaluator  # noqa: E402
 
 
-def zenoh_evaluator(stack: contextlib.ExitStack, sim: SimConfig, workers: int):
-    """An embedded router with ``workers`` worker processes and a dispatcher on it."""
+def zenoh_evaluator(stack: contextlib.ExitStack, sim: SimConfig,
+                    workers: int) -> tuple[ZenohEvaluator, LocalCluster]:
+    """An embedded router with ``workers`` worker processes, and a dispatcher on it."""
     prefix = f"bench{workers}"
     cluster = stack.enter_context(LocalCluster(workers, prefix=prefix))
     session = stack.enter_context(open_session(
@@ -51,8 +52,7 @@ def zenoh_evaluator(stack: contextlib.ExitStack, sim: SimConfig, workers: int):
                                                    notify=lambda line: None))
     if not evaluator.wait_for_workers(workers, 120.0):
         raise RuntimeError("the benchmark's workers did not start")
-    evaluator.cluster = cluster  # for the benchmark's memory readings
-    return evaluator
+    return evaluator, cluster
 
 
 def master_cpu_per_generation(gp: GPConfig, population: list, repeats: int = 5) -> float:
@@ -84,11 +84,13 @@ def measure(count: int = 200, rounds: int = 3) -> dict:
     best: dict[str, tuple[float, float]] = {}
     with contextlib.ExitStack() as stack:
         evaluators = {"in process": stack.enter_context(InProcessEvaluator(sim))}
+        clusters: dict[str, LocalCluster] = {}
         for workers in (1, 2):
             label = f"{workers} worker{'s' * (workers > 1)}"
             evaluators[f"local pool, {label}"] = stack.enter_context(
                 LocalPoolEvaluator(sim, workers))
-            evaluators[f"zenoh, {label}"] = zenoh_evaluator(stack, sim, workers)
+            evaluators[f"zenoh, {label}"], clusters[f"zenoh, {label}"] = zenoh_evaluator(
+                stack, sim, workers)
         for evaluator in evaluators.values():
             evaluator.evaluate(documents[:4])  # warm-up: models compiled, workers seen
         names = list(evaluators)
@@ -101,7 +103,9 @@ def measure(count: int = 200, rounds: int = 3) -> dict:
                 measured = (time.perf_counter() - started, time.process_time() - cpu_started)
                 best[name] = min(best.get(name, (float("inf"), 0.0)), measured)
             print(f"  round {round_index + 1}/{rounds} done", file=sys.stderr)
-        worker_rss = {name: peak_rss_mb(pid) for name, pid in zenoh_worker_pids(evaluators)}
+        worker_rss = {f"{name} / {wid}": peak_rss_mb(process.pid)
+                      for name, cluster in clusters.items()
+                      for wid, process in cluster.workers.items()}
     order = ["in process", "local pool, 1 worker", "zenoh, 1 worker", "local pool, 2 workers",
              "zenoh, 2 workers"]
     rates = {name: n / best[name][0] for name in order}
@@ -120,16 +124,6 @@ def measure(count: int = 200, rounds: int = 3) -> dict:
             "master_cpu_s_per_generation_gp": cpu,
             "master_cpu_s_per_generation_dispatch": master_cpu["zenoh, 2 workers"],
             "generation_s_2_zenoh_workers": generation_s, "worker_peak_rss_mb": worker_rss}
-
-
-def zenoh_worker_pids(evaluators: dict) -> list[tuple[str, int]]:
-    """``(worker id, pid)`` of the benchmark's Zenoh worker processes."""
-    pids = []
-    for name, evaluator in evaluators.items():
-        cluster = getattr(evaluator, "cluster", None)
-        if cluster is not None:
-            pids += [(f"{name} / {wid}", p.pid) for wid, p in cluster.workers.items()]
-    return pids
 
 
 def peak_rss_mb(pid: int) -> float:

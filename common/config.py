@@ -18,6 +18,7 @@ from pathlib import Path
 from typing import Any, TypeVar
 
 from common.damage import DamageError, parse_damage
+from common.protocol import valid_key_chunk
 
 T = TypeVar("T")
 
@@ -296,8 +297,7 @@ class TransportConfig:
     def __post_init__(self) -> None:
         _require(self.connect_patience_s >= 0, "transport.connect_patience_s must be >= 0")
         _require(self.query_timeout_s > 0, "transport.query_timeout_s must be positive")
-        _require(bool(self.key_prefix) and "/" not in self.key_prefix
-                 and not any(c in self.key_prefix for c in "*$?#"),
+        _require(valid_key_chunk(self.key_prefix),
                  "transport.key_prefix must be one key chunk without wildcards")
 
 

@@ -57,10 +57,15 @@ def worker_id_from_token(key: str, prefix: str = PREFIX) -> str | None:
     return key[len(head):]
 
 
+def valid_key_chunk(text: str) -> bool:
+    """Whether ``text`` can be one chunk of a Zenoh key: no '/', wildcards or spaces."""
+    return (0 < len(text) <= MAX_ID_LENGTH and not any(c in text for c in "/*$?#@ ")
+            and text.isprintable())
+
+
 def valid_worker_id(worker_id: str) -> bool:
     """Whether an id can name a worker (one key chunk, no wildcards)."""
-    return (0 < len(worker_id) <= MAX_ID_LENGTH
-            and not any(c in worker_id for c in "/*$?#@ ") and worker_id.isprintable())
+    return valid_key_chunk(worker_id)
 
 
 @dataclasses.dataclass(frozen=True)

@@ -53,8 +53,14 @@ class BatchEvaluation:
         self.sim = sim
 
     @property
-    def _settings(self) -> str:
-        return sim_key(self.sim)
+    def sim(self) -> SimConfig:
+        """The simulation settings evaluations run under."""
+        return self._sim
+
+    @sim.setter
+    def sim(self, sim: SimConfig) -> None:
+        self._sim = sim
+        self.settings = sim_key(sim)  # the cache key, computed once per setting
 
     def __call__(self, documents: Sequence[str]) -> tuple[list[EvalResult], int, int]:
         """Results in order, the number of simulations run and the number of cache hits."""
@@ -64,7 +70,7 @@ class BatchEvaluation:
             if document in found:
                 hits += 1  # a duplicate within this generation
                 continue
-            cached = self._cache.get(document, self._settings)
+            cached = self._cache.get(document, self.settings)
             if cached is not None:
                 found[document] = cached
                 hits += 1
@@ -72,7 +78,7 @@ class BatchEvaluation:
         results = self._evaluator.evaluate(missing, self.sim) if missing else []
         for document, result in zip(missing, results, strict=True):
             found[document] = result
-            self._cache.put(document, self._settings, result)
+            self._cache.put(document, self.settings, result)
         return [found[d] for d in documents], len(missing), hits
 
 
@@ -146,7 +152,7 @@ def evolve(config: Config, evaluator: Evaluator, run_dir: RunDirectory | None = 
                 last = records[-1]
                 batch.sim = dataclasses.replace(batch.sim, pen_height_quarters=(
                     last["pen_height_quarters"] + int(last["pen_cleared"])))
-    best_result = (cache.peek(serialise(state.best.genotype), sim_key(batch.sim))
+    best_result = (cache.peek(serialise(state.best.genotype), batch.settings)
                    if state.best else None)  # known already when resuming
     stop_reason = "budget"
     while not engine.done(state, gp):
@@ -161,8 +167,8 @@ def evolve(config: Config, evaluator: Evaluator, run_dir: RunDirectory | None = 
         if migration is not None:
             state, counts = migration.step(
                 state, gp, generation, rng, batch,
-                remember=lambda doc, result: cache.put(doc, sim_key(batch.sim), result),
-                recall=lambda doc: cache.peek(doc, sim_key(batch.sim)))
+                remember=lambda doc, result: cache.put(doc, batch.settings, result),
+                recall=lambda doc: cache.peek(doc, batch.settings))
         record = generation_record(generation, population, results, state, simulated, hits,
                                    time.monotonic() - started)
         record.update(counts)
@@ -174,7 +180,7 @@ def evolve(config: Config, evaluator: Evaluator, run_dir: RunDirectory | None = 
             if cleared:
                 batch.sim = dataclasses.replace(
                     batch.sim, pen_height_quarters=batch.sim.pen_height_quarters + 1)
-        best_result = (cache.peek(serialise(state.best.genotype), sim_key(batch.sim))
+        best_result = (cache.peek(serialise(state.best.genotype), batch.settings)
                        if state.best else None) or best_result
         records.append(record)
         if run_dir is not None:

@@ -32,6 +32,17 @@ def _write_atomic(path: Path, text: str) -> None:
     os.replace(temporary, path)
 
 
+def require_unused(path: Path) -> None:
+    """Refuse a directory that already holds something (a run is never overwritten).
+
+    Raises:
+        RunDirectoryError: When ``path`` exists and is not empty.
+    """
+    if path.exists() and any(path.iterdir()):
+        raise RunDirectoryError(f"run directory {path} exists and is not empty; "
+                                f"choose another --out, or --resume it")
+
+
 class RunDirectory:
     """Writes one run's files into a directory that it creates.
 
@@ -44,9 +55,8 @@ class RunDirectory:
         if resume:
             if not (self.path / "config.toml").exists():
                 raise RunDirectoryError(f"{self.path} is not a run directory (no config.toml)")
-        elif self.path.exists() and any(self.path.iterdir()):
-            raise RunDirectoryError(f"run directory {self.path} exists and is not empty; "
-                                    f"choose another --out, or --resume it")
+        else:
+            require_unused(self.path)
         self.path.mkdir(parents=True, exist_ok=True)
         self._log = (self.path / "log.jsonl").open("a", encoding="utf-8")
 

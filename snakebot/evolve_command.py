@@ -22,7 +22,7 @@ from master.evolve import evolve
 from master.island_link import IslandLink
 from master.islands import IslandMigration, MigrationLog
 from master.migrants import sim_digest
-from master.rundir import RunDirectory, RunDirectoryError
+from master.rundir import RunDirectory, RunDirectoryError, require_unused
 from snakebot.options import add_config_options, config_from_args
 from snakebot.progress import Progress
 
@@ -148,7 +148,6 @@ def run(args: argparse.Namespace) -> int:
     island = getattr(args, "island", "")
     run_id = getattr(args, "run_id", "")
     set_process_name(f"sb-master-{island}" if island else "snakebot-evolve")
-    resume = None
     try:
         if args.resume is not None:
             return _resume(args)
@@ -165,15 +164,13 @@ def run(args: argparse.Namespace) -> int:
             stamp = datetime.datetime.now().strftime("%Y%m%d-%H%M%S")
             run_id = f"{stamp}-seed{config.run.seed}"
             root = Path(config.run.out) if config.run.out else Path("runs") / run_id
-            if root.exists() and any(root.iterdir()):
-                raise RunDirectoryError(f"run directory {root} exists and is not empty; "
-                                        f"choose another --out")
+            require_unused(root)
             return run_archipelago(config, root, run_id)
         run_dir = RunDirectory(default_run_dir(config, run_id, island))
     except (ConfigError, RunDirectoryError) as exc:
         print(f"snakebot {args.role}: {exc}", file=sys.stderr)
         return EXIT_BAD_INPUT
-    return _evolve_in(args, config, run_dir, island, run_id, resume)
+    return _evolve_in(args, config, run_dir, island, run_id, None)
 
 
 def _evolve_in(args: argparse.Namespace, config: Config, run_dir: RunDirectory, island: str,
