@@ -4,7 +4,7 @@ VENV   ?= .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
-.PHONY: run test bench bench-compare fuzz lint clean
+.PHONY: run test bench bench-docs bench-compare fuzz lint clean
 
 $(STAMP): pyproject.toml
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
@@ -19,9 +19,14 @@ run: $(STAMP)
 test: $(STAMP)
 	$(BIN)/python -m pytest
 
+# Measures and writes bench/results.json (ignored by git); `make bench-docs` then rewrites
+# the tracked docs/benchmarks.md from it. ONLY=dispatch,worlds measures some sections only.
 bench: $(STAMP)
 	$(BIN)/python -m pip install --quiet 'deap>=1.4'
-	$(BIN)/python bench/run_all.py
+	$(BIN)/python bench/run_all.py $(if $(ONLY),--only $(ONLY))
+
+bench-docs: $(STAMP)
+	$(BIN)/python bench/report.py
 
 # This working tree against an earlier revision (BASE=rev, default HEAD), rounds alternating.
 bench-compare: $(STAMP)

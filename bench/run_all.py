@@ -3,10 +3,11 @@
 On the same model and the same 200 genotypes (bench/genotypes.py) it measures the physical
 limit (bare ``mj_step`` and ``mujoco.rollout``), ``evaluate`` in process, the local pool and
 Zenoh with 1 and 2 workers, DEAP + Pool(2), the master's CPU per generation and the workers'
-memory, the hexapod's evaluation cost, checks each target, and writes ``bench/results.json``
-and ``docs/benchmarks.md``.
+memory, the hexapod's evaluation cost and the dispatcher's ceiling with fake workers, checks
+each target, writes ``bench/results.json`` and prints the page. It rewrites the tracked
+``docs/benchmarks.md`` only when asked (``--docs``, or ``make bench-docs`` afterwards).
 
-Usage: ``python bench/run_all.py [--rounds 3]``
+Usage: ``python bench/run_all.py [--rounds 3] [--only dispatch,worlds] [--docs]``
 """
 
 from __future__ import annotations
@@ -27,11 +28,13 @@ import zenoh  # noqa: E402
 
 from bench import (  # noqa: E402
     bench_deap,
+    bench_dispatch,
     bench_evaluate,
     bench_evolve,
     bench_hexapod,
     bench_timestep,
     bench_worlds,
+    report,
 )
 from bench.genotypes import benchmark_documents  # noqa: E402
 
@@ -49,25 +52,25 @@ def cpu_model() -> str:
     return platform.processor() or platform.machine()
 
 
-def main() -> int:
-    """Measure, check the targets, write the results."""
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--rounds", type=int, default=3)
-    args = parser.parse_args()
-    documents = benchmark_documents(200)
-    print("1/6 physics limit and evaluate in process ...", file=sys.stderr, flush=True)
-    physics = bench_evaluate.measure(len(documents), args.rounds)
-    print("2/6 evaluators, Zenoh, master costs ...", file=sys.stderr, flush=True)
-    evolve = bench_evolve.measure(len(documents), args.rounds)
-    print("3/6 DEAP + Pool(2) ...", file=sys.stderr, flush=True)
-    deap = bench_deap.measure(documents, 2, args.rounds)
-    print("4/6 environments and sensing ...", file=sys.stderr, flush=True)
-    worlds = bench_worlds.measure()
-    print("5/6 the timestep lever ...", file=sys.stderr, flush=True)
-    steps_sweep = bench_timestep.measure()
-    print("6/6 the hexapod ...", file=sys.stderr, flush=True)
-    hexapod = bench_hexapod.measure()
+SECTIONS = {
+    "physics": ("physics limit and evaluate in process",
+                lambda docs, rounds: bench_evaluate.measure(len(docs), rounds)),
+    "evaluators": ("evaluators, Zenoh, master costs",
+                   lambda docs, rounds: bench_evolve.measure(len(docs), rounds)),
+    "deap": ("DEAP + Pool(2)", lambda docs, rounds: bench_deap.measure(docs, 2, rounds)),
+    "worlds": ("environments and sensing", lambda docs, rounds: bench_worlds.measure()),
+    "timestep": ("the timestep lever", lambda docs, rounds: bench_timestep.measure()),
+    "hexapod": ("the hexapod", lambda docs, rounds: bench_hexapod.measure()),
+    "dispatch": ("the dispatcher's ceiling with fake workers",
+                 lambda docs, rounds: bench_dispatch.measure(rounds=rounds)),
+}
 
+
+def targets(results: dict) -> list[dict]:
+    """Each target with its measured value (those whose sections were measured)."""
+    physics, evolve, deap = (results.get(k) for k in ("physics", "evaluators", "deap"))
+    if not (physics and evolve and deap):
+        return []
     rates = evolve["evaluations_per_s"]
     generation_s = evolve["generation_s_2_zenoh_workers"]
     rss = max(evolve["worker_peak_rss_mb"].values())
@@ -85,88 +88,53 @@ def main() -> int:
     ]
     lower_is_better = {"master CPU per generation / generation time (target <= 2%)",
                        "worker peak RSS, MB (target <= 200)"}
-    results = {
-        "date": datetime.date.today().isoformat(),
+    return [{"what": w, "value": v, "target": t,
+             "met": v <= t if w in lower_is_better else v >= t} for w, v, t in checks]
+
+
+def main() -> int:
+    """Measure, check the targets, write bench/results.json (and the page if asked)."""
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--rounds", type=int, default=3)
+    parser.add_argument("--only", default="",
+                        help=f"comma-separated sections, merged into the last results "
+                             f"({', '.join(SECTIONS)})")
+    parser.add_argument("--docs", action="store_true",
+                        help="also rewrite docs/benchmarks.md (else: make bench-docs)")
+    args = parser.parse_args()
+    chosen = [name.strip() for name in args.only.split(",") if name.strip()] or list(SECTIONS)
+    unknown = sorted(set(chosen) - set(SECTIONS))
+    if unknown:
+        parser.error(f"unknown section(s) {', '.join(unknown)} (known: {', '.join(SECTIONS)})")
+    results_path = ROOT / "bench" / "results.json"
+    results = (json.loads(results_path.read_text())
+               if args.only and results_path.exists() else {})
+    documents = benchmark_documents(200)
+    for number, name in enumerate(chosen, start=1):
+        title, measure = SECTIONS[name]
+        print(f"{number}/{len(chosen)} {title} ...", file=sys.stderr, flush=True)
+        results[name] = measure(documents, args.rounds)
+    results.update({
+        "date": datetime.date.today().isoformat(), "rounds": args.rounds,
         "machine": {"cpu": cpu_model(), "cores": os.cpu_count(),
                     "python": platform.python_version(), "mujoco": mujoco.__version__,
                     "zenoh": getattr(zenoh, "__version__", "1.x")},
-        "physics": physics, "evaluators": evolve, "deap": deap, "worlds": worlds,
-        "timestep": steps_sweep, "hexapod": hexapod,
-        "projected_80_generation_run_s": GENERATIONS * generation_s,
-        "targets": [{"what": w, "value": v, "target": t,
-                     "met": v <= t if w in lower_is_better else v >= t} for w, v, t in checks],
-    }
-    (ROOT / "bench").mkdir(exist_ok=True)
-    (ROOT / "bench" / "results.json").write_text(json.dumps(results, indent=2) + "\n")
-
-    steps = physics["steps_per_trial"]
-    lines = [
-        "# Benchmarks", "",
-        f"`make bench` on {results['date']}: {results['machine']['cpu']}, "
-        f"{results['machine']['cores']} cores, Python {results['machine']['python']}, "
-        f"MuJoCo {results['machine']['mujoco']}, eclipse-zenoh "
-        f"{results['machine']['zenoh']}. The same 200 genotypes (fixed-seed random population "
-        f"+ 4 hand-written gaits), 16 s trials of {steps} physics steps; best of "
-        f"{args.rounds} rounds, methods interleaved. A shared machine: ratios measured in one "
-        f"run are what counts, and they move by a few percent from run to run.", "",
-        "## Throughput", "",
-        "| what | evaluations/s | physics steps/s |", "| --- | --- | --- |",
-    ]
-    for name, rate in physics["evaluations_per_s"].items():
-        lines.append(f"| {name} (one core) | {rate:.2f} | {rate * steps:,.0f} |")
-    for name, rate in rates.items():
-        if name != "in process":
-            lines.append(f"| {name} | {rate:.2f} | {rate * steps:,.0f} |")
-    lines.append(f"| DEAP eaSimple + Pool(2) | {deap['evaluations_per_s']:.2f} | "
-                 f"{deap['evaluations_per_s'] * steps:,.0f} |")
-    lines += ["", "## Targets", "", "| ratio | measured | target | met |",
-              "| --- | --- | --- | --- |"]
-    for target in results["targets"]:
-        lines.append(f"| {target['what']} | {target['value']:.3f} | {target['target']} | "
-                     f"{'yes' if target['met'] else 'no'} |")
-    lines += ["", "## Environments and sensing", "",
-              f"In process, {worlds['genotypes']} of the genotypes, 16 s trials.", "",
-              "| environment | evaluations/s | cost relative to flat |", "| --- | --- | --- |"]
-    for env, rate in worlds["evaluations_per_s"].items():
-        lines.append(f"| {env} | {rate:.2f} | {worlds['cost_relative_to_flat'][env]:.2f} |")
-    lines += ["", "A sensing genotype (range finders cast every control step, the program "
-              "evaluated in the loop) costs "
-              + ", ".join(f"{v:.2f} x its sensorless twin on {env}"
-                          for env, v in worlds["sensing_cost_relative_to_sensorless"].items())
-              + "."]
-    lines += ["", "## The timestep lever", "",
-              f"{steps_sweep['genotypes']} of the genotypes against a "
-              f"{steps_sweep['reference_ms']:g} ms reference step "
-              f"({steps_sweep['reference_evaluations_per_s']:.2f} evaluations/s), in process.",
-              "", "| step | evaluations/s | failed | moving programs compared | median fitness "
-              "error | rank correlation |", "| --- | --- | --- | --- | --- | --- |"]
-    for step, row in steps_sweep["candidates"].items():
-        lines.append(f"| {step} | {row['evaluations_per_s']:.2f} | {row['failed_share']:.0%} | "
-                     f"{row['compared']} | {row['median_relative_error']:.1%} | "
-                     f"{row['rank_correlation']:.2f} |")
-    lines += ["", "## The hexapod", "",
-              f"In process, {hexapod['genotypes']} genotypes of each kind, interleaved, CPU "
-              f"time (docs/hexapod.md).", "",
-              "| evaluation | evaluations/s | ms each |", "| --- | --- | --- |"]
-    for name, rate in hexapod["evaluations_per_s"].items():
-        lines.append(f"| {name} | {rate:.1f} | {hexapod['ms_per_evaluation'][name]:.1f} |")
-    lines += ["", f"A 10 s walk ({hexapod['physics_steps_per_walk']:,} physics steps) costs "
-              f"{hexapod['walk_cost_relative_to_snakebot']:.2f} x a 16 s Snakebot trial."]
-    lines += [
-        "", "## Run scale", "",
-        f"- A generation of 200 on 2 Zenoh workers: {generation_s:.1f} s; an 80-generation "
-        f"run: {results['projected_80_generation_run_s'] / 60:.0f} min before the fitness "
-        f"cache (elites, copies and duplicates are not simulated again: 25-45% of a "
-        f"generation in the flat-ground runs of docs/experiments/).",
-        f"- Master CPU per generation: GP (ask + serialise + tell) "
-        f"{evolve['master_cpu_s_per_generation_gp'] * 1000:.0f} ms, Zenoh dispatch "
-        f"{evolve['master_cpu_s_per_generation_dispatch'] * 1000:.0f} ms.",
-        "- Worker peak RSS: "
-        + ", ".join(f"{v:.0f} MB" for v in evolve["worker_peak_rss_mb"].values()) + ".",
-        "",
-    ]
-    (ROOT / "docs" / "benchmarks.md").write_text("\n".join(lines))
-    print("\n".join(lines))
+    })
+    if "evaluators" in results:
+        results["projected_80_generation_run_s"] = (
+            GENERATIONS * results["evaluators"]["generation_s_2_zenoh_workers"])
+    results["targets"] = targets(results)
+    results_path.parent.mkdir(exist_ok=True)
+    results_path.write_text(json.dumps(results, indent=2) + "\n")
+    print(f"wrote {results_path}", file=sys.stderr)
+    if all(k in results for k in SECTIONS if k != "dispatch"):
+        page = report.render(results)
+        print(page)
+        if args.docs:
+            report.PAGE.write_text(page + "\n")
+            print(f"wrote {report.PAGE}", file=sys.stderr)
+    else:
+        print(json.dumps({k: results[k] for k in chosen}, indent=2))
     return 0
 
 

@@ -5,29 +5,40 @@ See docs/protocol.md. Key expressions::
     snakebot/worker/<id>/eval   a worker's queryable (one per worker)
     snakebot/worker/<id>        its liveliness token, declared after the queryable
 
-Request payload: a msgpack map ``{"v": 1, "id": str, "genotype": str, "sim": {..}}``.
-Reply payload: a msgpack map ``{"v": 1, "id", "status", "fitness", "displacement_m",
-"heading_deg", "sim_seconds", "wall_seconds", "worker", "error"}``. A worker answers every
-query with a reply (status ``bad_request`` for a request it cannot read); only a dead or
-hung worker is silent.
+Request payload, version 1: a msgpack map ``{"v": 1, "id": str, "genotype": str, "sim":
+{..}, "problem": str}``; version 2 (a batch): ``{"v": 2, "jobs": [[id, genotype], ...],
+"sim": {..}, "problem": str}``, one to :data:`MAX_BATCH_JOBS` jobs sharing their settings.
+Reply payload: a msgpack map ``{"v", "id", "status", "fitness", "displacement_m",
+"heading_deg", "sim_seconds", "wall_seconds", "worker", "error", "versions"}``, one reply per
+job (a batch gets one reply per job, each sent as its job finishes, on the same query), its
+``v`` the request's. ``versions`` lists the request versions the worker serves: a master
+sends batches only to a worker whose reply said it serves version 2 (negotiation), so
+workers and masters of either age work together. A worker answers every query (status
+``bad_request`` for a request it cannot read); only a dead or hung worker is silent.
 """
 
 from __future__ import annotations
 
 import dataclasses
 import math
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from typing import Any
 
 import msgpack
 
 from snakebot.common.result import EvalResult, Status
 
-VERSION = 1
+VERSION = 1  # single requests; every worker serves them
+BATCH_VERSION = 2
+VERSIONS = (VERSION, BATCH_VERSION)
+MAX_BATCH_JOBS = 256
 PREFIX = "snakebot"
 MAX_ID_LENGTH = 200
 REPLY_FIELDS = ("id", "status", "fitness", "displacement_m", "heading_deg", "sim_seconds",
                 "wall_seconds", "worker", "error")
+_REPLY_KEYS = frozenset(REPLY_FIELDS)
+_ADVERTISED = list(VERSIONS)
+_OLDEST = [VERSION]
 
 
 class ProtocolError(ValueError):
@@ -108,7 +119,8 @@ def _load(payload: bytes) -> Any:
                            max_bin_len=16_000_000, max_array_len=100_000, max_map_len=10_000)
 
 
-def _unpack(payload: bytes, what: str) -> dict[str, Any]:
+def _unpack(payload: bytes, what: str, versions: tuple[int, ...] = (VERSION,)
+            ) -> dict[str, Any]:
     try:
         data = _load(payload)
     except _MSGPACK_ERRORS as exc:
@@ -116,9 +128,9 @@ def _unpack(payload: bytes, what: str) -> dict[str, Any]:
     if not isinstance(data, dict):
         raise ProtocolError(f"{what} is not a msgpack map (got {type(data).__name__})")
     version = data.get("v")
-    if version != VERSION:
+    if isinstance(version, bool) or version not in versions:
         raise ProtocolError(f"{what} has protocol version {version!r}; this side speaks "
-                            f"version {VERSION}")
+                            f"version {' or '.join(map(str, versions))}")
     return data
 
 
@@ -129,14 +141,14 @@ def encode_request(request: Request) -> bytes:
                          use_bin_type=True)
 
 
-def decode_request(payload: bytes) -> Request:
-    """Read a request payload.
+def encode_batch_request(jobs: Sequence[tuple[str, str]], sim: Mapping[str, Any],
+                         problem: str = "snakebot") -> bytes:
+    """The msgpack payload of a version-2 request: ``jobs`` as (id, genotype) pairs."""
+    return msgpack.packb({"v": BATCH_VERSION, "jobs": [list(job) for job in jobs],
+                          "sim": dict(sim), "problem": problem}, use_bin_type=True)
 
-    Raises:
-        ProtocolError: When the payload is not a version-1 request.
-    """
-    data = _unpack(payload, "request")
-    request_id, genotype, sim = data.get("id"), data.get("genotype"), data.get("sim", {})
+
+def _checked(request_id: Any, genotype: Any, sim: Any, problem: Any) -> Request:
     if not isinstance(request_id, str) or len(request_id) > MAX_ID_LENGTH:
         raise ProtocolError(f"request id must be a string of at most {MAX_ID_LENGTH} "
                             f"characters, got {type(request_id).__name__}")
@@ -144,10 +156,61 @@ def decode_request(payload: bytes) -> Request:
         raise ProtocolError(f"request genotype must be XML text, got {type(genotype).__name__}")
     if not isinstance(sim, dict) or not all(isinstance(k, str) for k in sim):
         raise ProtocolError("request sim must be a map of [sim] keys")
-    problem = data.get("problem", "snakebot")
     if not isinstance(problem, str) or len(problem) > 64:
         raise ProtocolError("request problem must be a problem's name")
     return Request(id=request_id, genotype=genotype, sim=sim, problem=problem)
+
+
+def decode_request(payload: bytes) -> Request:
+    """Read a version-1 request payload.
+
+    Raises:
+        ProtocolError: When the payload is not a version-1 request.
+    """
+    data = _unpack(payload, "request")
+    return _checked(data.get("id"), data.get("genotype"), data.get("sim", {}),
+                    data.get("problem", "snakebot"))
+
+
+def decode_requests(payload: bytes) -> tuple[int, list[Request]]:
+    """Read a request payload of either version: its version and its jobs (one for
+    version 1), in order.
+
+    Raises:
+        ProtocolError: When the payload is neither a version-1 request nor a batch of 1 to
+            ``MAX_BATCH_JOBS`` well-formed jobs with distinct ids.
+    """
+    data = _unpack(payload, "request", VERSIONS)
+    sim, problem = data.get("sim", {}), data.get("problem", "snakebot")
+    if data["v"] == VERSION:
+        return VERSION, [_checked(data.get("id"), data.get("genotype"), sim, problem)]
+    jobs = data.get("jobs")
+    if not isinstance(jobs, list) or not 0 < len(jobs) <= MAX_BATCH_JOBS:
+        raise ProtocolError(f"a version-2 request needs 1 to {MAX_BATCH_JOBS} jobs")
+    if not all(isinstance(job, list) and len(job) == 2 for job in jobs):
+        raise ProtocolError("each job of a version-2 request is an [id, genotype] pair")
+    requests = [_checked(job[0], job[1], sim, problem) for job in jobs]
+    if len({r.id for r in requests}) != len(requests):
+        raise ProtocolError("the jobs of a version-2 request need distinct ids")
+    return BATCH_VERSION, requests
+
+
+def job_ids_of(payload: bytes) -> list[str]:
+    """Best-effort ids of the jobs of a payload that may not decode (for error replies):
+    a version-1 request's id, a batch's readable job ids, else none."""
+    try:
+        data = _load(payload)
+    except _MSGPACK_ERRORS:
+        return []
+    if not isinstance(data, dict):
+        return []
+    if isinstance(data.get("id"), str):
+        return [data["id"][:MAX_ID_LENGTH]]
+    jobs = data.get("jobs")
+    if not isinstance(jobs, list):
+        return []
+    return [job[0][:MAX_ID_LENGTH] for job in jobs[:MAX_BATCH_JOBS]
+            if isinstance(job, list) and job and isinstance(job[0], str)]
 
 
 def request_id_of(payload: bytes) -> str:
@@ -161,19 +224,23 @@ def request_id_of(payload: bytes) -> str:
     return ""
 
 
-def encode_reply(request_id: str, result: EvalResult, worker: str) -> bytes:
-    """The msgpack payload of a reply."""
-    return msgpack.packb({"v": VERSION, "id": request_id, "worker": worker,
-                          **result.summary()}, use_bin_type=True)
+def encode_reply(request_id: str, result: EvalResult, worker: str,
+                 version: int = VERSION) -> bytes:
+    """The msgpack payload of a reply (to a request of ``version``), with the request
+    versions this worker serves."""
+    return msgpack.packb({"v": version, "id": request_id, "worker": worker,
+                          **result.summary(), "versions": list(VERSIONS)}, use_bin_type=True)
 
 
 @dataclasses.dataclass(frozen=True)
 class Reply:
-    """A decoded reply: the request id, the worker that answered and the result."""
+    """A decoded reply: the request id, the worker that answered, the result, and the
+    request versions the worker serves (``(1,)`` for workers that do not say)."""
 
     id: str
     worker: str
     result: EvalResult
+    versions: tuple[int, ...] = (VERSION,)
 
 
 def decode_reply(payload: bytes) -> Reply:
@@ -182,18 +249,26 @@ def decode_reply(payload: bytes) -> Reply:
     Raises:
         ProtocolError: When the payload is not a version-1 reply.
     """
-    data = _unpack(payload, "reply")
-    missing = [f for f in REPLY_FIELDS if f not in data]
-    if missing:
+    data = _unpack(payload, "reply", VERSIONS)
+    if not data.keys() >= _REPLY_KEYS:
+        missing = [f for f in REPLY_FIELDS if f not in data]
         raise ProtocolError(f"reply lacks {', '.join(missing)}")
     try:
         result = EvalResult.from_summary(data)
     except ValueError as exc:
         raise ProtocolError(f"reply fields are malformed: {exc}") from None
-    if not all(math.isfinite(v) for v in (result.fitness, result.displacement_m,
-                                          result.heading_deg)):
+    if not (math.isfinite(result.fitness) and math.isfinite(result.displacement_m)
+            and math.isfinite(result.heading_deg)):
         raise ProtocolError("reply carries non-finite numbers")
-    return Reply(id=str(data["id"]), worker=str(data["worker"]), result=result)
+    served = data.get("versions", _OLDEST)
+    if served == _ADVERTISED:
+        versions = VERSIONS
+    elif isinstance(served, list):
+        versions = tuple(v for v in served if v in VERSIONS and not isinstance(v, bool))
+    else:
+        versions = (VERSION,)
+    return Reply(id=str(data["id"]), worker=str(data["worker"]), result=result,
+                 versions=versions or (VERSION,))
 
 
 def bad_request(error: str) -> EvalResult:

@@ -17,10 +17,27 @@ import zenoh
 
 from snakebot.common.config import TransportConfig
 
+# Shared memory off: our messages are small (a few KB, under Zenoh's 3 KB-or-more shared
+# memory threshold for most), and with it on one router takes only about 350 sessions from
+# processes on its own machine. Sessions per router: 10,000 instead of Zenoh's 1,000 (each
+# worker and each master is one); accept_pending: sessions being opened at once (a site's
+# workers starting together).
+MAX_SESSIONS = 10_000
+ACCEPT_PENDING = 1_000
 DEFAULT_CLIENT = {"mode": "client", "scouting": {"multicast": {"enabled": False}},
-                  "connect": {"endpoints": ["tcp/127.0.0.1:7447"]}}
+                  "connect": {"endpoints": ["tcp/127.0.0.1:7447"]},
+                  "transport": {"shared_memory": {"enabled": False}}}
 DEFAULT_ROUTER = {"mode": "router", "scouting": {"multicast": {"enabled": False}},
-                  "listen": {"endpoints": ["tcp/127.0.0.1:7447"]}}
+                  "listen": {"endpoints": ["tcp/127.0.0.1:7447"]},
+                  "transport": {"shared_memory": {"enabled": False},
+                                "unicast": {"max_sessions": MAX_SESSIONS,
+                                            "accept_pending": ACCEPT_PENDING}}}
+REFUSED_HINT = (
+    "a router listens there but refused this session: it may be at its session limit "
+    "(transport/unicast/max_sessions: Zenoh's default is 1,000; snakebot's router and "
+    "deploy/zenoh/router.json5 set 10,000), out of shared-memory room (about 350 sessions "
+    "from its own machine when shared memory is on; snakebot's configs turn it off), or it "
+    "refused this client's TLS certificate or access-control identity")
 
 
 QUIET_START_S = 1.0  # a router that is starting up is not worth a message before this
@@ -92,14 +109,44 @@ def open_session(config: zenoh.Config, what: str, patience_s: float = 30.0,
         except zenoh.ZError as exc:
             reason = str(exc).split("  at ")[0].strip()  # without Zenoh's source location
             if time.monotonic() + delay > deadline or should_stop():
-                raise TransportError(f"{what}: cannot reach a Zenoh router ({reason}); "
-                                     f"is `snakebot router` running?") from None
+                raise TransportError(f"{what}: cannot open a Zenoh session ({reason}); "
+                                     f"{why_refused(config_text)}") from None
             if not told and time.monotonic() - started > QUIET_START_S:
                 print(f"{what}: waiting for a Zenoh router ({reason})", file=sys.stderr,
                       flush=True)
                 told = True
             time.sleep(delay)  # back-off between connection attempts, not synchronisation
             delay = min(delay * 2, 1.0)
+
+
+def _tcp_endpoints(config_text: str) -> list[tuple[str, int]]:
+    """(host, port) of the config's ``connect`` endpoints over TCP or TLS."""
+    try:
+        endpoints = json.loads(zenoh.Config.from_json5(config_text).get_json(
+            "connect/endpoints"))
+    except (zenoh.ZError, ValueError):
+        return []
+    found = []
+    for endpoint in endpoints if isinstance(endpoints, list) else []:
+        protocol, _, address = str(endpoint).partition("/")
+        host, _, port = address.split("#")[0].rpartition(":")
+        if protocol in ("tcp", "tls") and port.isdigit():
+            found.append((host.strip("[]"), int(port)))
+    return found
+
+
+def why_refused(config_text: str, probe_s: float = 1.0) -> str:
+    """The likely cause of a session that would not open: nothing listening at the
+    router's address, or a router that accepts connections but refused the session."""
+    endpoints = _tcp_endpoints(config_text)
+    for host, port in endpoints:
+        try:
+            with socket.create_connection((host, port), timeout=probe_s):
+                return f"{host}:{port}: {REFUSED_HINT}"
+        except OSError:
+            continue
+    where = ", ".join(f"{h}:{p}" for h, p in endpoints) or "the configured endpoints"
+    return f"nothing accepts connections at {where}: is `snakebot router` running?"
 
 
 def direct_callback(callback: Callable, drop: Callable[[], None] | None = None):

@@ -15,7 +15,7 @@ gives, per seed and on average, the best at each quarter of the budget, the fina
 its heading, the simulations actually run and the wall time.
 
 Usage: ``python experiments/islands_vs_single.py [--seeds 3] [--generations 20]
-[--workers 2]``
+[--workers 2] [--page]`` (the table is printed; ``--page`` also writes the page).
 """
 
 from __future__ import annotations
@@ -57,6 +57,8 @@ def main() -> int:
     parser.add_argument("--seeds", type=int, default=3)
     parser.add_argument("--generations", type=int, default=20)
     parser.add_argument("--workers", type=int, default=2)
+    parser.add_argument("--page", action="store_true",
+                        help="also rewrite docs/experiments/islands-vs-single.md")
     args = parser.parse_args()
     out = ROOT / "runs" / "islands-vs-single"
     shutil.rmtree(out, ignore_errors=True)
@@ -95,7 +97,7 @@ def main() -> int:
         "# Experiment: 1 population of 200 against 4 islands of 50",
         "",
         f"`python experiments/islands_vs_single.py --seeds {args.seeds} --generations {g} "
-        f"--workers {args.workers}`: `configs/flat.toml` (flat ground, 16 s trials), "
+        f"--workers {args.workers} --page`: `configs/flat.toml` (flat ground, 16 s trials), "
         f"{200 * g} evaluations per run before the fitness cache; islands in a ring, "
         f"4 migrants every 5 generations; embedded Zenoh router with {args.workers} workers.",
         "",
@@ -118,9 +120,11 @@ def main() -> int:
                      f"{statistics.fmean(r[setup + '_wall'] for r in rows):.0f} |")
     lines += ["", f"Migrants accepted per island run (all islands): "
                   f"{', '.join(str(r['migrants_in']) for r in rows)}.", ""]
-    table = ROOT / "docs" / "experiments" / "islands-vs-single.md"
-    table.write_text("\n".join(lines))
     print("\n".join(lines))
+    if args.page:
+        table = ROOT / "docs" / "experiments" / "islands-vs-single.md"
+        table.write_text("\n".join(lines))
+        print(f"wrote {table}")
     return 0
 
 

@@ -13,7 +13,8 @@ measurement):
 For each: fitness, the sidewinding index, the gait class, airborne share and highest lift.
 Writes ``docs/experiments/model-readings.md``.
 
-Usage: ``python experiments/model_readings.py [--evolved FILE.xml ...]``
+Usage: ``python experiments/model_readings.py [--evolved FILE.xml ...] [--page]`` (the
+tables are printed; ``--page`` writes the page and its figure).
 """
 
 from __future__ import annotations
@@ -121,6 +122,9 @@ def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--evolved", nargs="*", type=Path, default=[],
                         help="evolved programs for the strength table (best.xml files)")
+    parser.add_argument("--page", action="store_true",
+                        help="write docs/experiments/model-readings.md and its figure "
+                             "(else the tables are printed)")
     args = parser.parse_args()
     models = ModelCache()
     programs = {name: (ROOT / "examples" / f"{name}.xml").read_text() for name in PROGRAMS}
@@ -129,7 +133,8 @@ def main() -> int:
         genotype, _meta = parse_document(path.read_bytes())
         evolved[f"evolved {index}"] = serialise(genotype)
     command = "python experiments/model_readings.py" + "".join(
-        f" {p}" for p in (["--evolved", *map(str, args.evolved)] if args.evolved else []))
+        f" {p}" for p in (["--evolved", *map(str, args.evolved)] if args.evolved else [])
+    ) + (" --page" if args.page else "")
     page = [
         "# Experiment: the papers' open readings and the robot's strength", "",
         f"`{command}`; {platform.machine()}, one 16 s trial per cell on flat ground (the "
@@ -154,6 +159,9 @@ def main() -> int:
              "contacts as dots coloured head to tail, the centre of mass in red, the body "
              "at the start in black (head at +x).", "",
              "![Fig. 4 from above](model-readings-fig4.png)", ""]
+    if not args.page:
+        print("\n".join(page))
+        return 0
     _fig4_figure(programs["paper-fig4"], models,
                  ROOT / "docs" / "experiments" / "model-readings-fig4.png")
     out = ROOT / "docs" / "experiments" / "model-readings.md"

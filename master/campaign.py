@@ -51,7 +51,7 @@ from snakebot.common.config import (
 from snakebot.common.files import read_jsonl, write_atomic
 from snakebot.common.problems import PROBLEMS, Problem
 from snakebot.master.cluster import die_with_parent_abruptly, snakebot_command
-from snakebot.master.pool import best_of, read_programs
+from snakebot.master.pool import Seed, best_of, read_programs
 from snakebot.master.problems import search_of
 
 FORMAT = 1
@@ -269,9 +269,16 @@ def run_record(campaign: Campaign, case: Case, seed: int, run_dir: Path) -> dict
     return record
 
 
-def _top_programs(run_dir: Path, count: int, problem: Problem) -> str:
-    """The ``count`` best of the run's final population, as a population document."""
-    best = best_of(read_programs(run_dir / "population.xml", problem), count)
+def top_programs(run_dir: Path, count: int, problem: Problem) -> str:
+    """The ``count`` best distinct programs of the run's final population, as a population
+    document (copies of one program, common in a converged population, count once)."""
+    distinct: dict[str, Seed] = {}
+    for program in read_programs(run_dir / "population.xml", problem):
+        text = etree.tostring(problem.to_element(program.genotype, {}), encoding="unicode")
+        kept = distinct.get(text)
+        if kept is None or (program.fitness or 0.0) > (kept.fitness or 0.0):
+            distinct[text] = program
+    best = best_of(list(distinct.values()), count)
     root = etree.Element("population", size=str(len(best)))
     for seed in best:
         root.append(problem.to_element(seed.genotype, {} if seed.fitness is None
@@ -338,7 +345,7 @@ class CampaignRunner:
         write_atomic(folder / f"seed-{seed}.best.xml",
                      (run_dir / "best.xml").read_text(encoding="utf-8"))
         write_atomic(folder / f"seed-{seed}.top.xml",
-                     _top_programs(run_dir, self.campaign.spec.top,
+                     top_programs(run_dir, self.campaign.spec.top,
                                    PROBLEMS[case.config.problem.name]))
         write_atomic(self.result_path(case, seed), json.dumps(record) + "\n")
         return record

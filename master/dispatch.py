@@ -24,10 +24,12 @@ import zenoh
 from snakebot.common.config import SimConfig
 from snakebot.common.problems import problem_of_settings
 from snakebot.common.protocol import (
+    BATCH_VERSION,
     PREFIX,
     ProtocolError,
     Request,
     decode_reply,
+    encode_batch_request,
     encode_request,
     worker_eval_key,
     worker_id_from_token,
@@ -35,7 +37,13 @@ from snakebot.common.protocol import (
 )
 from snakebot.common.result import EvalResult
 from snakebot.common.transport import direct_callback
-from snakebot.master.dispatch_core import Completed, DispatchCore, DispatchStats, RetryPolicy
+from snakebot.master.dispatch_core import (
+    Completed,
+    DispatchCore,
+    DispatchStats,
+    Query,
+    RetryPolicy,
+)
 from snakebot.master.evaluators import EvaluationStopped
 from snakebot.master.verification import VerifyPolicy, agree, settle, to_check
 
@@ -82,6 +90,8 @@ class ZenohEvaluator:
         verify: Which results to check on a second worker (none by default).
         no_worker_timeout_s: Give a batch up (``EvaluationStopped``) after this long with
             no live worker (0 = wait for ever).
+        batches: Whether several genotypes may go in one query to workers that serve
+            protocol version 2 (when evaluations are short beside the round trip).
 
     Attributes:
         on_result: Optional ``(job index, result, worker)`` hook, called on the evaluating
@@ -91,8 +101,8 @@ class ZenohEvaluator:
     def __init__(self, session: zenoh.Session, sim: SimConfig,
                  policy: RetryPolicy = RetryPolicy(), prefix: str = PREFIX, name: str = "",
                  notify: Callable[[str], None] | None = None,
-                 verify: VerifyPolicy = VerifyPolicy(), no_worker_timeout_s: float = 0.0
-                 ) -> None:
+                 verify: VerifyPolicy = VerifyPolicy(), no_worker_timeout_s: float = 0.0,
+                 batches: bool = True) -> None:
         self._session = session
         self._verify = verify
         self._no_worker_timeout_s = no_worker_timeout_s
@@ -100,8 +110,8 @@ class ZenohEvaluator:
         self._prefix = prefix
         self._notify = notify or (lambda line: print(line, file=sys.stderr, flush=True))
         self._core = DispatchCore(policy, name or uuid.uuid4().hex[:8],
-                                  notify=lambda line: self._notify(line))
-        self._events: queue.Queue[_Live | _Answer | _Ended | _Cancel] = queue.Queue()
+                                  notify=lambda line: self._notify(line), batches=batches)
+        self._events: queue.SimpleQueue[_Live | _Answer | _Ended | _Cancel] = queue.SimpleQueue()
         self._cancelled = False
         self.on_result: Callable[[int, EvalResult, str], None] | None = None
         self._subscriber = session.liveliness().declare_subscriber(
@@ -120,8 +130,10 @@ class ZenohEvaluator:
             worker, zid = announced
             self._events.put(_Live(worker, zid, sample.kind == zenoh.SampleKind.PUT))
 
-    def _send(self, tag: str, worker: str, document: str, sim_map: dict,
+    def _send(self, query: Query, documents: Sequence[str], sim_map: dict,
               problem: str) -> None:
+        tag = query.tag
+
         def on_reply(reply: zenoh.Reply) -> None:
             replier = str(reply.replier_id.zid) if reply.replier_id is not None else ""
             if reply.ok is not None:
@@ -129,16 +141,21 @@ class ZenohEvaluator:
             else:
                 self._events.put(_Answer(tag, None, reply.err.payload.to_string(), replier))
 
-        payload = encode_request(Request(id=tag, genotype=document, sim=sim_map,
-                                         problem=problem))
+        if query.batched:
+            payload = encode_batch_request(
+                [(job_id, documents[i]) for job_id, i in zip(query.ids, query.indices,
+                                                             strict=True)], sim_map, problem)
+        else:
+            payload = encode_request(Request(id=tag, genotype=documents[query.index],
+                                             sim=sim_map, problem=problem))
         # Every queryable on the key gets the query (a "complete" interceptor cannot take
         # it alone), and every reply comes through as it arrives (no consolidation, which
         # would keep only the latest, perhaps a forger's): only the worker's own session's
         # reply counts (DispatchCore.from_addressed).
-        self._session.get(worker_eval_key(worker, self._prefix), payload=payload,
+        self._session.get(worker_eval_key(query.worker, self._prefix), payload=payload,
                           target=zenoh.QueryTarget.ALL,
                           consolidation=zenoh.ConsolidationMode.NONE,
-                          timeout=self._core.policy.query_timeout_s,
+                          timeout=query.timeout_s,
                           handler=direct_callback(on_reply, lambda: self._events.put(_Ended(tag))))
 
     # -- events into the core, on the evaluating thread --------------------------------
@@ -148,30 +165,34 @@ class ZenohEvaluator:
         from a signal handler: it only queues an event)."""
         self._events.put(_Cancel())
 
-    def _apply(self, event: _Live | _Answer | _Ended | _Cancel) -> Completed | None:
+    def _apply(self, event: _Live | _Answer | _Ended | _Cancel) -> list[Completed]:
         core = self._core
         if isinstance(event, _Cancel):
             self._cancelled = True
-            return None
+            return []
         if isinstance(event, _Live):
             if event.alive:
                 core.worker_up(event.worker, event.zid)
             else:
                 core.worker_down(event.worker, event.zid)
-            return None
+            return []
         if isinstance(event, _Ended):
             return core.ended(event.tag, time.monotonic())
         if event.payload is None:  # an error reply (Zenoh's own timeout, a worker's error)
             core.bad_reply(event.tag, event.error or "error reply")
-            return None
+            return []
         if not core.from_addressed(event.tag, event.replier):
-            return None  # another session's answer: refused and counted, the query goes on
+            return []  # another session's answer: refused and counted, the query goes on
         try:
             reply = decode_reply(event.payload)
         except ProtocolError as exc:
             core.bad_reply(event.tag, str(exc), refuse_worker=True)
-            return None
-        return core.reply(event.tag, reply.id, reply.result, event.replier)
+            return []
+        if BATCH_VERSION in reply.versions:
+            core.serves_batches_at(event.tag)
+        completed = core.reply(event.tag, reply.id, reply.result, event.replier,
+                               time.monotonic())
+        return [] if completed is None else [completed]
 
     def _drain(self) -> None:
         while True:
@@ -218,13 +239,13 @@ class ZenohEvaluator:
         core = self._core
         sim_map, problem = settings.to_map(), problem_of_settings(settings).name
         self._drain()
-        core.start_batch(len(documents), avoid)
+        core.start_batch(len(documents), avoid, [len(d) for d in documents])
         workers = [""] * len(documents)
         quiet_since = alone_since = time.monotonic()
         while not core.done:
             now = time.monotonic()
             for query in core.queries(now):
-                self._send(query.tag, query.worker, documents[query.index], sim_map, problem)
+                self._send(query, documents, sim_map, problem)
             if core.live_workers:
                 alone_since = now
             self._give_up_if_stuck(now - alone_since)
@@ -236,11 +257,15 @@ class ZenohEvaluator:
                     self._notify(self._waiting_notice())
                     quiet_since = time.monotonic()
                 continue
-            completed = self._apply(event)
-            if completed is not None:
-                workers[completed.index] = completed.worker
-                if self.on_result is not None and avoid is None:
-                    self.on_result(completed.index, completed.result, completed.worker)
+            while event is not None:  # every event already queued, then new queries
+                for completed in self._apply(event):
+                    workers[completed.index] = completed.worker
+                    if self.on_result is not None and avoid is None:
+                        self.on_result(completed.index, completed.result, completed.worker)
+                try:
+                    event = self._events.get_nowait() if not core.done else None
+                except queue.Empty:
+                    event = None
         return core.results(), workers
 
     def _give_up_if_stuck(self, alone_s: float) -> None:

@@ -29,7 +29,16 @@ The rules:
   doubling to 10 s after a query lost without a reply (it died, or the route is down during a
   router restart), unless its liveliness token is declared anew;
 - each job gets exactly one result, and an event whose tag is not in flight (a late reply of
-  an earlier batch, another master's) is counted and ignored.
+  an earlier batch, another master's) is counted and ignored;
+- several jobs per query (protocol version 2) go only to a worker whose reply said it serves
+  batches, and only when the round trip is not small beside the evaluations: the batch
+  size is the smallest that keeps the measured per-query overhead under
+  ``1 / OVERHEAD_SHARE`` of the batch's evaluation time, capped so that a batch lasts about
+  ``BATCH_WALL_S`` at most (a slow or dying worker costs at most one batch), that every live
+  worker gets a share of the waiting jobs, and by ``MAX_BATCH`` jobs and ``BATCH_BYTES``.
+  The worker answers each job of a batch as it finishes; when the query ends, its jobs
+  without a result are failed attempts like a single job's. A batch query's timeout is the
+  query timeout per job.
 """
 
 from __future__ import annotations
@@ -37,6 +46,7 @@ from __future__ import annotations
 import dataclasses
 import heapq
 import itertools
+import math
 from collections import deque
 from collections.abc import Callable
 
@@ -44,6 +54,13 @@ from snakebot.common.result import EvalResult, Status
 
 # A query ended this close to its timeout counts as timed out (clock granularity).
 TIMEOUT_TOLERANCE_S = 0.005
+MAX_BATCH = 64  # jobs per query
+BATCH_BYTES = 1_000_000  # documents per query (workers accept 2 MB + 64 KB)
+BATCH_WALL_S = 0.5  # a batch's expected evaluation time at most
+OVERHEAD_SHARE = 20  # per-query overhead at most 1/20 of a batch's evaluation time
+SMOOTHING = 0.2  # weight of a new measurement in the running average of evaluations
+OVERHEAD_DRIFT = 1.05  # the overhead estimate (a running minimum) rises this much per query
+MIN_MEASURES = 8  # results measured before any batch (the first queries set up routes)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -83,11 +100,24 @@ class RetryPolicy:
 
 @dataclasses.dataclass(frozen=True)
 class Query:
-    """A query to send: job ``index`` of the batch to ``worker``, tagged ``tag``."""
+    """A query to send to ``worker``, tagged ``tag``: jobs ``indices`` of the batch, each
+    under its own id (``ids``; a single job's id is the tag), bounded by ``timeout_s``."""
 
     tag: str
     worker: str
-    index: int
+    indices: tuple[int, ...]
+    ids: tuple[str, ...]
+    timeout_s: float
+
+    @property
+    def index(self) -> int:
+        """The first (for a single-job query, the only) job."""
+        return self.indices[0]
+
+    @property
+    def batched(self) -> bool:
+        """Whether the query is a version-2 batch (else a version-1 request)."""
+        return len(self.indices) > 1
 
 
 @dataclasses.dataclass(frozen=True)
@@ -107,7 +137,12 @@ class DispatchStats:
         sent: Queries sent.
         resubmitted: Jobs sent again after a query ended without a valid reply.
         timeouts: Queries that hit the query timeout.
-        ignored: Late or foreign events ignored.
+        ignored: Late or foreign events ignored: a reply or an end for a query not in
+            flight (a late reply of an earlier batch, another master's query, a second
+            reply to a query already answered). The end that follows every answered query
+            is expected and not counted.
+        lost: Queries that ended early without a valid reply (the worker died, dropped
+            off the router, or the route was down), each followed by a resubmission.
         forged: Replies refused because Zenoh stamped them with another session's id than
             the worker's (an interceptor, an impostor).
         impostors: Tokens refused because another session already holds that worker id.
@@ -121,6 +156,7 @@ class DispatchStats:
     resubmitted: int = 0
     timeouts: int = 0
     ignored: int = 0
+    lost: int = 0
     forged: int = 0
     impostors: int = 0
     verified: int = 0
@@ -131,10 +167,11 @@ class DispatchStats:
 
 @dataclasses.dataclass
 class _Flight:
-    index: int
+    pending: dict[str, int]  # job id -> job index, until its result comes
     worker: str
     sent_at: float
-    result: EvalResult | None = None
+    timeout_s: float
+    answered: bool = False  # a valid result has come back
     error: str = ""
 
 
@@ -145,11 +182,14 @@ class DispatchCore:
         policy: Timeouts, retries and back-off.
         name: This master's name, the first part of every query tag.
         notify: Receives a line of text for notable events (timeouts, refused workers).
+        batches: Whether several jobs may go in one query (protocol version 2).
     """
 
     def __init__(self, policy: RetryPolicy, name: str,
-                 notify: Callable[[str], None] = lambda line: None) -> None:
+                 notify: Callable[[str], None] = lambda line: None,
+                 batches: bool = True) -> None:
         self.policy = policy
+        self.batches = batches
         self.name = name
         self.notify = notify
         self.stats = DispatchStats()
@@ -174,6 +214,14 @@ class DispatchCore:
         self._failed_by: list[set[str]] = []
         self._results: list[EvalResult | None] = []
         self._flights: dict[str, _Flight] = {}
+        self._answered: dict[str, int] = {}  # tag -> batch: answered, its end not yet seen
+        self._proven_live: set[str] = set()  # live workers with a valid result
+        self._batching: set[str] = set()  # workers that said they serve version 2
+        self._queries = itertools.count(1)
+        self._sizes: list[int] = []
+        self._eval_s: float | None = None  # running average of one evaluation's wall time
+        self._overhead_s: float | None = None  # least time of a query beyond its evaluation
+        self._measures = 0
         self._open = 0  # jobs of the batch without a result yet
 
     # -- workers --------------------------------------------------------------------
@@ -195,7 +243,11 @@ class DispatchCore:
             return
         if self._zid.get(worker, zid) != zid:
             self._proven.discard(worker)  # the same id, another process: no record yet
+            self._batching.discard(worker)
         self._live.add(worker)
+        self._proven_live.discard(worker)
+        if worker in self._proven:
+            self._proven_live.add(worker)
         self._zid[worker] = zid
         self._rest_until.pop(worker, None)
         self._backoff.pop(worker, None)
@@ -206,6 +258,17 @@ class DispatchCore:
         """A worker's token was withdrawn (it stopped, died or lost the router)."""
         if self._zid.get(worker, "") == zid:
             self._live.discard(worker)  # its queue entry, if any, is skipped when reached
+            self._proven_live.discard(worker)
+
+    def serves_batches(self, worker: str) -> None:
+        """``worker`` said it serves version-2 (batch) requests."""
+        self._batching.add(worker)
+
+    def serves_batches_at(self, tag: str) -> None:
+        """The worker of query ``tag`` said it serves version-2 (batch) requests."""
+        flight = self._flights.get(tag)
+        if flight is not None:
+            self._batching.add(flight.worker)
 
     def _make_idle(self, worker: str) -> None:
         if self._available(worker) and worker not in self._queued:
@@ -229,13 +292,15 @@ class DispatchCore:
 
     # -- a batch --------------------------------------------------------------------
 
-    def start_batch(self, jobs: int, avoid: list[set[str]] | None = None) -> None:
+    def start_batch(self, jobs: int, avoid: list[set[str]] | None = None,
+                    sizes: list[int] | None = None) -> None:
         """Begin a batch of ``jobs`` jobs (the previous batch must be complete).
 
         Args:
             jobs: Number of jobs.
             avoid: Per job, workers that should not do it unless no other is live (a
                 result being checked goes to another worker than the first).
+            sizes: Per job, its document's bytes (bounds a query's jobs by ``BATCH_BYTES``).
 
         Raises:
             RuntimeError: When the previous batch still has open jobs.
@@ -247,7 +312,10 @@ class DispatchCore:
         self._attempts = [0] * jobs
         self._failed_by = [set(a) for a in avoid] if avoid else [set() for _ in range(jobs)]
         self._results = [None] * jobs
+        self._sizes = list(sizes) if sizes else [0] * jobs
         self._flights = {}
+        # Ends of answered queries older than the previous batch will not come any more.
+        self._answered = {t: b for t, b in self._answered.items() if b >= self._batch - 1}
         self._open = jobs
 
     @property
@@ -275,9 +343,13 @@ class DispatchCore:
         query returned."""
         self._wake(now)
         sent: list[Query] = []
+        if not self._waiting or not (self._idle_proven or self._idle_new):
+            return sent
         # Live workers without a timeout since their last valid result: while any is
         # live, a worker that timed out and never answered waits (a fake costs one query).
-        healthy_live = bool(self._live - self._timeouts_in_row.keys())
+        healthy_live = len(self._live) > sum(1 for w in self._timeouts_in_row
+                                             if w in self._live)
+        share = max(1, math.ceil(len(self._waiting) / max(1, len(self._live))))
         for idle in (self._idle_proven, self._idle_new):
             kept: list[str] = []
             while self._waiting and idle:
@@ -290,57 +362,115 @@ class DispatchCore:
                 if index is None:  # every waiting job is better left to another worker
                     kept.append(worker)
                     continue
-                tag = f"{self.name}:{self._batch}:{index}:{self._attempts[index]}"
-                self._flights[tag] = _Flight(index, worker, now)
+                indices = [index]
+                limit, size = min(self._batch_size(worker), share), self._sizes[index]
+                while len(indices) < limit and self._waiting:
+                    more = self._job_for(worker, BATCH_BYTES - size)
+                    if more is None:
+                        break
+                    indices.append(more)
+                    size += self._sizes[more]
+                ids = tuple(f"{self.name}:{self._batch}:{i}:{self._attempts[i]}"
+                            for i in indices)
+                tag = ids[0] if len(ids) == 1 else \
+                    f"{self.name}:{self._batch}:q{next(self._queries)}"
+                timeout = self.policy.query_timeout_s * len(ids)
+                self._flights[tag] = _Flight(dict(zip(ids, indices, strict=True)), worker,
+                                             now, timeout)
                 self._busy.add(worker)
                 self.stats.sent += 1
-                sent.append(Query(tag, worker, index))
+                sent.append(Query(tag, worker, tuple(indices), ids, timeout))
             for worker in kept:
                 self._make_idle(worker)
         return sent
 
-    def _job_for(self, worker: str) -> int | None:
-        """The first waiting job ``worker`` may take (see the module's rules)."""
+    def _job_for(self, worker: str, room: int | None = None) -> int | None:
+        """The first waiting job ``worker`` may take (see the module's rules); for a batch
+        under way, only one whose document fits in ``room`` bytes (the first that does
+        not ends the batch, so that jobs go in order)."""
         for position, index in enumerate(self._waiting):
             if self._may_take(worker, index):
+                if room is not None and self._sizes[index] > room:
+                    return None
                 del self._waiting[position]
                 return index
+            if room is not None:
+                return None  # a batch takes jobs in order only (O(1) per job)
         return None
+
+    def _batch_size(self, worker: str) -> int:
+        """How many jobs the next query to ``worker`` carries (see the module's rules)."""
+        if (not self.batches or worker not in self._batching
+                or self._measures < MIN_MEASURES
+                or self._eval_s is None or self._overhead_s is None):
+            return 1
+        evaluation = max(self._eval_s, 1e-6)
+        wanted = math.ceil(OVERHEAD_SHARE * self._overhead_s / evaluation)
+        longest = max(1, int(BATCH_WALL_S / evaluation))
+        return max(1, min(wanted, longest, MAX_BATCH))
+
+    def _measure(self, flight: _Flight, result: EvalResult, now: float) -> None:
+        """The running average of an evaluation's time, and the running minimum (rising
+        slowly) of a query's overhead: its round trip beyond the evaluation, which
+        queueing only lengthens."""
+        evaluation = max(result.wall_seconds, 0.0)
+        self._measures += 1
+        self._eval_s = (evaluation if self._eval_s is None
+                        else self._eval_s + SMOOTHING * (evaluation - self._eval_s))
+        if not flight.answered:  # the first result of a query: round trip + one evaluation
+            overhead = max(now - flight.sent_at - evaluation, 0.0)
+            self._overhead_s = (overhead if self._overhead_s is None
+                                else min(overhead, self._overhead_s * OVERHEAD_DRIFT))
 
     def _may_take(self, worker: str, index: int) -> bool:
         failed = self._failed_by[index]
         if not failed:
             return True
-        others = self._live - failed
         if worker in failed:
-            return not others  # only when every live worker has failed it
+            return not self._others_live(failed)  # only when every live worker failed it
         if worker in self._proven:
             return True
-        return not (others & self._proven)  # a proven worker that has not failed it waits
+        # An unproven worker leaves it to a live proven worker that has not failed it.
+        return len(self._proven_live) == sum(1 for w in failed if w in self._proven_live)
+
+    def _others_live(self, failed: set[str]) -> bool:
+        """Whether a live worker has not failed the job (O(failed), not O(live))."""
+        return len(self._live) > sum(1 for w in failed if w in self._live)
 
     def reply(self, tag: str, reply_id: str, result: EvalResult,
-              replier: str = "") -> Completed | None:
-        """A decoded reply arrived for query ``tag`` (``reply_id`` is the id it carries,
-        ``replier`` the Zenoh id Zenoh stamped on it).
+              replier: str = "", now: float | None = None) -> Completed | None:
+        """A decoded reply arrived for query ``tag`` (``reply_id`` is the job id it
+        carries, ``replier`` the Zenoh id Zenoh stamped on it, ``now`` when it came: it
+        feeds the batch size).
 
-        A valid reply from the addressed worker's session completes the job at once: the
-        worker is done with it and takes the next job; the query's end, which follows, is
-        then ignored. A reply stamped with any other session's id is refused.
+        A valid reply from the addressed worker's session completes its job at once; once
+        every job of the query has its result, the worker takes the next query and the
+        query's end, which follows, changes nothing. A reply stamped with any other
+        session's id is refused.
         """
         flight = self._flights.get(tag)
-        if flight is None or reply_id != tag or flight.result is not None:
+        if flight is None or reply_id not in flight.pending:
             self.stats.ignored += 1
             return None
         if not self.from_addressed(tag, replier):
             return None
-        del self._flights[tag]
-        self._busy.discard(flight.worker)
-        self._backoff.pop(flight.worker, None)
-        self._timeouts_in_row.pop(flight.worker, None)
-        self._proven.add(flight.worker)
-        self._make_idle(flight.worker)
-        self.stats.per_worker[flight.worker] = self.stats.per_worker.get(flight.worker, 0) + 1
-        return self._complete(flight.index, result, flight.worker)
+        worker = flight.worker
+        index = flight.pending.pop(reply_id)
+        if now is not None:
+            self._measure(flight, result, now)
+        flight.answered = True
+        self._backoff.pop(worker, None)
+        self._timeouts_in_row.pop(worker, None)
+        self._proven.add(worker)
+        if worker in self._live:
+            self._proven_live.add(worker)
+        if not flight.pending:
+            del self._flights[tag]
+            self._busy.discard(worker)
+            self._answered[tag] = self._batch
+            self._make_idle(worker)
+        self.stats.per_worker[worker] = self.stats.per_worker.get(worker, 0) + 1
+        return self._complete(index, result, worker)
 
     def from_addressed(self, tag: str, replier: str) -> bool:
         """Whether a reply to query ``tag`` comes from the session of the worker it was
@@ -368,6 +498,7 @@ class DispatchCore:
         then ignored), so that another batch may start."""
         self._waiting.clear()
         self._flights.clear()
+        self._answered.clear()
         self._busy.clear()
         for worker in list(self._live):
             self._make_idle(worker)
@@ -397,20 +528,21 @@ class DispatchCore:
             self._incompatible.add(flight.worker)
             self.notify(f"refusing worker {flight.worker}: {error}")
 
-    def ended(self, tag: str, now: float) -> Completed | None:
-        """Query ``tag`` ended; without a valid reply that is a failed attempt.
+    def ended(self, tag: str, now: float) -> list[Completed]:
+        """Query ``tag`` ended; each of its jobs without a valid reply is a failed attempt.
 
         Returns:
-            The job's failure result when it has used up its retries, else ``None`` (the
-            job waits for another worker).
+            The failure results of the jobs that have used up their retries (the others
+            wait for another worker); none when every job had its result.
         """
         flight = self._flights.pop(tag, None)
         if flight is None:
-            self.stats.ignored += 1  # a query already completed by its reply, or not ours
-            return None
+            if self._answered.pop(tag, None) is None:
+                self.stats.ignored += 1  # not a query of ours in flight
+            return []
         worker = flight.worker
         self._busy.discard(worker)
-        timed_out = self.policy.timed_out(now - flight.sent_at)
+        timed_out = now - flight.sent_at >= flight.timeout_s - TIMEOUT_TOLERANCE_S
         if timed_out:
             self.stats.timeouts += 1
             # A worker that let a query time out may be hung (or a fake that never
@@ -418,8 +550,10 @@ class DispatchCore:
             in_row = self._timeouts_in_row.get(worker, 0) + 1
             self._timeouts_in_row[worker] = in_row
             self._rest(worker, now + self.policy.query_timeout_s * min(8, 2 ** (in_row - 1)))
-            self.notify(f"worker {worker} did not answer in {self.policy.query_timeout_s:g} "
-                        f"s; resubmitting")
+            self.notify(f"worker {worker} did not answer in {flight.timeout_s:g} s; "
+                        f"resubmitting")
+        elif flight.answered:
+            self._make_idle(worker)  # it answered, then stopped: a batch cut short
         else:
             # Ended with no reply: the worker died, or the route is down (a router
             # restart). Rest it, doubling each time, so that attempts are not spent while
@@ -427,20 +561,36 @@ class DispatchCore:
             rest = self.policy.rest_after_loss(self._backoff.get(worker))
             self._backoff[worker] = rest
             self._rest(worker, now + rest)
-        self._attempts[flight.index] += 1
-        failed = self._failed_by[flight.index]
+        if not flight.error and not timed_out:  # no reply (a bad one was dealt with)
+            self.stats.lost += 1
+            gone = ("dropped off (its token is gone)" if worker not in self._live else
+                    "ended a query without a reply (it died, or the route is down)")
+            self.notify(f"worker {worker} {gone}; resubmitting its job"
+                        + ("s" if len(flight.pending) > 1 else ""))
+        failures = []
+        for index in reversed(list(flight.pending.values())):  # they wait in their order
+            failure = self._failed_attempt(index, worker, flight, timed_out)
+            if failure is not None:
+                failures.append(failure)
+        return failures
+
+    def _failed_attempt(self, index: int, worker: str, flight: _Flight,
+                        timed_out: bool) -> Completed | None:
+        """Job ``index`` went without a result from ``worker``: resubmit it or fail it."""
+        self._attempts[index] += 1
+        failed = self._failed_by[index]
         failed.add(worker)
-        if self._attempts[flight.index] <= self.policy.retries or self._live - failed:
+        if self._attempts[index] <= self.policy.retries or self._others_live(failed):
             self.stats.resubmitted += 1
-            self._waiting.appendleft(flight.index)
+            self._waiting.appendleft(index)
             return None
         reason = flight.error or (f"worker {worker} did not answer in "
-                                  f"{self.policy.query_timeout_s:g} s" if timed_out else
+                                  f"{flight.timeout_s:g} s" if timed_out else
                                   f"worker {worker} ended the query without a reply")
         failure = EvalResult.failure(
             Status.TIMEOUT if timed_out else Status.ERROR,
-            f"no result after {self._attempts[flight.index]} attempts (last: {reason})")
-        return self._complete(flight.index, failure, "")
+            f"no result after {self._attempts[index]} attempts (last: {reason})")
+        return self._complete(index, failure, "")
 
     def _complete(self, index: int, result: EvalResult, worker: str) -> Completed:
         self._results[index] = result

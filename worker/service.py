@@ -5,7 +5,8 @@
 
 A worker declares its own queryable ``<prefix>/worker/<id>/eval`` and then its liveliness
 token ``<prefix>/worker/<id>/<zid>`` (its session's Zenoh id), and answers every query with
-exactly one reply, an error status for anything it cannot read. Queries are taken from
+one reply per job (one for a version-1 request, one per job of a version-2 batch, each sent
+as soon as its job is done), an error status for anything it cannot read. Queries are taken from
 Zenoh's FIFO channel on one thread: one evaluation at a time, as the master's credit (one
 query per worker) expects.
 
@@ -18,7 +19,7 @@ from __future__ import annotations
 import queue
 import threading
 import time
-from collections.abc import Mapping
+from collections.abc import Iterator, Mapping
 from typing import Any
 
 import zenoh
@@ -31,9 +32,9 @@ from snakebot.common.protocol import (
     PREFIX,
     ProtocolError,
     bad_request,
-    decode_request,
+    decode_requests,
     encode_reply,
-    request_id_of,
+    job_ids_of,
     worker_eval_key,
     worker_token_key,
 )
@@ -86,42 +87,58 @@ class SimMapCache:
         return settings
 
 
-def handle_payload(payload: bytes, worker_id: str, models: WorkerModels,
+def reply_payloads(payload: bytes, worker_id: str, models: WorkerModels,
                    limits: GenotypeLimits, wall_limit_s: float,
-                   sim_maps: SimMapCache | None = None) -> bytes:
-    """The reply to one request payload (pure: no Zenoh), never raising.
+                   sim_maps: SimMapCache | None = None) -> Iterator[bytes]:
+    """The replies to one request payload (pure: no Zenoh), never raising: one per job,
+    each yielded as its job is done (a version-2 batch gets one per job, in order).
 
     Args:
         payload: The query payload as received (untrusted).
-        worker_id: This worker's id, echoed in the reply.
+        worker_id: This worker's id, echoed in each reply.
         models: The worker's compiled models.
-        limits: Genotype document bounds.
+        limits: Genotype document bounds (a whole batch must fit ``max_bytes`` too).
         wall_limit_s: Wall-clock bound of one evaluation.
         sim_maps: Checked ``sim_map``s of earlier requests.
 
-    Returns:
-        The msgpack reply payload.
+    Yields:
+        The msgpack reply payloads; a request that cannot be read gets one
+        ``bad_request`` reply per job id that can be read (or one with an empty id).
     """
-    started = time.monotonic()
+    def refused(error: str) -> Iterator[bytes]:
+        for job_id in job_ids_of(payload) or [""]:
+            yield encode_reply(job_id, bad_request(error), worker_id)
+
     if len(payload) > limits.max_bytes + REQUEST_OVERHEAD_BYTES:
-        return encode_reply(request_id_of(payload[:4096]), bad_request(
-            f"a request of {len(payload):,} bytes is over this worker's bound of "
-            f"{limits.max_bytes + REQUEST_OVERHEAD_BYTES:,} (genotype.max_bytes plus "
-            f"{REQUEST_OVERHEAD_BYTES:,})"), worker_id)
+        yield from refused(f"a request of {len(payload):,} bytes is over this worker's bound "
+                           f"of {limits.max_bytes + REQUEST_OVERHEAD_BYTES:,} "
+                           f"(genotype.max_bytes plus {REQUEST_OVERHEAD_BYTES:,})")
+        return
     try:
-        request = decode_request(payload)
-        sim = (sim_maps or SimMapCache()).get(request.sim, request.problem)
+        version, requests = decode_requests(payload)
+        sim = (sim_maps or SimMapCache()).get(requests[0].sim, requests[0].problem)
     except (ProtocolError, ConfigError) as exc:
-        return encode_reply(request_id_of(payload), bad_request(str(exc)), worker_id)
+        yield from refused(str(exc))
+        return
     except Exception as exc:  # whatever a hostile payload provokes is its own fault
-        return encode_reply(request_id_of(payload),
-                            bad_request(f"{type(exc).__name__}: {exc}"), worker_id)
-    try:
-        result = evaluate_document(request.genotype, sim, models, limits, wall_limit_s)
-    except Exception as exc:  # a worker never dies of its input: report and serve on
-        result = EvalResult.failure(Status.ERROR, f"{type(exc).__name__}: {exc}",
-                                    wall_seconds=time.monotonic() - started)
-    return encode_reply(request.id, result, worker_id)
+        yield from refused(f"{type(exc).__name__}: {exc}")
+        return
+    for request in requests:
+        started = time.monotonic()
+        try:
+            result = evaluate_document(request.genotype, sim, models, limits, wall_limit_s)
+        except Exception as exc:  # a worker never dies of its input: report and serve on
+            result = EvalResult.failure(Status.ERROR, f"{type(exc).__name__}: {exc}",
+                                        wall_seconds=time.monotonic() - started)
+        yield encode_reply(request.id, result, worker_id, version)
+
+
+def handle_payload(payload: bytes, worker_id: str, models: WorkerModels,
+                   limits: GenotypeLimits, wall_limit_s: float,
+                   sim_maps: SimMapCache | None = None) -> bytes:
+    """The reply to a single (version-1) request payload, never raising; for a batch,
+    its first reply (see :func:`reply_payloads`)."""
+    return next(reply_payloads(payload, worker_id, models, limits, wall_limit_s, sim_maps))
 
 
 class WorkerService:
@@ -173,9 +190,9 @@ class WorkerService:
 
     def _answer(self, query: zenoh.Query) -> None:
         payload = query.payload.to_bytes() if query.payload is not None else b""
-        reply = handle_payload(payload, self.worker_id, self._models, self._limits,
-                               self._wall_limit_s, self._sim_maps)
-        query.reply(query.key_expr, reply)
+        for reply in reply_payloads(payload, self.worker_id, self._models, self._limits,
+                                    self._wall_limit_s, self._sim_maps):
+            query.reply(query.key_expr, reply)  # each job's result as soon as it is done
 
     def stop(self) -> None:
         """Finish the current evaluation, then undeclare and return from :meth:`serve`."""

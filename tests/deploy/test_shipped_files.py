@@ -27,6 +27,9 @@ def test_every_zenoh_config_loads_with_scouting_off_and_explicit_endpoints(path)
     assert json.loads(config.get_json("scouting/multicast/enabled")) is False
     key = "listen/endpoints" if mode == "router" else "connect/endpoints"
     assert json.loads(config.get_json(key))
+    assert json.loads(config.get_json("transport/shared_memory/enabled")) is False
+    if mode == "router":  # sized for a site's workers, not Zenoh's 1,000 sessions
+        assert json.loads(config.get_json("transport/unicast/max_sessions")) >= 10_000
 
 
 def test_the_built_in_defaults_are_the_shipped_default_files():

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import contextlib
 import os
 import signal
 import threading
@@ -42,7 +43,7 @@ def test_generation_on_two_workers_equals_the_in_process_evaluator(deployment):
         results = evaluator.evaluate(docs)
         assert [(r.status, r.fitness) for r in results] == reference(docs)
         assert set(evaluator.stats.per_worker) == {"a", "b"}  # both took work
-        assert evaluator.stats.sent == len(docs)  # no resubmission when nothing fails
+        assert evaluator.stats.resubmitted == 0  # none when nothing fails
 
 
 def test_worker_killed_mid_generation_costs_a_resubmission_not_a_result(deployment):
@@ -151,31 +152,80 @@ def test_same_results_whatever_the_number_of_workers(deployment, workers):
         assert [(r.status, r.fitness) for r in evaluator.evaluate(docs)] == reference(docs)
 
 
+@contextlib.contextmanager
+def hand_made_worker(session, prefix: str, name: str, answer):
+    """A worker written by hand in the test's session: its queryable and token."""
+    with session.declare_queryable(worker_eval_key(name, prefix), direct_callback(answer)), \
+            session.liveliness().declare_token(worker_token_key(name, str(session.zid()),
+                                                                prefix)):
+        yield
+
+
+def hand_made_reply(version: int, reply_id: str, worker: str) -> bytes:
+    """An ok reply written by hand (as another version's worker would send it), without
+    the ``versions`` field."""
+    return msgpack.packb({"v": version, "id": reply_id, "status": "ok", "fitness": 1.0,
+                          "displacement_m": 0.0, "heading_deg": 0.0, "sim_seconds": 0.0,
+                          "wall_seconds": 0.0001, "worker": worker, "error": ""})
+
+
 def test_a_worker_speaking_another_protocol_version_is_refused_and_its_jobs_redone(
         deployment):
     deployment.start_worker("good")
     notices: list[str] = []
     docs = documents(6)
     with deployment.session() as session:
-        # A worker of a future version: it answers every query with v = 2.
+        # A worker of a future version: it answers every query with v = 3.
         def answer(query):
             with query:
-                query.reply(query.key_expr, msgpack.packb({
-                    "v": 2, "id": "?", "status": "ok", "fitness": 1.0, "displacement_m": 0.0,
-                    "heading_deg": 0.0, "sim_seconds": 0.0, "wall_seconds": 0.0,
-                    "worker": "future", "error": ""}))
+                query.reply(query.key_expr, hand_made_reply(3, "?", "future"))
 
-        with session.declare_queryable(worker_eval_key("future", deployment.prefix),
-                                       direct_callback(answer)), \
-                session.liveliness().declare_token(worker_token_key(
-                    "future", str(session.zid()), deployment.prefix)), \
+        with hand_made_worker(session, deployment.prefix, "future", answer), \
                 deployment.evaluator(session, SIM) as evaluator:
             evaluator._notify = notices.append
             assert evaluator.wait_for_workers(2, WAIT_S)
             results = evaluator.evaluate(docs)
             assert "future" not in evaluator.stats.per_worker
     assert [(r.status, r.fitness) for r in results] == reference(docs)
-    assert any("refusing worker future" in n and "version 2" in n for n in notices)
+    assert any("refusing worker future" in n and "version 3" in n for n in notices)
+
+
+TINY = SimConfig(duration=0.04)  # evaluations of a few milliseconds: batches pay
+
+
+def test_short_evaluations_travel_in_batches_with_the_same_results(deployment):
+    for worker_id in ("a", "b"):
+        deployment.start_worker(worker_id)
+    docs = documents(400)
+    with deployment.session() as session, deployment.evaluator(session, TINY) as evaluator:
+        assert evaluator.wait_for_workers(2, WAIT_S)
+        for _ in range(2):  # the first generation measures, the second batches
+            results = evaluator.evaluate(docs)
+            assert [(r.status, r.fitness) for r in results] == reference(docs, TINY)
+        assert evaluator.stats.sent < 2 * len(docs) - 100  # several jobs per query
+        assert evaluator.stats.ignored == 0 and evaluator.stats.resubmitted == 0
+
+
+def test_a_worker_of_protocol_version_1_only_gets_single_requests(deployment):
+    deployment.start_worker("new")
+    received: list[int] = []
+    docs = documents(300)
+    with deployment.session() as session:
+        # An older worker: it reads version-1 requests only and does not say "versions".
+        def answer(query):
+            with query:
+                data = msgpack.unpackb(query.payload.to_bytes())
+                received.append(data["v"])
+                query.reply(query.key_expr, hand_made_reply(1, data.get("id", ""), "old"))
+
+        with hand_made_worker(session, deployment.prefix, "old", answer), \
+                deployment.evaluator(session, TINY) as evaluator:
+            assert evaluator.wait_for_workers(2, WAIT_S)
+            for _ in range(2):
+                results = evaluator.evaluate(docs)
+                assert all(r.status is Status.OK for r in results)
+            assert evaluator.stats.per_worker.get("old", 0) == len(received) > 0
+    assert set(received) == {1}  # never a batch
 
 
 def test_two_masters_share_the_same_workers_and_both_get_their_results(deployment):

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from snakebot.common.result import EvalResult, Status
-from snakebot.master.dispatch_core import DispatchCore, RetryPolicy
+from snakebot.master.dispatch_core import MAX_BATCH, MIN_MEASURES, DispatchCore, RetryPolicy
 
 POLICY = RetryPolicy(query_timeout_s=5.0, retries=2, first_backoff_s=1.0, max_backoff_s=4.0)
 
@@ -34,7 +34,9 @@ def test_each_live_worker_holds_one_query_and_a_reply_frees_it_at_once():
     assert (done.index, done.result.fitness, done.worker) == (1, 7.0, first[1].worker)
     (next_query,) = core.queries(0.2)
     assert next_query.worker == first[1].worker and next_query.index == 3
-    assert core.ended(first[1].tag, 0.3) is None  # the end after a reply changes nothing
+    assert core.ended(first[1].tag, 0.3) == []  # the end after a reply changes nothing
+    assert core.stats.ignored == 0  # ... and is expected, not an ignored event
+    assert core.ended(first[1].tag, 0.4) == []  # a second end of it is foreign
     assert core.stats.ignored == 1
 
 
@@ -52,7 +54,7 @@ def test_a_lost_query_is_resubmitted_first_and_its_worker_rests_with_doubling_ba
     core, _ = core_with("a", "b")
     core.start_batch(5)
     qa, qb = core.queries(0.0)
-    assert core.ended(qa.tag, 0.5) is None  # "a" died: ended without a reply, not a timeout
+    assert core.ended(qa.tag, 0.5) == []  # "a" died: ended without a reply, not a timeout
     assert core.queries(0.6) == []  # "b" is busy, "a" rests until 1.5
     core.reply(qb.tag, qb.tag, ok(1.0))
     (retry,) = core.queries(0.7)
@@ -82,11 +84,11 @@ def test_timeouts_are_told_by_the_time_a_query_ran_not_by_error_text():
     core.start_batch(1)
     (q,) = core.queries(0.0)
     core.bad_reply(q.tag, "something that does not say t-i-m-e-o-u-t")
-    assert core.ended(q.tag, 5.0) is None  # ran the whole timeout: a timeout, retried
+    assert core.ended(q.tag, 5.0) == []  # ran the whole timeout: a timeout, retried
     assert core.stats.timeouts == 1 and any("did not answer in 5 s" in n for n in notices)
     assert core.queries(9.9) == []  # a timed-out worker rests for one timeout
     (second,) = core.queries(10.0)
-    failure = core.ended(second.tag, 15.0)
+    (failure,) = core.ended(second.tag, 15.0)
     assert failure.result.status is Status.TIMEOUT
     assert "2 attempts" in failure.result.error and failure.worker == ""
     assert core.done and [r.status for r in core.results()] == [Status.TIMEOUT]
@@ -97,11 +99,11 @@ def test_a_job_lost_without_timeouts_scores_error_with_the_last_reason():
     core.start_batch(1)
     (q,) = core.queries(0.0)
     core.bad_reply(q.tag, "error reply from the router")
-    assert core.ended(q.tag, 0.2) is None  # "b" has not failed it yet: it gets it
+    assert core.ended(q.tag, 0.2) == []  # "b" has not failed it yet: it gets it
     (again,) = core.queries(0.3)
     assert again.worker != q.worker
     core.bad_reply(again.tag, "error reply from the router")
-    failure = core.ended(again.tag, 0.4)
+    (failure,) = core.ended(again.tag, 0.4)
     assert failure.result.status is Status.ERROR
     assert "2 attempts" in failure.result.error
     assert "error reply from the router" in failure.result.error
@@ -116,8 +118,9 @@ def test_a_job_is_given_up_only_when_every_live_worker_has_failed_it():
         (q,) = core.queries(now)
         tried.append(q.worker)
         now += 0.1
-        failure = core.ended(q.tag, now)
-        if failure is not None:
+        failures = core.ended(q.tag, now)
+        if failures:
+            (failure,) = failures
             break
         now += 20.0  # past every rest
     assert sorted(tried) == ["a", "b", "c"]  # each tried once, never the same twice
@@ -236,9 +239,9 @@ def test_every_job_gets_exactly_one_result_whatever_the_failures(seed):
             if roll < 0.5:
                 completions.append(core.reply(tag, tag, ok(float(query.index))))
             elif roll < 0.6:
-                completions.append(core.ended(tag, now))  # lost
+                completions.extend(core.ended(tag, now))  # lost
             elif roll < 0.65 and now - sent >= 5.0:
-                completions.append(core.ended(tag, now))  # timed out
+                completions.extend(core.ended(tag, now))  # timed out
             else:
                 continue
             del in_flight[tag]
@@ -267,3 +270,146 @@ def test_five_thousand_workers_share_a_batch_one_query_each():
             core.reply(query.tag, query.tag, ok(1.0))
         sent = core.queries(1.0)
     assert set(core.stats.per_worker.values()) == {4}
+
+
+def test_a_worker_that_drops_off_or_dies_mid_query_is_reported_and_its_job_resubmitted():
+    core, notices = core_with("a", "b")
+    core.start_batch(2)
+    queries = {q.worker: q for q in core.queries(0.0)}
+    core.worker_down("a")  # its token went (it died, or lost the router) ...
+    assert core.ended(queries["a"].tag, 0.5) == []  # ... and its query ended early
+    core.reply(queries["b"].tag, queries["b"].tag, ok(1.0))
+    assert core.ended(queries["b"].tag, 0.6) == []
+    (redo,) = core.queries(0.7)
+    assert (redo.worker, redo.index) == ("b", queries["a"].index)
+    done = core.reply(redo.tag, redo.tag, ok(2.0))
+    assert done.index == queries["a"].index and core.done
+    assert notices == ["worker a dropped off (its token is gone); resubmitting its job"]
+    assert (core.stats.lost, core.stats.resubmitted, core.stats.ignored) == (1, 1, 0)
+
+
+def test_a_query_ended_early_while_the_token_stays_is_reported_as_lost():
+    core, notices = core_with("a")
+    core.start_batch(1)
+    (q,) = core.queries(0.0)
+    core.ended(q.tag, 0.2)
+    assert core.stats.lost == 1
+    assert notices == ["worker a ended a query without a reply (it died, or the route is "
+                       "down); resubmitting its job"]
+
+
+def ok_after(wall_s: float, fitness: float = 1.0) -> EvalResult:
+    return EvalResult(status=Status.OK, fitness=fitness, wall_seconds=wall_s)
+
+
+def measured_core(eval_s: float, overhead_s: float, *workers: str):
+    """A core whose workers serve batches and whose measures say ``eval_s`` per
+    evaluation and ``overhead_s`` per query (single-job rounds until batches may start)."""
+    core, notices = core_with(*workers)
+    for _ in range(MIN_MEASURES):
+        core.start_batch(len(workers))
+        for q in core.queries(0.0):
+            core.serves_batches_at(q.tag)
+            core.reply(q.tag, q.tag, ok_after(eval_s), now=eval_s + overhead_s)
+            core.ended(q.tag, eval_s + overhead_s)
+    return core, notices
+
+
+def test_no_batch_before_enough_measures():
+    core, _ = core_with("a")
+    core.start_batch(20)
+    for step in range(MIN_MEASURES):
+        (q,) = core.queries(float(step))
+        core.serves_batches_at(q.tag)
+        assert not q.batched
+        core.reply(q.tag, q.tag, ok_after(0.0001), now=step + 0.001)
+    assert core.queries(10.0)[0].batched
+
+
+def test_a_worker_that_never_said_it_serves_batches_gets_one_job_per_query():
+    core, _ = core_with("a")
+    core.start_batch(50)
+    for step in range(50):
+        (q,) = core.queries(float(step))
+        assert not q.batched and q.ids == (q.tag,)
+        core.reply(q.tag, q.tag, ok_after(0.0001), now=step + 0.5)
+    assert core.done and core.stats.sent == 50
+
+
+def test_short_evaluations_go_in_batches_each_job_answered_once():
+    core, _ = measured_core(0.0001, 0.0005, "a", "b")
+    measuring = core.stats.sent
+    core.start_batch(1000)
+    queries = core.queries(1.0)
+    assert [len(q.indices) for q in queries] == [MAX_BATCH, MAX_BATCH]  # < 20 x 0.5 / 0.1
+    assert all(q.batched and q.timeout_s == MAX_BATCH * POLICY.query_timeout_s
+               for q in queries)
+    got, now = [], 1.0
+    while not core.done:
+        now += 0.0005 + 0.0001 * MAX_BATCH  # the round trip and the batch's evaluations
+        for q in queries:
+            for job_id, index in zip(q.ids, q.indices, strict=True):
+                got.append(core.reply(q.tag, job_id, ok_after(0.0001, index), now=now).index)
+            assert core.ended(q.tag, now) == []
+        queries = core.queries(now)
+    assert sorted(got) == list(range(1000))
+    assert [r.fitness for r in core.results()] == list(range(1000))
+    assert core.stats.ignored == 0 and core.stats.sent - measuring == 16  # 1000 / 64
+
+
+def test_long_evaluations_stay_one_per_query():
+    core, _ = measured_core(0.1, 0.0005, "a", "b")
+    core.start_batch(100)
+    assert [len(q.indices) for q in core.queries(1.0)] == [1, 1]
+
+
+def test_a_batch_never_takes_more_than_a_share_of_the_waiting_jobs():
+    core, _ = measured_core(0.00001, 0.001, "a", "b", "c", "d")
+    core.start_batch(10)
+    assert [len(q.indices) for q in core.queries(1.0)] == [3, 3, 3, 1]
+
+
+def test_a_batch_cut_short_resubmits_only_its_unanswered_jobs():
+    core, notices = measured_core(0.0001, 0.0005, "a", "b")
+    core.start_batch(8)
+    qa, qb = core.queries(1.0)
+    assert len(qa.indices) == len(qb.indices) == 4
+    for job_id in qa.ids[:1]:  # "a" answers one job, then dies
+        core.reply(qa.tag, job_id, ok_after(0.0001), now=1.1)
+    core.worker_down("a")
+    assert core.ended(qa.tag, 1.2) == []
+    assert core.stats.lost == 1 and notices[-1].endswith("resubmitting its jobs")
+    for job_id in qb.ids:
+        core.reply(qb.tag, job_id, ok_after(0.0001), now=1.3)
+    core.ended(qb.tag, 1.3)
+    (redo,) = core.queries(1.4)
+    assert redo.worker == "b" and sorted(redo.indices) == sorted(qa.indices[1:])
+    for job_id in redo.ids:
+        core.reply(redo.tag, job_id, ok_after(0.0001), now=1.5)
+    assert core.done and all(r.status is Status.OK for r in core.results())
+    assert core.stats.resubmitted == 3
+
+
+def test_a_batch_that_times_out_costs_one_timeout_for_all_its_jobs():
+    core, _ = measured_core(0.0001, 0.0005, "a", "b")
+    core.start_batch(4)
+    qa, qb = core.queries(1.0)
+    for job_id in qb.ids:
+        core.reply(qb.tag, job_id, ok_after(0.0001), now=1.1)
+    core.ended(qb.tag, 1.1)
+    assert core.ended(qa.tag, 1.0 + qa.timeout_s) == []  # resubmitted, none failed yet
+    assert core.stats.timeouts == 1
+    redone = []
+    while not core.done:
+        (redo,) = core.queries(1.0 + qa.timeout_s)
+        assert redo.worker == "b"  # "a" rests after its timeout
+        for job_id in redo.ids:
+            redone.append(core.reply(redo.tag, job_id, ok_after(0.0001), now=30.0).index)
+    assert sorted(redone) == sorted(qa.indices)
+
+
+def test_a_batch_is_bounded_by_its_documents_bytes():
+    core, _ = measured_core(0.0001, 0.0005, "a")
+    core.start_batch(10, sizes=[400_000] * 10)
+    (q,) = core.queries(1.0)
+    assert len(q.indices) == 2  # 800 KB of the 1 MB bound

@@ -123,4 +123,5 @@ def test_worker_with_an_unreachable_router_exits_with_a_clear_message():
                                            "transport.connect_patience_s=1.0"),
                           capture_output=True, text=True, timeout=120)
     assert proc.returncode == 3
-    assert "cannot reach a Zenoh router" in proc.stderr and "Traceback" not in proc.stderr
+    assert "cannot open a Zenoh session" in proc.stderr and "Traceback" not in proc.stderr
+    assert "nothing accepts connections at 127.0.0.1:1" in proc.stderr

@@ -1,0 +1,125 @@
+"""Benchmark: the dispatcher's ceiling, one master and K fake workers that answer at once.
+
+An embedded router (``snakebot router``), one process holding K fake worker sessions
+(``bench/fake_workers.py``: real queryables and tokens, no simulation), and the master's
+``ZenohEvaluator`` in this process. Each K is measured with batches off (protocol version 1,
+one genotype per query) and on (version 2, the batch size chosen by the dispatcher), on
+max(2,000, 20 K) genotypes per evaluation (the benchmark's 200 genotypes over and over), after
+a warm-up evaluation; best of ``rounds``. Master CPU is this process's user + system time per
+genotype.
+
+Usage: ``python bench/bench_dispatch.py [--workers 1,10,100,1000] [--rounds 3]``
+"""
+
+from __future__ import annotations
+
+import argparse
+import contextlib
+import json
+import subprocess
+import sys
+import time
+import uuid
+from collections.abc import Iterator, Sequence
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))
+
+from bench.genotypes import benchmark_documents  # noqa: E402
+from snakebot.common.config import SimConfig, TransportConfig  # noqa: E402
+from snakebot.common.transport import (  # noqa: E402
+    client_config,
+    free_loopback_endpoint,
+    open_session,
+)
+from snakebot.master.cluster import snakebot_command  # noqa: E402
+from snakebot.master.dispatch import ZenohEvaluator  # noqa: E402
+
+WORKERS = (1, 10, 100, 1000)
+
+
+@contextlib.contextmanager
+def fake_deployment(count: int) -> Iterator[tuple[str, str]]:
+    """A router and ``count`` fake workers; yields (endpoint, key prefix)."""
+    endpoint, prefix = free_loopback_endpoint(), f"bench{uuid.uuid4().hex[:8]}"
+    router = subprocess.Popen(snakebot_command("router", "--listen", endpoint),
+                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    fakes = None
+    try:
+        fakes = subprocess.Popen(
+            [sys.executable, "-m", "bench.fake_workers", "--connect", endpoint, "--prefix",
+             prefix, "--count", str(count)], cwd=ROOT, stdin=subprocess.PIPE,
+            stdout=subprocess.PIPE, text=True)
+        if fakes.stdout.readline().strip() != "ready":
+            raise RuntimeError("the fake workers did not start")
+        yield endpoint, prefix
+    finally:
+        for process in (fakes, router):
+            if process is not None:
+                with contextlib.suppress(OSError):
+                    if process.stdin:
+                        process.stdin.close()
+                process.terminate()
+                try:
+                    process.wait(timeout=30)
+                except subprocess.TimeoutExpired:
+                    process.kill()
+
+
+def one_setting(count: int, batches: bool, documents: Sequence[str], rounds: int) -> dict:
+    """Jobs/s and master CPU per job with ``count`` fakes, batches on or off."""
+    jobs = max(2000, 20 * count)
+    work = [documents[i % len(documents)] for i in range(jobs)]
+    with fake_deployment(count) as (endpoint, prefix), open_session(
+            client_config(TransportConfig(key_prefix=prefix), [endpoint]), "bench") as session, \
+            ZenohEvaluator(session, SimConfig(), prefix=prefix, notify=lambda line: None,
+                           batches=batches) as evaluator:
+        if not evaluator.wait_for_workers(count, 300.0):
+            raise RuntimeError(f"only {len(evaluator.live_workers)} of {count} fakes live")
+        evaluator.evaluate(work)  # warm-up: routes, measures, negotiation
+        best = None
+        for _ in range(rounds):
+            sent = evaluator.stats.sent
+            cpu, wall = time.process_time(), time.perf_counter()
+            results = evaluator.evaluate(work)
+            wall, cpu = time.perf_counter() - wall, time.process_time() - cpu
+            if len(results) != jobs or not all(r.ok for r in results):
+                raise RuntimeError("a fake evaluation failed")
+            row = {"workers": count, "protocol": 2 if batches else 1, "jobs": jobs,
+                   "batch": round(jobs / max(1, evaluator.stats.sent - sent), 1),
+                   "jobs_per_s": jobs / wall, "master_cpu_us_per_job": 1e6 * cpu / jobs}
+            if best is None or row["jobs_per_s"] > best["jobs_per_s"]:
+                best = row
+        return best
+
+
+def measure(workers: Sequence[int] = WORKERS, rounds: int = 3) -> dict:
+    """Every K with batches off and on."""
+    documents = benchmark_documents(200)
+    rows = []
+    for count in workers:
+        for batches in (False, True):
+            print(f"  {count} fake workers, batches {'on' if batches else 'off'}",
+                  file=sys.stderr, flush=True)
+            rows.append(one_setting(count, batches, documents, rounds))
+    return {"jobs": "max(2000, 20 K)", "rounds": rounds, "rows": rows}
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--workers", default=",".join(map(str, WORKERS)))
+    parser.add_argument("--rounds", type=int, default=3)
+    args = parser.parse_args()
+    result = measure([int(k) for k in args.workers.split(",")], args.rounds)
+    for row in result["rows"]:
+        print(f"K = {row['workers']:5d}  v{row['protocol']}  {row['batch']:6.1f} per query  "
+              f"{row['jobs_per_s']:9,.0f} jobs/s  {row['master_cpu_us_per_job']:6.1f} us CPU/job")
+    out = ROOT / "bench" / "out"
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "dispatch.json").write_text(json.dumps(result, indent=2) + "\n")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

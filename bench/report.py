@@ -1,0 +1,129 @@
+"""``make bench-docs``: docs/benchmarks.md from the last ``make bench`` (bench/results.json).
+
+``make bench`` measures and writes ``bench/results.json`` only (and prints the table);
+this renders the tracked page from it, so a benchmark run never rewrites a tracked file
+unless asked.
+
+Usage: ``python bench/report.py [--results bench/results.json] [--out docs/benchmarks.md]``
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+RESULTS = ROOT / "bench" / "results.json"
+PAGE = ROOT / "docs" / "benchmarks.md"
+
+
+def render(results: dict) -> str:
+    """The benchmarks page (Markdown) of one ``make bench`` run's results."""
+    physics, evolve, deap = results["physics"], results["evaluators"], results["deap"]
+    worlds, steps_sweep, hexapod = results["worlds"], results["timestep"], results["hexapod"]
+    rates = evolve["evaluations_per_s"]
+    generation_s = evolve["generation_s_2_zenoh_workers"]
+    rounds = results.get("rounds", 3)
+    steps = physics["steps_per_trial"]
+    lines = [
+        "# Benchmarks", "",
+        f"`make bench` on {results['date']}: {results['machine']['cpu']}, "
+        f"{results['machine']['cores']} cores, Python {results['machine']['python']}, "
+        f"MuJoCo {results['machine']['mujoco']}, eclipse-zenoh "
+        f"{results['machine']['zenoh']}. The same 200 genotypes (fixed-seed random population "
+        f"+ 4 hand-written gaits), 16 s trials of {steps} physics steps; best of "
+        f"{rounds} rounds, methods interleaved. A shared machine: ratios measured in one "
+        f"run are what counts, and they move by a few percent from run to run.", "",
+        "## Throughput", "",
+        "| what | evaluations/s | physics steps/s |", "| --- | --- | --- |",
+    ]
+    for name, rate in physics["evaluations_per_s"].items():
+        lines.append(f"| {name} (one core) | {rate:.2f} | {rate * steps:,.0f} |")
+    for name, rate in rates.items():
+        if name != "in process":
+            lines.append(f"| {name} | {rate:.2f} | {rate * steps:,.0f} |")
+    lines.append(f"| DEAP eaSimple + Pool(2) | {deap['evaluations_per_s']:.2f} | "
+                 f"{deap['evaluations_per_s'] * steps:,.0f} |")
+    lines += ["", "## Targets", "", "| ratio | measured | target | met |",
+              "| --- | --- | --- | --- |"]
+    for target in results["targets"]:
+        lines.append(f"| {target['what']} | {target['value']:.3f} | {target['target']} | "
+                     f"{'yes' if target['met'] else 'no'} |")
+    lines += ["", "## Environments and sensing", "",
+              f"In process, {worlds['genotypes']} of the genotypes, 16 s trials.", "",
+              "| environment | evaluations/s | cost relative to flat |", "| --- | --- | --- |"]
+    for env, rate in worlds["evaluations_per_s"].items():
+        lines.append(f"| {env} | {rate:.2f} | {worlds['cost_relative_to_flat'][env]:.2f} |")
+    lines += ["", "A sensing genotype (range finders cast every control step, the program "
+              "evaluated in the loop) costs "
+              + ", ".join(f"{v:.2f} x its sensorless twin on {env}"
+                          for env, v in worlds["sensing_cost_relative_to_sensorless"].items())
+              + "."]
+    lines += ["", "## The timestep lever", "",
+              f"{steps_sweep['genotypes']} of the genotypes against a "
+              f"{steps_sweep['reference_ms']:g} ms reference step "
+              f"({steps_sweep['reference_evaluations_per_s']:.2f} evaluations/s), in process.",
+              "", "| step | evaluations/s | failed | moving programs compared | median fitness "
+              "error | rank correlation |", "| --- | --- | --- | --- | --- | --- |"]
+    for step, row in steps_sweep["candidates"].items():
+        lines.append(f"| {step} | {row['evaluations_per_s']:.2f} | {row['failed_share']:.0%} | "
+                     f"{row['compared']} | {row['median_relative_error']:.1%} | "
+                     f"{row['rank_correlation']:.2f} |")
+    lines += ["", "## The hexapod", "",
+              f"In process, {hexapod['genotypes']} genotypes of each kind, interleaved, CPU "
+              f"time (docs/hexapod.md).", "",
+              "| evaluation | evaluations/s | ms each |", "| --- | --- | --- |"]
+    for name, rate in hexapod["evaluations_per_s"].items():
+        lines.append(f"| {name} | {rate:.1f} | {hexapod['ms_per_evaluation'][name]:.1f} |")
+    lines += ["", f"A 10 s walk ({hexapod['physics_steps_per_walk']:,} physics steps) costs "
+              f"{hexapod['walk_cost_relative_to_snakebot']:.2f} x a 16 s Snakebot trial."]
+    lines += [
+        "", "## Run scale", "",
+        f"- A generation of 200 on 2 Zenoh workers: {generation_s:.1f} s; an 80-generation "
+        f"run: {results['projected_80_generation_run_s'] / 60:.0f} min before the fitness "
+        f"cache (elites, copies and duplicates are not simulated again: 25-45% of a "
+        f"generation in the flat-ground runs of docs/experiments/).",
+        f"- Master CPU per generation: GP (ask + serialise + tell) "
+        f"{evolve['master_cpu_s_per_generation_gp'] * 1000:.0f} ms, Zenoh dispatch "
+        f"{evolve['master_cpu_s_per_generation_dispatch'] * 1000:.0f} ms.",
+        "- Worker peak RSS: "
+        + ", ".join(f"{v:.0f} MB" for v in evolve["worker_peak_rss_mb"].values()) + ".",
+        "",
+    ]
+    lines += dispatch_lines(results.get("dispatch"))
+    return "\n".join(lines)
+
+
+def dispatch_lines(dispatch: dict | None) -> list[str]:
+    """The dispatcher's ceiling section (bench/bench_dispatch.py), if it was measured."""
+    if not dispatch:
+        return []
+    lines = ["## The dispatcher's ceiling", "",
+             f"One master, one router and K fake workers that answer at once (one process "
+             f"holding K Zenoh sessions), {dispatch['jobs']} genotypes per evaluation, best of "
+             f"{dispatch['rounds']} rounds; master CPU is the master process's own "
+             f"(user + system) per job.", "",
+             "| K workers | protocol | genotypes per query | jobs/s | master CPU per job |",
+             "| --- | --- | --- | --- | --- |"]
+    for row in dispatch["rows"]:
+        lines.append(f"| {row['workers']:,} | v{row['protocol']} | {row['batch']} | "
+                     f"{row['jobs_per_s']:,.0f} | {row['master_cpu_us_per_job']:.0f} us |")
+    return [*lines, ""]
+
+
+def main() -> int:
+    """Render the page from the results file."""
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--results", type=Path, default=RESULTS)
+    parser.add_argument("--out", type=Path, default=PAGE)
+    args = parser.parse_args()
+    if not args.results.exists():
+        parser.error(f"{args.results} does not exist: run `make bench` first")
+    args.out.write_text(render(json.loads(args.results.read_text())) + "\n")
+    print(f"wrote {args.out}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
