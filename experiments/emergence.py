@@ -33,6 +33,8 @@ from snakebot.analysis.stats import clopper_pearson, computational_effort, succe
 from snakebot.common.config import load_config
 from snakebot.common.files import read_jsonl, write_atomic
 from snakebot.common.genotype import parse_document, size
+from snakebot.common.problems import PROBLEMS
+from snakebot.master.campaign import top_programs
 from snakebot.worker.evaluate import evaluate_genotype
 from snakebot.worker.model import ModelCache
 
@@ -44,6 +46,7 @@ ROOT = Path(__file__).resolve().parent.parent
 CONFIG = ROOT / "configs" / "emergence.toml"
 RUNS = ROOT / "runs" / "emergence"
 RECORDS = ROOT / "docs" / "experiments" / "emergence"
+TOP = 6  # programs of each run's final population kept to seed later campaigns
 PAGE = ROOT / "docs" / "experiments" / "emergence.md"
 
 
@@ -97,6 +100,8 @@ def run(args: argparse.Namespace) -> int:
         write_atomic(RECORDS / f"seed-{seed}.json", json.dumps(record(seed, run_dir)) + "\n")
         best = (run_dir / "best.xml").read_text()
         write_atomic(RECORDS / f"seed-{seed}.xml", best)
+        write_atomic(RECORDS / f"seed-{seed}.top.xml",
+                     top_programs(run_dir, TOP, PROBLEMS["snakebot"]))
     return 0
 
 

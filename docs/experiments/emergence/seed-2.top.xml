@@ -1,0 +1,340 @@
+<population size="6">
+  <genotype version="1" fitness="392.5336226843054">
+    <horizontal>
+      <cos>
+        <sub>
+          <mul>
+            <time/>
+            <const value="1.8791916927144139"/>
+          </mul>
+          <sub>
+            <mul>
+              <time/>
+              <pi/>
+            </mul>
+            <sub>
+              <sub>
+                <const value="1.5365461223528665"/>
+                <sub>
+                  <mul>
+                    <time/>
+                    <const value="1.768899347376587"/>
+                  </mul>
+                  <sub>
+                    <sub>
+                      <sub>
+                        <pi/>
+                        <add>
+                          <const value="1.8174980685724829"/>
+                          <sub>
+                            <mul>
+                              <time/>
+                              <pi/>
+                            </mul>
+                            <sub>
+                              <segment/>
+                              <div>
+                                <segment/>
+                                <pi/>
+                              </div>
+                            </sub>
+                          </sub>
+                        </add>
+                      </sub>
+                      <sin>
+                        <sub>
+                          <mul>
+                            <const value="1.809995669297143"/>
+                            <pi/>
+                          </mul>
+                          <cos>
+                            <pi/>
+                          </cos>
+                        </sub>
+                      </sin>
+                    </sub>
+                    <sin>
+                      <div>
+                        <segment/>
+                        <add>
+                          <pi/>
+                          <time/>
+                        </add>
+                      </div>
+                    </sin>
+                  </sub>
+                </sub>
+              </sub>
+              <sin>
+                <const value="1.885954883243546"/>
+              </sin>
+            </sub>
+          </sub>
+        </sub>
+      </cos>
+    </horizontal>
+    <vertical>
+      <adf/>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="353.8936871220886">
+    <horizontal>
+      <cos>
+        <sub>
+          <mul>
+            <time/>
+            <pi/>
+          </mul>
+          <sub>
+            <sub>
+              <const value="1.9761466795121414"/>
+              <add>
+                <const value="1.8174980685724829"/>
+                <sub>
+                  <mul>
+                    <div>
+                      <time/>
+                      <const value="1.0676202893700495"/>
+                    </div>
+                    <pi/>
+                  </mul>
+                  <sub>
+                    <segment/>
+                    <div>
+                      <segment/>
+                      <pi/>
+                    </div>
+                  </sub>
+                </sub>
+              </add>
+            </sub>
+            <sin>
+              <pi/>
+            </sin>
+          </sub>
+        </sub>
+      </cos>
+    </horizontal>
+    <vertical>
+      <adf/>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="353.21783021088294">
+    <horizontal>
+      <cos>
+        <sub>
+          <mul>
+            <time/>
+            <const value="1.8791916927144139"/>
+          </mul>
+          <sub>
+            <sub>
+              <pi/>
+              <add>
+                <const value="1.8174980685724829"/>
+                <sub>
+                  <mul>
+                    <time/>
+                    <const value="1.8791916927144139"/>
+                  </mul>
+                  <sub>
+                    <sub>
+                      <add>
+                        <const value="0.7696182311382425"/>
+                        <const value="1.0072500878395771"/>
+                      </add>
+                      <add>
+                        <pi/>
+                        <sub>
+                          <mul>
+                            <time/>
+                            <const value="1.8791916927144139"/>
+                          </mul>
+                          <sub>
+                            <segment/>
+                            <div>
+                              <segment/>
+                              <pi/>
+                            </div>
+                          </sub>
+                        </sub>
+                      </add>
+                    </sub>
+                    <sin>
+                      <add>
+                        <cos>
+                          <time/>
+                        </cos>
+                        <const value="0.4326553542190077"/>
+                      </add>
+                    </sin>
+                  </sub>
+                </sub>
+              </add>
+            </sub>
+            <sin>
+              <div>
+                <segment/>
+                <add>
+                  <pi/>
+                  <time/>
+                </add>
+              </div>
+            </sin>
+          </sub>
+        </sub>
+      </cos>
+    </horizontal>
+    <vertical>
+      <adf/>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="346.33391658988216">
+    <horizontal>
+      <cos>
+        <sub>
+          <mul>
+            <div>
+              <time/>
+              <const value="1.0676202893700495"/>
+            </div>
+            <pi/>
+          </mul>
+          <sub>
+            <sub>
+              <pi/>
+              <add>
+                <const value="1.8174980685724829"/>
+                <sub>
+                  <mul>
+                    <time/>
+                    <pi/>
+                  </mul>
+                  <sub>
+                    <segment/>
+                    <div>
+                      <segment/>
+                      <pi/>
+                    </div>
+                  </sub>
+                </sub>
+              </add>
+            </sub>
+            <sin>
+              <sub>
+                <mul>
+                  <const value="1.809995669297143"/>
+                  <pi/>
+                </mul>
+                <cos>
+                  <sin>
+                    <div>
+                      <const value="1.9440849107431635"/>
+                      <div>
+                        <pi/>
+                        <time/>
+                      </div>
+                    </div>
+                  </sin>
+                </cos>
+              </sub>
+            </sin>
+          </sub>
+        </sub>
+      </cos>
+    </horizontal>
+    <vertical>
+      <adf/>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="335.388163694704">
+    <horizontal>
+      <cos>
+        <sub>
+          <mul>
+            <div>
+              <time/>
+              <const value="1.0676202893700495"/>
+            </div>
+            <pi/>
+          </mul>
+          <sub>
+            <sub>
+              <pi/>
+              <add>
+                <const value="1.8174980685724829"/>
+                <sub>
+                  <mul>
+                    <div>
+                      <time/>
+                      <const value="1.0676202893700495"/>
+                    </div>
+                    <pi/>
+                  </mul>
+                  <sub>
+                    <segment/>
+                    <div>
+                      <segment/>
+                      <pi/>
+                    </div>
+                  </sub>
+                </sub>
+              </add>
+            </sub>
+            <sin>
+              <time/>
+            </sin>
+          </sub>
+        </sub>
+      </cos>
+    </horizontal>
+    <vertical>
+      <adf/>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="333.3008099670336">
+    <horizontal>
+      <cos>
+        <sub>
+          <mul>
+            <div>
+              <time/>
+              <const value="1.0676202893700495"/>
+            </div>
+            <pi/>
+          </mul>
+          <sub>
+            <sub>
+              <pi/>
+              <add>
+                <const value="1.8174980685724829"/>
+                <sub>
+                  <mul>
+                    <time/>
+                    <pi/>
+                  </mul>
+                  <sub>
+                    <segment/>
+                    <div>
+                      <segment/>
+                      <pi/>
+                    </div>
+                  </sub>
+                </sub>
+              </add>
+            </sub>
+            <sin>
+              <add>
+                <const value="1.450809042716597"/>
+                <time/>
+              </add>
+            </sin>
+          </sub>
+        </sub>
+      </cos>
+    </horizontal>
+    <vertical>
+      <adf/>
+    </vertical>
+  </genotype>
+</population>

@@ -1,0 +1,85 @@
+<genotype version="1" fitness="304.8109529902431" generation="73">
+  <horizontal>
+    <cos>
+      <mul>
+        <div>
+          <sub>
+            <segment/>
+            <time/>
+          </sub>
+          <sub>
+            <div>
+              <segment/>
+              <segment/>
+            </div>
+            <cos>
+              <pi/>
+            </cos>
+          </sub>
+        </div>
+        <add>
+          <sin>
+            <const value="0.3694196320832652"/>
+          </sin>
+          <sub>
+            <sin>
+              <pi/>
+            </sin>
+            <add>
+              <sin>
+                <sub>
+                  <const value="1.9417996332457164"/>
+                  <const value="1.2907598328481473"/>
+                </sub>
+              </sin>
+              <sub>
+                <cos>
+                  <pi/>
+                </cos>
+                <add>
+                  <pi/>
+                  <add>
+                    <add>
+                      <pi/>
+                      <pi/>
+                    </add>
+                    <sin>
+                      <sub>
+                        <const value="1.9417996332457164"/>
+                        <const value="1.2907598328481473"/>
+                      </sub>
+                    </sin>
+                  </add>
+                </add>
+              </sub>
+            </add>
+          </sub>
+        </add>
+      </mul>
+    </cos>
+  </horizontal>
+  <vertical>
+    <mul>
+      <adf/>
+      <sub>
+        <add>
+          <adf/>
+          <const value="1.8344153160008327"/>
+        </add>
+        <div>
+          <mul>
+            <adf/>
+            <cos>
+              <pi/>
+            </cos>
+          </mul>
+          <sin>
+            <cos>
+              <pi/>
+            </cos>
+          </sin>
+        </div>
+      </sub>
+    </mul>
+  </vertical>
+</genotype>

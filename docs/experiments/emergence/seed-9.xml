@@ -1,0 +1,41 @@
+<genotype version="1" fitness="320.7344274160678" generation="59">
+  <horizontal>
+    <cos>
+      <sub>
+        <sub>
+          <sub>
+            <add>
+              <sub>
+                <time/>
+                <cos>
+                  <pi/>
+                </cos>
+              </sub>
+              <mul>
+                <const value="0.8822433806337524"/>
+                <segment/>
+              </mul>
+            </add>
+            <time/>
+          </sub>
+          <mul>
+            <pi/>
+            <time/>
+          </mul>
+        </sub>
+        <mul>
+          <pi/>
+          <time/>
+        </mul>
+      </sub>
+    </cos>
+  </horizontal>
+  <vertical>
+    <div>
+      <sin>
+        <adf/>
+      </sin>
+      <const value="1.2845179982833694"/>
+    </div>
+  </vertical>
+</genotype>
