@@ -91,8 +91,28 @@ def render(results: dict) -> str:
         + ", ".join(f"{v:.0f} MB" for v in evolve["worker_peak_rss_mb"].values()) + ".",
         "",
     ]
+    lines += solver_lines(results.get("solver"))
     lines += dispatch_lines(results.get("dispatch"))
     return "\n".join(lines)
+
+
+def solver_lines(solver: dict | None) -> list[str]:
+    """The physics settings table (bench/bench_physics.py), if it was measured."""
+    if not solver:
+        return []
+    lines = ["## The physics settings lever", "",
+             f"{solver['programs']} programs (the hand-written gaits, the emergence "
+             f"best-of-run programs, random genotypes), 16 s on flat ground, in process, "
+             f"against the default model at a {solver['reference_ms']:g} ms step "
+             f"({solver['reference_evaluations_per_s']:.2f} evaluations/s); each row changes "
+             f"one MuJoCo option of the default 8 ms model (bench/bench_physics.py).", "",
+             "| setting | evaluations/s | failed | moving programs compared | median fitness "
+             "error | rank correlation |", "| --- | --- | --- | --- | --- | --- |"]
+    for name, row in solver["candidates"].items():
+        lines.append(f"| {name} | {row['evaluations_per_s']:.2f} | {row['failed_share']:.0%} "
+                     f"| {row['compared']} | {row['median_relative_error']:.1%} | "
+                     f"{row['rank_correlation']:.2f} |")
+    return [*lines, ""]
 
 
 def dispatch_lines(dispatch: dict | None) -> list[str]:

@@ -32,6 +32,7 @@ from bench import (  # noqa: E402
     bench_evaluate,
     bench_evolve,
     bench_hexapod,
+    bench_physics,
     bench_timestep,
     bench_worlds,
     report,
@@ -60,6 +61,7 @@ SECTIONS = {
     "deap": ("DEAP + Pool(2)", lambda docs, rounds: bench_deap.measure(docs, 2, rounds)),
     "worlds": ("environments and sensing", lambda docs, rounds: bench_worlds.measure()),
     "timestep": ("the timestep lever", lambda docs, rounds: bench_timestep.measure()),
+    "solver": ("the physics settings lever", lambda docs, rounds: bench_physics.measure()),
     "hexapod": ("the hexapod", lambda docs, rounds: bench_hexapod.measure()),
     "dispatch": ("the dispatcher's ceiling with fake workers",
                  lambda docs, rounds: bench_dispatch.measure(rounds=rounds)),
@@ -127,7 +129,7 @@ def main() -> int:
     results_path.parent.mkdir(exist_ok=True)
     results_path.write_text(json.dumps(results, indent=2) + "\n")
     print(f"wrote {results_path}", file=sys.stderr)
-    if all(k in results for k in SECTIONS if k != "dispatch"):
+    if all(k in results for k in SECTIONS if k not in ("dispatch", "solver")):
         page = report.render(results)
         print(page)
         if args.docs:

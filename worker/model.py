@@ -122,8 +122,8 @@ def mjcf_text(sim: SimConfig, markers: bool = False) -> str:
     limit = sim.joint_limit
     root = etree.Element("mujoco", model="snakebot")
     etree.SubElement(root, "compiler", angle="radian", autolimits="true")
-    etree.SubElement(root, "option", timestep=repr(sim.timestep), integrator=sim.integrator,
-                     solver=sim.solver, cone="pyramidal")
+    option = etree.SubElement(root, "option", timestep=repr(sim.timestep),
+                              integrator=sim.integrator, solver=sim.solver, cone="pyramidal")
     visual = etree.SubElement(root, "visual")
     etree.SubElement(visual, "global", offwidth="1280", offheight="720")
     asset = etree.SubElement(root, "asset")
@@ -153,6 +153,11 @@ def mjcf_text(sim: SimConfig, markers: bool = False) -> str:
                      material="ground", contype="0", conaffinity=str(WORLD_CONAFFINITY),
                      friction=_fmt(sim.friction, 0.005, 0.0001))
     add_world(world, sim)
+    if world.find(".//freejoint") is None:
+        # The robot is the only moving body (one kinematic tree): MuJoCo's island solver
+        # can only find the one island, and skipping the search is 4-5% faster with
+        # bit-identical trials (docs/benchmarks.md). Worlds of loose boxes keep it.
+        etree.SubElement(option, "flag", island="disable")
 
     n = sim.segments
     middle = n // 2

@@ -9,7 +9,10 @@ import numpy as np
 import pytest
 
 from snakebot.common.config import SimConfig
+from snakebot.common.genotype import parse
+from snakebot.worker.evaluate import evaluate_genotype
 from snakebot.worker.model import ModelCache, build_model
+from tests.conftest import example
 
 
 def test_model_has_a_middle_free_joint_and_two_servos_per_joint(sim):
@@ -66,3 +69,17 @@ def test_model_follows_its_config():
     m = build_model(sim).model
     assert m.nu == 16
     assert m.jnt_range[1] == pytest.approx(np.radians([-30, 30]))
+
+
+@pytest.mark.parametrize("env, skipped", [("flat", True), ("terrain", True), ("pile", False)])
+def test_the_island_search_is_skipped_only_where_the_robot_moves_alone(env, skipped):
+    sim = SimConfig(env=env, duration=2.0)
+    models = ModelCache()
+    model = models.get(sim).model
+    island_bit = int(mujoco.mjtDisableBit.mjDSBL_ISLAND)
+    assert bool(model.opt.disableflags & island_bit) is skipped
+    if skipped:  # and the trial is the same, bit for bit, with the search on
+        genotype = parse(example("sidewinder"))
+        without = evaluate_genotype(genotype, sim, models)
+        model.opt.disableflags &= ~island_bit
+        assert evaluate_genotype(genotype, sim, models).fitness == without.fitness
