@@ -40,10 +40,10 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
 from bench.genotypes import benchmark_documents  # noqa: E402
-from snakebot.common.compiler import compile_genotype, control_table  # noqa: E402
+from snakebot.common.compiler import compile_genotype  # noqa: E402
 from snakebot.common.config import SimConfig  # noqa: E402
 from snakebot.common.genotype import parse  # noqa: E402
-from snakebot.worker.control import control_times  # noqa: E402
+from snakebot.worker.control import control_table  # noqa: E402
 from snakebot.worker.evaluate import evaluate_xml  # noqa: E402
 from snakebot.worker.model import ModelCache  # noqa: E402
 
@@ -74,8 +74,7 @@ def _instructions_child(mode: str, index: int, repeats: int) -> None:
     sim, models = SimConfig(), ModelCache()
     snake = models.get(sim)
     text = genotypes(200)[index]
-    table = control_table(compile_genotype(parse(text)), control_times(sim), sim.joints,
-                          sim.joint_limit)
+    table = control_table(compile_genotype(parse(text)), sim)
     data = mujoco.MjData(snake.model)
     evaluate_xml(text, sim, models)  # warm caches in every mode alike
     bare_loop(snake.model, data, table, sim.substeps)
@@ -127,9 +126,7 @@ def _measure(count: int, rounds: int) -> dict:
     models = ModelCache()
     snake = models.get(sim)
     texts = genotypes(count)
-    times = control_times(sim)
-    tables = [control_table(compile_genotype(parse(t)), times, sim.joints, sim.joint_limit)
-              for t in texts]
+    tables = [control_table(compile_genotype(parse(t)), sim) for t in texts]
     steps_per_trial = sim.control_steps * sim.substeps
     n = len(texts)
     model, data = snake.model, mujoco.MjData(snake.model)

@@ -5,7 +5,7 @@ experiment (docs/experiments/emergence/seed-*.xml) and the first ``random`` benc
 genotypes, 16 s trials on flat ground. The reference is the default model at a 2 ms step;
 each candidate is the default 8 ms model with one MuJoCo option changed on the compiled
 model (solver iterations and tolerance, line-search iterations, friction cone, Jacobian,
-island solver, sleeping, contact margin). For each: evaluations/s (CPU time, in process),
+island search, sleeping, contact margin). For each: evaluations/s (CPU time, in process),
 the share of failed trials, and against the reference, over the programs that move, the
 median relative fitness error and the Spearman rank correlation; the default 8 ms model is
 the first row, so a candidate is as faithful as today's model when its error and
@@ -60,7 +60,8 @@ CANDIDATES: dict[str, Callable[[mujoco.MjModel], None]] = {
     "elliptic cone (of pyramidal)": _set("cone", int(mujoco.mjtCone.mjCONE_ELLIPTIC)),
     "dense Jacobian (of auto)": _set("jacobian", int(mujoco.mjtJacobian.mjJAC_DENSE)),
     "sparse Jacobian": _set("jacobian", int(mujoco.mjtJacobian.mjJAC_SPARSE)),
-    "island solver off": _flag("disableflags", int(mujoco.mjtDisableBit.mjDSBL_ISLAND), True),
+    "island search on (off by default where the robot moves alone)":
+        _flag("disableflags", int(mujoco.mjtDisableBit.mjDSBL_ISLAND), False),
     "sleeping on": _flag("enableflags", int(mujoco.mjtEnableBit.mjENBL_SLEEP), True),
     "contact margin 2 mm (of 0)": _margin(0.002),
 }

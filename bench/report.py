@@ -91,9 +91,32 @@ def render(results: dict) -> str:
         + ", ".join(f"{v:.0f} MB" for v in evolve["worker_peak_rss_mb"].values()) + ".",
         "",
     ]
+    lines += endtoend_lines(results.get("endtoend"))
     lines += solver_lines(results.get("solver"))
     lines += dispatch_lines(results.get("dispatch"))
     return "\n".join(lines)
+
+
+def endtoend_lines(end: dict | None) -> list[str]:
+    """The end-to-end comparison (bench/bench_endtoend.py), if it was measured."""
+    if not end:
+        return []
+    ours, deap, limit = end["evolve"], end["deap"], end["rollout"]
+    return ["## End to end", "",
+            f"Population {end['population']}, {end['generations']} generations, 2 workers "
+            f"or threads, measured one after the other (bench/bench_endtoend.py).", "",
+            "| what | simulations | seconds | simulations/s |", "| --- | --- | --- | --- |",
+            f"| `snakebot evolve`, start-up included | {ours['simulations']} | "
+            f"{ours['wall_s']:.1f} | {ours['evaluations_per_s']:.2f} |",
+            f"| `snakebot evolve`, its generations only | {ours['simulations']} | | "
+            f"{ours['evaluations_per_s_generations_only']:.2f} |",
+            f"| DEAP eaSimple + Pool(2), our operators, after the pool started | "
+            f"{deap['simulations']} | {deap['wall_s']:.1f} | {deap['evaluations_per_s']:.2f} |",
+            f"| mujoco.rollout, 2 threads, the run's final population | {limit['genotypes']} | "
+            f"{limit['wall_s']:.1f} | {limit['evaluations_per_s']:.2f} |", "",
+            f"Ratios: evolve / rollout {end['evolve_to_rollout']:.3f} (its generations only: "
+            f"{end['evolve_generations_to_rollout']:.3f}); evolve / DEAP "
+            f"{end['evolve_to_deap']:.3f}.", ""]
 
 
 def solver_lines(solver: dict | None) -> list[str]:

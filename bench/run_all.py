@@ -29,6 +29,7 @@ import zenoh  # noqa: E402
 from bench import (  # noqa: E402
     bench_deap,
     bench_dispatch,
+    bench_endtoend,
     bench_evaluate,
     bench_evolve,
     bench_hexapod,
@@ -63,6 +64,8 @@ SECTIONS = {
     "timestep": ("the timestep lever", lambda docs, rounds: bench_timestep.measure()),
     "solver": ("the physics settings lever", lambda docs, rounds: bench_physics.measure()),
     "hexapod": ("the hexapod", lambda docs, rounds: bench_hexapod.measure()),
+    "endtoend": ("end to end: snakebot evolve, DEAP's loop, rollout on 2 threads",
+                 lambda docs, rounds: bench_endtoend.measure()),
     "dispatch": ("the dispatcher's ceiling with fake workers",
                  lambda docs, rounds: bench_dispatch.measure(rounds=rounds)),
 }
@@ -88,6 +91,12 @@ def targets(results: dict) -> list[dict]:
           + evolve["master_cpu_s_per_generation_dispatch"]) / generation_s, 0.02),
         ("worker peak RSS, MB (target <= 200)", rss, 200.0),
     ]
+    end = results.get("endtoend")
+    if end:
+        checks += [("snakebot evolve / mujoco.rollout on 2 threads, end to end",
+                    end["evolve_to_rollout"], 0.95),
+                   ("snakebot evolve / DEAP eaSimple + Pool(2), end to end",
+                    end["evolve_to_deap"], 1.0)]
     lower_is_better = {"master CPU per generation / generation time (target <= 2%)",
                        "worker peak RSS, MB (target <= 200)"}
     return [{"what": w, "value": v, "target": t,
@@ -129,7 +138,7 @@ def main() -> int:
     results_path.parent.mkdir(exist_ok=True)
     results_path.write_text(json.dumps(results, indent=2) + "\n")
     print(f"wrote {results_path}", file=sys.stderr)
-    if all(k in results for k in SECTIONS if k not in ("dispatch", "solver")):
+    if all(k in results for k in SECTIONS if k not in ("dispatch", "solver", "endtoend")):
         page = report.render(results)
         print(page)
         if args.docs:

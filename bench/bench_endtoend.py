@@ -1,0 +1,152 @@
+"""End to end: ``snakebot evolve`` against the physical limit and against DEAP's loop.
+
+Measured side by side, in this order, on the same machine:
+
+1. ``snakebot evolve`` (population 200, 8 generations, 2 local workers over the embedded
+   router, no target): simulations per second of the whole command, start-up included, and
+   of its generations alone (the log's generation times);
+2. DEAP's ``eaSimple`` as a user would write it (tournament of 2, crossover 0.9, mutation
+   0.01, the project's own crossover, mutation and evaluate, a spawn
+   ``multiprocessing.Pool(2)``), population 200, 8 generations from the same initial
+   population: simulations per second, timed after the pool started;
+3. ``mujoco.rollout`` with 2 threads over the final population of run 1 (control tables
+   computed beforehand, untimed): the physical limit of these 2 cores on such genotypes.
+
+Reported: the three rates and the ratios evolve / rollout and evolve / DEAP.
+"""
+
+from __future__ import annotations
+
+import json
+import multiprocessing
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import mujoco
+import numpy as np
+from mujoco import rollout
+
+from snakebot.common.compiler import compile_genotype
+from snakebot.common.config import GPConfig, SimConfig
+from snakebot.common.files import read_jsonl
+from snakebot.common.genotype import GenotypeLimits, parse, serialise
+from snakebot.common.problems import PROBLEMS
+from snakebot.master import pool_process
+from snakebot.master.cluster import snakebot_command
+from snakebot.master.operators import crossover, mutate, ramped_half_and_half
+from snakebot.master.pool import read_programs
+from snakebot.worker.control import control_table
+from snakebot.worker.model import ModelCache
+
+POPULATION, GENERATIONS, WORKERS, SEED = 200, 8, 2, 1
+CHUNK = 25  # genotypes per rollout call (bounds the state arrays' memory)
+
+
+def evolve(out: Path) -> dict:
+    """One ``snakebot evolve`` run; its simulations per second."""
+    started = time.perf_counter()
+    subprocess.run(snakebot_command(
+        "evolve", "--population", str(POPULATION), "--generations", str(GENERATIONS),
+        "--workers", str(WORKERS), "--seed", str(SEED), "--set", "gp.target_fitness=1e9",
+        "--out", str(out)), check=True, capture_output=True, timeout=3600)
+    wall = time.perf_counter() - started
+    simulations = json.loads((out / "summary.json").read_text())["evaluations"]
+    generations_s = sum(r["wall_s"] for r in read_jsonl(out / "log.jsonl"))
+    return {"simulations": simulations, "wall_s": wall,
+            "evaluations_per_s": simulations / wall,
+            "evaluations_per_s_generations_only": simulations / generations_s}
+
+
+def _deap_evaluate(individual: list[str]) -> tuple[float]:
+    return (pool_process.evaluate(individual[0]).fitness,)
+
+
+def deap_loop() -> dict:
+    """DEAP's eaSimple with our operators and a Pool(2); simulations per second."""
+    from deap import algorithms, base, creator, tools
+
+    if not hasattr(creator, "SnakebotFitness"):  # DEAP's global registry, benchmark only
+        creator.create("SnakebotFitness", base.Fitness, weights=(1.0,))
+        creator.create("SnakebotIndividual", list, fitness=creator.SnakebotFitness)
+    gp, rng = GPConfig(population=POPULATION), np.random.default_rng(SEED)
+    counted = {"evaluations": 0}
+
+    def mate(a: list[str], b: list[str]):
+        a[0], b[0] = (serialise(g) for g in crossover(rng, parse(a[0]), parse(b[0]), gp))
+        return a, b
+
+    def mutant(a: list[str]):
+        a[0] = serialise(mutate(rng, parse(a[0]), gp))
+        return (a,)
+
+    context = multiprocessing.get_context("spawn")
+    with context.Pool(WORKERS, initializer=pool_process.initialise,
+                      initargs=(SimConfig(), GenotypeLimits(), 30.0)) as pool:
+        def counting_map(function, individuals):
+            individuals = list(individuals)
+            counted["evaluations"] += len(individuals)
+            return pool.map(function, individuals)
+
+        toolbox = base.Toolbox()
+        toolbox.register("map", counting_map)
+        toolbox.register("evaluate", _deap_evaluate)
+        toolbox.register("select", tools.selTournament, tournsize=2)
+        toolbox.register("mate", mate)
+        toolbox.register("mutate", mutant)
+        pool.map(_deap_evaluate, [[serialise(g)] for g in
+                                  ramped_half_and_half(rng, gp, WORKERS)])  # warm-up
+        population = [creator.SnakebotIndividual([serialise(g)])
+                      for g in ramped_half_and_half(np.random.default_rng(SEED), gp,
+                                                    POPULATION)]
+        started = time.perf_counter()
+        algorithms.eaSimple(population, toolbox, cxpb=0.9, mutpb=0.01, ngen=GENERATIONS - 1,
+                            verbose=False)
+        wall = time.perf_counter() - started
+    return {"simulations": counted["evaluations"], "wall_s": wall,
+            "evaluations_per_s": counted["evaluations"] / wall}
+
+
+def rollout_limit(population_xml: Path) -> dict:
+    """mujoco.rollout with 2 threads over a population's genotypes: simulations/s."""
+    sim = SimConfig()
+    model = ModelCache().get(sim).model
+    genotypes = [s.genotype for s in read_programs(population_xml, PROBLEMS["snakebot"])]
+    controls = [np.repeat(control_table(compile_genotype(g), sim), sim.substeps, axis=0)
+                for g in genotypes]
+    spec = mujoco.mjtState.mjSTATE_FULLPHYSICS
+    datas = [mujoco.MjData(model) for _ in range(WORKERS)]
+    state0 = np.empty(mujoco.mj_stateSize(model, spec))
+    mujoco.mj_getState(model, datas[0], state0, spec)
+    rollout.rollout(model, datas, state0[None], controls[0][None])  # warm-up
+    started = time.perf_counter()
+    for start in range(0, len(controls), CHUNK):
+        batch = np.stack(controls[start:start + CHUNK])
+        rollout.rollout(model, datas, np.repeat(state0[None], len(batch), axis=0), batch)
+    wall = time.perf_counter() - started
+    return {"genotypes": len(controls), "threads": WORKERS, "wall_s": wall,
+            "evaluations_per_s": len(controls) / wall}
+
+
+def measure() -> dict:
+    """The three rates and their ratios."""
+    with tempfile.TemporaryDirectory() as scratch:
+        run = Path(scratch) / "run"
+        print("  snakebot evolve ...", file=sys.stderr, flush=True)
+        ours = evolve(run)
+        print("  DEAP eaSimple + Pool(2) ...", file=sys.stderr, flush=True)
+        deap = deap_loop()
+        print("  mujoco.rollout, 2 threads ...", file=sys.stderr, flush=True)
+        limit = rollout_limit(run / "population.xml")
+    return {"population": POPULATION, "generations": GENERATIONS, "evolve": ours,
+            "deap": deap, "rollout": limit,
+            "evolve_to_rollout": ours["evaluations_per_s"] / limit["evaluations_per_s"],
+            "evolve_generations_to_rollout": (ours["evaluations_per_s_generations_only"]
+                                              / limit["evaluations_per_s"]),
+            "evolve_to_deap": ours["evaluations_per_s"] / deap["evaluations_per_s"]}
+
+
+if __name__ == "__main__":
+    print(json.dumps(measure(), indent=2))
