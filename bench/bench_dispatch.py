@@ -28,6 +28,7 @@ sys.path.insert(0, str(ROOT))
 
 from bench.genotypes import benchmark_documents  # noqa: E402
 from snakebot.common.config import SimConfig, TransportConfig  # noqa: E402
+from snakebot.common.result import EvalResult, Status  # noqa: E402
 from snakebot.common.transport import (  # noqa: E402
     client_config,
     free_loopback_endpoint,
@@ -35,6 +36,7 @@ from snakebot.common.transport import (  # noqa: E402
 )
 from snakebot.master.cluster import snakebot_command  # noqa: E402
 from snakebot.master.dispatch import ZenohEvaluator  # noqa: E402
+from snakebot.master.dispatch_core import DispatchCore, RetryPolicy  # noqa: E402
 
 WORKERS = (1, 10, 100, 1000)
 
@@ -94,16 +96,38 @@ def one_setting(count: int, batches: bool, documents: Sequence[str], rounds: int
         return best
 
 
+CORE_WORKERS = (10, 100, 1000, 5000)
+
+
+def core_only(count: int, jobs: int = 20_000) -> dict:
+    """The dispatch core's own CPU per job with ``count`` workers answering at once (no
+    Zenoh: the bookkeeping alone, one job per query)."""
+    core = DispatchCore(RetryPolicy(), "bench", batches=False)
+    for index in range(count):
+        core.worker_up(f"w{index}", f"{index:x}")
+    ok = EvalResult(status=Status.OK, fitness=1.0)
+    core.start_batch(jobs)
+    started, now = time.process_time(), 0.0
+    while not core.done:
+        now += 0.001
+        for query in core.queries(now):
+            core.reply(query.tag, query.tag, ok, f"{int(query.worker[1:]):x}", now)
+            core.ended(query.tag, now)
+    return {"workers": count, "jobs": jobs,
+            "core_cpu_us_per_job": 1e6 * (time.process_time() - started) / jobs}
+
+
 def measure(workers: Sequence[int] = WORKERS, rounds: int = 3) -> dict:
-    """Every K with batches off and on."""
+    """Every K with batches off and on, and the core alone at 10 to 5,000 workers."""
     documents = benchmark_documents(200)
+    core_rows = [core_only(count) for count in CORE_WORKERS]
     rows = []
     for count in workers:
         for batches in (False, True):
             print(f"  {count} fake workers, batches {'on' if batches else 'off'}",
                   file=sys.stderr, flush=True)
             rows.append(one_setting(count, batches, documents, rounds))
-    return {"jobs": "max(2000, 20 K)", "rounds": rounds, "rows": rows}
+    return {"jobs": "max(2000, 20 K)", "rounds": rounds, "rows": rows, "core": core_rows}
 
 
 def main() -> int:

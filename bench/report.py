@@ -152,6 +152,11 @@ def dispatch_lines(dispatch: dict | None) -> list[str]:
     for row in dispatch["rows"]:
         lines.append(f"| {row['workers']:,} | v{row['protocol']} | {row['batch']} | "
                      f"{row['jobs_per_s']:,.0f} | {row['master_cpu_us_per_job']:.0f} us |")
+    if dispatch.get("core"):
+        lines += ["", "The dispatch core's own bookkeeping (no Zenoh, workers that answer at "
+                      "once, one job per query), CPU per job: "
+                  + ", ".join(f"{row['core_cpu_us_per_job']:.1f} us with {row['workers']:,} "
+                              f"workers" for row in dispatch["core"]) + "."]
     return [*lines, ""]
 
 

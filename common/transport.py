@@ -40,7 +40,8 @@ REFUSED_HINT = (
     "refused this client's TLS certificate or access-control identity")
 
 
-QUIET_START_S = 1.0  # a router that is starting up is not worth a message before this
+QUIET_START_S = 3.0  # a router that is starting up is not worth a message before this
+FAST_RETRY_S = 5.0  # retry every 0.25 s at most for this long, then every second
 
 
 class TransportError(RuntimeError):
@@ -101,7 +102,7 @@ def open_session(config: zenoh.Config, what: str, patience_s: float = 30.0,
     """
     started = time.monotonic()
     deadline = started + patience_s
-    delay, told = 0.1, False
+    delay, told = 0.05, False
     config_text = str(config)
     while True:
         try:
@@ -116,7 +117,9 @@ def open_session(config: zenoh.Config, what: str, patience_s: float = 30.0,
                       flush=True)
                 told = True
             time.sleep(delay)  # back-off between connection attempts, not synchronisation
-            delay = min(delay * 2, 1.0)
+            # Short at first (an embedded router is starting: every idle tenth of a second
+            # delays the run), then up to 1 s (a router that is down for a while).
+            delay = min(delay * 2, 0.25 if time.monotonic() - started < FAST_RETRY_S else 1.0)
 
 
 def _tcp_endpoints(config_text: str) -> list[tuple[str, int]]:
