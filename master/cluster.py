@@ -25,13 +25,23 @@ _PR_SET_PDEATHSIG = 1
 STOP_GRACE_S = 10.0
 
 
+def _load_libc() -> ctypes.CDLL | None:
+    """The C library, loaded once in the parent: a child between fork and exec must not
+    look it up (``find_library`` runs a program, and the forked copy of a multithreaded
+    parent can deadlock on a lock another thread held), nor ``dlopen`` it."""
+    path = ctypes.util.find_library("c") if sys.platform.startswith("linux") else None
+    return ctypes.CDLL(path) if path else None
+
+
+_LIBC = _load_libc()
+
+
 def _die_with_parent(signum: int = signal.SIGTERM) -> None:  # in the child, fork to exec
     """Ask the kernel for ``signum`` when the parent dies; if it died already (between the
     fork and here), go at once."""
     parent = os.getppid()
-    libc_path = ctypes.util.find_library("c")
-    if sys.platform.startswith("linux") and libc_path:
-        ctypes.CDLL(libc_path).prctl(_PR_SET_PDEATHSIG, signum, 0, 0, 0)
+    if _LIBC is not None:
+        _LIBC.prctl(_PR_SET_PDEATHSIG, signum, 0, 0, 0)
         if os.getppid() != parent:
             os._exit(1)
 

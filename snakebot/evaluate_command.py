@@ -7,6 +7,7 @@ import csv
 import json
 import sys
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -85,8 +86,22 @@ def gait_lines(gait: GaitMeasures) -> str:
     ])
 
 
-def _print_human(result: EvalResult, name: str) -> None:
+def trial_line(settings: Any) -> str:
+    """Which trial the result is of: the world, the damage and the duration (the
+    Snakebot), or the walk (the hexapod)."""
+    if hasattr(settings, "env"):
+        damage = settings.damage or "none"
+        direction = "forward only" if settings.forward_only else "any direction"
+        return (f"  trial         {settings.duration:g} s in world {settings.env!r}, damage "
+                f"{damage}, fitness in {direction}")
+    if getattr(settings, "stage", 2) == 1:
+        return "  trial         stage 1: the leg oscillator alone (Table 1 score)"
+    return f"  trial         stage 2: a {settings.duration:g} s walk on flat ground"
+
+
+def _print_human(result: EvalResult, name: str, settings: Any) -> None:
     print(f"{name}: {result.status.value}")
+    print(trial_line(settings))
     if result.ok:
         print(f"  fitness       {result.fitness:10.2f}")
         print(f"  displacement  {result.displacement_m:10.3f} m")
@@ -140,7 +155,7 @@ def run(args: argparse.Namespace) -> int:
     if args.json:
         print(json.dumps(result.summary()))
     else:
-        _print_human(result, str(args.file))
+        _print_human(result, str(args.file), settings)
     if result.status.value == "invalid_genotype":
         if not args.json:
             print(f"snakebot evaluate: {args.file}: {result.error}", file=sys.stderr)

@@ -29,6 +29,18 @@ from snakebot.progress import Progress
 EXIT_OK, EXIT_BAD_INPUT, EXIT_NO_ROUTER, EXIT_INTERRUPTED = 0, 2, 3, 130
 
 
+def next_steps(run_dir: Path) -> str:
+    """What a person can do with a finished run, as commands to copy."""
+    command = Path(sys.argv[0]).name if sys.argv and sys.argv[0] else "snakebot"
+    command = "snakebot" if command in ("__main__.py", "-m", "-c") else sys.argv[0]
+    return "\n".join([
+        "next:",
+        f"  {command} show {run_dir}/best.xml       (the best program as formulas)",
+        f"  {command} replay {run_dir}/best.xml --config {run_dir}/config.toml "
+        f"--out best.gif   (watch it)",
+        f"  {command} report {run_dir} --out {run_dir}/report       (curves and tables)"])
+
+
 def add_parser(commands: argparse._SubParsersAction) -> None:
     """Register the ``evolve`` and ``master`` subcommands."""
     parser = commands.add_parser(
@@ -246,6 +258,8 @@ def _evolve_in(args: argparse.Namespace, config: Config, run_dir: RunDirectory, 
         print(f"snakebot {args.role}: {outcome.stop_message}; stopped after generation "
               f"{outcome.generations} (resume with --resume {run_dir.path})", file=sys.stderr)
     print(f"results in {run_dir.path}/ (best.xml, log.jsonl, population.xml, summary.json)")
+    if best is not None:
+        print(next_steps(run_dir.path))
     if outcome.stop_reason == "no workers":
         return EXIT_NO_ROUTER
     return EXIT_INTERRUPTED if outcome.stop_reason == "interrupted" else EXIT_OK

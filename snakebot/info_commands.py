@@ -26,6 +26,17 @@ from snakebot.worker.model import mjcf_text
 from snakebot.worker.problems import WorkerModels, evaluate_document
 
 
+def _at_least_one(text: str) -> int:
+    """An argparse type: a whole number of at least 1."""
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a whole number") from None
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"{value} frames: give at least 1")
+    return value
+
+
 def add_parsers(commands: argparse._SubParsersAction) -> None:
     """Register ``schema``, ``show`` and ``model``."""
     schema = commands.add_parser("schema", help="print the genotype XML Schema")
@@ -66,7 +77,7 @@ def add_parsers(commands: argparse._SubParsersAction) -> None:
                     "--frames stills work as installed; .mp4 needs imageio-ffmpeg.")
     replay.add_argument("file", type=Path, metavar="FILE.xml")
     replay.add_argument("--out", type=Path, required=True, metavar="OUT.gif|mp4|png")
-    replay.add_argument("--frames", type=int, default=0,
+    replay.add_argument("--frames", type=_at_least_one, default=None,
                         help="still frames, evenly spaced (a strip; default 6 for .png)")
     replay.add_argument("--fps", type=float, default=12.5, help="frames per second of video")
     replay.add_argument("--width", type=int, default=480)
@@ -183,7 +194,7 @@ def _run_replay(args: argparse.Namespace) -> int:
         return 3
     env = {**os.environ, "MUJOCO_GL": backend, "PYOPENGL_PLATFORM": backend}
     command = [sys.executable, "-m", "snakebot.analysis.replay", str(args.file),
-               "--out", str(args.out), "--frames", str(args.frames), "--fps", str(args.fps),
+               "--out", str(args.out), "--frames", str(args.frames or 0), "--fps", str(args.fps),
                "--width", str(args.width), "--height", str(args.height),
                "--problem", problem.name,
                "--settings", json.dumps(problem.settings(config).to_map())]

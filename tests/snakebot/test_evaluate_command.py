@@ -85,3 +85,24 @@ def test_genotype_can_come_from_stdin():
 def test_schema_and_model_commands_print_documents():
     assert "<xs:schema" in snakebot("schema").stdout
     assert "<mujoco" in snakebot("model").stdout
+
+
+def test_human_output_says_which_trial_it_ran():
+    proc = snakebot("evaluate", str(EXAMPLES / "sidewinder.xml"), "--env", "terrain",
+                    "--damage", "spread:2", "--set", "sim.duration=2.0")
+    assert proc.returncode == 0, proc.stderr
+    assert ("trial         2 s in world 'terrain', damage spread:2, fitness in any direction"
+            in proc.stdout)
+
+
+def test_version_names_the_package_protocol_and_engines():
+    proc = snakebot("--version")
+    assert proc.returncode == 0
+    assert proc.stdout.startswith("snakebot ") and "protocol versions 1, 2" in proc.stdout
+    assert "MuJoCo" in proc.stdout and "eclipse-zenoh" in proc.stdout
+
+
+def test_replay_refuses_zero_frames():
+    proc = snakebot("replay", str(EXAMPLES / "sidewinder.xml"), "--out", "x.png",
+                    "--frames", "0")
+    assert proc.returncode == 2 and "give at least 1" in proc.stderr

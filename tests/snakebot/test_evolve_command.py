@@ -25,6 +25,11 @@ def test_short_run_prints_one_line_per_generation_and_where_the_results_are(tmp_
     assert "seed = 3" in config and "population = 6" in config and "workers = 2" in config
     assert len((out / "log.jsonl").read_text().splitlines()) == 2
     assert json.loads((out / "summary.json").read_text())["seed"] == 3
+    # It ends by saying what to try next, as commands that work as printed.
+    hints = proc.stdout.split("next:\n", 1)[1].splitlines()
+    assert [h.split()[1] for h in hints] == ["show", "replay", "report"]
+    show = snakebot(*hints[0].split()[1:3])
+    assert show.returncode == 0 and show.stdout.startswith("GenH = ")
 
 
 def test_bad_config_values_exit_2_with_a_message(tmp_path):
