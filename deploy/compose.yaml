@@ -1,9 +1,12 @@
-# One router (official image), N workers and a master:
+# One router (official image, the version of the eclipse-zenoh the project uses), N workers
+# and a master:
 #   docker compose -f deploy/compose.yaml up --build --scale worker=4
-# Results land in ./runs on the host.
+# Results go to the named volume `runs` (owned by the image's unprivileged user); copy
+# them out with `docker compose -f deploy/compose.yaml cp master:/runs ./runs`. A second
+# `up` resumes the run (a finished one ends at once) instead of refusing its folder.
 services:
   router:
-    image: eclipse/zenoh:latest
+    image: eclipse/zenoh:1.10.2
     command: ["-c", "/etc/zenoh/router.json5", "--listen", "tcp/0.0.0.0:7447"]
     volumes:
       - ./zenoh/router.json5:/etc/zenoh/router.json5:ro
@@ -22,9 +25,17 @@ services:
 
   master:
     image: snakebot
-    command: ["master", "--island", "main", "--connect", "tcp/router:7447",
-              "--config", "/opt/snakebot/configs/flat.toml", "--out", "/runs/flat"]
+    entrypoint: ["sh", "-c"]
+    command:
+      - >-
+        if [ -e /runs/flat/config.toml ];
+        then exec snakebot master --resume /runs/flat --connect tcp/router:7447;
+        else exec snakebot master --island main --connect tcp/router:7447
+        --config /opt/snakebot/configs/flat.toml --out /runs/flat; fi
     depends_on: [router, worker]
     stop_signal: SIGINT
     volumes:
-      - ../runs:/runs
+      - runs:/runs
+
+volumes:
+  runs:

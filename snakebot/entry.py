@@ -1,8 +1,10 @@
 """The ``snakebot`` entry point: the command line, guarded against a broken ``MUJOCO_GL``.
 
 MuJoCo binds its OpenGL backend when it is imported; with ``MUJOCO_GL`` naming a backend
-whose library is missing, the import itself fails, and every command with it. That case
-gets a message saying what to install (only ``snakebot replay`` renders at all).
+whose library is missing, or no backend at all, the import itself fails. Only ``snakebot
+replay`` renders, so every other command runs without ``MUJOCO_GL`` (its child processes
+too); for ``replay`` an unknown value is refused as such and a backend that will not load
+gets a message saying what to install.
 """
 
 from __future__ import annotations
@@ -11,11 +13,28 @@ import os
 import sys
 from collections.abc import Sequence
 
+EXIT_BAD_INPUT = 2
 EXIT_NO_BACKEND = 3
+RENDERING_COMMANDS = frozenset({"replay"})
+BACKENDS = ("egl", "osmesa", "glfw")  # MuJoCo's values of MUJOCO_GL on Linux
+
+
+def _command(argv: Sequence[str]) -> str:
+    """The subcommand named on the command line ("" when none is)."""
+    return next((word for word in argv if not word.startswith("-")), "")
 
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Import and run the command line."""
+    words = list(sys.argv[1:] if argv is None else argv)
+    backend = os.environ.get("MUJOCO_GL")
+    if backend is not None and _command(words) not in RENDERING_COMMANDS:
+        del os.environ["MUJOCO_GL"]  # nothing here renders: no backend to load
+    elif backend is not None and backend.lower() not in BACKENDS:
+        print(f"snakebot: invalid value MUJOCO_GL={backend!r} (MuJoCo knows "
+              f"{', '.join(BACKENDS)}; or unset it and 'snakebot replay' finds a backend "
+              f"by itself)", file=sys.stderr)
+        return EXIT_BAD_INPUT
     try:
         from snakebot.cli import main as cli_main
     except (ImportError, AttributeError, RuntimeError, OSError) as exc:
@@ -28,4 +47,4 @@ def main(argv: Sequence[str] | None = None) -> int:
               f"({type(exc).__name__}: {exc}): {INSTALL_HINT}; or unset MUJOCO_GL (only "
               f"'snakebot replay' renders, and it finds a backend by itself)", file=sys.stderr)
         return EXIT_NO_BACKEND
-    return cli_main(argv)
+    return cli_main(words)

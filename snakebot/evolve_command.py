@@ -151,8 +151,25 @@ def progress_line(generations: int, label: str = "", evaluator: Any = None) -> P
     return Progress(generations, label, live)
 
 
+# Options that would change the science of a run being resumed: refused, not ignored.
+FIXED_ON_RESUME = (("population", "--population"), ("seed", "--seed"), ("out", "--out"),
+                   ("config", "--config"), ("overrides", "--set"), ("problem", "--problem"),
+                   ("islands", "--islands"))
+
+
+def _refused_on_resume(args: argparse.Namespace) -> list[str]:
+    """The options given with ``--resume`` that a resumed run cannot take."""
+    return [flag for name, flag in FIXED_ON_RESUME if getattr(args, name, None)]
+
+
 def _resume(args: argparse.Namespace) -> int:
     """``--resume RUN_DIR``: the run's own config, its checkpoint, the same directory."""
+    refused = _refused_on_resume(args)
+    if refused:
+        print(f"snakebot {args.role}: --resume continues a run with its own config.toml; "
+              f"{', '.join(refused)} cannot change it (only --generations, --workers, "
+              f"--connect and --zenoh-config may be given)", file=sys.stderr)
+        return EXIT_BAD_INPUT
     run_dir_path = args.resume
     overrides = [Override("run", "out", str(run_dir_path))]
     if args.generations is not None:

@@ -67,3 +67,14 @@ def test_without_a_backend_it_says_what_to_install(tmp_path):
     else:
         assert proc.returncode == 3
         assert "apt-get install" in proc.stderr and "MUJOCO_GL" in proc.stderr
+
+
+def test_an_invalid_mujoco_gl_is_named_as_such_and_ignored_where_nothing_renders(tmp_path):
+    env = {**os.environ, "MUJOCO_GL": "bogus"}
+    proc = replay("--out", str(tmp_path / "s.png"), "--frames", "1", env=env)
+    assert proc.returncode == 2 and "invalid value MUJOCO_GL='bogus'" in proc.stderr
+    assert "apt-get" not in proc.stderr
+    evaluated = subprocess.run([sys.executable, "-m", "snakebot", "evaluate",
+                                str(EXAMPLES / "sidewinder.xml"), "--set", "sim.duration=0.4"],
+                               capture_output=True, text=True, timeout=120, env=env)
+    assert evaluated.returncode == 0 and evaluated.stdout.splitlines()[0].endswith(": ok")

@@ -65,7 +65,10 @@ def test_compose_services_run_commands_the_cli_accepts():
     text = (DEPLOY / "compose.yaml").read_text()
     commands = re.findall(r"command: (\[[^\]]*\])", text, flags=re.S)
     ours = [json.loads(c) for c in commands if '"-c"' not in c]  # the router is zenohd's
-    assert {args[0] for args in ours} == {"worker", "master"}
+    # The master's is a shell line: resume the run if it exists, else start it.
+    ours += [shlex.split(line.split(";")[0]) for line in
+             re.findall(r"exec snakebot (master [^;]*?)(?:;|$)", " ".join(text.split()))]
+    assert [args[0] for args in ours] == ["worker", "master", "master"]
     for args in ours:
         build_parser().parse_args(args)
     assert "eclipse/zenoh" in text

@@ -63,6 +63,10 @@ def test_resume_can_extend_the_budget_and_refuses_what_is_not_a_run(tmp_path):
     assert longer.returncode == 0 and len(log_without_timing(run)) == 10
     proc = snakebot("evolve", "--resume", str(tmp_path / "nothing"))
     assert proc.returncode == 2 and "not a run directory" in proc.stderr
+    changed = snakebot("evolve", "--resume", str(run), "--population", "50", "--seed", "9")
+    assert changed.returncode == 2  # refused, not silently ignored
+    assert "--population, --seed cannot change it" in changed.stderr
+    assert len(log_without_timing(run)) == 10  # the run is untouched
 
 
 def test_a_damaged_checkpoint_is_reported_not_trusted(tmp_path):
