@@ -235,7 +235,9 @@ class GPConfig:
         generations: Generation budget: generations evaluated, the initial one included.
         target_fitness: The fitness that counts as success: the run stops when an ``ok``
             individual's raw fitness reaches it (unless ``stop_at_target`` is off), and
-            reports measure the probability of success against it.
+            reports measure the probability of success against it. The default, 300, is
+            a gait faster than the hand-written sidewinder (261 with the default model);
+            random programs of a first generation stay far below it.
         stop_at_target: Stop the run at the target; off, the whole generation budget runs
             (an emergence experiment must not stop at the first program over a line).
         init_min_depth: Shallowest tree of ramped half-and-half initialisation.
@@ -263,7 +265,7 @@ class GPConfig:
 
     population: int = 200
     generations: int = 80
-    target_fitness: float = 100.0
+    target_fitness: float = 300.0
     stop_at_target: bool = True
     init_min_depth: int = 2
     init_max_depth: int = 6

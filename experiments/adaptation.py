@@ -49,13 +49,18 @@ UNSEEN = ("pile", "burial", "high-pen")
 CENTRAL_SEGMENT = 7  # of 0..14
 
 
+TERRAIN_HALF_EXTENT_M = 3.0  # the terrain world's rocks lie within 3 m of the start
+
+
 @dataclasses.dataclass(frozen=True)
 class Scored:
-    """One program's fitness in each world tried, and its elevation on flat ground."""
+    """One program's fitness in each world tried, its elevation on flat ground, and the
+    share of its terrain trial spent among the terrain's obstacles."""
 
     origin: str
     fitness: dict[str, float]
     elevation_m: float  # the central segment's vertical range around the centre of mass
+    on_terrain: float = float("nan")
 
 
 def _intact_flat(sim: SimConfig) -> SimConfig:
@@ -78,11 +83,14 @@ def score(genotype: Genotype, origin: str, sim: SimConfig, worlds: Sequence[str]
           models: ModelCache, elevation_sim: SimConfig) -> Scored:
     """Fitness of ``genotype`` in each of ``worlds`` (``sim`` otherwise, failures 0), and
     its elevation under ``elevation_sim``."""
-    fitness = {}
+    fitness, on_terrain = {}, float("nan")
     for world in worlds:
         result = evaluate_genotype(genotype, dataclasses.replace(sim, env=world), models)
         fitness[world] = result.fitness if result.ok else 0.0
-    return Scored(origin, fitness, elevation(genotype, elevation_sim, models))
+        if world == "terrain" and result.com_path is not None:
+            inside = np.abs(result.com_path[:, :2]).max(axis=1) < TERRAIN_HALF_EXTENT_M
+            on_terrain = float(inside.mean())
+    return Scored(origin, fitness, elevation(genotype, elevation_sim, models), on_terrain)
 
 
 def campaign_seeds(path: Path) -> tuple[list[Genotype], SimConfig]:
@@ -132,6 +140,11 @@ def _best_programs(results: Path, case: CaseResults) -> list[Genotype]:
 def _mean(values: Sequence[float]) -> str:
     finite = [v for v in values if np.isfinite(v)]
     return f"{statistics.fmean(finite):.1f}" if finite else "-"
+
+
+def _share(values: Sequence[float]) -> str:
+    finite = [v for v in values if np.isfinite(v)]
+    return f"{statistics.fmean(finite):.0%}" if finite else "-"
 
 
 def _first_generation(curve: Sequence[float], line: float) -> int | None:
@@ -203,6 +216,9 @@ def terrain_page(args: argparse.Namespace) -> int:
         "| elevation of the central segment, adapted / before | about 2 | "
         f"{_mean([s.elevation_m for s in after])} / {_mean([s.elevation_m for s in before])} m "
         "on flat ground |",
+        "| share of the terrain trial among the obstacles (within 3 m of the start), "
+        f"seeds / adapted | - | {_share([s.on_terrain for s in before])} / "
+        f"{_share([s.on_terrain for s in after])} |",
         "",
         f"P(success) by generation (every 5): "
         f"{', '.join(f'{g}: {p:.2f}' for g, p in enumerate(probability) if g % 5 == 0)}.",
