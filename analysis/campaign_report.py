@@ -29,6 +29,7 @@ from typing import Any
 
 import numpy as np
 
+from snakebot.analysis.plots import generation_axis
 from snakebot.analysis.stats import clopper_pearson, computational_effort
 from snakebot.common.config import load_config
 from snakebot.master.problems import search_of
@@ -203,7 +204,7 @@ def figures(cases: Sequence[CaseResults], out: Path) -> list[tuple[str, str]]:
                           alpha=0.15)
         for start in _stage_starts(case):
             axis.axvline(start, color=color, ls="--", lw=1)
-    axis.set_xlabel("generation")
+    generation_axis(axis)
     axis.set_ylabel("best fitness so far")
     axis.set_title("Mean over runs, band from the worst run to the best")
     axis.grid(alpha=0.3)
@@ -224,7 +225,7 @@ def figures(cases: Sequence[CaseResults], out: Path) -> list[tuple[str, str]]:
         axis.fill_between(range(len(counts)), [b[0] for b in bands], [b[1] for b in bands],
                           step="post", color=color, alpha=0.15)
     axis.set_ylim(-0.02, 1.02)
-    axis.set_xlabel("generation")
+    generation_axis(axis)
     axis.set_ylabel("P(success)")
     axis.set_title("Probability of success, 95% Clopper-Pearson band")
     axis.grid(alpha=0.3)
@@ -239,7 +240,7 @@ def figures(cases: Sequence[CaseResults], out: Path) -> list[tuple[str, str]]:
         length = min(len(s) for s in sizes)
         axis.plot(np.mean([s[:length] for s in sizes], axis=0), color=f"C{index % 10}",
                   label=case.name)
-    axis.set_xlabel("generation")
+    generation_axis(axis)
     axis.set_ylabel("mean program size (nodes)")
     axis.grid(alpha=0.3)
     axis.legend(fontsize=8)

@@ -10,11 +10,18 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
+from matplotlib.ticker import MaxNLocator
 
 from snakebot.analysis.gait import Gait
 from snakebot.analysis.runs import RunData, best_so_far
 
 DPI = 110
+
+
+def generation_axis(axis: plt.Axes, label: str = "generation") -> None:
+    """Label an x axis of generations, with whole-number ticks only."""
+    axis.set_xlabel(label)
+    axis.xaxis.set_major_locator(MaxNLocator(integer=True))
 
 
 def _save(figure: plt.Figure, path: Path) -> Path:
@@ -45,7 +52,7 @@ def fitness_convergence(groups: Sequence[Sequence[RunData]], path: Path,
         axis.fill_between(generations, best.min(axis=0), best.max(axis=0), color="C0",
                           alpha=0.2, label="best so far, min-max")
         axis.plot(generations, mean.mean(axis=0), color="C1", label="population mean")
-    axis.set_xlabel("generation")
+    generation_axis(axis)
     axis.set_ylabel(ylabel)
     axis.set_title("Fitness convergence")
     axis.grid(alpha=0.3)
@@ -59,7 +66,7 @@ def program_size(groups: Sequence[Sequence[RunData]], path: Path) -> Path:
     for group in groups:
         for run in group:
             axis.plot([r["mean_nodes"] for r in run.log], label=run.name, lw=1.2)
-    axis.set_xlabel("generation")
+    generation_axis(axis)
     axis.set_ylabel("mean nodes")
     axis.set_title("Mean program size")
     axis.grid(alpha=0.3)
@@ -74,7 +81,7 @@ def success(probabilities: Sequence[float], efforts: Sequence[float], target: fl
     figure, left = plt.subplots(figsize=(7, 3.8))
     left.plot(probabilities, color="C2", lw=2, label=f"P(success), target {target:g}")
     left.set_ylim(-0.02, 1.02)
-    left.set_xlabel("generation")
+    generation_axis(left)
     left.set_ylabel("probability of success")
     right = left.twinx()
     finite = [e if np.isfinite(e) else np.nan for e in efforts]
@@ -99,7 +106,7 @@ def islands(group: Sequence[RunData], path: Path) -> Path:
                            if m["event"] == "received" and m["accepted"]})
         arrivals = [g for g in arrivals if g < len(curve)]
         axis.plot(arrivals, [curve[g] for g in arrivals], "v", color=color, ms=5)
-    axis.set_xlabel("generation")
+    generation_axis(axis)
     axis.set_ylabel("best so far")
     axis.set_title("Islands (triangles: immigrants accepted)")
     axis.grid(alpha=0.3)

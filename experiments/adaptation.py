@@ -280,8 +280,8 @@ def damage_page(args: argparse.Namespace) -> int:
     for file, label in (("damage.toml", "flat-evolved seeds"),
                         ("damage-robust.toml", "terrain-adapted seeds")):
         results = ROOT / load_campaign(CAMPAIGNS / file).spec.results
-        if not results.exists():
-            continue
+        if not any(results.glob("*/seed-*.json")):
+            continue  # that campaign has no finished run yet
         cases = _report(results, out / f"report-{results.name}")
         rows += _damage_rows(results, cases, line, paper)
         figures += [f"![Fitness convergence, {label}](damage/report-{results.name}/"

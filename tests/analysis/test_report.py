@@ -73,3 +73,17 @@ def test_clopper_pearson_matches_published_values_and_fisher_is_exact():
     assert fisher_exact(5, 10, 5, 10) == pytest.approx(1.0)
     with pytest.raises(ValueError):
         clopper_pearson(11, 10)
+
+
+def test_generation_axes_have_whole_number_ticks_only():
+    import matplotlib.pyplot as plt
+
+    from snakebot.analysis.plots import generation_axis
+
+    figure, axis = plt.subplots()
+    axis.plot([0, 1, 2], [1.0, 2.0, 3.0])  # three generations: 0.25-steps by default
+    generation_axis(axis)
+    figure.canvas.draw()
+    ticks = [t for t in axis.get_xticks() if 0 <= t <= 2]
+    plt.close(figure)
+    assert ticks and all(float(t).is_integer() for t in ticks)
