@@ -98,3 +98,11 @@ def test_every_shipped_campaign_loads_with_all_its_cases(path):
     campaign = load_campaign(path)
     assert campaign.cases and campaign.spec.results.startswith("docs/experiments/")
     assert campaign.spec.runs_dir.startswith("runs/")  # run directories stay out of git
+
+
+def test_the_worker_unit_instances_the_docs_enable_are_the_cpus_they_pin():
+    unit = (DEPLOY / "systemd" / "snakebot-worker@.service").read_text()
+    assert "CPUAffinity=%i" in unit  # instance N runs on CPU N, so CPUs count from 0
+    for text in (unit, (DEPLOY / "README.md").read_text()):
+        ranges = re.findall(r"snakebot-worker@\{(\d+)\.\.(\d+)\}", text)
+        assert ranges and all(first == "0" for first, _last in ranges)
