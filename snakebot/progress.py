@@ -99,31 +99,42 @@ class Progress:
         if self._bar is not None and self._task is not None:
             self._bar.advance(self._task)
 
-    def line(self, record: dict[str, Any]) -> str:
-        """The progress text of one generation's record."""
+    def line(self, record: dict[str, Any], width: int | None = None) -> str:
+        """The progress text of one generation's record; within ``width`` columns when
+        given (a terminal's), the short form: generation, best, mean, gait, simulations,
+        failures and time left."""
         self._walls.append(record["wall_s"])
         done = record["generation"] + 1
         left = max(0, self._generations - done) * statistics.fmean(self._walls[-10:])
         workers = self._live_workers()
         migrated = (f"  migrants out {record['emigrants']} in {record['immigrants']}"
                     if "immigrants" in record else "")
-        return (f"{self._prefix}gen {done:>3}/{self._generations}  "
+        full = (f"{self._prefix}gen {done:>3}/{self._generations}  "
                 f"best {_fmt(record['best'], '7.2f')}  mean {_fmt(record['mean'], '7.2f')}  "
                 f"{_details(record)}  evals {record['evaluations']:>4} "
                 f"(hits {record['cache_hits']}, failed {record['failures']})  "
                 f"{_fmt(record['evals_per_s'], '6.2f')} ev/s  "
                 f"{'' if workers is None else f'{workers} workers  '}"
                 f"{record['wall_s']:6.1f} s  left ~{_duration(left)}{migrated}")
+        if width is None or len(full) <= width:
+            return full
+        gait = record.get("best_gait") or "-"
+        failed = f" ({record['failures']} failed)" if record["failures"] else ""
+        return (f"{self._prefix}gen {done}/{self._generations}  best "
+                f"{_fmt(record['best'], '.1f')}  mean {_fmt(record['mean'], '.1f')}  {gait}  "
+                f"{record['evaluations']} sims{failed}  left ~{_duration(left)}")[:width]
 
     def __call__(self, record: dict[str, Any]) -> None:
-        text = self.line(record)
         if self._bar is not None:
             from rich.text import Text
 
+            console = self._bar.console
+            text = self.line(record, console.width)
             improved = record["best"] is not None and record["best"] == record.get("best_so_far")
-            self._bar.console.print(Text(text, style="bold" if improved else ""))
+            console.print(Text(text, style="bold" if improved else "", no_wrap=True,
+                               overflow="ellipsis"))
         else:
-            print(text, file=self._stream, flush=True)
+            print(self.line(record), file=self._stream, flush=True)
 
 
 def _live_bar(stream: TextIO):

@@ -50,7 +50,7 @@ def test_on_a_terminal_a_live_bar_counts_the_generations_evaluations():
         (task,) = progress._bar.tasks  # one bar: the generation under way
         assert (task.completed, task.total, task.description) == (0, 2, "gen 2/2")
     shown = stream.getvalue()
-    assert "gen   1/2  best  120.00" in shown and "ev/s" in shown
+    assert "gen 1/2  best 120.0" in shown and "ev/s" in shown
 
 
 def test_plain_output_draws_no_bar_and_ignores_the_counts():
@@ -60,3 +60,12 @@ def test_plain_output_draws_no_bar_and_ignores_the_counts():
         progress.advance(0, None, "w")
         progress(record(0, 1.0))
     assert stream.getvalue().count("\n") == 1
+
+
+def test_on_a_narrow_terminal_the_line_keeps_to_its_width():
+    progress = Progress(80, label="", live_workers=lambda: 2, stream=io.StringIO(), bar=False)
+    full = progress.line(record(3, 6.0))
+    short = progress.line(record(4, 6.0), width=80)
+    assert len(full) > 80 and len(short) <= 80
+    assert short.startswith("gen 5/80  best 120.0  mean 40.0") and "left ~" in short
+    assert "180 sims (1 failed)" in short
