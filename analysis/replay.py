@@ -85,6 +85,10 @@ def frames(motion: Motion, indices: np.ndarray, width: int, height: int) -> list
         renderer.close()  # explicitly: left to the collector it errors at exit
 
 
+GIF_COLOURS = 96
+GIF_PALETTE_FRAMES = 4
+
+
 def write(images: list[np.ndarray], out: Path, fps: float) -> None:
     """Save frames as .gif (Pillow), .mp4 (imageio-ffmpeg) or one .png strip.
 
@@ -97,9 +101,19 @@ def write(images: list[np.ndarray], out: Path, fps: float) -> None:
     if suffix == ".png":
         Image.fromarray(np.concatenate(images, axis=1)).save(out)
     elif suffix == ".gif":
-        pictures = [Image.fromarray(i) for i in images]
+        # One palette for the whole animation, from a few frames, without dithering: the
+        # frames then differ only where something moved, which GIF compresses (a 16 s
+        # trial: 4.7 MB instead of 12 MB with a palette per frame). Octree quantisation
+        # keeps the small, rare colours (the yellow head) that median cut merges away.
+        first = Image.fromarray(images[0])
+        sample = Image.new("RGB", (first.width, first.height * GIF_PALETTE_FRAMES))
+        for k, index in enumerate(np.linspace(0, len(images) - 1, GIF_PALETTE_FRAMES)):
+            sample.paste(Image.fromarray(images[round(index)]), (0, k * first.height))
+        palette = sample.quantize(colors=GIF_COLOURS, method=Image.Quantize.FASTOCTREE)
+        pictures = [Image.fromarray(i).quantize(palette=palette, dither=Image.Dither.NONE)
+                    for i in images]
         pictures[0].save(out, save_all=True, append_images=pictures[1:], loop=0,
-                         duration=round(1000 / fps))
+                         duration=round(1000 / fps), optimize=True)
     elif suffix == ".mp4":
         try:
             import imageio.v2 as imageio

@@ -78,3 +78,25 @@ def test_an_invalid_mujoco_gl_is_named_as_such_and_ignored_where_nothing_renders
                                 str(EXAMPLES / "sidewinder.xml"), "--set", "sim.duration=0.4"],
                                capture_output=True, text=True, timeout=120, env=env)
     assert evaluated.returncode == 0 and evaluated.stdout.splitlines()[0].endswith(": ok")
+
+
+def test_a_gif_shares_one_palette_and_keeps_a_small_rare_colour(tmp_path):
+    import numpy as np
+
+    from snakebot.analysis.replay import write
+
+    rng = np.random.default_rng(0)
+    frames = []
+    for step in range(8):
+        frame = np.zeros((60, 80, 3), dtype=np.uint8)
+        frame[..., 2] = 120 + (np.indices((60, 80)).sum(axis=0) % 8) * 10  # a checkered floor
+        frame[20:24, 10 + step:14 + step] = (218, 209, 170)  # a small yellow head, moving
+        frame += rng.integers(0, 2, frame.shape, dtype=np.uint8)
+        frames.append(frame)
+    out = tmp_path / "a.gif"
+    write(frames, out, fps=10.0)
+    gif = Image.open(out)
+    assert gif.n_frames == 8
+    gif.seek(3)
+    red, green, blue = gif.convert("RGB").getpixel((14, 21))
+    assert abs(red - 218) < 12 and abs(green - 209) < 12 and abs(blue - 170) < 12
