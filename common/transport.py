@@ -8,6 +8,7 @@ on the command line replaces the default; ``--connect``/``--listen`` replace its
 from __future__ import annotations
 
 import json
+import re
 import socket
 import sys
 import time
@@ -48,20 +49,41 @@ class TransportError(RuntimeError):
     """A Zenoh session that cannot be configured or opened; the message says why."""
 
 
+_RUST_SOURCE = re.compile(r"\s+at /\S+\.rs:\d+\.?")
+_RUST_MESSAGE = re.compile(r'msg: "((?:[^"\\]|\\.)*)"')
+_RUST_LOCATION = re.compile(r"line: (\d+), column: (\d+)")
+
+
+def zenoh_message(error: BaseException, in_file: bool = False) -> str:
+    """A Zenoh error as a sentence: its message without Rust's debug wrapping (``Message {
+    msg: ... }``) or the source paths of Zenoh's build; for a config file (``in_file``), with
+    the line and column of the mistake when Zenoh names them."""
+    text = str(error)
+    found = _RUST_MESSAGE.search(text)
+    message = _RUST_SOURCE.sub("", found.group(1) if found else text).strip()
+    message = message.replace('\\"', '"')
+    where = _RUST_LOCATION.search(text)
+    if in_file and where and found:
+        message += f" (line {where.group(1)}, column {where.group(2)})"
+    return message
+
+
 def _load(path: str, default: dict) -> zenoh.Config:
     try:
         if path:
             return zenoh.Config.from_file(path)
         return zenoh.Config.from_json5(json.dumps(default))
     except (zenoh.ZError, OSError, ValueError) as exc:
-        raise TransportError(f"cannot load Zenoh config {path or '(built-in)'}: {exc}") from None
+        raise TransportError(f"cannot load Zenoh config {path or '(built-in)'}: "
+                             f"{zenoh_message(exc, in_file=bool(path))}") from None
 
 
 def _set_endpoints(config: zenoh.Config, key: str, endpoints: Sequence[str]) -> None:
     try:
         config.insert_json5(key, json.dumps(list(endpoints)))
     except (zenoh.ZError, ValueError) as exc:
-        raise TransportError(f"bad Zenoh endpoint(s) {list(endpoints)}: {exc}") from None
+        raise TransportError(f"bad Zenoh endpoint(s) {list(endpoints)}: "
+                             f"{zenoh_message(exc)}") from None
 
 
 def client_config(transport: TransportConfig, connect: Sequence[str] = ()) -> zenoh.Config:
@@ -108,7 +130,7 @@ def open_session(config: zenoh.Config, what: str, patience_s: float = 30.0,
         try:
             return zenoh.open(zenoh.Config.from_json5(config_text))
         except zenoh.ZError as exc:
-            reason = str(exc).split("  at ")[0].strip()  # without Zenoh's source location
+            reason = zenoh_message(exc)
             if time.monotonic() + delay > deadline or should_stop():
                 raise TransportError(f"{what}: cannot open a Zenoh session ({reason}); "
                                      f"{why_refused(config_text)}") from None

@@ -45,3 +45,18 @@ def test_the_built_in_configs_are_sized_for_a_site():
     assert json.loads(router.get_json("transport/unicast/max_sessions")) == 10_000
     for config in (router, client_config(TransportConfig())):
         assert json.loads(config.get_json("transport/shared_memory/enabled")) is False
+
+
+def test_zenoh_errors_read_as_sentences_without_rust_paths(tmp_path):
+    bad = tmp_path / "bad.json5"
+    bad.write_text("{mode: 'client', bogus_key: 1}")
+    with pytest.raises(TransportError) as raised:
+        client_config(TransportConfig(zenoh_config=str(bad)))
+    message = str(raised.value)
+    assert "unknown field `bogus_key`" in message and "(line 1, column" in message
+    assert ".rs:" not in message and "Message {" not in message
+    with pytest.raises(TransportError) as raised:
+        client_config(TransportConfig(), ["foo:bar"])
+    message = str(raised.value)
+    assert "Endpoints must be of the form <protocol>/<address>" in message
+    assert ".rs:" not in message and "Json5Err" not in message and "line" not in message
