@@ -5,7 +5,7 @@ from __future__ import annotations
 import dataclasses
 import html
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
 
 from snakebot.analysis import plots
@@ -95,7 +95,8 @@ def _measures_table(measures: dict) -> str:
     return f"<table><tr><th>gait measure</th><th>value</th></tr>{cells}</table>"
 
 
-def build_report(paths: Sequence[Path], out: Path, target: float | None = None) -> Path:
+def build_report(paths: Sequence[Path], out: Path, target: float | None = None,
+                 notify: Callable[[str], None] = lambda line: None) -> Path:
     """Write the figures and ``index.html`` into ``out``.
 
     Args:
@@ -103,6 +104,7 @@ def build_report(paths: Sequence[Path], out: Path, target: float | None = None) 
         out: The report directory (created).
         target: Target fitness for the probability of success (default: the first run's
             ``gp.target_fitness``, or ``ga.target_fitness`` for the hexapod).
+        notify: Receives a line for each folder skipped.
 
     Returns:
         The HTML page.
@@ -110,7 +112,7 @@ def build_report(paths: Sequence[Path], out: Path, target: float | None = None) 
     Raises:
         ValueError: When a path holds no run.
     """
-    groups = load_runs(paths)
+    groups = load_runs(paths, notify)
     out.mkdir(parents=True, exist_ok=True)
     params = search_of(groups[0][0].config).params(groups[0][0].config)
     hexapod = groups[0][0].config.problem.name == "hexapod"
@@ -139,11 +141,14 @@ def build_report(paths: Sequence[Path], out: Path, target: float | None = None) 
         # I(M, i, z) at each generation: the effort curve whose minimum is E.
         efforts = [effort_at(p, g, population) for g, p in enumerate(probabilities)]
         effort, at = computational_effort(probabilities, population)
-        figures.append((plots.success(probabilities, efforts, target, out / "success.png").name,
-                        "Probability of success and computational effort"))
+        if any(probabilities):
+            figures.append((plots.success(probabilities, efforts, target,
+                                          out / "success.png").name,
+                            "Probability of success and computational effort"))
         effort_text = (f"Computational effort E = {effort:,.0f} individuals (at generation {at})"
                        if math.isfinite(effort) else
-                       f"No run reached the target {target:g}: the effort is unbounded.")
+                       f"No run reached the target {target:g}: the effort is unbounded, and "
+                       f"the success plot is left out (it would be empty).")
     for group in groups:
         if len(group) > 1:
             name = group[0].name.split("/")[0]

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import dataclasses
 import json
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -49,21 +49,41 @@ def load_run(path: Path, name: str = "") -> RunData:
                    summary=json.loads(summary_path.read_text()) if summary_path.exists() else None)
 
 
-def load_runs(paths: Sequence[Path]) -> list[list[RunData]]:
-    """Each path as a group of runs: one run, or the islands of an island run.
+def is_island_run(path: Path) -> bool:
+    """Whether ``path`` is the root of an island run (``snakebot evolve --islands``): its
+    own ``config.toml`` beside the islands' folders, each with its migrations."""
+    path = Path(path)
+    return (path / "config.toml").exists() and not (path / "log.jsonl").exists() and any(
+        (p / "log.jsonl").exists() and (p / "migrations.jsonl").exists()
+        for p in path.glob("*/"))
+
+
+def load_runs(paths: Sequence[Path],
+              notify: Callable[[str], None] = lambda line: None) -> list[list[RunData]]:
+    """Each path as a group of runs: one run, the islands of an island run, or, for a
+    folder of independent runs, each of them as a group of its own.
+
+    Sub-folders of a folder of runs that are not finished enough to read (no ``log.jsonl``
+    yet: a run killed at its start) are skipped, and ``notify`` says so.
 
     Raises:
-        ValueError: When a path is neither.
+        ValueError: When a path holds no run at all.
     """
     groups = []
     for path in map(Path, paths):
-        islands = sorted(p for p in path.glob("*/") if (p / "log.jsonl").exists())
+        inside = sorted(p for p in path.glob("*/") if (p / "config.toml").exists())
+        readable = [p for p in inside if (p / "log.jsonl").exists()]
         if (path / "log.jsonl").exists():
             groups.append([load_run(path)])
-        elif islands:
-            groups.append([load_run(p, f"{path.name}/{p.name}") for p in islands])
+        elif is_island_run(path):
+            groups.append([load_run(p, f"{path.name}/{p.name}") for p in readable])
+        elif readable:
+            groups += [[load_run(p)] for p in readable]
         else:
             raise ValueError(f"{path} holds no run (no log.jsonl in it or its sub-folders)")
+        for skipped in sorted(set(inside) - set(readable)):
+            notify(f"skipping {skipped}: no log.jsonl yet (a run that has not finished a "
+                   f"generation)")
     return groups
 
 

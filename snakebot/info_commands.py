@@ -159,7 +159,9 @@ def _run_report(args: argparse.Namespace) -> int:
         if len(args.runs) == 1 and is_campaign_results(args.runs[0]):
             index = build_campaign_report(args.runs[0], args.out)
         else:
-            index = build_report(args.runs, args.out, args.target)
+            index = build_report(args.runs, args.out, args.target,
+                                 notify=lambda line: print(f"snakebot report: {line}",
+                                                           file=sys.stderr))
     except (ValueError, ConfigError) as exc:
         print(f"snakebot report: {exc}", file=sys.stderr)
         return 2

@@ -87,3 +87,22 @@ def test_generation_axes_have_whole_number_ticks_only():
     ticks = [t for t in axis.get_xticks() if 0 <= t <= 2]
     plt.close(figure)
     assert ticks and all(float(t).is_integer() for t in ticks)
+
+
+def test_a_folder_of_independent_runs_is_several_runs_and_a_half_made_one_is_skipped(
+        runs, tmp_path):
+    half = runs / "killed-at-start"
+    half.mkdir(exist_ok=True)
+    (half / "config.toml").write_text((runs / "r1" / "config.toml").read_text())
+    out = tmp_path / "report"
+    proc = snakebot("report", str(runs), "--out", str(out), "--target", "1e9")
+    assert proc.returncode == 0, proc.stderr
+    assert f"skipping {half}: no log.jsonl yet" in proc.stderr
+    page = lxml_html.parse(str(out / "index.html")).getroot()
+    first_table = next(page.iter("table"))
+    runs_listed = [row[0].text_content() for row in first_table.iter("tr")][1:]
+    assert runs_listed == ["r1", "r2"]  # two runs, not one island run of two islands
+    sources = {img.get("src") for img in page.iter("img")}
+    assert not any(s.startswith("islands-") for s in sources)
+    assert "success.png" not in sources  # nothing succeeded: said, not drawn empty
+    assert "No run reached the target 1e+09" in page.text_content()
