@@ -216,6 +216,9 @@ def run(args: argparse.Namespace) -> int:
             if config.transport.connect:
                 raise ConfigError("--islands runs on the embedded router; on a deployment "
                                   "start one 'snakebot master --island NAME --run RUN' each")
+            if config.run.workers < 1:
+                raise ConfigError("--islands needs embedded workers for its masters to "
+                                  "share: give --workers N with N >= 1 (run.workers)")
             stamp = datetime.datetime.now().strftime("%Y%m%d-%H%M%S")
             run_id = f"{stamp}-seed{config.run.seed}"
             root = Path(config.run.out) if config.run.out else Path("runs") / run_id

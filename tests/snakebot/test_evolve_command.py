@@ -38,3 +38,10 @@ def test_bad_config_values_exit_2_with_a_message(tmp_path):
     proc = snakebot("evolve", "--set", "gp.bloat_control=magic", "--out", str(tmp_path / "r"))
     assert proc.returncode == 2 and "bloat_control" in proc.stderr
     assert "Traceback" not in proc.stderr
+
+
+def test_islands_without_workers_are_refused_with_the_reason(tmp_path):
+    proc = snakebot("evolve", "--islands", "3", "--workers", "0", "--population", "8",
+                    "--out", str(tmp_path / "run"))
+    assert proc.returncode == 2 and "--islands needs embedded workers" in proc.stderr
+    assert not (tmp_path / "run").exists()
