@@ -251,7 +251,7 @@ def terrain_page(args: argparse.Namespace) -> int:
     return 0
 
 
-def _damage_rows(results: Path, cases: list[CaseResults], line: float,
+def _damage_rows(results: Path, cases: list[CaseResults], line: float, fastest: float,
                  paper: dict[str, str]) -> list[str]:
     rows = []
     for case in cases:
@@ -264,7 +264,9 @@ def _damage_rows(results: Path, cases: list[CaseResults], line: float,
         k = sum(1 for c in curves if _first_generation(c, line) is not None)
         rows.append(
             f"| {results.name}/{case.name} | {n} | {100 * statistics.fmean(start) / line:.0f}% "
-            f"| {100 * statistics.fmean(final) / line:.0f}% | {paper.get(case.name, '-')} | "
+            f"({100 * statistics.fmean(start) / fastest:.0f}%) "
+            f"| {100 * statistics.fmean(final) / line:.0f}% "
+            f"({100 * statistics.fmean(final) / fastest:.0f}%) | {paper.get(case.name, '-')} | "
             f"{'-' if recovered is None else recovered} | {_interval(k, n)} | "
             f"{_gait_counts(case)} |")
     return rows
@@ -276,6 +278,8 @@ def damage_page(args: argparse.Namespace) -> int:
     line = campaign.spec.success_fitness
     out = EXPERIMENTS / "damage"
     paper = {"spread-1": "100%", "spread-2": "100%", "spread-4": "92%", "spread-8": "72%"}
+    seeds, sim = campaign_seeds(CAMPAIGNS / "damage.toml")
+    fastest = max(intact_fitness(seeds, sim, ModelCache()))
     rows, figures, summaries = [], [], []
     for file, label in (("damage.toml", "flat-evolved seeds"),
                         ("damage-robust.toml", "terrain-adapted seeds")):
@@ -283,7 +287,7 @@ def damage_page(args: argparse.Namespace) -> int:
         if not any(results.glob("*/seed-*.json")):
             continue  # that campaign has no finished run yet
         cases = _report(results, out / f"report-{results.name}")
-        rows += _damage_rows(results, cases, line, paper)
+        rows += _damage_rows(results, cases, line, fastest, paper)
         figures += [f"![Fitness convergence, {label}](damage/report-{results.name}/"
                     f"convergence.png)"]
         summaries += [f"### {label}", "",
@@ -298,8 +302,10 @@ def damage_page(args: argparse.Namespace) -> int:
         "segments, evenly spread, lose both actuators of their joint (`sim.damage = "
         "\"spread:K\"`). Population 200 = the 20 best flat-ground programs of the emergence "
         "experiment (the 2 best distinct of each run) + 180 random, 30 generations on flat "
-        f"ground. Speeds are fractions of the seeds' mean intact fitness, **{line:.1f}**; "
-        "success is reaching it again with the damage.",
+        f"ground. Speeds are fractions of the seeds' mean intact fitness, **{line:.1f}**, "
+        f"and in brackets of the fastest seed's, **{fastest:.1f}** (the seeds range from "
+        "tumblers to sidewinders, so both are given); success is reaching the mean again "
+        "with the damage.",
         "",
         "| results/case | n | generation 0 (damaged seeds) | generation 30 (mean best) | "
         "paper, recovered | generation the mean best reaches 100% | P(success) by 30 | "

@@ -103,7 +103,9 @@ def reply_payloads(payload: bytes, worker_id: str, models: WorkerModels,
 
     Yields:
         The msgpack reply payloads; a request that cannot be read gets one
-        ``bad_request`` reply per job id that can be read (or one with an empty id).
+        ``bad_request`` reply per job id that can be read (or one with an empty id). A batch
+        stops once it has run for ``wall_limit_s`` (its later jobs get no reply: the master
+        resubmits them), so that one query costs at most about one evaluation's bound.
     """
     def refused(error: str) -> Iterator[bytes]:
         for job_id in job_ids_of(payload) or [""]:
@@ -123,7 +125,11 @@ def reply_payloads(payload: bytes, worker_id: str, models: WorkerModels,
     except Exception as exc:  # whatever a hostile payload provokes is its own fault
         yield from refused(f"{type(exc).__name__}: {exc}")
         return
-    for request in requests:
+    batch_started = time.monotonic()
+    for number, request in enumerate(requests):
+        if number and time.monotonic() - batch_started > wall_limit_s:
+            return  # a batch may cost one evaluation's wall bound: the rest go unanswered,
+            # and the master resubmits them (a hostile batch of 256 costs no more)
         started = time.monotonic()
         try:
             result = evaluate_document(request.genotype, sim, models, limits, wall_limit_s)

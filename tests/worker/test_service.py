@@ -10,11 +10,17 @@ import pytest
 
 from snakebot.common.config import SimConfig
 from snakebot.common.genotype import GenotypeLimits
-from snakebot.common.protocol import Request, decode_reply, encode_request, worker_eval_key
+from snakebot.common.protocol import (
+    Request,
+    decode_reply,
+    encode_batch_request,
+    encode_request,
+    worker_eval_key,
+)
 from snakebot.common.result import Status
 from snakebot.master.cluster import snakebot_command
 from snakebot.worker.problems import WorkerModels
-from snakebot.worker.service import handle_payload
+from snakebot.worker.service import handle_payload, reply_payloads
 from tests.common.test_genotype import BILLION_LAUGHS, XXE
 from tests.conftest import EXAMPLES, example
 
@@ -85,6 +91,31 @@ def test_a_request_without_a_problem_field_is_a_snakebot_request():
     old = msgpack.packb({"v": 1, "id": "old", "genotype": example("sidewinder"), "sim": SHORT})
     reply = handle(old)
     assert reply.result.status is Status.OK and reply.result.gait is not None
+
+
+def test_a_batch_gets_one_reply_per_job_in_order_with_the_same_results_as_singles():
+    jobs = [(f"j{i}", example(name)) for i, name in enumerate(("sidewinder", "zero", "coil"))]
+    replies = [decode_reply(p) for p in reply_payloads(
+        encode_batch_request(jobs, SHORT), "w", WorkerModels(), GenotypeLimits(), 10.0)]
+    assert [r.id for r in replies] == ["j0", "j1", "j2"]
+    singles = [handle(encode_request(Request(i, g, SHORT))) for i, g in jobs]
+    assert [r.result.fitness for r in replies] == [r.result.fitness for r in singles]
+    assert all(r.versions == (1, 2) for r in replies)
+
+
+def test_a_batch_stops_after_one_evaluations_wall_bound_and_leaves_the_rest_unanswered():
+    jobs = [(f"j{i}", example("sidewinder")) for i in range(5)]  # 16 s trials: > 0.05 s each
+    replies = list(reply_payloads(encode_batch_request(jobs, {}), "w", WorkerModels(),
+                                  GenotypeLimits(), 0.05))
+    assert [decode_reply(p).id for p in replies] == ["j0"]  # the master resubmits j1..j4
+
+
+def test_a_batch_that_cannot_be_read_gets_a_bad_request_per_readable_job_id():
+    payload = msgpack.packb({"v": 2, "jobs": [["a", "<genotype/>"], ["b", 7]], "sim": {}})
+    replies = [decode_reply(p) for p in reply_payloads(payload, "w", WorkerModels(),
+                                                       GenotypeLimits(), 10.0)]
+    assert [(r.id, r.result.status) for r in replies] == [("a", Status.BAD_REQUEST),
+                                                         ("b", Status.BAD_REQUEST)]
 
 
 def test_worker_process_replies_to_every_bad_payload_then_still_evaluates(deployment):
