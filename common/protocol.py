@@ -215,13 +215,8 @@ def job_ids_of(payload: bytes) -> list[str]:
 
 def request_id_of(payload: bytes) -> str:
     """Best-effort id of a payload that may not decode (for error replies), else ``""``."""
-    try:
-        data = _load(payload)
-    except _MSGPACK_ERRORS:
-        return ""
-    if isinstance(data, dict) and isinstance(data.get("id"), str):
-        return data["id"][:MAX_ID_LENGTH]
-    return ""
+    ids = job_ids_of(payload)
+    return ids[0] if ids else ""
 
 
 def encode_reply(request_id: str, result: EvalResult, worker: str,

@@ -93,10 +93,6 @@ class RetryPolicy:
             return self.first_backoff_s
         return min(2 * previous, self.max_backoff_s)
 
-    def timed_out(self, ran_s: float) -> bool:
-        """Whether a query that ended after ``ran_s`` seconds hit its timeout."""
-        return ran_s >= self.query_timeout_s - TIMEOUT_TOLERANCE_S
-
 
 @dataclasses.dataclass(frozen=True)
 class Query:
@@ -259,10 +255,6 @@ class DispatchCore:
         if self._zid.get(worker, "") == zid:
             self._live.discard(worker)  # its queue entry, if any, is skipped when reached
             self._proven_live.discard(worker)
-
-    def serves_batches(self, worker: str) -> None:
-        """``worker`` said it serves version-2 (batch) requests."""
-        self._batching.add(worker)
 
     def serves_batches_at(self, tag: str) -> None:
         """The worker of query ``tag`` said it serves version-2 (batch) requests."""

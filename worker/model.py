@@ -106,6 +106,17 @@ def _segment(parent: etree._Element, index: int, x: float) -> etree._Element:
     return body
 
 
+def add_scene_assets(root: etree._Element) -> None:
+    """The offscreen frame size and the checkered ground material, shared by every robot's
+    model (rendering only)."""
+    visual = etree.SubElement(root, "visual")
+    etree.SubElement(visual, "global", offwidth="1280", offheight="720")
+    asset = etree.SubElement(root, "asset")
+    etree.SubElement(asset, "texture", name="grid", type="2d", builtin="checker",
+                     rgb1=".82 .80 .74", rgb2=".70 .68 .62", width="512", height="512")
+    etree.SubElement(asset, "material", name="ground", texture="grid", texrepeat="20 20")
+
+
 def mjcf_text(sim: SimConfig, markers: bool = False) -> str:
     """The MJCF document of the robot in its environment, with its damage.
 
@@ -124,12 +135,7 @@ def mjcf_text(sim: SimConfig, markers: bool = False) -> str:
     etree.SubElement(root, "compiler", angle="radian", autolimits="true")
     option = etree.SubElement(root, "option", timestep=repr(sim.timestep),
                               integrator=sim.integrator, solver=sim.solver, cone="pyramidal")
-    visual = etree.SubElement(root, "visual")
-    etree.SubElement(visual, "global", offwidth="1280", offheight="720")
-    asset = etree.SubElement(root, "asset")
-    etree.SubElement(asset, "texture", name="grid", type="2d", builtin="checker",
-                     rgb1=".82 .80 .74", rgb2=".70 .68 .62", width="512", height="512")
-    etree.SubElement(asset, "material", name="ground", texture="grid", texrepeat="20 20")
+    add_scene_assets(root)
     default = etree.SubElement(root, "default")
     etree.SubElement(default, "joint", armature=repr(sim.armature), damping=repr(sim.damping),
                      range=_fmt(-limit, limit))

@@ -17,6 +17,7 @@ from lxml import etree
 
 from snakebot.common.hexapod_config import HexapodConfig
 from snakebot.worker.hexapod.network import LEG_NAMES, LEGS
+from snakebot.worker.model import add_scene_assets
 from snakebot.worker.model_cache import DEFAULT_MAX_BYTES, BoundedModels, compiled_bytes
 
 FOOT_RADIUS = 0.01
@@ -67,12 +68,7 @@ def mjcf_text(config: HexapodConfig) -> str:
     etree.SubElement(root, "compiler", angle="radian", autolimits="true",
                      balanceinertia="true")
     etree.SubElement(root, "option", timestep=repr(config.timestep), integrator="implicitfast")
-    visual = etree.SubElement(root, "visual")
-    etree.SubElement(visual, "global", offwidth="1280", offheight="720")
-    asset = etree.SubElement(root, "asset")
-    etree.SubElement(asset, "texture", name="grid", type="2d", builtin="checker",
-                     rgb1=".82 .80 .74", rgb2=".70 .68 .62", width="512", height="512")
-    etree.SubElement(asset, "material", name="ground", texture="grid", texrepeat="20 20")
+    add_scene_assets(root)
     default = etree.SubElement(root, "default")
     etree.SubElement(default, "joint", damping=repr(config.damping),
                      armature=repr(config.armature), range=_fmt(-math.pi / 2, math.pi / 2))
