@@ -4,7 +4,7 @@ VENV   ?= .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
-.PHONY: run test bench bench-docs bench-compare fuzz lint clean
+.PHONY: run test browser bench bench-docs bench-compare fuzz lint clean
 
 $(STAMP): pyproject.toml
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
@@ -16,8 +16,17 @@ run: $(STAMP)
 	$(BIN)/snakebot evaluate examples/sidewinder.xml
 	$(BIN)/snakebot evolve --config configs/quick.toml --workers 2
 
-test: $(STAMP)
+test: $(STAMP) browser
 	$(BIN)/python -m pytest
+
+# The dashboard's browser test needs Debian's chromium and chromium-driver: installed here
+# where missing and allowed (root with apt), else that one test is skipped with the reason.
+browser:
+	@command -v chromium >/dev/null && command -v chromedriver >/dev/null || { \
+	  [ "$$(id -u)" = 0 ] && command -v apt-get >/dev/null && \
+	  apt-get update -qq && DEBIAN_FRONTEND=noninteractive \
+	  apt-get install -y -qq chromium chromium-driver >/dev/null; } || \
+	  echo "make: chromium not installed (needs root and apt); the browser test is skipped"
 
 # Measures and writes bench/results.json (ignored by git); `make bench-docs` then rewrites
 # the tracked docs/benchmarks.md from it. ONLY=dispatch,worlds measures some sections only.

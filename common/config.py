@@ -359,6 +359,8 @@ class TransportConfig:
             not trusted (0 = none; see master/verification.py).
         verify_best: Check every generation's best result on a second worker too.
         verify_tolerance: Relative fitness difference two workers may show and agree.
+        live: Put the run's progress on the live key space for dashboards
+            (docs/dashboard.md; Zenoh runs only).
     """
 
     connect: tuple[str, ...] = ()
@@ -370,6 +372,7 @@ class TransportConfig:
     verify_fraction: float = 0.0
     verify_best: bool = False
     verify_tolerance: float = 1e-6
+    live: bool = True
 
     def __post_init__(self) -> None:
         _require(0.0 <= self.verify_fraction <= 1.0, "transport.verify_fraction must be in "

@@ -309,13 +309,31 @@ class CampaignRunner:
     Args:
         campaign: The loaded campaign.
         notify: Receives one line per event (a run started, finished or failed; status).
+        on_progress: Receives :meth:`progress` at the start and after every finished run
+            (the campaign's live updates).
     """
 
     def __init__(self, campaign: Campaign,
-                 notify: Callable[[str], None] = lambda line: print(line, flush=True)) -> None:
+                 notify: Callable[[str], None] = lambda line: print(line, flush=True),
+                 on_progress: Callable[[dict[str, Any]], None] = lambda progress: None) -> None:
         self.campaign = campaign
         self._notify = notify
+        self.on_progress = on_progress
         self._durations: list[float] = []
+
+    def progress(self) -> dict[str, Any]:
+        """Runs done and successes by case, read from the results folder."""
+        cases = {}
+        for case in self.campaign.cases:
+            records = [json.loads(self.result_path(case, seed).read_text(encoding="utf-8"))
+                       for seed in self.campaign.seeds()
+                       if self.result_path(case, seed).exists()]
+            cases[case.name] = {"done": len(records), "total": len(self.campaign.seeds()),
+                                "successes": sum(1 for r in records
+                                                 if r.get("success_generation") is not None)}
+        return {"campaign": self.campaign.spec.name, "cases": cases,
+                "runs_done": sum(c["done"] for c in cases.values()),
+                "runs_total": len(self.campaign.jobs())}
 
     def result_path(self, case: Case, seed: int) -> Path:
         """Where a run's summary goes."""
@@ -408,6 +426,7 @@ class CampaignRunner:
         stopping = False
         last_status = time.monotonic()
         self._notify(self._status(done, total, running))
+        self.on_progress(self.progress())
         while queue or running:
             while queue and len(running) < self.campaign.spec.parallel and not stopping:
                 case, seed = queue.pop(0)
@@ -435,6 +454,7 @@ class CampaignRunner:
                     self._notify(f"finished {name}: best {best.get('fitness', 0.0):.1f} "
                                  f"({gait}), success at generation "
                                  f"{record['success_generation']}")
+                    self.on_progress(self.progress())
                 elif stopping:
                     self._notify(f"stopped {name} (it resumes next time)")
                 else:

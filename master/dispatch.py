@@ -207,6 +207,17 @@ class ZenohEvaluator:
         self._drain()
         return self._core.live_workers
 
+    @property
+    def busy_workers(self) -> frozenset[str]:
+        """Workers with a query of this master in flight (as of the last processed event)."""
+        return self._core.busy_workers
+
+    @property
+    def session(self) -> zenoh.Session:
+        """The Zenoh session the evaluator queries on (for the master's other traffic:
+        its live updates)."""
+        return self._session
+
     def wait_for_workers(self, count: int, timeout_s: float) -> bool:
         """Block until ``count`` workers are live or ``timeout_s`` passes."""
         deadline = time.monotonic() + timeout_s

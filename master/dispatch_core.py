@@ -223,6 +223,11 @@ class DispatchCore:
     # -- workers --------------------------------------------------------------------
 
     @property
+    def busy_workers(self) -> frozenset[str]:
+        """Workers with a query in flight."""
+        return frozenset(self._busy)
+
+    @property
     def live_workers(self) -> frozenset[str]:
         """Workers whose liveliness token is up."""
         return frozenset(self._live)

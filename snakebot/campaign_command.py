@@ -9,11 +9,14 @@ from pathlib import Path
 
 from snakebot.common.proctitle import set_process_name
 from snakebot.common.shutdown import GracefulStop
+from snakebot.common.transport import TransportError, client_config, open_session
+from snakebot.dashboard_command import DashboardError, add_port_options, dashboard_beside
 from snakebot.master.campaign import CampaignError, CampaignRunner, load_campaign
 from snakebot.master.cluster import LocalCluster
+from snakebot.master.live import CampaignPublisher
 from snakebot.master.pool import PoolError, choose_seeds
 
-EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT, EXIT_INTERRUPTED = 0, 1, 2, 130
+EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT, EXIT_NO_ROUTER, EXIT_INTERRUPTED = 0, 1, 2, 3, 130
 
 
 def add_parser(commands: argparse._SubParsersAction) -> None:
@@ -35,6 +38,7 @@ def add_parser(commands: argparse._SubParsersAction) -> None:
                         help="use the workers of this router instead of embedded ones")
     parser.add_argument("--status-every", type=float, default=60.0, metavar="SECONDS",
                         help="interval of the status line")
+    add_port_options(parser, flag=True)
     parser.set_defaults(run=run)
 
 
@@ -65,12 +69,29 @@ def run(args: argparse.Namespace) -> int:
         stop = stack.enter_context(GracefulStop(
             "the running runs finish their generation (Ctrl-C again to abort)"))
         endpoint = args.connect
+        first = campaign.cases[0].config
         if not endpoint:
-            first = campaign.cases[0].config
             cluster = stack.enter_context(LocalCluster(
                 campaign.spec.workers, first.run.eval_wall_limit_s,
                 campaign.runs_dir / "logs", prefix=first.transport.key_prefix))
             endpoint = cluster.endpoint
+        session = None
+        if first.transport.live or args.dashboard:  # the campaign's own live updates
+            try:
+                session = stack.enter_context(open_session(
+                    client_config(first.transport, [endpoint]), "snakebot campaign",
+                    first.transport.connect_patience_s, should_stop=lambda: stop.requested))
+            except TransportError as exc:
+                print(f"snakebot campaign: {exc}", file=sys.stderr)
+                return EXIT_NO_ROUTER
+            runner.on_progress = stack.enter_context(CampaignPublisher(
+                session, campaign.spec.name, first.transport.key_prefix))
+        try:
+            stack.enter_context(dashboard_beside(args, first, session, (campaign.results,),
+                                                 folders_too=True))
+        except DashboardError as exc:
+            print(f"snakebot campaign: {exc}", file=sys.stderr)
+            return EXIT_BAD_INPUT
         code = runner.run(endpoint, should_stop=lambda: stop.requested,
                           status_every_s=args.status_every)
     if code == EXIT_OK:

@@ -9,6 +9,7 @@ from importlib import metadata
 
 from snakebot import (
     campaign_command,
+    dashboard_command,
     evaluate_command,
     evolve_command,
     info_commands,
@@ -28,6 +29,7 @@ def build_parser() -> argparse.ArgumentParser:
     evaluate_command.add_parser(commands)
     evolve_command.add_parser(commands)
     campaign_command.add_parser(commands)
+    dashboard_command.add_parser(commands)
     info_commands.add_parsers(commands)
     service_commands.add_parsers(commands)
     return parser

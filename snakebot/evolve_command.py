@@ -6,20 +6,30 @@ import argparse
 import contextlib
 import datetime
 import sys
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import Any
 
-from snakebot.common.config import Config, ConfigError, Override, for_island, load_config
+from snakebot.common.config import (
+    Config,
+    ConfigError,
+    Override,
+    config_to_toml,
+    for_island,
+    load_config,
+)
+from snakebot.common.live import run_label
 from snakebot.common.proctitle import set_process_name
 from snakebot.common.shutdown import GracefulStop
 from snakebot.common.transport import TransportError, client_config, open_session
+from snakebot.dashboard_command import DashboardError, add_port_options, dashboard_beside
 from snakebot.master import checkpoint
 from snakebot.master.evaluation import open_evaluator
 from snakebot.master.evolve import evolve
 from snakebot.master.islands.archipelago import run_archipelago
 from snakebot.master.islands.link import IslandLink
 from snakebot.master.islands.migration import IslandMigration, MigrationLog
+from snakebot.master.live import LivePublisher
 from snakebot.master.pool import PoolError, choose_seeds
 from snakebot.master.problems import search_of
 from snakebot.master.rundir import RunDirectory, RunDirectoryError, require_unused
@@ -69,6 +79,7 @@ def add_parser(commands: argparse._SubParsersAction) -> None:
 
 def _add_run_options(parser: argparse.ArgumentParser) -> None:
     add_config_options(parser)
+    add_port_options(parser, flag=True)
     parser.add_argument("--problem", choices=["snakebot", "hexapod"], default="",
                         help="what to evolve (problem.name): the Snakebot's GP or the "
                              "hexapod's CPG GA")
@@ -243,6 +254,43 @@ def _announced(line: str) -> Iterator[None]:
     yield
 
 
+@contextlib.contextmanager
+def live_updates(config: Config, evaluator: Any, run_dir: Path) -> Iterator[LivePublisher | None]:
+    """The run's live publisher on the evaluator's session (``None`` where there is no
+    Zenoh session or ``transport.live`` is off)."""
+    session = getattr(evaluator, "session", None)
+    if session is None or not config.transport.live:
+        yield None
+        return
+    label = run_label(run_dir.parent.name, run_dir.name)
+    with LivePublisher(session, label, config_to_toml(config), config.problem.name,
+                       config.transport.key_prefix) as publisher:
+        yield publisher
+
+
+def _with_workers(advance: Callable[..., None], publisher: LivePublisher | None,
+                  evaluator: Any) -> Callable[..., None]:
+    if publisher is None:
+        return advance
+
+    def on_result(*args: Any) -> None:
+        advance(*args)
+        publisher.workers(evaluator)
+    return on_result
+
+
+def _with_generation(progress: Callable[[dict[str, Any]], None],
+                     publisher: LivePublisher | None,
+                     best_xml: Path) -> Callable[[dict[str, Any]], None]:
+    if publisher is None:
+        return progress
+
+    def on_generation(record: dict[str, Any]) -> None:
+        progress(record)
+        publisher.generation(record, best_xml)
+    return on_generation
+
+
 def _evolve_in(args: argparse.Namespace, config: Config, run_dir: RunDirectory, island: str,
                run_id: str, resume: checkpoint.Checkpoint | None) -> int:
     """Run (or continue) the GP in ``run_dir`` and report the outcome."""
@@ -258,16 +306,23 @@ def _evolve_in(args: argparse.Namespace, config: Config, run_dir: RunDirectory, 
                 open_evaluator(config, run_dir.path / "logs", name=island) as evaluator, \
                 island_migration(config, island, run_id, run_dir.path) as migration, \
                 progress_line(params.generations, island if run_id else "",
-                              evaluator) as progress:
-            evaluator.on_result = progress.advance
+                              evaluator) as progress, \
+                live_updates(config, evaluator, run_dir.path) as publisher, \
+                dashboard_beside(args, config, getattr(evaluator, "session", None),
+                                 (run_dir.path,)):
+            evaluator.on_result = _with_workers(progress.advance, publisher, evaluator)
             if hasattr(evaluator, "cancel"):  # a stop request ends a wait for workers
                 stop.on_request(evaluator.cancel)
-            outcome = evolve(config, evaluator, run_dir, progress,
+            outcome = evolve(config, evaluator, run_dir,
+                             _with_generation(progress, publisher, run_dir.path / "best.xml"),
                              should_stop=lambda: stop.requested, migration=migration,
                              resume=resume, on_batch_start=progress.start_generation)
     except TransportError as exc:
         print(f"snakebot {args.role}: {exc}", file=sys.stderr)
         return EXIT_NO_ROUTER
+    except DashboardError as exc:
+        print(f"snakebot {args.role}: {exc}", file=sys.stderr)
+        return EXIT_BAD_INPUT
     best = outcome.best_result
     if best is not None:
         print(f"best of run: fitness {best.fitness:.2f}, heading {best.heading_deg:.1f} deg, "

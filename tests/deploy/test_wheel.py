@@ -45,6 +45,7 @@ def test_the_wheels_only_top_level_name_is_snakebot(wheel):
         for module in (ROOT / package).rglob("*.py"):
             assert f"snakebot/{module.relative_to(ROOT)}" in names
     assert "snakebot/common/genotype.xsd" in names  # package data travels too
+    assert "snakebot/analysis/dashboard/static/dashboard.js" in names  # and the page
 
 
 def test_the_wheel_installed_in_a_fresh_venv_imports_and_evaluates(wheel, tmp_path):

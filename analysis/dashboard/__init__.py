@@ -1,0 +1,1 @@
+"""``snakebot dashboard``: a live web page over runs and campaigns (docs/dashboard.md)."""

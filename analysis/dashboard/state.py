@@ -1,0 +1,247 @@
+"""What a dashboard knows: runs and campaigns, from live messages or from their folders.
+
+One :class:`DashboardState` gathers both sources: :meth:`DashboardState.apply` takes a live
+message (common/live.py), :meth:`DashboardState.refresh` (re-)reads the folders it was
+given (a run directory, an island run, a folder of runs, a campaign's results), so the page
+works on a run in progress, over Zenoh or not, and on a finished one alike. The snapshot it
+serves is plain JSON data.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import threading
+import time
+import zlib
+from pathlib import Path
+from typing import Any
+
+from snakebot.analysis.stats import clopper_pearson
+from snakebot.common.files import read_jsonl
+from snakebot.common.formula import formulas
+from snakebot.common.genotype import GenotypeError, parse
+from snakebot.common.live import decode, finite, run_label
+
+CURVE_FIELDS = ("generation", "best", "mean", "best_so_far", "mean_nodes", "evals_per_s",
+                "evaluations", "failures", "best_gait")
+
+
+@dataclasses.dataclass
+class RunView:
+    """One run (or island) as the page shows it."""
+
+    name: str
+    source: str  # "live" or the folder it was read from
+    records: list[dict[str, Any]] = dataclasses.field(default_factory=list)
+    best: dict[str, Any] | None = None
+    workers: dict[str, Any] | None = None
+    updated: float = 0.0
+
+    def summary(self) -> dict[str, Any]:
+        """The JSON the page draws."""
+        curves = {field: [r.get(field) for r in self.records] for field in CURVE_FIELDS}
+        best = None if self.best is None else {
+            key: self.best.get(key) for key in ("generation", "fitness", "formulas", "problem")}
+        if best is not None:
+            best["id"] = self.best.get("id")
+        return {"name": self.name, "source": self.source, "curves": curves, "best": best,
+                "workers": self.workers, "updated": self.updated,
+                "generations": len(self.records)}
+
+
+def _best_of_text(text: str, config_toml: str, problem: str, generation: Any,
+                  fitness: Any) -> dict[str, Any]:
+    found = None
+    if problem == "snakebot":
+        try:
+            found = list(formulas(parse(text), digits=4))
+        except (GenotypeError, RecursionError):
+            found = None
+    return {"xml": text, "config_toml": config_toml, "problem": problem, "formulas": found,
+            "generation": generation, "fitness": fitness, "id": f"{zlib.crc32(text.encode()):08x}"}
+
+
+class DashboardState:
+    """Runs and campaigns seen so far; thread-safe (Zenoh callbacks write, the server reads).
+
+    Args:
+        folders: Run directories, island runs, folders of runs or campaign results to read.
+        clock: Wall-clock seconds (for ``updated`` stamps).
+    """
+
+    def __init__(self, folders: tuple[Path, ...] = (), clock=time.time) -> None:
+        self._lock = threading.Lock()
+        self._changed = threading.Condition(self._lock)
+        self._version = 0  # live messages applied
+        self._runs: dict[str, RunView] = {}
+        self._campaigns: dict[str, dict[str, Any]] = {}
+        self._folders = tuple(Path(f) for f in folders)
+        self._seen: dict[Path, float] = {}
+        self._clock = clock
+        self.refused = 0  # live payloads that were not live messages
+
+    # -- live messages ----------------------------------------------------------------
+
+    def apply_payload(self, payload: bytes) -> None:
+        """Take one live payload; one that is not a live message is counted and dropped."""
+        try:
+            message = decode(payload)
+        except ValueError:
+            with self._lock:
+                self.refused += 1
+            return
+        self.apply(message)
+
+    def apply(self, message: dict[str, Any]) -> None:
+        """Take one decoded live message."""
+        kind = message["kind"]
+        with self._lock:
+            self._version += 1
+            self._changed.notify_all()
+            if kind == "campaign":
+                self._campaigns[message["campaign"]] = {
+                    **message, "cases": _with_intervals(message.get("cases")),
+                    "updated": self._clock()}
+                return
+            view = self._runs.setdefault(message["run"], RunView(message["run"], "live"))
+            view.updated = self._clock()
+            if kind == "generation" and isinstance(message.get("record"), dict):
+                record = message["record"]
+                number = record.get("generation")
+                view.records = [r for r in view.records if r.get("generation") != number]
+                view.records.append(record)
+                view.records.sort(key=lambda r: r.get("generation") or 0)
+            elif kind == "best" and isinstance(message.get("xml"), str):
+                view.best = _best_of_text(message["xml"], str(message.get("config_toml", "")),
+                                          str(message.get("problem", "snakebot")),
+                                          message.get("generation"), message.get("fitness"))
+            elif kind == "workers":
+                view.workers = {key: message.get(key) for key in (
+                    "live", "busy", "per_worker", "sent", "lost", "resubmitted", "timeouts")}
+
+    # -- folders ----------------------------------------------------------------------
+
+    def refresh(self) -> None:
+        """Re-read every folder whose files changed since the last read."""
+        for folder in self._folders:
+            for run_dir in _run_dirs(folder):
+                stamp = _stamp(run_dir)
+                if self._seen.get(run_dir) != stamp:
+                    self._seen[run_dir] = stamp
+                    self._read_run(run_dir)
+            if any(folder.glob("*/seed-*.json")):
+                self._read_campaign(folder)
+
+    def _read_run(self, run_dir: Path) -> None:
+        records = read_jsonl(run_dir / "log.jsonl")
+        name = run_label(run_dir.parent.name, run_dir.name)
+        best = None
+        best_path, config_path = run_dir / "best.xml", run_dir / "config.toml"
+        if best_path.exists() and config_path.exists():
+            text = best_path.read_text(encoding="utf-8")
+            config_toml = config_path.read_text(encoding="utf-8")
+            problem = "hexapod" if "<cpg" in text[:200] else "snakebot"
+            best = _best_of_text(text, config_toml, problem, _attribute(text, "generation"),
+                                 _attribute(text, "fitness"))
+        with self._lock:
+            view = self._runs.setdefault(name, RunView(name, str(run_dir)))
+            if view.source == "live" and view.records:
+                return  # live messages are fresher than the files
+            view.records = [finite(r) for r in records]
+            view.best = best or view.best
+            view.updated = self._clock()
+
+    def _read_campaign(self, folder: Path) -> None:
+        cases = {}
+        for case_dir in sorted(p for p in folder.iterdir() if p.is_dir()):
+            runs = [json.loads(p.read_text()) for p in sorted(case_dir.glob("seed-*.json"))]
+            if not runs:
+                continue
+            cases[case_dir.name] = {"done": len(runs), "successes": sum(
+                1 for r in runs if r.get("success_generation") is not None)}
+        name = next((r.get("campaign") for r in _first_runs(folder)), folder.name)
+        with self._lock:
+            self._campaigns.setdefault(name, {}).update(
+                campaign=name, cases=_with_intervals(cases), source=str(folder),
+                updated=self._clock(), runs_done=sum(c["done"] for c in cases.values()))
+
+    # -- reading ----------------------------------------------------------------------
+
+    def snapshot(self) -> dict[str, Any]:
+        """Every run and campaign, as JSON-ready data."""
+        with self._lock:
+            runs = [view.summary() for view in sorted(self._runs.values(),
+                                                      key=lambda v: v.name)]
+            campaigns = [dict(c) for c in self._campaigns.values()]
+        return finite({"runs": runs, "campaigns": campaigns, "time": self._clock()})
+
+    def wait_for(self, predicate, timeout_s: float) -> bool:
+        """Block until ``predicate(snapshot)`` holds after a live message, or ``timeout_s``
+        passes; returns whether it held."""
+        deadline = time.monotonic() + timeout_s
+        while True:
+            with self._lock:
+                version = self._version
+            if predicate(self.snapshot()):
+                return True
+            with self._changed:
+                while self._version == version:
+                    remaining = deadline - time.monotonic()
+                    if remaining <= 0:
+                        return False
+                    self._changed.wait(remaining)
+
+    def best_program(self, run: str) -> dict[str, Any] | None:
+        """The run's best program (XML, config TOML, problem), or ``None``."""
+        with self._lock:
+            view = self._runs.get(run)
+            return None if view is None or view.best is None else dict(view.best)
+
+
+def _with_intervals(cases: Any) -> dict[str, Any]:
+    """Each case's counts with its 95% Clopper-Pearson interval of P(success)."""
+    if not isinstance(cases, dict):
+        return {}
+    found = {}
+    for name, case in cases.items():
+        done, successes = (case.get("done"), case.get("successes")) if isinstance(
+            case, dict) else (None, None)
+        if not (isinstance(done, int) and isinstance(successes, int)
+                and 0 <= successes <= done):
+            continue
+        low, high = clopper_pearson(successes, done) if done else (0.0, 1.0)
+        found[str(name)] = {**case, "done": done, "successes": successes, "p_low": low,
+                            "p_high": high}
+    return found
+
+
+def _attribute(text: str, name: str) -> float | None:
+    """A number from the root element's attributes (``fitness="..."``), read leniently."""
+    head = text[:400]
+    marker = f' {name}="'
+    if marker not in head:
+        return None
+    try:
+        return float(head.split(marker, 1)[1].split('"', 1)[0])
+    except ValueError:
+        return None
+
+
+def _run_dirs(folder: Path) -> list[Path]:
+    """The run directories in or under ``folder`` (two levels down at most)."""
+    if (folder / "log.jsonl").exists():
+        return [folder]
+    found = sorted(p.parent for p in folder.glob("*/log.jsonl"))
+    return found or sorted(p.parent for p in folder.glob("*/*/log.jsonl"))
+
+
+def _first_runs(folder: Path) -> list[dict[str, Any]]:
+    path = next(iter(sorted(folder.glob("*/seed-*.json"))), None)
+    return [] if path is None else [json.loads(path.read_text())]
+
+
+def _stamp(run_dir: Path) -> float:
+    stamps = [p.stat().st_mtime for p in (run_dir / "log.jsonl", run_dir / "best.xml")
+              if p.exists()]
+    return max(stamps, default=0.0)
