@@ -56,6 +56,11 @@ def add_parsers(commands: argparse._SubParsersAction) -> None:
     show.add_argument("--measure", action="store_true",
                       help="also simulate it once (with --config/--set) and print its gait "
                            "measures and class")
+    show.add_argument("--angles", type=Path, metavar="OUT.csv",
+                      help="write its servo targets, one row per control step and one column "
+                           "per actuator (radians; the control period in the first line), "
+                           "under --config/--set: a table to drive a real robot or another "
+                           "simulator")
     add_config_options(show)
     show.set_defaults(run=_run_show)
     report = commands.add_parser(
@@ -127,6 +132,18 @@ def _run_show(args: argparse.Namespace) -> int:
             print(f"snakebot show: {exc}", file=sys.stderr)
             return 2
         lines.extend(_measured(text, problem.settings(config)))
+    if args.angles is not None:
+        if problem.name != "snakebot":
+            print("snakebot show: --angles writes a Snakebot program's servo targets (a "
+                  "hexapod's come from its oscillators: see docs/hexapod.md)", file=sys.stderr)
+            return 2
+        try:
+            from snakebot.api import write_joint_angles
+            write_joint_angles(text.decode("utf-8"), args.angles, config_from_args(args))
+        except (ConfigError, ValueError, OSError) as exc:
+            print(f"snakebot show: --angles: {exc}", file=sys.stderr)
+            return 2
+        lines.append(f"servo targets written to {args.angles}")
     return _print("\n".join(lines))
 
 
