@@ -388,7 +388,8 @@ class CampaignRunner:
         states = []
         for job in running:
             log = read_jsonl(job.run_dir / "log.jsonl")
-            generation = f"gen {len(log)}/{job.case.generations}"
+            generation = (f"gen {len(log) - 1} ({len(log)}/{job.case.generations})" if log
+                          else "starting")
             states.append(f"{job.case.name}/seed-{job.seed} {generation}")
         left = total - done
         if self._durations and left:

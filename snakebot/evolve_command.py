@@ -48,7 +48,8 @@ def next_steps(run_dir: Path) -> str:
         f"  {command} show {run_dir}/best.xml       (the best program as formulas)",
         f"  {command} replay {run_dir}/best.xml --config {run_dir}/config.toml "
         f"--out best.gif   (watch it)",
-        f"  {command} report {run_dir} --out {run_dir}/report       (curves and tables)"])
+        f"  {command} report {run_dir} --out {run_dir}/report       (curves and tables)",
+        f"  {command} dashboard {run_dir}       (the curves and the gait in the browser)"])
 
 
 def add_parser(commands: argparse._SubParsersAction) -> None:

@@ -92,7 +92,8 @@ class Progress:
         if self._task is not None:
             self._bar.remove_task(self._task)
         self._task = self._bar.add_task(
-            f"{self._prefix}gen {self._generation}/{self._generations}", total=simulations)
+            f"{self._prefix}gen {self._generation - 1} ({self._generation}/{self._generations})",
+            total=simulations)
 
     def advance(self, *_result: Any) -> None:
         """One simulation of the current generation is done (any ``on_result`` arguments)."""
@@ -109,7 +110,8 @@ class Progress:
         workers = self._live_workers()
         migrated = (f"  migrants out {record['emigrants']} in {record['immigrants']}"
                     if "immigrants" in record else "")
-        full = (f"{self._prefix}gen {done:>3}/{self._generations}  "
+        number = record["generation"]
+        full = (f"{self._prefix}gen {number:>3} ({done}/{self._generations})  "
                 f"best {_fmt(record['best'], '7.2f')}  mean {_fmt(record['mean'], '7.2f')}  "
                 f"{_details(record)}  evals {record['evaluations']:>4} "
                 f"(hits {record['cache_hits']}, failed {record['failures']})  "
@@ -120,7 +122,7 @@ class Progress:
             return full
         gait = record.get("best_gait") or "-"
         failed = f" ({record['failures']} failed)" if record["failures"] else ""
-        return (f"{self._prefix}gen {done}/{self._generations}  best "
+        return (f"{self._prefix}gen {number} ({done}/{self._generations})  best "
                 f"{_fmt(record['best'], '.1f')}  mean {_fmt(record['mean'], '.1f')}  {gait}  "
                 f"{record['evaluations']} sims{failed}  left ~{_duration(left)}")[:width]
 

@@ -40,7 +40,7 @@ def test_run_killed_at_a_random_moment_resumes_to_the_same_log(tmp_path, seed):
                             text=True)
     try:
         for line in proc.stdout:
-            if line.startswith(f"gen {generation:>3}/"):
+            if line.startswith(f"gen {generation - 1:>3} ({generation}/"):
                 break
         with contextlib.suppress(subprocess.TimeoutExpired):
             proc.wait(timeout=extra)  # let it run on for a random moment

@@ -18,8 +18,8 @@ def test_short_run_prints_one_line_per_generation_and_where_the_results_are(tmp_
                     "--generations", "2", "--workers", "2", "--seed", "3",
                     "--set", "sim.duration=1.0", "--out", str(out))
     assert proc.returncode == 0, proc.stderr
-    assert [line[:9] for line in proc.stdout.splitlines() if line.startswith("gen ")] == \
-        ["gen   1/2", "gen   2/2"]
+    assert [line[:13] for line in proc.stdout.splitlines() if line.startswith("gen ")] == \
+        ["gen   0 (1/2)", "gen   1 (2/2)"]
     assert str(out) in proc.stdout
     config = (out / "config.toml").read_text()
     assert "seed = 3" in config and "population = 6" in config and "workers = 2" in config
@@ -27,7 +27,7 @@ def test_short_run_prints_one_line_per_generation_and_where_the_results_are(tmp_
     assert json.loads((out / "summary.json").read_text())["seed"] == 3
     # It ends by saying what to try next, as commands that work as printed.
     hints = proc.stdout.split("next:\n", 1)[1].splitlines()
-    assert [h.split()[1] for h in hints] == ["show", "replay", "report"]
+    assert [h.split()[1] for h in hints] == ["show", "replay", "report", "dashboard"]
     show = snakebot(*hints[0].split()[1:3])
     assert show.returncode == 0 and show.stdout.startswith("GenH = ")
 
