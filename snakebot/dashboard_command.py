@@ -97,6 +97,25 @@ def dashboard_beside(args: argparse.Namespace, config: Config, session: zenoh.Se
         yield url
 
 
+@contextlib.contextmanager
+def dashboard_on_router(args: argparse.Namespace, config: Config,
+                        endpoint: str) -> Iterator[str | None]:
+    """The ``--dashboard`` of a run whose masters are other processes (``--islands``): its
+    own session to their router.
+
+    Raises:
+        TransportError: When the router cannot be reached.
+        DashboardError: When the port cannot be bound.
+    """
+    if not getattr(args, "dashboard", False):
+        yield None
+        return
+    with open_session(client_config(config.transport, [endpoint]), "snakebot dashboard",
+                      config.transport.connect_patience_s) as session, \
+            serving(session, config.transport.key_prefix, (), args.host, args.port) as url:
+        yield url
+
+
 def run(args: argparse.Namespace) -> int:
     """Serve the dashboard until interrupted."""
     if not args.connect and not args.paths:

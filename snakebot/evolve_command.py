@@ -22,7 +22,12 @@ from snakebot.common.live import run_label
 from snakebot.common.proctitle import set_process_name
 from snakebot.common.shutdown import GracefulStop
 from snakebot.common.transport import TransportError, client_config, open_session
-from snakebot.dashboard_command import DashboardError, add_port_options, dashboard_beside
+from snakebot.dashboard_command import (
+    DashboardError,
+    add_port_options,
+    dashboard_beside,
+    dashboard_on_router,
+)
 from snakebot.master import checkpoint
 from snakebot.master.evaluation import open_evaluator
 from snakebot.master.evolve import evolve
@@ -235,7 +240,12 @@ def run(args: argparse.Namespace) -> int:
             run_id = f"{stamp}-seed{config.run.seed}"
             root = Path(config.run.out) if config.run.out else Path("runs") / run_id
             require_unused(root)
-            return run_archipelago(config, root, run_id)
+            try:
+                return run_archipelago(config, root, run_id, beside=lambda endpoint:
+                                       dashboard_on_router(args, config, endpoint))
+            except DashboardError as exc:
+                print(f"snakebot {args.role}: {exc}", file=sys.stderr)
+                return EXIT_BAD_INPUT
         if config.seeding.active:
             choose_seeds(config.seeding, config.genotype)  # a bad pool: refused before a run
         if config.transport.connect or config.transport.zenoh_config:

@@ -10,10 +10,12 @@ finishes its generation; the workers and the router are stopped after the master
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import json
 import subprocess
 import sys
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -38,13 +40,17 @@ def with_island_seeds(config: Config, names: list[str]) -> Config:
     return dataclasses.replace(config, island_overrides={**config.island_overrides, **island})
 
 
-def run_archipelago(config: Config, root: Path, run_id: str) -> int:
+def run_archipelago(config: Config, root: Path, run_id: str,
+                    beside: Callable[[str], contextlib.AbstractContextManager] | None = None
+                    ) -> int:
     """Run the islands to the end; return the exit status (130 if interrupted).
 
     Args:
         config: The shared configuration (``islands.count`` islands).
         root: The run directory; each island writes into ``root/<island>``.
         run_id: The run id that the islands share.
+        beside: Given the embedded router's endpoint, a context that lives as long as the
+            islands run (the dashboard of ``--dashboard``).
     """
     names = island_names(config.islands.count)
     config = with_island_seeds(config, names)
@@ -56,7 +62,8 @@ def run_archipelago(config: Config, root: Path, run_id: str) -> int:
     with LocalCluster(config.run.workers, config.run.eval_wall_limit_s, root / "logs",
                       prefix=config.transport.key_prefix) as cluster, \
             GracefulStop("the islands stop after their current generation "
-                         "(Ctrl-C again to abort)"):
+                         "(Ctrl-C again to abort)"), \
+            (beside or (lambda endpoint: contextlib.nullcontext()))(cluster.endpoint):
         masters = {name: subprocess.Popen(snakebot_command(
             "master", "--island", name, "--run", run_id, "--connect", cluster.endpoint,
             "--config", str(root / "config.toml"), "--out", str(root / name)),
