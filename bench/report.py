@@ -94,6 +94,7 @@ def render(results: dict) -> str:
     lines += endtoend_lines(results.get("endtoend"))
     lines += solver_lines(results.get("solver"))
     lines += dispatch_lines(results.get("dispatch"))
+    lines += TRIED
     return "\n".join(lines)
 
 
@@ -158,6 +159,22 @@ def dispatch_lines(dispatch: dict | None) -> list[str]:
                   + ", ".join(f"{row['core_cpu_us_per_job']:.1f} us with {row['workers']:,} "
                               f"workers" for row in dispatch["core"]) + "."]
     return [*lines, ""]
+
+
+# Levers measured once and not adopted (by hand, not from results.json): kept so that
+# nobody measures them again without knowing.
+TRIED = [
+    "## Levers tried and not adopted", "",
+    "- **The trial in `mujoco.rollout`** (open-loop programs; chunks of 25 control steps, "
+    "the warm start carried between chunks, the centre of mass from a `subtreecom` "
+    "sensor): the paths are bit-identical to the step loop's (84 trials on flat, terrain "
+    "and pile), but a 16 s flat evaluation took 103.3 ms against 101.5 ms for the step "
+    "loop (one core, best of 3 x 5 programs, both in one session, 2026-12-14). At 400 "
+    "control steps of 5 physics steps each, the Python loop costs under 2% of a trial; "
+    "MuJoCo's own stepping is the rest.",
+    "- **Sleeping bodies in `pile`** (MuJoCo's island sleeping): 3x faster on the pile, "
+    "but the hand-written gaits' fitness moved by 19 to 55% there, against 6 to 11% for "
+    "the timestep lever: not equal fidelity.", ""]
 
 
 def main() -> int:
