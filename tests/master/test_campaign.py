@@ -179,3 +179,31 @@ def test_the_oscillator_phase_of_a_hexapod_run_is_no_success():
     assert success_generation(record, 20.0, "") == 3
     assert success_generation(record, 20.0, "tripod") == 3
     assert success_generation(record, 30.0, "") is None
+
+
+def test_a_campaign_and_its_runs_publish_their_progress_live(deployment, tmp_path):
+    from snakebot.analysis.dashboard.server import LiveFollower
+    from snakebot.analysis.dashboard.state import DashboardState
+
+    root = tmp_path / "live"
+    path = campaign_file(root)
+    with open(path, "a") as handle:
+        handle.write(f'\n[transport]\nkey_prefix = "{deployment.prefix}"\n')
+    for worker in ("w1", "w2"):
+        deployment.start_worker(worker)
+    state = DashboardState()
+    with deployment.session() as session, LiveFollower(session, state, deployment.prefix):
+        proc = subprocess.run([sys.executable, "-m", "snakebot", "campaign", path, "--connect",
+                               deployment.endpoint, "--status-every", "1000"],
+                              capture_output=True, text=True, timeout=600)
+        assert proc.returncode == 0, proc.stdout + proc.stderr
+        done = state.wait_for(lambda snap: snap["campaigns"]
+                              and snap["campaigns"][0]["runs_done"] == 4, 60)
+    assert done, state.snapshot()["campaigns"]
+    (tiny,) = state.snapshot()["campaigns"]
+    assert tiny["campaign"] == "tiny" and tiny["runs_total"] == 4
+    assert {name: case["done"] for name, case in tiny["cases"].items()} == {"flat": 2,
+                                                                             "tunnel": 2}
+    runs = {run["name"]: run for run in state.snapshot()["runs"]}
+    assert set(runs) == {"flat/seed-1", "flat/seed-2", "tunnel/seed-1", "tunnel/seed-2"}
+    assert all(run["generations"] == 3 and run["best"] for run in runs.values())
