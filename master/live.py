@@ -62,8 +62,12 @@ class LivePublisher:
         publisher = self._publishers.get(kind)
         if publisher is None:
             return
+        try:
+            payload = live.encode(kind, {"run": self.run, **live.finite(body)})
+        except (TypeError, ValueError):  # a value JSON cannot carry: this update is dropped
+            return
         with contextlib.suppress(zenoh.ZError):  # a dashboard misses one update; the run goes on
-            publisher.put(live.encode(kind, {"run": self.run, **live.finite(body)}))
+            publisher.put(payload)
 
     def generation(self, record: dict[str, Any], best_xml: Path | None = None) -> None:
         """Publish a generation's log record, and the best program when it changed.

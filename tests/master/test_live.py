@@ -101,3 +101,14 @@ def test_a_campaigns_progress_reaches_a_follower_with_its_intervals(deployment):
     one, two = campaign["cases"]["one"], campaign["cases"]["two"]
     assert one["p_high"] == 1.0 and 0.1 < one["p_low"] < 0.2  # 2 of 2: [0.158, 1]
     assert two["p_low"] == 0.0 and 0.97 < two["p_high"] < 0.98  # 0 of 1: [0, 0.975]
+
+
+def test_a_record_json_cannot_carry_is_dropped_and_the_run_goes_on(deployment):
+    seen: list[bytes] = []
+    with deployment.session() as session:
+        subscriber = session.declare_subscriber(f"{deployment.prefix}/live/run/r/generation",
+                                                lambda sample: seen.append(b"generation"))
+        with subscriber, LivePublisher(session, "r", "", prefix=deployment.prefix) as publisher:
+            publisher.generation({"generation": 0, "best": object()})  # dropped, no raise
+            publisher.generation({"generation": 1, "best": float("nan")})  # NaN: sent as null
+    assert len(seen) == 1
