@@ -106,12 +106,12 @@ class DashboardState:
                 return
             view = self._runs.setdefault(message["run"], RunView(message["run"], "live"))
             view.updated = self._clock()
-            if kind == "generation" and isinstance(message.get("record"), dict):
+            if kind == "generation" and _is_record(message.get("record")):
                 record = message["record"]
-                number = record.get("generation")
-                view.records = [r for r in view.records if r.get("generation") != number]
+                number = record["generation"]
+                view.records = [r for r in view.records if r["generation"] != number]
                 view.records.append(record)
-                view.records.sort(key=lambda r: r.get("generation") or 0)
+                view.records.sort(key=lambda r: r["generation"])
             elif kind == "best" and isinstance(message.get("xml"), str):
                 view.best = _best_of_text(message["xml"], str(message.get("config_toml", "")),
                                           str(message.get("problem", "snakebot")),
@@ -134,7 +134,7 @@ class DashboardState:
                 self._read_campaign(folder)
 
     def _read_run(self, run_dir: Path) -> None:
-        records = read_jsonl(run_dir / "log.jsonl")
+        records = [r for r in read_jsonl(run_dir / "log.jsonl") if _is_record(r)]
         name = run_label(run_dir.parent.name, run_dir.name)
         best = None
         best_path, config_path = run_dir / "best.xml", run_dir / "config.toml"
@@ -197,6 +197,12 @@ class DashboardState:
         with self._lock:
             view = self._runs.get(run)
             return None if view is None or view.best is None else dict(view.best)
+
+
+def _is_record(record: Any) -> bool:
+    """A generation record as a master writes it: a mapping with an integer generation."""
+    return (isinstance(record, dict) and isinstance(record.get("generation"), int)
+            and not isinstance(record.get("generation"), bool))
 
 
 def _with_intervals(cases: Any) -> dict[str, Any]:

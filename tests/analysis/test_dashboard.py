@@ -164,3 +164,37 @@ def test_the_page_follows_a_live_run_in_headless_chromium(tmp_path):
         run.terminate()
         run.wait(timeout=60)
     assert (tmp_path / "dashboard.png").stat().st_size > 10_000
+
+
+def test_hostile_live_payloads_are_dropped_and_leave_the_state_usable():
+    from snakebot.common.live import encode
+
+    state = DashboardState()
+    for payload in (b"\x00\xff", b"{}", b'{"kind": "generation"}', b"[]",
+                    encode("generation", {"run": "r", "record": {"generation": "3"}}),
+                    encode("generation", {"run": "r", "record": {"generation": True}}),
+                    encode("generation", {"run": "r", "record": [1, 2]}),
+                    encode("best", {"run": "r", "xml": 42}),
+                    encode("campaign", {"campaign": "c", "cases": {"x": {"done": "a"}}}),
+                    encode("generation", {"run": "r", "record": {"generation": 2, "best": 1}}),
+                    encode("generation", {"run": "r", "record": {"generation": 1, "best": 0}})):
+        state.apply_payload(payload)
+    assert state.refused == 4
+    snapshot = state.snapshot()
+    (run,) = snapshot["runs"]
+    assert run["curves"]["generation"] == [1, 2] and run["best"] is None
+    assert snapshot["campaigns"][0]["cases"] == {}
+    json.dumps(snapshot)  # what the page is served
+
+
+def test_a_hostile_best_program_gives_a_gait_error_not_a_crash(tmp_path):
+    from snakebot.common.live import encode
+
+    state = DashboardState()
+    deep = "<sin>" * 5000 + "<time/>" + "</sin>" * 5000
+    state.apply_payload(encode("best", {"run": "r", "xml": f"<genotype version='1'><horizontal>"
+                                        f"{deep}</horizontal><vertical><time/></vertical>"
+                                        f"</genotype>", "config_toml": "", "fitness": 1.0}))
+    with DashboardServer(state, port=0) as server:
+        status, body = _get(server.url + "api/gait?run=r")
+    assert status == 200 and "cannot be read" in json.loads(body)["error"]

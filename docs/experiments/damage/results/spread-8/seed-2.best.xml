@@ -1,0 +1,41 @@
+<genotype version="1" fitness="107.70296061542956" generation="28" gait="rolling" sidewinding_index="0.9958">
+  <horizontal>
+    <cos>
+      <mul>
+        <time/>
+        <add>
+          <pi/>
+          <pi/>
+        </add>
+      </mul>
+    </cos>
+  </horizontal>
+  <vertical>
+    <mul>
+      <adf/>
+      <sub>
+        <add>
+          <pi/>
+          <time/>
+        </add>
+        <div>
+          <mul>
+            <sub>
+              <pi/>
+              <adf/>
+            </sub>
+            <div>
+              <const value="1.9610946389240742"/>
+              <time/>
+            </div>
+          </mul>
+          <sin>
+            <cos>
+              <pi/>
+            </cos>
+          </sin>
+        </div>
+      </sub>
+    </mul>
+  </vertical>
+</genotype>
