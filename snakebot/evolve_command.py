@@ -207,8 +207,8 @@ def _resume(args: argparse.Namespace) -> int:
               file=sys.stderr)
         saved = None
     done = saved.state.generation if saved else 0
-    print(f"snakebot {args.role}: resuming {run_dir.path} after generation {done} of "
-          f"{search_of(config).params(config).generations}", flush=True)
+    print(f"snakebot {args.role}: resuming {run_dir.path} at generation {done} ({done} of "
+          f"{search_of(config).params(config).generations} done)", flush=True)
     if saved is None:
         run_dir.keep_log(0)
     return _evolve_in(args, config, run_dir, "", "", saved)
@@ -341,11 +341,15 @@ def _evolve_in(args: argparse.Namespace, config: Config, run_dir: RunDirectory, 
               f"{outcome.best.generation if outcome.best else '-'}); stopped: "
               f"{outcome.stop_reason}")
     if outcome.stop_message:
-        print(f"snakebot {args.role}: {outcome.stop_message}; stopped after generation "
-              f"{outcome.generations} (resume with --resume {run_dir.path})", file=sys.stderr)
+        print(f"snakebot {args.role}: {outcome.stop_message}; stopped with generations 0 to "
+              f"{outcome.generations - 1} done (resume with --resume {run_dir.path})",
+              file=sys.stderr)
     print(f"results in {run_dir.path}/ (best.xml, log.jsonl, population.xml, summary.json)")
     if best is not None:
         print(next_steps(run_dir.path))
+    if getattr(args, "dashboard", False):
+        print(f"(the dashboard stopped with the run; `snakebot dashboard {run_dir.path}` "
+              f"shows it again)")
     if outcome.stop_reason == "no workers":
         return EXIT_NO_ROUTER
     return EXIT_INTERRUPTED if outcome.stop_reason == "interrupted" else EXIT_OK
