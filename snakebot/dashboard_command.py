@@ -6,7 +6,7 @@ from __future__ import annotations
 import argparse
 import contextlib
 import sys
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from pathlib import Path
 
 import zenoh
@@ -55,7 +55,8 @@ def add_port_options(parser: argparse.ArgumentParser, flag: bool = False) -> Non
 @contextlib.contextmanager
 def serving(session: zenoh.Session | None, prefix: str, folders: tuple[Path, ...] = (),
             host: str = "127.0.0.1", port: int = DEFAULT_PORT,
-            announce=lambda line: print(line, flush=True)) -> Iterator[str]:
+            announce: Callable[[str], None] = lambda line: print(line, flush=True)
+            ) -> Iterator[str]:
     """A dashboard for one ``with`` block: it follows ``session``'s live key space and
     ``folders``; yields its URL.
 

@@ -14,6 +14,7 @@ import json
 import threading
 import time
 import zlib
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -70,7 +71,8 @@ class DashboardState:
         clock: Wall-clock seconds (for ``updated`` stamps).
     """
 
-    def __init__(self, folders: tuple[Path, ...] = (), clock=time.time) -> None:
+    def __init__(self, folders: tuple[Path, ...] = (),
+                 clock: Callable[[], float] = time.time) -> None:
         self._lock = threading.Lock()
         self._changed = threading.Condition(self._lock)
         self._version = 0  # live messages applied
@@ -176,7 +178,7 @@ class DashboardState:
             campaigns = [dict(c) for c in self._campaigns.values()]
         return finite({"runs": runs, "campaigns": campaigns, "time": self._clock()})
 
-    def wait_for(self, predicate, timeout_s: float) -> bool:
+    def wait_for(self, predicate: Callable[[dict[str, Any]], Any], timeout_s: float) -> bool:
         """Block until ``predicate(snapshot)`` holds after a live message, or ``timeout_s``
         passes; returns whether it held."""
         deadline = time.monotonic() + timeout_s
