@@ -7,6 +7,7 @@ import os
 import re
 import shutil
 import subprocess
+import threading
 import urllib.error
 import urllib.request
 from pathlib import Path
@@ -119,9 +120,9 @@ def test_the_page_follows_a_live_run_in_headless_chromium(tmp_path):
     from selenium.webdriver.chrome.service import Service
     from selenium.webdriver.support.ui import WebDriverWait
 
-    run = subprocess.Popen(
+    run = subprocess.Popen(  # 1,000 generations: it runs until the test stops it
         snakebot_command("evolve", "--workers", "2", "--population", "12", "--generations",
-                         "30", "--seed", "2", "--set", "sim.duration=4.0", "--set",
+                         "1000", "--seed", "2", "--set", "sim.duration=4.0", "--set",
                          "sim.env=\"obstacles\"", "--out", str(tmp_path / "live"),
                          "--dashboard", "--port", "0"),
         stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
@@ -133,6 +134,7 @@ def test_the_page_follows_a_live_run_in_headless_chromium(tmp_path):
                 url = found.group(1)
                 break
         assert url, "the run printed no dashboard URL"
+        threading.Thread(target=run.stdout.read, daemon=True).start()  # keep the pipe open
         options = webdriver.ChromeOptions()
         options.binary_location = CHROMIUM
         for flag in ("--headless", "--no-sandbox", "--disable-gpu", "--disable-quic",
