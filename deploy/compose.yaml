@@ -1,6 +1,7 @@
 # One router (official image, the version of the eclipse-zenoh the project uses), N workers
 # and a master:
 #   docker compose -f deploy/compose.yaml up --build --scale worker=4
+# The dashboard follows the run live at http://localhost:8050/ (it reads the results too).
 # Results go to the named volume `runs` (owned by the image's unprivileged user); copy
 # them out with `docker compose -f deploy/compose.yaml cp master:/runs ./runs`. A second
 # `up` resumes the run (a finished one ends at once) instead of refusing its folder.
@@ -36,6 +37,16 @@ services:
     stop_signal: SIGINT
     volumes:
       - runs:/runs
+
+  dashboard:
+    image: snakebot
+    command: ["dashboard", "--connect", "tcp/router:7447", "/runs", "--host", "0.0.0.0", "--port", "8050"]
+    depends_on: [router, master]
+    stop_signal: SIGINT
+    ports:
+      - "127.0.0.1:8050:8050"
+    volumes:
+      - runs:/runs:ro
 
 volumes:
   runs:

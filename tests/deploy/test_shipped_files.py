@@ -68,7 +68,7 @@ def test_compose_services_run_commands_the_cli_accepts():
     # The master's is a shell line: resume the run if it exists, else start it.
     ours += [shlex.split(line.split(";")[0]) for line in
              re.findall(r"exec snakebot (master [^;]*?)(?:;|$)", " ".join(text.split()))]
-    assert [args[0] for args in ours] == ["worker", "master", "master"]
+    assert [args[0] for args in ours] == ["worker", "dashboard", "master", "master"]
     for args in ours:
         build_parser().parse_args(args)
     assert "eclipse/zenoh" in text
