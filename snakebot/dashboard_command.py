@@ -37,6 +37,9 @@ def add_parser(commands: argparse._SubParsersAction) -> None:
     parser.add_argument("--connect", action="append", default=[], metavar="ENDPOINT",
                         help="router endpoint to follow live runs on (repeatable)")
     parser.add_argument("--prefix", default=PREFIX, help="key prefix (transport.key_prefix)")
+    parser.add_argument("--zenoh-config", default="", metavar="FILE.json5",
+                        help="client session config, e.g. deploy/zenoh/client-mtls.json5 with "
+                             "a dashboard certificate (--connect replaces its endpoints)")
     add_port_options(parser)
     parser.set_defaults(run=run)
 
@@ -128,7 +131,8 @@ def run(args: argparse.Namespace) -> int:
         print(f"snakebot dashboard: no such folder: {', '.join(missing)}", file=sys.stderr)
         return EXIT_BAD_INPUT
     try:
-        transport = TransportConfig(connect=tuple(args.connect), key_prefix=args.prefix)
+        transport = TransportConfig(connect=tuple(args.connect), key_prefix=args.prefix,
+                                    zenoh_config=args.zenoh_config)
     except ConfigError as exc:
         print(f"snakebot dashboard: {exc}", file=sys.stderr)
         return EXIT_BAD_INPUT
@@ -137,9 +141,14 @@ def run(args: argparse.Namespace) -> int:
         session = None
         if args.connect:
             try:
+                client = client_config(transport)
+            except TransportError as exc:  # a config file that cannot be read
+                print(f"snakebot dashboard: {exc}", file=sys.stderr)
+                return EXIT_BAD_INPUT
+            try:
                 session = stack.enter_context(open_session(
-                    client_config(transport), "snakebot dashboard",
-                    transport.connect_patience_s, should_stop=lambda: stop.requested))
+                    client, "snakebot dashboard", transport.connect_patience_s,
+                    should_stop=lambda: stop.requested))
             except TransportError as exc:
                 print(f"snakebot dashboard: {exc}", file=sys.stderr)
                 return EXIT_NO_ROUTER

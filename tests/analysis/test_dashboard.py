@@ -109,6 +109,9 @@ def test_the_dashboard_command_needs_something_to_show(capsys, tmp_path):
     assert "give run folders" in capsys.readouterr().err
     assert main(["dashboard", str(tmp_path / "missing")]) == 2
     assert "no such folder" in capsys.readouterr().err
+    assert main(["dashboard", "--connect", "tcp/127.0.0.1:9", "--zenoh-config",
+                 str(tmp_path / "nowhere.json5")]) == 2
+    assert "cannot load Zenoh config" in capsys.readouterr().err
 
 
 @pytest.mark.slow

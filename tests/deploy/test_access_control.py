@@ -37,13 +37,13 @@ def configs(tmp_path: Path) -> tuple[Path, dict[str, Path]]:
     """Certificates from the shipped script, and the shipped files pointed at them."""
     certs = tmp_path / "certs"
     subprocess.run([str(ROOT / "deploy" / "tls" / "make-certs.sh"), str(certs), "localhost",
-                    "worker", "master", "island", "stranger"], check=True,
+                    "worker", "master", "island", "stranger", "dashboard"], check=True,
                    capture_output=True)
     router = tmp_path / "router.json5"
     router.write_text((ROOT / "deploy/zenoh/router-mtls-acl.json5").read_text()
                       .replace("/etc/snakebot/tls", str(certs)))
     clients = {}
-    for role in ("worker", "master", "island", "stranger"):
+    for role in ("worker", "master", "island", "stranger", "dashboard"):
         clients[role] = tmp_path / f"client-{role}.json5"
         clients[role].write_text((ROOT / "deploy/zenoh/client-mtls.json5").read_text()
                                  .replace("/etc/snakebot/tls", str(certs))
@@ -140,3 +140,35 @@ def test_zenoh_config_flag_is_read_by_workers_and_masters(tmp_path, role):
                           capture_output=True, text=True, timeout=120)
     assert proc.returncode == 2, proc.stderr
     assert "cannot load Zenoh config" in proc.stderr and str(missing) in proc.stderr
+
+
+def test_only_masters_publish_progress_and_a_dashboard_only_watches(tmp_path):
+    router, clients = configs(tmp_path)
+    endpoint = free_loopback_endpoint().replace("tcp/127.0.0.1", "tls/localhost")
+    received: list[bytes] = []
+    arrived = threading.Event()
+
+    def on_live(sample: zenoh.Sample) -> None:
+        received.append(sample.payload.to_bytes())
+        arrived.set()
+
+    key = "snakebot/live/run/r/{}"
+    with process("router", "--zenoh-config", str(router), "--listen", endpoint), \
+            session(clients["master"], endpoint) as master, \
+            session(clients["worker"], endpoint) as worker_role, \
+            session(clients["stranger"], endpoint) as stranger, \
+            session(clients["dashboard"], endpoint) as dashboard, \
+            session(clients["dashboard"], endpoint) as other_dashboard:
+        with dashboard.declare_subscriber(key.format("*"), direct_callback(on_live)):
+            for _attempt in range(20):  # until the subscription has reached the router
+                worker_role.put(key.format("generation"), b"from a worker")
+                stranger.put(key.format("generation"), b"from a stranger")
+                other_dashboard.put(key.format("generation"), b"from a dashboard")
+                master.put(key.format("generation"), b"from a master")
+                if arrived.wait(0.5):
+                    break
+            time.sleep(NEGATIVE_WINDOW_S)
+        assert set(received) == {b"from a master"}
+        # A dashboard certificate may not ask a worker anything.
+        replies = list(dashboard.get("snakebot/worker/w1/eval", payload=b"x", timeout=3.0))
+        assert not [r for r in replies if r.ok is not None]
