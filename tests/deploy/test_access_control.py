@@ -67,6 +67,28 @@ def session(client: Path, endpoint: str) -> zenoh.Session:
                         "test client", 30.0)
 
 
+def received_through_router(subscriber: zenoh.Session, pattern: str,
+                            sends: list[tuple[zenoh.Session, str, bytes]]) -> list[bytes]:
+    """What ``subscriber`` receives on ``pattern`` while each (session, key, payload) of
+    ``sends`` is put: again until something arrives (the subscription takes a moment to
+    reach the router), then for NEGATIVE_WINDOW_S more, for what must not come."""
+    received: list[bytes] = []
+    arrived = threading.Event()
+
+    def on_sample(sample: zenoh.Sample) -> None:
+        received.append(sample.payload.to_bytes())
+        arrived.set()
+
+    with subscriber.declare_subscriber(pattern, direct_callback(on_sample)):
+        for _attempt in range(20):
+            for session_, key, payload in sends:
+                session_.put(key, payload)
+            if arrived.wait(0.5):
+                break
+        time.sleep(NEGATIVE_WINDOW_S)
+    return received
+
+
 def test_each_role_gets_what_it_needs_and_nothing_else(tmp_path):
     router, clients = configs(tmp_path)
     endpoint = free_loopback_endpoint().replace("tcp/127.0.0.1", "tls/localhost")
@@ -98,22 +120,11 @@ def test_each_role_gets_what_it_needs_and_nothing_else(tmp_path):
             replies = list(other.get("snakebot/worker/w1/eval", payload=b"x", timeout=3.0))
             assert not [r for r in replies if r.ok is not None]
         # Only an island certificate may send migrants.
-        received: list[bytes] = []
-        arrived = threading.Event()
-
-        def on_migrants(sample: zenoh.Sample) -> None:
-            received.append(sample.payload.to_bytes())
-            arrived.set()
-
         key = "snakebot/run/r/island/{}/migrants"
-        with island.declare_subscriber(key.format("*"), direct_callback(on_migrants)):
-            for _attempt in range(20):  # until the subscription has reached the router
-                worker_role.put(key.format("w"), b"from a worker")
-                stranger.put(key.format("s"), b"from a stranger")
-                island.put(key.format("i"), b"from an island")
-                if arrived.wait(0.5):
-                    break
-            time.sleep(NEGATIVE_WINDOW_S)
+        received = received_through_router(island, key.format("*"), [
+            (worker_role, key.format("w"), b"from a worker"),
+            (stranger, key.format("s"), b"from a stranger"),
+            (island, key.format("i"), b"from an island")])
         assert set(received) == {b"from an island"}
         assert received == [b"from an island"]
 
@@ -145,13 +156,6 @@ def test_zenoh_config_flag_is_read_by_workers_and_masters(tmp_path, role):
 def test_only_masters_publish_progress_and_a_dashboard_only_watches(tmp_path):
     router, clients = configs(tmp_path)
     endpoint = free_loopback_endpoint().replace("tcp/127.0.0.1", "tls/localhost")
-    received: list[bytes] = []
-    arrived = threading.Event()
-
-    def on_live(sample: zenoh.Sample) -> None:
-        received.append(sample.payload.to_bytes())
-        arrived.set()
-
     key = "snakebot/live/run/r/{}"
     with process("router", "--zenoh-config", str(router), "--listen", endpoint), \
             session(clients["master"], endpoint) as master, \
@@ -159,15 +163,11 @@ def test_only_masters_publish_progress_and_a_dashboard_only_watches(tmp_path):
             session(clients["stranger"], endpoint) as stranger, \
             session(clients["dashboard"], endpoint) as dashboard, \
             session(clients["dashboard"], endpoint) as other_dashboard:
-        with dashboard.declare_subscriber(key.format("*"), direct_callback(on_live)):
-            for _attempt in range(20):  # until the subscription has reached the router
-                worker_role.put(key.format("generation"), b"from a worker")
-                stranger.put(key.format("generation"), b"from a stranger")
-                other_dashboard.put(key.format("generation"), b"from a dashboard")
-                master.put(key.format("generation"), b"from a master")
-                if arrived.wait(0.5):
-                    break
-            time.sleep(NEGATIVE_WINDOW_S)
+        received = received_through_router(dashboard, key.format("*"), [
+            (worker_role, key.format("generation"), b"from a worker"),
+            (stranger, key.format("generation"), b"from a stranger"),
+            (other_dashboard, key.format("generation"), b"from a dashboard"),
+            (master, key.format("generation"), b"from a master")])
         assert set(received) == {b"from a master"}
         # A dashboard certificate may not ask a worker anything.
         replies = list(dashboard.get("snakebot/worker/w1/eval", payload=b"x", timeout=3.0))
