@@ -110,7 +110,8 @@ function drawRuns(runs) {
     const last = r.generations - 1;
     cell(row, r.name);
     cell(row, r.generations ? String(r.curves.generation[last]) : "–");
-    cell(row, r.generations ? text(Math.max(...r.curves.best.filter(v => v !== null))) : "–");
+    const bests = r.curves.best.filter(v => v !== null);
+    cell(row, bests.length ? text(Math.max(...bests)) : "–");
     cell(row, r.generations ? text(r.curves.mean[last]) : "–");
     cell(row, r.generations ? text(r.curves.evals_per_s[last]) : "–");
     cell(row, r.generations ? (r.curves.best_gait[last] || "–") : "–");
