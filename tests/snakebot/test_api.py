@@ -92,3 +92,18 @@ def test_campaign_records_are_flat_one_per_run():
 def test_an_unknown_name_is_an_attribute_error():
     with pytest.raises(AttributeError, match="no attribute 'nope'"):
         snakebot.nope  # noqa: B018
+
+
+def test_render_writes_the_strip_or_says_why_it_cannot(tmp_path):
+    from snakebot.analysis.render import RenderingUnavailable, usable_backend
+
+    try:
+        usable_backend()
+    except RenderingUnavailable as exc:  # no OpenGL here: the API says so, as replay does
+        with pytest.raises(RuntimeError, match=r"backend|OpenGL|install"):
+            snakebot.render(SIDEWINDER, tmp_path / "strip.png", duration=1.0)
+        pytest.skip(str(exc))
+    out = snakebot.render(SIDEWINDER, tmp_path / "strip.png", duration=1.0)
+    assert out.stat().st_size > 1000
+    with pytest.raises(RuntimeError, match="bogus"):
+        snakebot.render(SIDEWINDER, tmp_path / "strip.bogus", duration=1.0)
