@@ -94,7 +94,7 @@ class EvalResult:
             ValueError: When a field is missing or of the wrong kind.
         """
         try:
-            return cls(status=Status(data["status"]), fitness=float(data["fitness"]),
+            return cls(status=_STATUS_OF[data["status"]], fitness=float(data["fitness"]),
                        displacement_m=float(data["displacement_m"]),
                        heading_deg=float(data["heading_deg"]),
                        sim_seconds=float(data["sim_seconds"]),
@@ -107,11 +107,14 @@ class EvalResult:
 
 
 MAX_FACTS = 32
+_STATUS_OF = {status.value: status for status in Status}  # a dict lookup: the hot path
 
 
 def _facts(data: Any) -> dict[str, bool | int | float | str]:
     """Checked facts: at most MAX_FACTS short names, each a bool, a finite number or a
     string of at most 32 characters."""
+    if type(data) is dict and not data:  # most results carry none
+        return {}
     if not isinstance(data, Mapping) or len(data) > MAX_FACTS:
         raise ValueError(f"facts must be a map of at most {MAX_FACTS} entries")
     facts: dict[str, bool | int | float | str] = {}

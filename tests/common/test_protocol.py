@@ -49,8 +49,9 @@ def test_bad_replies_are_refused_on_the_master_side():
         decode_reply(msgpack.packb({**good, "v": 9}))
     with pytest.raises(ProtocolError, match="lacks"):
         decode_reply(msgpack.packb({k: v for k, v in good.items() if k != "fitness"}))
-    with pytest.raises(ProtocolError, match="malformed"):
-        decode_reply(msgpack.packb({**good, "status": "splendid"}))
+    for status in ("splendid", ["ok"], 1, None, "OK"):
+        with pytest.raises(ProtocolError, match="malformed"):
+            decode_reply(msgpack.packb({**good, "status": status}))
 
 
 def test_ids_of_undecodable_payloads_are_empty_and_worker_ids_are_checked():
@@ -72,7 +73,7 @@ def test_facts_travel_in_the_reply_and_older_replies_without_them_stay_valid():
     assert decode_reply(msgpack.packb(older)).result.facts == {}
 
 
-@pytest.mark.parametrize("facts", [[1, 2], {"x": "t" * 33}, {"x": float("nan")}, {"": 1},
+@pytest.mark.parametrize("facts", [[1, 2], 0, "", None, {"x": "t" * 33}, {"x": float("nan")}, {"": 1},
                                    {f"k{i}": 1 for i in range(33)}, {"x": {"nested": 1}}])
 def test_malformed_facts_make_a_malformed_reply(facts):
     good = msgpack.unpackb(encode_reply("x", EvalResult(Status.OK), "w"))
