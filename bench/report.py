@@ -174,7 +174,14 @@ TRIED = [
     "MuJoCo's own stepping is the rest.",
     "- **Sleeping bodies in `pile`** (MuJoCo's island sleeping): 3x faster on the pile, "
     "but the hand-written gaits' fitness moved by 19 to 55% there, against 6 to 11% for "
-    "the timestep lever: not equal fidelity.", ""]
+    "the timestep lever: not equal fidelity.",
+    "- **The solver in `pile`** (the hand-written gaits, 16 s, one core beside a running "
+    "campaign, so +-10%): Newton as it is 3.9 s per evaluation; iterations capped at 5, 10 "
+    "or 20, or tolerance 1e-6: 3.6 to 3.7 s (no lever: the steps converge within a few "
+    "iterations already); CG 5.9 s, PGS 23.9 s; one Newton iteration 1.0 s but the "
+    "undulation diverges and the sidewinder's fitness falls from 182 to 55. The pile's "
+    "cost is its 108 loose boxes: 400 contacts and 682 degrees of freedom every step, 62% "
+    "of the time in the constraint solver.", ""]
 
 
 def main() -> int:
