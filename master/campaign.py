@@ -51,10 +51,14 @@ from snakebot.common.config import (
 from snakebot.common.files import read_jsonl, write_atomic
 from snakebot.common.problems import PROBLEMS, Problem
 from snakebot.master.cluster import die_with_parent_abruptly, snakebot_command
+from snakebot.master.curriculum import CURRICULA
 from snakebot.master.pool import Seed, best_of, read_programs
 from snakebot.master.problems import search_of
 
 FORMAT = 1
+# What the curricula add: their log fields per generation, their summary's fields per run.
+CURRICULUM_COLUMNS = tuple(field for rule in CURRICULA.values() for field in rule.log_fields)
+CURRICULUM_SUMMARY = tuple(key for rule in CURRICULA.values() for key in rule.summarise([]))
 LOG_COLUMNS = ("best", "mean", "best_so_far", "best_gait", "best_sidewinding_index",
                "best_nodes", "mean_nodes", "evaluations", "cache_hits", "failures", "wall_s")
 
@@ -252,6 +256,9 @@ def run_record(campaign: Campaign, case: Case, seed: int, run_dir: Path) -> dict
     per_generation = {column: [r.get(column) for r in log] for column in LOG_COLUMNS}
     if case.config.stages:
         per_generation["stage"] = [r.get("stage") for r in log]
+    for column in CURRICULUM_COLUMNS:  # a curriculum's fields (the pen's walls), where logged
+        if any(column in r for r in log):
+            per_generation[column] = [r.get(column) for r in log]
     if case.config.problem.name == "hexapod":
         for column in HEXAPOD_COLUMNS:
             per_generation[column] = [r.get(column) for r in log]
@@ -262,6 +269,7 @@ def run_record(campaign: Campaign, case: Case, seed: int, run_dir: Path) -> dict
         **{k: summary.get(k) for k in ("generations", "stop_reason", "evaluations",
                                        "cache_hits", "failures", "wall_s", "target_fitness",
                                        "target_reached_generation", "best", "stages")},
+        **{k: summary[k] for k in CURRICULUM_SUMMARY if k in summary},
         "success": {"fitness": line, "gait": gait},
         "per_generation": per_generation,
     }
@@ -365,6 +373,9 @@ class CampaignRunner:
         write_atomic(folder / f"seed-{seed}.top.xml",
                      top_programs(run_dir, self.campaign.spec.top,
                                    PROBLEMS[case.config.problem.name]))
+        for carried in sorted(run_dir.glob("stage-*-seeds.xml")):  # what each stage began from
+            write_atomic(folder / f"seed-{seed}.{carried.name}",
+                         carried.read_text(encoding="utf-8"))
         write_atomic(self.result_path(case, seed), json.dumps(record) + "\n")
         return record
 

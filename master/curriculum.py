@@ -21,7 +21,13 @@ from snakebot.common.result import EvalResult
 
 
 class Curriculum(Protocol):
-    """A rule that changes the settings between generations."""
+    """A rule that changes the settings between generations.
+
+    Attributes:
+        log_fields: The fields it adds to each generation's log line.
+    """
+
+    log_fields: tuple[str, ...]
 
     def advance(self, sim: SimConfig,
                 results: Sequence[EvalResult]) -> tuple[SimConfig, dict[str, Any]]:
@@ -49,6 +55,8 @@ class RisingPen:
     Reads the ``pen`` world's ``left_pen`` fact; logs ``pen_height_quarters`` (the walls of
     the generation) and ``pen_cleared``; sums up ``highest_wall_cleared_quarters``.
     """
+
+    log_fields: tuple[str, ...] = ("pen_height_quarters", "pen_cleared")
 
     def advance(self, sim: SimConfig,
                 results: Sequence[EvalResult]) -> tuple[SimConfig, dict[str, Any]]:

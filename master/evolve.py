@@ -27,7 +27,14 @@ from snakebot.master.islands.migration import IslandMigration
 from snakebot.master.pool import choose_seeds, read_pool
 from snakebot.master.problems import Search, search_of
 from snakebot.master.rundir import SEEDS_FILE, RunDirectory
-from snakebot.master.staging import Stage, enter, stage_params, stages_of
+from snakebot.master.staging import (
+    Stage,
+    carried,
+    enter,
+    stage_params,
+    stage_seeds_file,
+    stages_of,
+)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -161,6 +168,11 @@ def evolve(config: Config, evaluator: Evaluator, run_dir: RunDirectory | None = 
                 break
             index, start = index + 1, state.generation  # the next stage begins
             stage = stages[index]
+            if run_dir is not None:  # the programs it starts from, as the last stage saw them
+                seeds = carried(state, stage)
+                run_dir.write_population(
+                    seeds, state.generation - 1, stage_seeds_file(index),
+                    [batch.recall(problem.serialise(s.genotype)) for s in seeds])
             state = enter(state, stage)
             batch.sim = problem.settings(stage.config)
             curriculum, reached_at = curriculum_for(batch.sim), None

@@ -10,7 +10,8 @@
 - any other folder: a folder of run results (a campaign's results, or
   ``docs/experiments/emergence/``): for every run in it (a ``seed-N.json``), its best
   (``seed-N.best.xml``, or ``seed-N.xml``) or the ``per_run`` best of its final population
-  (``seed-N.top.xml``); and every other ``.xml`` genotype file in it.
+  (``seed-N.top.xml``); and every other ``.xml`` genotype file in it but a staged run's
+  ``seed-N.stage-K-seeds.xml`` (the programs a stage started from, not a result).
 
 The pool is ranked by the ``fitness`` attribute each program carries (best first; programs
 without one last, in the order read) and the first ``count`` are the seeds. Every program
@@ -116,6 +117,7 @@ def _from_results(path: Path, seeding: SeedingConfig, limits: GenotypeLimits) ->
                      if p.exists()), None)
         top = Path(f"{stem}.top.xml")
         used.update(p for p in (best, top) if p is not None)
+        used.update(stem.parent.glob(f"{stem.name}.stage-*-seeds.xml"))  # not a result
         if seeding.from_run == "population" and top.exists():
             seeds += best_of(_read_xml(top, limits), seeding.per_run)
         elif best is not None:

@@ -107,18 +107,31 @@ class RunDirectory:
         text = self.problem.serialise(best.genotype, metadata, pretty=True)
         write_atomic(self.path / "best.xml", text)
 
-    def write_population(self, individuals: Sequence[Individual], generation: int) -> None:
-        """Write ``population.xml``: every individual of the final generation."""
+    def write_population(self, individuals: Sequence[Individual], generation: int,
+                         name: str = "population.xml",
+                         results: Sequence[EvalResult | None] = ()) -> None:
+        """Write ``population.xml`` (or ``name``): the individuals of a generation, with
+        their fitness and, where ``results`` holds theirs, their gait class and index.
+
+        Args:
+            individuals: The programs.
+            generation: The generation they are of.
+            name: The file name (``stage-1-seeds.xml``: the programs a stage starts from).
+            results: Each individual's evaluation, where known.
+        """
         root = etree.Element("population", generation=str(generation),
                              size=str(len(individuals)))
-        for individual in individuals:
+        for position, individual in enumerate(individuals):
             metadata: dict[str, object] = {"generation": individual.generation}
             if individual.fitness is not None:
                 metadata["fitness"] = float(individual.fitness)
+            result = results[position] if position < len(results) else None
+            if result is not None and result.gait is not None:
+                metadata.update(gait=result.gait.gait,
+                                sidewinding_index=round(result.gait.sidewinding_index, 4))
             root.append(self.problem.to_element(individual.genotype, metadata))
         etree.indent(root, space="  ")
-        write_atomic(self.path / "population.xml",
-                      etree.tostring(root, encoding="unicode") + "\n")
+        write_atomic(self.path / name, etree.tostring(root, encoding="unicode") + "\n")
 
     def write_seeds(self, seeds: Sequence[Any]) -> None:
         """Write ``seeds.xml``: the chosen seeds (``master.pool.Seed``), best first, with

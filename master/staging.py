@@ -60,13 +60,25 @@ def stage_params(params: Any, stage: Stage, start: int) -> Any:
     return dataclasses.replace(params, generations=start + stage.generations)
 
 
-def enter(state: engine.GPState, stage: Stage) -> engine.GPState:
-    """The state at the start of ``stage``, from the last state of the stage before it."""
+def stage_seeds_file(index: int) -> str:
+    """The run directory's file of the programs stage ``index`` (1 = the second) starts
+    from."""
+    return f"stage-{index}-seeds.xml"
+
+
+def carried(state: engine.GPState, stage: Stage) -> list[engine.Individual]:
+    """The individuals of the stage before ``stage`` that seed it (the whole population, or
+    its ``seeds`` best), with the fitness they had there."""
     spec = stage.spec
     if spec is None:
         raise ValueError("only a later stage of a staged run is entered")
     if spec.carry == "population":
-        seeds = [individual.genotype for individual in state.parents]
-        return engine.restart(state, seeds[:stage.config.gp.population], "canonical")
-    best = engine.best_of(state, spec.seeds)
-    return engine.restart(state, [individual.genotype for individual in best], spec.method)
+        return list(state.parents[:stage.config.gp.population])
+    return engine.best_of(state, spec.seeds)
+
+
+def enter(state: engine.GPState, stage: Stage) -> engine.GPState:
+    """The state at the start of ``stage``, from the last state of the stage before it."""
+    seeds = [individual.genotype for individual in carried(state, stage)]
+    method = "canonical" if stage.spec.carry == "population" else stage.spec.method
+    return engine.restart(state, seeds, method)

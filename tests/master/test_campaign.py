@@ -207,3 +207,48 @@ def test_a_campaign_and_its_runs_publish_their_progress_live(deployment, tmp_pat
     runs = {run["name"]: run for run in state.snapshot()["runs"]}
     assert set(runs) == {"flat/seed-1", "flat/seed-2", "tunnel/seed-1", "tunnel/seed-2"}
     assert all(run["generations"] == 3 and run["best"] for run in runs.values())
+
+
+STAGED = """
+[campaign]
+name = "staged"
+runs = 1
+parallel = 1
+workers = 2
+results = "{root}/results"
+runs_dir = "{root}/runs"
+
+[gp]
+population = 6
+target_fitness = 1e9
+stop_at_target = false
+
+[sim]
+duration = 0.4
+
+[[case.pen.stages]]
+name = "flat"
+generations = 2
+[[case.pen.stages]]
+name = "pen"
+generations = 2
+carry = "best"
+seeds = 3
+sim = {{ env = "pen" }}
+"""
+
+
+def test_a_staged_campaign_keeps_its_stage_seeds_and_the_pens_walls(tmp_path):
+    root = tmp_path / "staged"
+    root.mkdir()
+    (root / "campaign.toml").write_text(STAGED.format(root=root))
+    proc = campaign(str(root / "campaign.toml"))
+    out, _ = proc.communicate(timeout=600)
+    assert proc.returncode == 0, out
+    record = json.loads((root / "results/pen/seed-1.json").read_text())
+    assert record["per_generation"]["stage"] == ["flat", "flat", "pen", "pen"]
+    assert record["per_generation"]["pen_height_quarters"][:2] == [None, None]
+    assert all(isinstance(h, int) for h in record["per_generation"]["pen_height_quarters"][2:])
+    assert "highest_wall_cleared_quarters" in record
+    seeds = (root / "results/pen/seed-1.stage-1-seeds.xml").read_text()
+    assert seeds.count("<genotype") == 3

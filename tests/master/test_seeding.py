@@ -97,6 +97,8 @@ def test_pools_read_files_run_directories_and_results_folders_best_first(tmp_pat
     (results / "seed-1.top.xml").write_text(
         f"<population>{serialise(c, {'fitness': 70.0})}{serialise(b, {'fitness': 60.0})}"
         f"</population>")
+    (results / "seed-1.stage-1-seeds.xml").write_text(  # what a stage began from: not read
+        f"<population>{serialise(a, {'fitness': 99.0})}</population>")
     (tmp_path / "one.xml").write_text(serialise(b))  # no recorded fitness: ranked last
     best = SeedingConfig(pool=("x",), count=10)
     population = dataclasses.replace(best, from_run="population", per_run=2)

@@ -130,3 +130,15 @@ def test_seeding_and_stages_are_refused_when_malformed():
         load_config(None, [parse_override("seeding.method=cloning")])
     assert dataclasses.replace(SeedingConfig(), count=0).active is False
     assert (EXAMPLES / "sidewinder.xml").exists()
+
+
+def test_a_staged_run_keeps_the_programs_each_stage_started_from(tmp_path):
+    config = staged("best")
+    with RunDirectory(tmp_path / "run", config=config) as run_dir:
+        outcome = evolve(config, InProcessEvaluator(config.sim), run_dir)
+    seeds = read_pool([tmp_path / "run" / "stage-1-seeds.xml"], SeedingConfig(pool=("x",)))
+    # the 2 best of stage one's last generation, best first, with their flat-ground gait
+    last = [r for r in outcome.records if r["stage"] == "flat"][-1]
+    assert len(seeds) == 2 and seeds[0].fitness == last["best"]
+    text = (tmp_path / "run" / "stage-1-seeds.xml").read_text()
+    assert 'generation="1"' in text.splitlines()[0] and text.count(' gait="') == 2
