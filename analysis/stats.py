@@ -4,7 +4,8 @@
   P(M, i) and I(M, i, z) over the runs' best-so-far curves;
 - :func:`clopper_pearson`: the exact binomial confidence interval of a probability
   estimated from k successes in n runs;
-- :func:`fisher_exact`: the two-sided exact test of two success counts.
+- :func:`fisher_exact`: the two-sided exact test of two success counts;
+- :func:`rank_correlation`: Spearman's rank correlation, ties given their average rank.
 
 Pure Python (``math`` only): exact sums over the binomial and hypergeometric laws, which
 are small for the tens of runs an experiment has.
@@ -118,3 +119,35 @@ def fisher_exact(successes_a: int, runs_a: int, successes_b: int, runs_b: int) -
     low, high = max(0, total_successes - runs_b), min(runs_a, total_successes)
     return min(1.0, sum(p for x in range(low, high + 1)
                         if (p := probability(x)) <= observed * (1 + 1e-9)))
+
+
+def _average_ranks(values: Sequence[float]) -> list[float]:
+    """Ranks from 1, tied values sharing the mean of the ranks they span."""
+    order = sorted(range(len(values)), key=lambda i: values[i])
+    ranks = [0.0] * len(values)
+    start = 0
+    while start < len(order):
+        end = start
+        while end + 1 < len(order) and values[order[end + 1]] == values[order[start]]:
+            end += 1
+        for position in range(start, end + 1):
+            ranks[order[position]] = (start + end) / 2 + 1
+        start = end + 1
+    return ranks
+
+
+def rank_correlation(first: Sequence[float], second: Sequence[float]) -> float:
+    """Spearman's rank correlation of two paired samples (the Pearson correlation of their
+    average ranks); NaN where either sample is constant.
+
+    Raises:
+        ValueError: When the samples differ in length or hold fewer than 2 pairs.
+    """
+    if len(first) != len(second) or len(first) < 2:
+        raise ValueError("rank correlation needs two paired samples of 2 or more")
+    a, b = _average_ranks(first), _average_ranks(second)
+    mean_a, mean_b = sum(a) / len(a), sum(b) / len(b)
+    cov = sum((x - mean_a) * (y - mean_b) for x, y in zip(a, b, strict=True))
+    var_a = sum((x - mean_a) ** 2 for x in a)
+    var_b = sum((y - mean_b) ** 2 for y in b)
+    return cov / math.sqrt(var_a * var_b) if var_a > 0 and var_b > 0 else math.nan

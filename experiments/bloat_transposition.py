@@ -29,14 +29,14 @@ from pathlib import Path
 
 from snakebot.analysis.campaign_report import build_campaign_report, case_table, load_results
 from snakebot.analysis.stats import clopper_pearson, fisher_exact
-from snakebot.common.files import write_atomic
 from snakebot.common.genotype import size
 from snakebot.master.campaign import load_campaign
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from pages import CAMPAIGNS, EXPERIMENTS, ROOT, discussion, publish
+
 from snakebot.master.pool import PoolError, choose_seeds
 
-ROOT = Path(__file__).resolve().parent.parent
-CAMPAIGNS = ROOT / "experiments" / "campaigns"
-EXPERIMENTS = ROOT / "docs" / "experiments"
 PAGE = EXPERIMENTS / "bloat-transposition.md"
 PAPER_RUNS = 40
 # Table 2 of the 2012 paper: successes of 40 runs per cell.
@@ -134,12 +134,6 @@ def main() -> int:
     table, runs = stage2_lines(stage2, stage1, args.report)
     pools = stage1_lines(stage1)
     print("\n".join(["stage 1", *pools, "", "stage 2", *table]))
-    if not args.page:
-        return 0
-    if runs == 0:
-        print("no stage-2 run has finished: no page written", file=sys.stderr)
-        return 1
-    discussion = EXPERIMENTS / "bloat-transposition" / "discussion.md"
     page = [
         "# Bloat and genetic transposition", "",
         f"**n = {runs} stage-2 runs** in all (40 planned per cell; per cell below). "
@@ -155,11 +149,9 @@ def main() -> int:
         "![Fitness convergence](bloat-transposition/report/convergence.png)",
         "![P(success)](bloat-transposition/report/success.png)",
         "![Program size](bloat-transposition/report/size.png)", "",
-        *([discussion.read_text(encoding="utf-8")] if discussion.exists() else []),
+        *discussion("bloat-transposition"),
     ]
-    write_atomic(PAGE, "\n".join(page) + "\n")
-    print(f"wrote {PAGE}")
-    return 0
+    return publish(PAGE, page, runs, args.page)
 
 
 if __name__ == "__main__":

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 import subprocess
 import sys
 
@@ -106,3 +107,15 @@ def test_a_folder_of_independent_runs_is_several_runs_and_a_half_made_one_is_ski
     assert not any(s.startswith("islands-") for s in sources)
     assert "success.png" not in sources  # nothing succeeded: said, not drawn empty
     assert "No run reached the target 1e+09" in page.text_content()
+
+
+def test_rank_correlation_gives_ties_their_average_rank():
+    from snakebot.analysis.stats import rank_correlation
+
+    assert rank_correlation([1, 2, 3, 4], [10, 20, 30, 40]) == pytest.approx(1.0)
+    assert rank_correlation([1, 2, 3, 4], [4, 3, 2, 1]) == pytest.approx(-1.0)
+    # ties: ranks (1.5, 1.5, 3, 4) against (1, 2, 3, 4): r = 0.9487 (Spearman with ties)
+    assert rank_correlation([5, 5, 6, 7], [1, 2, 3, 4]) == pytest.approx(0.9486833, rel=1e-6)
+    assert math.isnan(rank_correlation([2, 2, 2], [1, 2, 3]))
+    with pytest.raises(ValueError):
+        rank_correlation([1], [1])

@@ -1,0 +1,150 @@
+"""The page of the incremental-splits experiment (Mukosaka, Tanev and Shimohara, Table 2 and
+Fig. 4), from the committed campaign summaries alone.
+
+Stage 1 on flat ground for N generations, its 6 best + 194 random seed stage 2 for 80 - N
+generations in the rising pen (``pen-N``: the highest wall cleared), among obstacles
+(``obstacles-N``: speed) or with the 6 tail-side joints frozen (``damaged-N``: speed);
+``experiments/campaigns/incremental-splits.toml`` has N = 10, 40, 70 and
+``incremental-splits-rest.toml`` N = 20, 30, 50, 60.
+
+Usage (from the repository's root)::
+
+    python experiments/incremental_splits.py            # print the tables
+    python experiments/incremental_splits.py --page     # and write the page
+
+Per N: n, stage 1's mean best-of-stage size and fitness (the paper's FN and FF), the highest
+wall cleared in the pen (HofW, ours in quarters of a segment diameter, 0 where no wall was
+cleared; the paper does not state its unit), the final best fitness among
+obstacles (FMO) and with 6 frozen joints (D6F), beside the paper's Table 2. Then Fig. 4's
+question: the number of sidewinders (our gait class, for the paper's visual judgement) among
+the 6 programs each pen run's stage 2 began from (``seed-N.stage-1-seeds.xml``) against the
+wall it cleared: the mean wall by count, and Spearman's rank correlation over the runs.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import re
+import statistics
+import sys
+from collections import defaultdict
+from pathlib import Path
+from typing import Any
+
+from snakebot.analysis.stats import rank_correlation
+from snakebot.master.campaign import load_campaign
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from pages import CAMPAIGNS, EXPERIMENTS, ROOT, discussion, publish
+
+PAGE = EXPERIMENTS / "incremental-splits.md"
+FILES = ("incremental-splits.toml", "incremental-splits-rest.toml")
+# Table 2 of the paper: N -> (FN, FF, HofW, FMO, D6F).
+PAPER = {10: (54.67, 87.3, 8.067, 109, 95.17), 20: (74, 89.5, 6.7, 79.8, 72.6),
+         30: (82.67, 103, 7.933, 105, 99.2), 40: (95.83, 103, 7.7, 89.3, 91.53),
+         50: (93.17, 107, 8.233, 106, 88.63), 60: (68, 112, 9.133, 110, 100.1),
+         70: (77.67, 100, 6.667, 91.4, 79.07)}
+CASE = re.compile(r"^(pen|obstacles|damaged)-(\d+)$")
+
+
+def runs_by_case(results: list[Path]) -> dict[tuple[str, int], list[dict[str, Any]]]:
+    """Every finished run, by (world, N), each with the gait classes of its stage-2 seeds."""
+    found: dict[tuple[str, int], list[dict[str, Any]]] = defaultdict(list)
+    for folder in results:
+        for summary in sorted(folder.glob("*/seed-*.json")):
+            match = CASE.match(summary.parent.name)
+            if match is None:
+                continue
+            record = json.loads(summary.read_text(encoding="utf-8"))
+            seeds = summary.with_name(summary.stem + ".stage-1-seeds.xml")
+            record["seed_gaits"] = (re.findall(r' gait="([a-z]+)"', seeds.read_text())
+                                    if seeds.exists() else None)
+            found[(match.group(1), int(match.group(2)))].append(record)
+    return found
+
+
+def _mean(values: list[float | None]) -> str:
+    present = [v for v in values if v is not None]
+    return f"{statistics.fmean(present):.1f}" if present else "-"
+
+
+def _stage_one(run: dict[str, Any]) -> dict[str, Any]:
+    return ((run.get("stages") or [{}])[0].get("best") or {})
+
+
+def table_lines(runs: dict[tuple[str, int], list[dict[str, Any]]]) -> list[str]:
+    """Table 2 beside the paper's."""
+    lines = ["| N (stage 1 / stage 2) | runs (pen, obstacles, damaged) | FN ours / paper | "
+             "FF ours / paper | HofW ours (quarter D) / paper | FMO ours / paper | "
+             "D6F ours / paper |", "|---|---|---|---|---|---|---|"]
+    for n, paper in PAPER.items():
+        pen, obstacles, damaged = (runs.get((w, n), []) for w in ("pen", "obstacles",
+                                                                    "damaged"))
+        everyone = pen + obstacles + damaged
+        if not everyone:
+            continue
+        fn = _mean([_stage_one(r).get("nodes") for r in everyone])
+        ff = _mean([_stage_one(r).get("fitness") for r in everyone])
+        hofw = _mean([r.get("highest_wall_cleared_quarters") or 0 for r in pen])
+        fmo = _mean([(r.get("best") or {}).get("fitness") for r in obstacles])
+        d6f = _mean([(r.get("best") or {}).get("fitness") for r in damaged])
+        lines.append(f"| {n} / {80 - n} | {len(pen)}, {len(obstacles)}, {len(damaged)} | "
+                     f"{fn} / {paper[0]} | {ff} / {paper[1]} | {hofw} / {paper[2]} | "
+                     f"{fmo} / {paper[3]} | {d6f} / {paper[4]} |")
+    return lines
+
+
+def sidewinder_lines(runs: dict[tuple[str, int], list[dict[str, Any]]]) -> list[str]:
+    """Fig. 4: the wall cleared by the number of sidewinders among the 6 seeds."""
+    pairs = [(r["seed_gaits"].count("sidewinding"), r.get("highest_wall_cleared_quarters") or 0)
+             for (world, _), group in runs.items() if world == "pen" for r in group
+             if r.get("seed_gaits") is not None]
+    if not pairs:
+        return ["No pen run with its stage-2 seeds recorded has finished yet."]
+    by_count: dict[int, list[int]] = defaultdict(list)
+    for count, wall in pairs:
+        by_count[count].append(wall)
+    lines = ["| sidewinders among the 6 seeds | pen runs | mean highest wall cleared "
+             "(quarter D) |", "|---|---|---|"]
+    lines += [f"| {count} | {len(walls)} | {statistics.fmean(walls):.1f} |"
+              for count, walls in sorted(by_count.items())]
+    if len(pairs) >= 3:
+        rho = rank_correlation([p[0] for p in pairs], [p[1] for p in pairs])
+        lines += ["", f"Spearman's rank correlation over {len(pairs)} pen runs: {rho:.2f} "
+                      "(the paper's Fig. 4: the wall rises from 1 to 4 sidewinders, then "
+                      "falls for 5 and 6)."]
+    return lines
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--page", action="store_true", help=f"write {PAGE.relative_to(ROOT)}")
+    parser.add_argument("--results", type=Path, action="append",
+                        help="results folders (default: both campaigns')")
+    args = parser.parse_args()
+    results = args.results or [ROOT / load_campaign(CAMPAIGNS / f).spec.results
+                               for f in FILES]
+    runs = runs_by_case(results)
+    total = sum(len(group) for group in runs.values())
+    table, sidewinders = table_lines(runs), sidewinder_lines(runs)
+    print("\n".join([f"{total} runs", *table, "", *sidewinders]))
+    page = [
+        "# Incremental GP: how long the first stage", "",
+        f"**n = {total} runs** in all (10 planned per case: 7 splits x 3 worlds). Commands: "
+        "`snakebot campaign experiments/campaigns/incremental-splits.toml` and "
+        "`... incremental-splits-rest.toml`; figures: `snakebot report "
+        "docs/experiments/incremental-splits/results`; this page: "
+        "`python experiments/incremental_splits.py --page`. Population 200, 16 s trials; "
+        "stage 1 on flat ground for N generations, its 6 best + 194 random seed stage 2 "
+        "for 80 - N in the rising pen, among obstacles, or with the 6 tail-side joints "
+        "frozen.", "",
+        "## Table 2 beside the paper's", "", *table, "",
+        "## The seeds' gaits and the wall (the paper's Fig. 4)", "", *sidewinders, "",
+        *discussion("incremental-splits"),
+    ]
+    return publish(PAGE, page, total, args.page)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
