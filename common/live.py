@@ -9,7 +9,9 @@ dashboard only subscribes; nothing a dashboard does reaches a run. Keys (``P`` i
   run's ``[sim]`` settings as TOML, so that a dashboard can re-simulate the gait);
 - ``P/live/run/RUN/workers``: the dispatcher's view of its workers (live, busy, results per
   worker, lost, resubmitted, timeouts), at most every ``WORKERS_EVERY_S``;
-- ``P/live/campaign/NAME``: a campaign's progress (runs done, successes by case).
+- ``P/live/campaign/NAME``: a campaign's progress (runs done, successes by case);
+- ``P/live/run/RUN/history``: a queryable of each master, for dashboards that join late:
+  one reply with every generation record so far, the best and the workers (``history``).
 
 Payloads are UTF-8 JSON objects with ``"kind"`` (``generation``, ``best``, ``workers``,
 ``campaign``) and ``"run"`` (or ``"campaign"``); this module builds and reads them and does
@@ -25,7 +27,9 @@ from typing import Any
 
 from snakebot.common.protocol import PREFIX
 
-KINDS = ("generation", "best", "workers", "campaign")
+KINDS = ("generation", "best", "workers", "history", "campaign")
+RUN_KINDS = KINDS[:4]
+HISTORY_TIMEOUT_S = 10.0  # a dashboard's bound on one history query
 WORKERS_EVERY_S = 0.5  # a master publishes its workers' state at most this often
 _UNSAFE = re.compile(r"[^A-Za-z0-9._-]+")
 
@@ -46,7 +50,7 @@ def run_label(*parts: str) -> str:
 
 def run_key(run: str, kind: str, prefix: str = PREFIX) -> str:
     """The key one of a run's messages is put on."""
-    if kind not in KINDS[:3]:
+    if kind not in RUN_KINDS:
         raise ValueError(f"unknown run message kind {kind!r}")
     return f"{prefix}/live/run/{run}/{kind}"
 
@@ -54,6 +58,11 @@ def run_key(run: str, kind: str, prefix: str = PREFIX) -> str:
 def campaign_key(name: str, prefix: str = PREFIX) -> str:
     """The key a campaign's progress is put on."""
     return f"{prefix}/live/campaign/{run_label(name)}"
+
+
+def history_selector(run: str = "**", prefix: str = PREFIX) -> str:
+    """The history queryables of one run, or of every run (``**``)."""
+    return f"{prefix}/live/run/{run}/history"
 
 
 def live_selector(prefix: str = PREFIX) -> str:

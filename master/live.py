@@ -17,6 +17,7 @@ import zenoh
 from snakebot.common import live
 from snakebot.common.formula import formulas
 from snakebot.common.genotype import GenotypeError, parse
+from snakebot.common.transport import direct_callback
 
 
 class LivePublisher:
@@ -43,29 +44,48 @@ class LivePublisher:
         self._prefix = prefix
         self._clock = clock
         self._publishers: dict[str, zenoh.Publisher] = {}
+        self._queryable: zenoh.Queryable | None = None
         self._last_best: str | None = None
         self._last_workers = float("-inf")
+        # What a late dashboard asks for (read from Zenoh's thread: replaced, never mutated).
+        self._records: tuple[dict[str, Any], ...] = ()
+        self._latest: dict[str, dict[str, Any]] = {}
 
     def __enter__(self) -> LivePublisher:
         for kind in ("generation", "best", "workers"):
             self._publishers[kind] = self._session.declare_publisher(
                 live.run_key(self.run, kind, self._prefix))
+        self._queryable = self._session.declare_queryable(
+            live.run_key(self.run, "history", self._prefix), direct_callback(self._history))
         return self
 
     def __exit__(self, *exc: object) -> None:
-        for publisher in self._publishers.values():
+        handles = [*self._publishers.values(), *([self._queryable] if self._queryable else [])]
+        for handle in handles:
             with contextlib.suppress(zenoh.ZError):  # a closing session: nothing to undeclare
-                publisher.undeclare()
+                handle.undeclare()
         self._publishers.clear()
+        self._queryable = None
+
+    def _history(self, query: zenoh.Query) -> None:
+        """Answer a late dashboard: every record so far, the best and the workers."""
+        with contextlib.suppress(zenoh.ZError, TypeError, ValueError):
+            query.reply(query.key_expr, live.encode("history", {
+                "run": self.run, "records": list(self._records), **self._latest}))
 
     def _put(self, kind: str, body: dict[str, Any]) -> None:
         publisher = self._publishers.get(kind)
         if publisher is None:
             return
+        body = live.finite(body)
         try:
-            payload = live.encode(kind, {"run": self.run, **live.finite(body)})
+            payload = live.encode(kind, {"run": self.run, **body})
         except (TypeError, ValueError):  # a value JSON cannot carry: this update is dropped
             return
+        if kind == "generation":
+            self._records = (*self._records, body["record"])
+        else:
+            self._latest = {**self._latest, kind: body}
         with contextlib.suppress(zenoh.ZError):  # a dashboard misses one update; the run goes on
             publisher.put(payload)
 

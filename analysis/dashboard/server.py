@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import asyncio
 import concurrent.futures
+import contextlib
 import threading
 from importlib import resources
 from typing import Any
@@ -19,7 +20,7 @@ from aiohttp import web
 
 from snakebot.analysis.dashboard.gait_view import gait_view
 from snakebot.analysis.dashboard.state import DashboardState
-from snakebot.common.live import live_selector
+from snakebot.common.live import HISTORY_TIMEOUT_S, history_selector, live_selector
 from snakebot.common.protocol import PREFIX
 from snakebot.common.transport import direct_callback
 from snakebot.worker.model import ModelCache
@@ -31,18 +32,25 @@ GAIT_CACHE = 16  # gait views kept (by program id)
 
 
 class LiveFollower:
-    """Feeds a :class:`DashboardState` from the live key space, for one ``with`` block."""
+    """Feeds a :class:`DashboardState` from the live key space, for one ``with`` block.
+
+    On entry it subscribes, then asks every run on the router for its history (a run that
+    started before the dashboard shows from its generation 0); a run first heard of later
+    is asked the same. Each ask is a query with a timeout, on a thread of its own, so
+    neither Zenoh's threads nor the page wait for it.
+    """
 
     def __init__(self, session: zenoh.Session, state: DashboardState,
                  prefix: str = PREFIX) -> None:
         self._session = session
         self._state = state
-        self._selector = live_selector(prefix)
+        self._prefix = prefix
         self._subscriber: zenoh.Subscriber | None = None
 
     def __enter__(self) -> LiveFollower:
         self._subscriber = self._session.declare_subscriber(
-            self._selector, direct_callback(self._on_sample))
+            live_selector(self._prefix), direct_callback(self._on_sample))
+        self._ask("**")
         return self
 
     def __exit__(self, *exc: object) -> None:
@@ -51,7 +59,20 @@ class LiveFollower:
             self._subscriber = None
 
     def _on_sample(self, sample: zenoh.Sample) -> None:
-        self._state.apply_payload(sample.payload.to_bytes())
+        new_run = self._state.apply_payload(sample.payload.to_bytes())
+        if new_run is not None:
+            self._ask(new_run)
+
+    def _ask(self, run: str) -> None:
+        threading.Thread(target=self._history, args=(run,), daemon=True,
+                         name="dashboard-history").start()
+
+    def _history(self, run: str) -> None:
+        with contextlib.suppress(zenoh.ZError):  # the session closed under the query
+            for reply in self._session.get(history_selector(run, self._prefix),
+                                           timeout=HISTORY_TIMEOUT_S):
+                if reply.ok is not None:
+                    self._state.apply_payload(reply.ok.payload.to_bytes())
 
 
 class _Gaits:

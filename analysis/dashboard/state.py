@@ -85,18 +85,23 @@ class DashboardState:
 
     # -- live messages ----------------------------------------------------------------
 
-    def apply_payload(self, payload: bytes) -> None:
-        """Take one live payload; one that is not a live message is counted and dropped."""
+    def apply_payload(self, payload: bytes) -> str | None:
+        """Take one live payload; one that is not a live message is counted and dropped.
+
+        Returns:
+            The run's name when this message is the first heard of it (a dashboard then
+            asks that run for its history), else ``None``.
+        """
         try:
             message = decode(payload)
         except ValueError:
             with self._lock:
                 self.refused += 1
-            return
-        self.apply(message)
+            return None
+        return self.apply(message)
 
-    def apply(self, message: dict[str, Any]) -> None:
-        """Take one decoded live message."""
+    def apply(self, message: dict[str, Any]) -> str | None:
+        """Take one decoded live message (see :meth:`apply_payload` for what it returns)."""
         kind = message["kind"]
         with self._lock:
             self._version += 1
@@ -105,22 +110,25 @@ class DashboardState:
                 self._campaigns[message["campaign"]] = {
                     **message, "cases": _with_intervals(message.get("cases")),
                     "updated": self._clock()}
-                return
+                return None
+            new = message["run"] not in self._runs
             view = self._runs.setdefault(message["run"], RunView(message["run"], "live"))
             view.updated = self._clock()
-            if kind == "generation" and _is_record(message.get("record")):
-                record = message["record"]
-                number = record["generation"]
-                view.records = [r for r in view.records if r["generation"] != number]
-                view.records.append(record)
-                view.records.sort(key=lambda r: r["generation"])
-            elif kind == "best" and isinstance(message.get("xml"), str):
-                view.best = _best_of_text(message["xml"], str(message.get("config_toml", "")),
-                                          str(message.get("problem", "snakebot")),
-                                          message.get("generation"), message.get("fitness"))
+            if kind == "generation":
+                _merge_records(view, [message.get("record")], replace=True)
+            elif kind == "best":
+                view.best = _best_of_message(message) or view.best
             elif kind == "workers":
-                view.workers = {key: message.get(key) for key in (
-                    "live", "busy", "per_worker", "sent", "lost", "resubmitted", "timeouts")}
+                view.workers = _workers_of(message)
+            elif kind == "history":  # a late join: fill in, never over what came live
+                records = message.get("records")
+                _merge_records(view, records if isinstance(records, list) else [],
+                               replace=False)
+                if view.best is None and isinstance(message.get("best"), dict):
+                    view.best = _best_of_message(message["best"])
+                if view.workers is None and isinstance(message.get("workers"), dict):
+                    view.workers = _workers_of(message["workers"])
+            return message["run"] if new and kind != "history" else None
 
     # -- folders ----------------------------------------------------------------------
 
@@ -199,6 +207,29 @@ class DashboardState:
         with self._lock:
             view = self._runs.get(run)
             return None if view is None or view.best is None else dict(view.best)
+
+
+def _merge_records(view: RunView, records: list[Any], replace: bool) -> None:
+    """Add the valid generation records to the view (a generation already held is kept,
+    or replaced with ``replace``), in generation order."""
+    held = {r["generation"]: r for r in view.records}
+    for record in records:
+        if _is_record(record) and (replace or record["generation"] not in held):
+            held[record["generation"]] = record
+    view.records = [held[g] for g in sorted(held)]
+
+
+def _best_of_message(message: dict[str, Any]) -> dict[str, Any] | None:
+    if not isinstance(message.get("xml"), str):
+        return None
+    return _best_of_text(message["xml"], str(message.get("config_toml", "")),
+                         str(message.get("problem", "snakebot")), message.get("generation"),
+                         message.get("fitness"))
+
+
+def _workers_of(message: dict[str, Any]) -> dict[str, Any]:
+    return {key: message.get(key) for key in ("live", "busy", "per_worker", "sent", "lost",
+                                              "resubmitted", "timeouts")}
 
 
 def _is_record(record: Any) -> bool:

@@ -13,6 +13,7 @@ from __future__ import annotations
 import contextlib
 import dataclasses
 import json
+import signal
 import subprocess
 import sys
 from collections.abc import Callable
@@ -22,7 +23,7 @@ from typing import Any
 from snakebot.common.config import Config, config_to_toml
 from snakebot.common.files import write_atomic
 from snakebot.common.shutdown import GracefulStop
-from snakebot.master.cluster import LocalCluster, snakebot_command
+from snakebot.master.cluster import LocalCluster, die_with_parent_abruptly, snakebot_command
 
 
 def island_names(count: int) -> list[str]:
@@ -62,12 +63,17 @@ def run_archipelago(config: Config, root: Path, run_id: str,
     with LocalCluster(config.run.workers, config.run.eval_wall_limit_s, root / "logs",
                       prefix=config.transport.key_prefix) as cluster, \
             GracefulStop("the islands stop after their current generation "
-                         "(Ctrl-C again to abort)"), \
+                         "(Ctrl-C again to abort)") as stop, \
             (beside or (lambda endpoint: contextlib.nullcontext()))(cluster.endpoint):
+        # Each master in a session of its own: a stop reaches it once, from here, whether it
+        # came from a terminal's Ctrl-C (the whole foreground group) or a kill of this
+        # process alone (a service manager, a test).
         masters = {name: subprocess.Popen(snakebot_command(
             "master", "--island", name, "--run", run_id, "--connect", cluster.endpoint,
             "--config", str(root / "config.toml"), "--out", str(root / name)),
-            stdin=subprocess.DEVNULL) for name in names}
+            stdin=subprocess.DEVNULL, start_new_session=True,
+            preexec_fn=die_with_parent_abruptly) for name in names}
+        stop.on_request(lambda: [_interrupt(process) for process in masters.values()])
         try:
             for name, process in masters.items():
                 codes[name] = process.wait()
@@ -89,3 +95,10 @@ def run_archipelago(config: Config, root: Path, run_id: str,
     print(f"results in {root}/ (one folder per island, migrations.jsonl in each)", flush=True)
     return 130 if any(code == 130 for code in codes.values()) else max(codes.values(),
                                                                           default=0)
+
+
+def _interrupt(process: subprocess.Popen) -> None:
+    """Ask one island's master to finish its generation (from a signal handler)."""
+    with contextlib.suppress(ProcessLookupError):
+        if process.poll() is None:
+            process.send_signal(signal.SIGINT)

@@ -203,3 +203,30 @@ def test_a_hostile_best_program_gives_a_gait_error_not_a_crash(tmp_path):
     with DashboardServer(state, port=0) as server:
         status, body = _get(server.url + "api/gait?run=r")
     assert status == 200 and "cannot be read" in json.loads(body)["error"]
+
+
+@pytest.mark.slow
+def test_an_island_run_with_its_dashboard_shows_every_island(tmp_path):
+    run = subprocess.Popen(  # it runs until the test stops it
+        snakebot_command("evolve", "--islands", "2", "--workers", "2", "--population", "6",
+                         "--generations", "1000", "--set", "sim.duration=0.4", "--out",
+                         str(tmp_path / "islands"), "--dashboard", "--port", "0"),
+        stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    try:
+        url, second_lines = None, set()
+        for line in run.stdout:
+            found = re.search(r"snakebot dashboard: (http://\S+)", line)
+            url = url or (found.group(1) if found else None)
+            island = re.match(r"\[(island-\d)\] gen +1 ", line)
+            if island:  # its generation 0 was published a whole generation ago
+                second_lines.add(island.group(1))
+            if url and len(second_lines) == 2:
+                break
+        threading.Thread(target=run.stdout.read, daemon=True).start()
+        assert url, "the run printed no dashboard URL"
+        status, body = _get(url + "api/state")
+        names = {r["name"] for r in json.loads(body)["runs"] if r["generations"] >= 1}
+        assert status == 200 and names == {"islands/island-1", "islands/island-2"}, body[:300]
+    finally:
+        run.terminate()
+        run.wait(timeout=60)

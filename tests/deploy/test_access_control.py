@@ -13,6 +13,8 @@ from pathlib import Path
 import pytest
 import zenoh
 
+from snakebot.analysis.dashboard.server import LiveFollower
+from snakebot.analysis.dashboard.state import DashboardState
 from snakebot.common.config import SimConfig, TransportConfig
 from snakebot.common.protocol import worker_token_key
 from snakebot.common.transport import (
@@ -24,6 +26,7 @@ from snakebot.common.transport import (
 )
 from snakebot.master.cluster import snakebot_command
 from snakebot.master.dispatch import RetryPolicy, ZenohEvaluator
+from snakebot.master.live import LivePublisher
 from tests.master.test_dispatch import documents, reference
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -169,6 +172,13 @@ def test_only_masters_publish_progress_and_a_dashboard_only_watches(tmp_path):
             (other_dashboard, key.format("generation"), b"from a dashboard"),
             (master, key.format("generation"), b"from a master")])
         assert set(received) == {b"from a master"}
+        # A dashboard joining late gets a master's history from its queryable.
+        with LivePublisher(master, "r", "") as publisher:
+            publisher.generation({"generation": 0, "best": 1.0})
+            state = DashboardState()
+            with LiveFollower(dashboard, state):
+                assert state.wait_for(lambda snap: snap["runs"]
+                                      and snap["runs"][0]["generations"] == 1, 30)
         # A dashboard certificate may not ask a worker anything.
         replies = list(dashboard.get("snakebot/worker/w1/eval", payload=b"x", timeout=3.0))
         assert not [r for r in replies if r.ok is not None]

@@ -112,3 +112,23 @@ def test_a_record_json_cannot_carry_is_dropped_and_the_run_goes_on(deployment):
             publisher.generation({"generation": 0, "best": object()})  # dropped, no raise
             publisher.generation({"generation": 1, "best": float("nan")})  # NaN: sent as null
     assert len(seen) == 1
+
+
+def test_a_dashboard_that_joins_late_gets_the_whole_run_from_its_history(deployment, tmp_path):
+    best_xml = tmp_path / "best.xml"
+    best_xml.write_text(example("sidewinder"), encoding="utf-8")
+    with deployment.session() as master_session, \
+            LivePublisher(master_session, "late/seed-1", "", prefix=deployment.prefix,
+                          clock=lambda: 0.0) as publisher:
+        for generation in range(3):  # nobody listens yet
+            publisher.generation({"generation": generation, "best": 10.0 + generation},
+                                 best_xml)
+        publisher.workers(_Evaluator(), force=True)
+        state = DashboardState()
+        with deployment.session() as dashboard_session, \
+                LiveFollower(dashboard_session, state, deployment.prefix):
+            assert state.wait_for(lambda snap: snap["runs"]
+                                  and snap["runs"][0]["generations"] == 3, 30)
+    (run,) = state.snapshot()["runs"]
+    assert run["curves"]["best"] == [10.0, 11.0, 12.0]
+    assert run["best"]["formulas"] and run["workers"]["busy"] == ["w2"]
