@@ -1,0 +1,92 @@
+<genotype version="1" fitness="225.0093535541672" generation="24" gait="sidewinding" sidewinding_index="0.9839">
+  <horizontal>
+    <cos>
+      <add>
+        <sub>
+          <mul>
+            <div>
+              <cos>
+                <pi/>
+              </cos>
+              <add>
+                <sub>
+                  <const value="1.8885165559325798"/>
+                  <segment/>
+                </sub>
+                <div>
+                  <cos>
+                    <pi/>
+                  </cos>
+                  <add>
+                    <time/>
+                    <segment/>
+                  </add>
+                </div>
+              </add>
+            </div>
+            <div>
+              <const value="0.0635546525907782"/>
+              <time/>
+            </div>
+          </mul>
+          <sub>
+            <mul>
+              <time/>
+              <pi/>
+            </mul>
+            <add>
+              <sub>
+                <mul>
+                  <div>
+                    <cos>
+                      <pi/>
+                    </cos>
+                    <add>
+                      <time/>
+                      <segment/>
+                    </add>
+                  </div>
+                  <segment/>
+                </mul>
+                <sub>
+                  <mul>
+                    <time/>
+                    <pi/>
+                  </mul>
+                  <add>
+                    <time/>
+                    <const value="1.6338821087923772"/>
+                  </add>
+                </sub>
+              </sub>
+              <div>
+                <segment/>
+                <pi/>
+              </div>
+            </add>
+          </sub>
+        </sub>
+        <div>
+          <segment/>
+          <pi/>
+        </div>
+      </add>
+    </cos>
+  </horizontal>
+  <vertical>
+    <mul>
+      <const value="1.3999465959374626"/>
+      <mul>
+        <const value="1.3999465959374626"/>
+        <mul>
+          <adf/>
+          <sin>
+            <cos>
+              <const value="1.1972345463971779"/>
+            </cos>
+          </sin>
+        </mul>
+      </mul>
+    </mul>
+  </vertical>
+</genotype>

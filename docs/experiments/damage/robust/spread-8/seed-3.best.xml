@@ -1,0 +1,91 @@
+<genotype version="1" fitness="119.29292674000133" generation="29" gait="rolling" sidewinding_index="0.9952">
+  <horizontal>
+    <cos>
+      <sub>
+        <mul>
+          <time/>
+          <const value="1.8791916927144139"/>
+        </mul>
+        <sub>
+          <mul>
+            <time/>
+            <pi/>
+          </mul>
+          <sub>
+            <sub>
+              <const value="1.5365461223528665"/>
+              <sub>
+                <mul>
+                  <time/>
+                  <const value="1.768899347376587"/>
+                </mul>
+                <sub>
+                  <sub>
+                    <sub>
+                      <mul>
+                        <div>
+                          <cos>
+                            <pi/>
+                          </cos>
+                          <add>
+                            <time/>
+                            <segment/>
+                          </add>
+                        </div>
+                        <segment/>
+                      </mul>
+                      <sub>
+                        <mul>
+                          <time/>
+                          <pi/>
+                        </mul>
+                        <add>
+                          <time/>
+                          <const value="1.6338821087923772"/>
+                        </add>
+                      </sub>
+                    </sub>
+                    <sin>
+                      <sub>
+                        <mul>
+                          <const value="1.809995669297143"/>
+                          <pi/>
+                        </mul>
+                        <cos>
+                          <pi/>
+                        </cos>
+                      </sub>
+                    </sin>
+                  </sub>
+                  <sin>
+                    <div>
+                      <segment/>
+                      <add>
+                        <pi/>
+                        <time/>
+                      </add>
+                    </div>
+                  </sin>
+                </sub>
+              </sub>
+            </sub>
+            <sin>
+              <const value="1.885954883243546"/>
+            </sin>
+          </sub>
+        </sub>
+      </sub>
+    </cos>
+  </horizontal>
+  <vertical>
+    <mul>
+      <pi/>
+      <mul>
+        <adf/>
+        <sin>
+          <const value="0.8029490920608529"/>
+        </sin>
+      </mul>
+    </mul>
+  </vertical>
+</genotype>
