@@ -439,7 +439,7 @@ class CampaignRunner:
         last_status = time.monotonic()
         self._notify(self._status(done, total, running))
         self.on_progress(self.progress())
-        while queue or running:
+        while (queue and not stopping) or running:  # a stop starts no more runs
             while queue and len(running) < self.campaign.spec.parallel and not stopping:
                 case, seed = queue.pop(0)
                 running.append(self._start(case, seed, endpoint,

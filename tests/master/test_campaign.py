@@ -252,3 +252,15 @@ def test_a_staged_campaign_keeps_its_stage_seeds_and_the_pens_walls(tmp_path):
     assert "highest_wall_cleared_quarters" in record
     seeds = (root / "results/pen/seed-1.stage-1-seeds.xml").read_text()
     assert seeds.count("<genotype") == 3
+
+
+def test_a_stopped_campaign_with_runs_left_exits_and_they_resume(tmp_path):
+    path = campaign_file(tmp_path / "stopped")  # 4 runs, 2 at a time
+    proc = campaign(path)
+    for line in proc.stdout:  # stop it once its first runs are under way
+        if line.startswith("started"):
+            proc.send_signal(signal.SIGINT)
+            break
+    rest, _ = proc.communicate(timeout=300)  # it exits, the runs left not started
+    assert proc.returncode == 130, rest
+    assert "stopped flat/seed-1" in rest and "seed-2" not in rest.split("SIGINT")[1]

@@ -1,0 +1,24 @@
+<genotype version="1" fitness="102.9211929202478" generation="20" gait="sidewinding" sidewinding_index="0.9649">
+  <horizontal>
+    <div>
+      <cos>
+        <mul>
+          <segment/>
+          <sin>
+            <time/>
+          </sin>
+        </mul>
+      </cos>
+      <pi/>
+    </div>
+  </horizontal>
+  <vertical>
+    <mul>
+      <adf/>
+      <add>
+        <pi/>
+        <segment/>
+      </add>
+    </mul>
+  </vertical>
+</genotype>
