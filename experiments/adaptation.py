@@ -33,7 +33,6 @@ import numpy as np
 
 from snakebot.analysis.campaign_report import CaseResults, build_campaign_report, load_results
 from snakebot.analysis.gait import record_gait
-from snakebot.analysis.stats import clopper_pearson
 from snakebot.common.config import SimConfig
 from snakebot.common.files import write_atomic
 from snakebot.common.genotype import Genotype, parse
@@ -42,9 +41,9 @@ from snakebot.master.pool import choose_seeds
 from snakebot.worker.evaluate import evaluate_genotype
 from snakebot.worker.model import ModelCache
 
-ROOT = Path(__file__).resolve().parent.parent
-CAMPAIGNS = ROOT / "experiments" / "campaigns"
-EXPERIMENTS = ROOT / "docs" / "experiments"
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from pages import CAMPAIGNS, EXPERIMENTS, ROOT, success_interval
+
 UNSEEN = ("pile", "burial", "high-pen")
 CENTRAL_SEGMENT = 7  # of 0..14
 
@@ -127,11 +126,6 @@ def seeds_command(args: argparse.Namespace) -> int:
 # -- the pages -----------------------------------------------------------------------------
 
 
-def _interval(k: int, n: int) -> str:
-    low, high = clopper_pearson(k, n)
-    return f"{k}/{n} ({low:.2f}-{high:.2f})"
-
-
 def _best_programs(results: Path, case: CaseResults) -> list[Genotype]:
     return [parse((results / case.name / f"seed-{run['seed']}.best.xml").read_text())
             for run in case.runs]
@@ -211,8 +205,8 @@ def terrain_page(args: argparse.Namespace) -> int:
         "|---|---|---|",
         f"| seeds' flat-ground fitness | 100 | {line:.1f} (mean of 20) |",
         f"| best at generation 0 on the terrain | 65 | {_mean(start)} (mean over runs) |",
-        f"| P(success) by generation 20 | 0.9 | {_interval(k20, n)} |",
-        f"| P(success) by generation 40 | - | {_interval(k_all, n)} |",
+        f"| P(success) by generation 20 | 0.9 | {success_interval(k20, n)} |",
+        f"| P(success) by generation 40 | - | {success_interval(k_all, n)} |",
         "| elevation of the central segment, adapted / before | about 2 | "
         f"{_mean([s.elevation_m for s in after])} / {_mean([s.elevation_m for s in before])} m "
         "on flat ground |",
@@ -267,7 +261,7 @@ def _damage_rows(results: Path, cases: list[CaseResults], line: float, fastest: 
             f"({100 * statistics.fmean(start) / fastest:.0f}%) "
             f"| {100 * statistics.fmean(final) / line:.0f}% "
             f"({100 * statistics.fmean(final) / fastest:.0f}%) | {paper.get(case.name, '-')} | "
-            f"{'-' if recovered is None else recovered} | {_interval(k, n)} | "
+            f"{'-' if recovered is None else recovered} | {success_interval(k, n)} | "
             f"{_gait_counts(case)} |")
     return rows
 

@@ -28,12 +28,12 @@ import sys
 from pathlib import Path
 
 from snakebot.analysis.campaign_report import build_campaign_report, case_table, load_results
-from snakebot.analysis.stats import clopper_pearson, fisher_exact
+from snakebot.analysis.stats import fisher_exact
 from snakebot.common.genotype import size
 from snakebot.master.campaign import load_campaign
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from pages import CAMPAIGNS, EXPERIMENTS, ROOT, discussion, publish
+from pages import CAMPAIGNS, EXPERIMENTS, ROOT, discussion, publish, success_interval
 
 from snakebot.master.pool import PoolError, choose_seeds
 
@@ -45,11 +45,6 @@ PAPER = {"canonical-pbc": 3, "canonical-nobc": 8, "transposition-pbc": 6,
 PAIRS = (("canonical-pbc", "transposition-nobc"), ("canonical-pbc", "canonical-nobc"),
          ("transposition-pbc", "transposition-nobc"), ("canonical-nobc", "transposition-nobc"),
          ("canonical-pbc", "transposition-pbc"))
-
-
-def _interval(successes: int, runs: int) -> str:
-    low, high = clopper_pearson(successes, runs)
-    return f"{successes}/{runs} ({low:.2f}-{high:.2f})"
 
 
 def _effort(row: dict) -> str:
@@ -103,7 +98,8 @@ def stage2_lines(stage2: Path, stage1: Path, report: Path) -> tuple[list[str], i
             lines.append(f"| {name} | 0 | - | {PAPER[name]} | - | - | - | - |")
             continue
         seed = seeds.get(name)
-        lines.append(f"| {name} | {row['runs']} | {_interval(row['successes'], row['runs'])} "
+        successes = success_interval(row["successes"], row["runs"])
+        lines.append(f"| {name} | {row['runs']} | {successes} "
                      f"| {PAPER[name]} | {row['best_mean']:.1f} | {row['final_nodes']:.0f} | "
                      f"{'-' if seed is None else f'{seed:.0f}'} | {_effort(row)} |")
     lines += ["", "Fisher's exact test (two-sided) between cells, ours and on the paper's "

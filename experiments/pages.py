@@ -5,11 +5,18 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
+from snakebot.analysis.stats import clopper_pearson
 from snakebot.common.files import write_atomic
 
 ROOT = Path(__file__).resolve().parent.parent
 CAMPAIGNS = ROOT / "experiments" / "campaigns"
 EXPERIMENTS = ROOT / "docs" / "experiments"
+
+
+def success_interval(successes: int, runs: int) -> str:
+    """``k/n (low-high)``: successes with their 95% Clopper-Pearson interval."""
+    low, high = clopper_pearson(successes, runs)
+    return f"{successes}/{runs} ({low:.2f}-{high:.2f})"
 
 
 def discussion(name: str) -> list[str]:
