@@ -3,7 +3,8 @@
 An embedded router (``snakebot router``), one process holding K fake worker sessions
 (``bench/fake_workers.py``: real queryables and tokens, no simulation), and the master's
 ``ZenohEvaluator`` in this process. Each K is measured with batches off (protocol version 1,
-one genotype per query) and on (version 2, the batch size chosen by the dispatcher), on
+one genotype per query), on with a reply per job (version 2: the fakes say they serve 1 and
+2) and on with grouped replies (version 3), the batch size chosen by the dispatcher, on
 max(2,000, 20 K) genotypes per evaluation (the benchmark's 200 genotypes over and over), after
 a warm-up evaluation; best of ``rounds``. Master CPU is this process's user + system time per
 genotype.
@@ -39,11 +40,13 @@ from snakebot.master.dispatch import ZenohEvaluator  # noqa: E402
 from snakebot.master.dispatch_core import DispatchCore, RetryPolicy  # noqa: E402
 
 WORKERS = (1, 10, 100, 1000)
+PROTOCOLS = (1, 2, 3)
 
 
 @contextlib.contextmanager
-def fake_deployment(count: int) -> Iterator[tuple[str, str]]:
-    """A router and ``count`` fake workers; yields (endpoint, key prefix)."""
+def fake_deployment(count: int, versions: str = "1,2,3") -> Iterator[tuple[str, str]]:
+    """A router and ``count`` fake workers serving request ``versions``; yields (endpoint,
+    key prefix)."""
     endpoint, prefix = free_loopback_endpoint(), f"bench{uuid.uuid4().hex[:8]}"
     router = subprocess.Popen(snakebot_command("router", "--listen", endpoint),
                               stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
@@ -51,8 +54,8 @@ def fake_deployment(count: int) -> Iterator[tuple[str, str]]:
     try:
         fakes = subprocess.Popen(
             [sys.executable, "-m", "bench.fake_workers", "--connect", endpoint, "--prefix",
-             prefix, "--count", str(count)], cwd=ROOT, stdin=subprocess.PIPE,
-            stdout=subprocess.PIPE, text=True)
+             prefix, "--count", str(count), "--versions", versions], cwd=ROOT,
+            stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True)
         if fakes.stdout.readline().strip() != "ready":
             raise RuntimeError("the fake workers did not start")
         yield endpoint, prefix
@@ -69,11 +72,14 @@ def fake_deployment(count: int) -> Iterator[tuple[str, str]]:
                     process.kill()
 
 
-def one_setting(count: int, batches: bool, documents: Sequence[str], rounds: int) -> dict:
-    """Jobs/s and master CPU per job with ``count`` fakes, batches on or off."""
+def one_setting(count: int, protocol: int, documents: Sequence[str], rounds: int) -> dict:
+    """Jobs/s and master CPU per job with ``count`` fakes, up to request version
+    ``protocol`` (1: no batches)."""
     jobs = max(2000, 20 * count)
     work = [documents[i % len(documents)] for i in range(jobs)]
-    with fake_deployment(count) as (endpoint, prefix), open_session(
+    batches = protocol > 1
+    versions = ",".join(map(str, range(1, max(protocol, 2) + 1)))
+    with fake_deployment(count, versions) as (endpoint, prefix), open_session(
             client_config(TransportConfig(key_prefix=prefix), [endpoint]), "bench") as session, \
             ZenohEvaluator(session, SimConfig(), prefix=prefix, notify=lambda line: None,
                            batches=batches) as evaluator:
@@ -88,7 +94,7 @@ def one_setting(count: int, batches: bool, documents: Sequence[str], rounds: int
             wall, cpu = time.perf_counter() - wall, time.process_time() - cpu
             if len(results) != jobs or not all(r.ok for r in results):
                 raise RuntimeError("a fake evaluation failed")
-            row = {"workers": count, "protocol": 2 if batches else 1, "jobs": jobs,
+            row = {"workers": count, "protocol": protocol, "jobs": jobs,
                    "batch": round(jobs / max(1, evaluator.stats.sent - sent), 1),
                    "jobs_per_s": jobs / wall, "master_cpu_us_per_job": 1e6 * cpu / jobs}
             if best is None or row["jobs_per_s"] > best["jobs_per_s"]:
@@ -118,15 +124,16 @@ def core_only(count: int, jobs: int = 20_000) -> dict:
 
 
 def measure(workers: Sequence[int] = WORKERS, rounds: int = 3) -> dict:
-    """Every K with batches off and on, and the core alone at 10 to 5,000 workers."""
+    """Every K with protocol versions 1, 2 and 3, and the core alone at 10 to 5,000
+    workers."""
     documents = benchmark_documents(200)
     core_rows = [core_only(count) for count in CORE_WORKERS]
     rows = []
     for count in workers:
-        for batches in (False, True):
-            print(f"  {count} fake workers, batches {'on' if batches else 'off'}",
+        for protocol in PROTOCOLS:
+            print(f"  {count} fake workers, protocol version {protocol}",
                   file=sys.stderr, flush=True)
-            rows.append(one_setting(count, batches, documents, rounds))
+            rows.append(one_setting(count, protocol, documents, rounds))
     return {"jobs": "max(2000, 20 K)", "rounds": rounds, "rows": rows, "core": core_rows}
 
 

@@ -48,7 +48,9 @@ def render(results: dict) -> str:
     lines += ["", "## Targets", "", "| ratio | measured | target | met |",
               "| --- | --- | --- | --- |"]
     for target in results["targets"]:
-        lines.append(f"| {target['what']} | {target['value']:.3f} | {target['target']} | "
+        value = (f"{target['value']:,.0f}" if target["value"] >= 1000
+                 else f"{target['value']:.3f}")
+        lines.append(f"| {target['what']} | {value} | {target['target']:g} | "
                      f"{'yes' if target['met'] else 'no'} |")
     lines += ["", "## Environments and sensing", "",
               f"In process, {worlds['genotypes']} of the genotypes, 16 s trials.", "",

@@ -97,6 +97,12 @@ def targets(results: dict) -> list[dict]:
                     end["evolve_to_rollout"], 0.95),
                    ("snakebot evolve / DEAP eaSimple + Pool(2), end to end",
                     end["evolve_to_deap"], 1.0)]
+    dispatch = results.get("dispatch")
+    thousand = [row["jobs_per_s"] for row in (dispatch or {}).get("rows", [])
+                if row["workers"] == 1000]
+    if thousand:
+        checks.append(("genotypes/s through one master, 1,000 fake workers (best protocol)",
+                       max(thousand), 16000.0))
     lower_is_better = {"master CPU per generation / generation time (target <= 2%)",
                        "worker peak RSS, MB (target <= 200)"}
     return [{"what": w, "value": v, "target": t,

@@ -7,13 +7,17 @@ See docs/protocol.md. Key expressions::
 
 Request payload, version 1: a msgpack map ``{"v": 1, "id": str, "genotype": str, "sim":
 {..}, "problem": str}``; version 2 (a batch): ``{"v": 2, "jobs": [[id, genotype], ...],
-"sim": {..}, "problem": str}``, one to :data:`MAX_BATCH_JOBS` jobs sharing their settings.
+"sim": {..}, "problem": str}``, one to :data:`MAX_BATCH_JOBS` jobs sharing their settings;
+version 3 is the same batch, answered by grouped replies.
 Reply payload: a msgpack map ``{"v", "id", "status", "fitness", "displacement_m",
 "heading_deg", "sim_seconds", "wall_seconds", "worker", "error", "versions"}``, one reply per
-job (a batch gets one reply per job, each sent as its job finishes, on the same query), its
-``v`` the request's. ``versions`` lists the request versions the worker serves: a master
-sends batches only to a worker whose reply said it serves version 2 (negotiation), so
-workers and masters of either age work together. A worker answers every query (status
+job (a version-2 batch gets one reply per job, each sent as its job finishes, on the same
+query), its ``v`` the request's; a version-3 batch gets grouped replies ``{"v": 3,
+"worker", "versions", "replies": [{"id", "status", ...}, ...]}``, each carrying the jobs
+done since the previous one (at most :data:`GROUP_FLUSH_S` of work apart, and the last job).
+``versions`` lists the request versions the worker serves: a master sends batches only to
+a worker whose reply said it serves version 2 or 3 (negotiation), so workers and masters of
+any age work together. A worker answers every query (status
 ``bad_request`` for a request it cannot read); only a dead or hung worker is silent.
 """
 
@@ -29,14 +33,17 @@ import msgpack
 from snakebot.common.result import EvalResult, Status
 
 VERSION = 1  # single requests; every worker serves them
-BATCH_VERSION = 2
-VERSIONS = (VERSION, BATCH_VERSION)
+BATCH_VERSION = 2  # a batch, one reply per job
+GROUP_VERSION = 3  # a batch answered with grouped replies
+VERSIONS = (VERSION, BATCH_VERSION, GROUP_VERSION)
+GROUP_FLUSH_S = 0.25  # a worker sends what it has done at least this often
 MAX_BATCH_JOBS = 256
 PREFIX = "snakebot"
 MAX_ID_LENGTH = 200
 REPLY_FIELDS = ("id", "status", "fitness", "displacement_m", "heading_deg", "sim_seconds",
                 "wall_seconds", "worker", "error")
 _REPLY_KEYS = frozenset(REPLY_FIELDS)
+_GROUPED_KEYS = _REPLY_KEYS - {"worker"}  # the worker is named once, in the envelope
 _ADVERTISED = list(VERSIONS)
 _OLDEST = [VERSION]
 
@@ -142,9 +149,12 @@ def encode_request(request: Request) -> bytes:
 
 
 def encode_batch_request(jobs: Sequence[tuple[str, str]], sim: Mapping[str, Any],
-                         problem: str = "snakebot") -> bytes:
-    """The msgpack payload of a version-2 request: ``jobs`` as (id, genotype) pairs."""
-    return msgpack.packb({"v": BATCH_VERSION, "jobs": [list(job) for job in jobs],
+                         problem: str = "snakebot", version: int = BATCH_VERSION) -> bytes:
+    """The msgpack payload of a batch request: ``jobs`` as (id, genotype) pairs, version 2
+    (a reply per job) or 3 (grouped replies)."""
+    if version not in (BATCH_VERSION, GROUP_VERSION):
+        raise ValueError(f"a batch is a version-2 or version-3 request, not version {version}")
+    return msgpack.packb({"v": version, "jobs": [list(job) for job in jobs],
                           "sim": dict(sim), "problem": problem}, use_bin_type=True)
 
 
@@ -182,17 +192,19 @@ def decode_requests(payload: bytes) -> tuple[int, list[Request]]:
     """
     data = _unpack(payload, "request", VERSIONS)
     sim, problem = data.get("sim", {}), data.get("problem", "snakebot")
-    if data["v"] == VERSION:
+    version = data["v"]
+    if version == VERSION:
         return VERSION, [_checked(data.get("id"), data.get("genotype"), sim, problem)]
     jobs = data.get("jobs")
     if not isinstance(jobs, list) or not 0 < len(jobs) <= MAX_BATCH_JOBS:
-        raise ProtocolError(f"a version-2 request needs 1 to {MAX_BATCH_JOBS} jobs")
+        raise ProtocolError(f"a version-{version} request needs 1 to {MAX_BATCH_JOBS} jobs")
     if not all(isinstance(job, list) and len(job) == 2 for job in jobs):
-        raise ProtocolError("each job of a version-2 request is an [id, genotype] pair")
+        raise ProtocolError(f"each job of a version-{version} request is an [id, genotype] "
+                            f"pair")
     requests = [_checked(job[0], job[1], sim, problem) for job in jobs]
     if len({r.id for r in requests}) != len(requests):
-        raise ProtocolError("the jobs of a version-2 request need distinct ids")
-    return BATCH_VERSION, requests
+        raise ProtocolError(f"the jobs of a version-{version} request need distinct ids")
+    return version, requests
 
 
 def job_ids_of(payload: bytes) -> list[str]:
@@ -220,11 +232,19 @@ def request_id_of(payload: bytes) -> str:
 
 
 def encode_reply(request_id: str, result: EvalResult, worker: str,
-                 version: int = VERSION) -> bytes:
+                 version: int = VERSION, versions: Sequence[int] = VERSIONS) -> bytes:
     """The msgpack payload of a reply (to a request of ``version``), with the request
-    versions this worker serves."""
+    versions this worker serves (all of this module's unless it says fewer)."""
     return msgpack.packb({"v": version, "id": request_id, "worker": worker,
-                          **result.summary(), "versions": list(VERSIONS)}, use_bin_type=True)
+                          **result.summary(), "versions": list(versions)}, use_bin_type=True)
+
+
+def encode_grouped_reply(results: Sequence[tuple[str, EvalResult]], worker: str) -> bytes:
+    """The msgpack payload of a grouped reply (to a version-3 batch): the results of
+    ``results``' (job id, result) pairs, in order, under one envelope."""
+    return msgpack.packb({"v": GROUP_VERSION, "worker": worker, "versions": list(VERSIONS),
+                          "replies": [{"id": job_id, **result.summary()}
+                                      for job_id, result in results]}, use_bin_type=True)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -238,32 +258,68 @@ class Reply:
     versions: tuple[int, ...] = (VERSION,)
 
 
-def decode_reply(payload: bytes) -> Reply:
-    """Read a reply payload.
+def _versions_of(served: Any) -> tuple[int, ...]:
+    if served == _ADVERTISED:
+        return VERSIONS
+    if isinstance(served, list):
+        return tuple(v for v in served if v in VERSIONS and not isinstance(v, bool)) \
+            or (VERSION,)
+    return (VERSION,)
 
-    Raises:
-        ProtocolError: When the payload is not a version-1 reply.
-    """
-    data = _unpack(payload, "reply", VERSIONS)
-    if not data.keys() >= _REPLY_KEYS:
-        missing = [f for f in REPLY_FIELDS if f not in data]
-        raise ProtocolError(f"reply lacks {', '.join(missing)}")
+
+def _reply_of(fields: Mapping[str, Any], worker: Any, versions: tuple[int, ...]) -> Reply:
+    """One job's reply from its fields (a map already known to hold the reply keys)."""
     try:
-        result = EvalResult.from_summary(data)
+        result = EvalResult.from_summary(fields)
     except ValueError as exc:
         raise ProtocolError(f"reply fields are malformed: {exc}") from None
     if not (math.isfinite(result.fitness) and math.isfinite(result.displacement_m)
             and math.isfinite(result.heading_deg)):
         raise ProtocolError("reply carries non-finite numbers")
-    served = data.get("versions", _OLDEST)
-    if served == _ADVERTISED:
-        versions = VERSIONS
-    elif isinstance(served, list):
-        versions = tuple(v for v in served if v in VERSIONS and not isinstance(v, bool))
-    else:
-        versions = (VERSION,)
-    return Reply(id=str(data["id"]), worker=str(data["worker"]), result=result,
-                 versions=versions or (VERSION,))
+    return Reply(id=str(fields["id"]), worker=str(worker), result=result, versions=versions)
+
+
+def decode_reply(payload: bytes) -> Reply:
+    """Read a reply payload of one job (version 1 or 2).
+
+    Raises:
+        ProtocolError: When the payload is not a one-job reply (a grouped reply included:
+            read those with :func:`decode_replies`).
+    """
+    return _single_reply(_unpack(payload, "reply", (VERSION, BATCH_VERSION)))
+
+
+def _single_reply(data: dict[str, Any]) -> Reply:
+    if not data.keys() >= _REPLY_KEYS:
+        missing = [f for f in REPLY_FIELDS if f not in data]
+        raise ProtocolError(f"reply lacks {', '.join(missing)}")
+    return _reply_of(data, data["worker"], _versions_of(data.get("versions", _OLDEST)))
+
+
+def decode_replies(payload: bytes) -> list[Reply]:
+    """Read a reply payload of any version: its jobs' replies, in order (one for versions
+    1 and 2, one to :data:`MAX_BATCH_JOBS` for a grouped reply).
+
+    Raises:
+        ProtocolError: When the payload is not a reply, or any job of a grouped reply is
+            malformed (the whole payload is refused).
+    """
+    data = _unpack(payload, "reply", VERSIONS)
+    if data["v"] != GROUP_VERSION:
+        return [_single_reply(data)]
+    entries, worker = data.get("replies"), data.get("worker")
+    if not isinstance(entries, list) or not 0 < len(entries) <= MAX_BATCH_JOBS:
+        raise ProtocolError(f"a grouped reply holds 1 to {MAX_BATCH_JOBS} replies")
+    if not isinstance(worker, str):
+        raise ProtocolError("a grouped reply names its worker")
+    versions = _versions_of(data.get("versions", _OLDEST))
+    replies = []
+    for entry in entries:
+        if not isinstance(entry, dict) or not entry.keys() >= _GROUPED_KEYS:
+            raise ProtocolError(f"each entry of a grouped reply is a map of "
+                                f"{', '.join(f for f in REPLY_FIELDS if f != 'worker')}")
+        replies.append(_reply_of(entry, worker, versions))
+    return replies
 
 
 def bad_request(error: str) -> EvalResult:

@@ -25,10 +25,11 @@ from snakebot.common.config import SimConfig
 from snakebot.common.problems import problem_of_settings
 from snakebot.common.protocol import (
     BATCH_VERSION,
+    GROUP_VERSION,
     PREFIX,
     ProtocolError,
     Request,
-    decode_reply,
+    decode_replies,
     encode_batch_request,
     encode_request,
     worker_eval_key,
@@ -144,7 +145,8 @@ class ZenohEvaluator:
         if query.batched:
             payload = encode_batch_request(
                 [(job_id, documents[i]) for job_id, i in zip(query.ids, query.indices,
-                                                             strict=True)], sim_map, problem)
+                                                             strict=True)], sim_map, problem,
+                GROUP_VERSION if query.grouped else BATCH_VERSION)
         else:
             payload = encode_request(Request(id=tag, genotype=documents[query.index],
                                              sim=sim_map, problem=problem))
@@ -184,15 +186,27 @@ class ZenohEvaluator:
         if not core.from_addressed(event.tag, event.replier):
             return []  # another session's answer: refused and counted, the query goes on
         try:
-            reply = decode_reply(event.payload)
+            replies = decode_replies(event.payload)
         except ProtocolError as exc:
             core.bad_reply(event.tag, str(exc), refuse_worker=True)
             return []
-        if BATCH_VERSION in reply.versions:
-            core.serves_batches_at(event.tag)
-        completed = core.reply(event.tag, reply.id, reply.result, event.replier,
-                               time.monotonic())
-        return [] if completed is None else [completed]
+        versions = replies[0].versions
+        if BATCH_VERSION in versions:
+            core.serves_batches_at(event.tag, grouped=GROUP_VERSION in versions)
+        now = time.monotonic()
+        if len(replies) == 1:
+            completed = core.reply(event.tag, replies[0].id, replies[0].result,
+                                   event.replier, now)
+            return [] if completed is None else [completed]
+        covered: float | None = sum(r.result.wall_seconds for r in replies)
+        done = []
+        for reply in replies:  # the group's first job stands for the whole round trip
+            completed = core.reply(event.tag, reply.id, reply.result, event.replier, now,
+                                   covered)
+            covered = None
+            if completed is not None:
+                done.append(completed)
+        return done
 
     def _drain(self) -> None:
         while True:

@@ -36,9 +36,10 @@ The rules:
   ``1 / OVERHEAD_SHARE`` of the batch's evaluation time, capped so that a batch lasts about
   ``BATCH_WALL_S`` at most (a slow or dying worker costs at most one batch), that every live
   worker gets a share of the waiting jobs, and by ``MAX_BATCH`` jobs and ``BATCH_BYTES``.
-  The worker answers each job of a batch as it finishes; when the query ends, its jobs
-  without a result are failed attempts like a single job's. A batch query's timeout is the
-  query timeout per job.
+  The worker answers each job of a batch as it finishes (version 2), or, where it said it
+  serves version 3, in grouped replies of the jobs done since its last one (at least every
+  ``GROUP_FLUSH_S``); when the query ends, its jobs without a result are failed attempts
+  like a single job's. A batch query's timeout is the query timeout per job.
 """
 
 from __future__ import annotations
@@ -97,13 +98,15 @@ class RetryPolicy:
 @dataclasses.dataclass(frozen=True)
 class Query:
     """A query to send to ``worker``, tagged ``tag``: jobs ``indices`` of the batch, each
-    under its own id (``ids``; a single job's id is the tag), bounded by ``timeout_s``."""
+    under its own id (``ids``; a single job's id is the tag), bounded by ``timeout_s``;
+    ``grouped`` when the worker may answer a batch in grouped replies (version 3)."""
 
     tag: str
     worker: str
     indices: tuple[int, ...]
     ids: tuple[str, ...]
     timeout_s: float
+    grouped: bool = False
 
     @property
     def index(self) -> int:
@@ -213,6 +216,7 @@ class DispatchCore:
         self._answered: dict[str, int] = {}  # tag -> batch: answered, its end not yet seen
         self._proven_live: set[str] = set()  # live workers with a valid result
         self._batching: set[str] = set()  # workers that said they serve version 2
+        self._grouping: set[str] = set()  # ... and version 3 (grouped replies)
         self._queries = itertools.count(1)
         self._sizes: list[int] = []
         self._eval_s: float | None = None  # running average of one evaluation's wall time
@@ -245,6 +249,7 @@ class DispatchCore:
         if self._zid.get(worker, zid) != zid:
             self._proven.discard(worker)  # the same id, another process: no record yet
             self._batching.discard(worker)
+            self._grouping.discard(worker)
         self._live.add(worker)
         self._proven_live.discard(worker)
         if worker in self._proven:
@@ -261,11 +266,14 @@ class DispatchCore:
             self._live.discard(worker)  # its queue entry, if any, is skipped when reached
             self._proven_live.discard(worker)
 
-    def serves_batches_at(self, tag: str) -> None:
-        """The worker of query ``tag`` said it serves version-2 (batch) requests."""
+    def serves_batches_at(self, tag: str, grouped: bool = False) -> None:
+        """The worker of query ``tag`` said it serves version-2 (batch) requests, and with
+        ``grouped`` version 3 (batches answered in grouped replies) as well."""
         flight = self._flights.get(tag)
         if flight is not None:
             self._batching.add(flight.worker)
+            if grouped:
+                self._grouping.add(flight.worker)
 
     def _make_idle(self, worker: str) -> None:
         if self._available(worker) and worker not in self._queued:
@@ -376,7 +384,8 @@ class DispatchCore:
                                              now, timeout)
                 self._busy.add(worker)
                 self.stats.sent += 1
-                sent.append(Query(tag, worker, tuple(indices), ids, timeout))
+                sent.append(Query(tag, worker, tuple(indices), ids, timeout,
+                                  len(ids) > 1 and worker in self._grouping))
             for worker in kept:
                 self._make_idle(worker)
         return sent
@@ -406,16 +415,18 @@ class DispatchCore:
         longest = max(1, int(BATCH_WALL_S / evaluation))
         return max(1, min(wanted, longest, MAX_BATCH))
 
-    def _measure(self, flight: _Flight, result: EvalResult, now: float) -> None:
+    def _measure(self, flight: _Flight, result: EvalResult, now: float,
+                 evaluated_s: float | None) -> None:
         """The running average of an evaluation's time, and the running minimum (rising
-        slowly) of a query's overhead: its round trip beyond the evaluation, which
-        queueing only lengthens."""
+        slowly) of a query's overhead: its round trip beyond the evaluations its first
+        reply covers (``evaluated_s``, else this one's), which queueing only lengthens."""
         evaluation = max(result.wall_seconds, 0.0)
         self._measures += 1
         self._eval_s = (evaluation if self._eval_s is None
                         else self._eval_s + SMOOTHING * (evaluation - self._eval_s))
-        if not flight.answered:  # the first result of a query: round trip + one evaluation
-            overhead = max(now - flight.sent_at - evaluation, 0.0)
+        if not flight.answered:  # the first reply of a query: round trip + its evaluations
+            covered = evaluation if evaluated_s is None else max(evaluated_s, 0.0)
+            overhead = max(now - flight.sent_at - covered, 0.0)
             self._overhead_s = (overhead if self._overhead_s is None
                                 else min(overhead, self._overhead_s * OVERHEAD_DRIFT))
 
@@ -435,10 +446,12 @@ class DispatchCore:
         return len(self._live) > sum(1 for w in failed if w in self._live)
 
     def reply(self, tag: str, reply_id: str, result: EvalResult,
-              replier: str = "", now: float | None = None) -> Completed | None:
+              replier: str = "", now: float | None = None,
+              evaluated_s: float | None = None) -> Completed | None:
         """A decoded reply arrived for query ``tag`` (``reply_id`` is the job id it
         carries, ``replier`` the Zenoh id Zenoh stamped on it, ``now`` when it came: it
-        feeds the batch size).
+        feeds the batch size; ``evaluated_s`` is the evaluation time the payload it came
+        in covers, the whole group's for the first job of a grouped reply).
 
         A valid reply from the addressed worker's session completes its job at once; once
         every job of the query has its result, the worker takes the next query and the
@@ -454,7 +467,7 @@ class DispatchCore:
         worker = flight.worker
         index = flight.pending.pop(reply_id)
         if now is not None:
-            self._measure(flight, result, now)
+            self._measure(flight, result, now, evaluated_s)
         flight.answered = True
         self._backoff.pop(worker, None)
         self._timeouts_in_row.pop(worker, None)

@@ -6,9 +6,10 @@
 A worker declares its own queryable ``<prefix>/worker/<id>/eval`` and then its liveliness
 token ``<prefix>/worker/<id>/<zid>`` (its session's Zenoh id), and answers every query with
 one reply per job (one for a version-1 request, one per job of a version-2 batch, each sent
-as soon as its job is done), an error status for anything it cannot read. Queries are taken from
-Zenoh's FIFO channel on one thread: one evaluation at a time, as the master's credit (one
-query per worker) expects.
+as soon as its job is done) or, for a version-3 batch, grouped replies (what is done, at
+least every ``GROUP_FLUSH_S``, and at the end), an error status for anything it cannot
+read. Queries are taken from Zenoh's FIFO channel on one thread: one evaluation at a time,
+as the master's credit (one query per worker) expects.
 
 Stopping: :meth:`WorkerService.stop` lets the evaluation under way finish and be answered,
 then withdraws the liveliness token and the queryable.
@@ -29,10 +30,13 @@ from snakebot.common.genotype import GenotypeLimits
 from snakebot.common.problems import DEFAULT as DEFAULT_PROBLEM
 from snakebot.common.problems import problem_named
 from snakebot.common.protocol import (
+    GROUP_FLUSH_S,
+    GROUP_VERSION,
     PREFIX,
     ProtocolError,
     bad_request,
     decode_requests,
+    encode_grouped_reply,
     encode_reply,
     job_ids_of,
     worker_eval_key,
@@ -89,9 +93,12 @@ class SimMapCache:
 
 def reply_payloads(payload: bytes, worker_id: str, models: WorkerModels,
                    limits: GenotypeLimits, wall_limit_s: float,
-                   sim_maps: SimMapCache | None = None) -> Iterator[bytes]:
+                   sim_maps: SimMapCache | None = None,
+                   flush_s: float = GROUP_FLUSH_S) -> Iterator[bytes]:
     """The replies to one request payload (pure: no Zenoh), never raising: one per job,
-    each yielded as its job is done (a version-2 batch gets one per job, in order).
+    each yielded as its job is done (a version-2 batch gets one per job, in order), or
+    for a version-3 batch grouped replies of the jobs done since the last one, yielded
+    once ``flush_s`` has passed since it (or the batch began) and after the last job.
 
     Args:
         payload: The query payload as received (untrusted).
@@ -100,6 +107,8 @@ def reply_payloads(payload: bytes, worker_id: str, models: WorkerModels,
         limits: Genotype document bounds (a whole batch must fit ``max_bytes`` too).
         wall_limit_s: Wall-clock bound of one evaluation.
         sim_maps: Checked ``sim_map``s of earlier requests.
+        flush_s: Longest a version-3 batch holds a finished job's result back (0: a
+            grouped reply per job).
 
     Yields:
         The msgpack reply payloads; a request that cannot be read gets one
@@ -125,10 +134,11 @@ def reply_payloads(payload: bytes, worker_id: str, models: WorkerModels,
     except Exception as exc:  # whatever a hostile payload provokes is its own fault
         yield from refused(f"{type(exc).__name__}: {exc}")
         return
-    batch_started = time.monotonic()
+    batch_started = flushed = time.monotonic()
+    held: list[tuple[str, EvalResult]] = []  # a version-3 batch's results not yet sent
     for number, request in enumerate(requests):
         if number and time.monotonic() - batch_started > wall_limit_s:
-            return  # a batch may cost one evaluation's wall bound: the rest go unanswered,
+            break  # a batch may cost one evaluation's wall bound: the rest go unanswered,
             # and the master resubmits them (a hostile batch of 256 costs no more)
         started = time.monotonic()
         try:
@@ -136,7 +146,15 @@ def reply_payloads(payload: bytes, worker_id: str, models: WorkerModels,
         except Exception as exc:  # a worker never dies of its input: report and serve on
             result = EvalResult.failure(Status.ERROR, f"{type(exc).__name__}: {exc}",
                                         wall_seconds=time.monotonic() - started)
-        yield encode_reply(request.id, result, worker_id, version)
+        if version != GROUP_VERSION:
+            yield encode_reply(request.id, result, worker_id, version)
+            continue
+        held.append((request.id, result))
+        if time.monotonic() - flushed >= flush_s:
+            yield encode_grouped_reply(held, worker_id)
+            held, flushed = [], time.monotonic()
+    if held:
+        yield encode_grouped_reply(held, worker_id)
 
 
 def handle_payload(payload: bytes, worker_id: str, models: WorkerModels,

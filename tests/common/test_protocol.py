@@ -6,10 +6,15 @@ import msgpack
 import pytest
 
 from snakebot.common.protocol import (
+    MAX_BATCH_JOBS,
     ProtocolError,
     Request,
+    decode_replies,
     decode_reply,
     decode_request,
+    decode_requests,
+    encode_batch_request,
+    encode_grouped_reply,
     encode_reply,
     encode_request,
     request_id_of,
@@ -96,3 +101,58 @@ def test_gait_measures_travel_in_the_reply_and_bad_ones_are_refused():
             decode_reply(msgpack.packb({**good, "gait": bad}))
     del good["gait"]
     assert decode_reply(msgpack.packb(good)).result.gait is None  # an older worker
+
+
+def test_a_grouped_reply_round_trips_its_jobs_in_order_under_one_worker():
+    results = [("a", EvalResult(Status.OK, fitness=2.0, wall_seconds=0.01)),
+               ("b", EvalResult.failure(Status.INVALID_GENOTYPE, "no <genotype>")),
+               ("c", EvalResult(Status.OK, fitness=7.5, facts={"left_pen": True}))]
+    replies = decode_replies(encode_grouped_reply(results, "w3"))
+    assert [(r.id, r.result) for r in replies] == results
+    assert {r.worker for r in replies} == {"w3"} and replies[0].versions == (1, 2, 3)
+
+
+def test_decode_replies_reads_a_one_job_reply_of_every_older_version():
+    for version in (1, 2):
+        (reply,) = decode_replies(encode_reply("x", EvalResult(Status.OK, fitness=1.0), "w",
+                                               version, versions=(1, 2)))
+        assert reply.id == "x" and reply.versions == (1, 2)
+
+
+def test_a_version_3_batch_request_round_trips_and_other_versions_are_no_batches():
+    version, requests = decode_requests(encode_batch_request([("a", "<g/>"), ("b", "<h/>")],
+                                                             {"duration": 1.0}, version=3))
+    assert version == 3 and [r.id for r in requests] == ["a", "b"]
+    with pytest.raises(ValueError, match="version 1"):
+        encode_batch_request([("a", "<g/>")], {}, version=1)
+
+
+def _bad_grouped_replies() -> dict[str, dict]:
+    good = msgpack.unpackb(encode_grouped_reply([("a", EvalResult(Status.OK))], "w"))
+    entry = good["replies"][0]
+    return {
+        "no replies": {**good, "replies": []},
+        "not a list": {**good, "replies": entry},
+        "too many": {**good, "replies": [entry] * (MAX_BATCH_JOBS + 1)},
+        "entry not a map": {**good, "replies": [entry, [1, 2]]},
+        "entry lacks a field": {**good, "replies": [{k: v for k, v in entry.items()
+                                                     if k != "fitness"}]},
+        "no worker": {k: v for k, v in good.items() if k != "worker"},
+        "non-finite": {**good, "replies": [entry, {**entry, "fitness": float("nan")}]},
+        "bad status": {**good, "replies": [{**entry, "status": "splendid"}]},
+    }
+
+
+BAD_GROUPED = _bad_grouped_replies()
+
+
+@pytest.mark.parametrize("name", sorted(BAD_GROUPED))
+def test_a_malformed_grouped_reply_is_refused_whole(name):
+    with pytest.raises(ProtocolError):
+        decode_replies(msgpack.packb(BAD_GROUPED[name]))
+
+
+def test_a_one_job_reader_refuses_a_grouped_reply():
+    good = encode_grouped_reply([("a", EvalResult(Status.OK))], "w")
+    with pytest.raises(ProtocolError, match="version 1 or 2"):
+        decode_reply(good)

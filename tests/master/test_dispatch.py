@@ -13,8 +13,15 @@ import pytest
 
 from snakebot.common.config import GPConfig, SimConfig
 from snakebot.common.genotype import serialise
-from snakebot.common.protocol import worker_eval_key, worker_token_key
-from snakebot.common.result import Status
+from snakebot.common.protocol import (
+    GROUP_VERSION,
+    decode_requests,
+    encode_grouped_reply,
+    encode_reply,
+    worker_eval_key,
+    worker_token_key,
+)
+from snakebot.common.result import EvalResult, Status
 from snakebot.common.transport import direct_callback
 from snakebot.master.evaluators import InProcessEvaluator
 from snakebot.master.operators import ramped_half_and_half
@@ -175,10 +182,10 @@ def test_a_worker_speaking_another_protocol_version_is_refused_and_its_jobs_redo
     notices: list[str] = []
     docs = documents(6)
     with deployment.session() as session:
-        # A worker of a future version: it answers every query with v = 3.
+        # A worker of a future version: it answers every query with v = 9.
         def answer(query):
             with query:
-                query.reply(query.key_expr, hand_made_reply(3, "?", "future"))
+                query.reply(query.key_expr, hand_made_reply(9, "?", "future"))
 
         with hand_made_worker(session, deployment.prefix, "future", answer), \
                 deployment.evaluator(session, SIM) as evaluator:
@@ -187,7 +194,7 @@ def test_a_worker_speaking_another_protocol_version_is_refused_and_its_jobs_redo
             results = evaluator.evaluate(docs)
             assert "future" not in evaluator.stats.per_worker
     assert [(r.status, r.fitness) for r in results] == reference(docs)
-    assert any("refusing worker future" in n and "version 3" in n for n in notices)
+    assert any("refusing worker future" in n and "version 9" in n for n in notices)
 
 
 TINY = SimConfig(duration=0.04)  # evaluations of a few milliseconds: batches pay
@@ -226,6 +233,42 @@ def test_a_worker_of_protocol_version_1_only_gets_single_requests(deployment):
                 assert all(r.status is Status.OK for r in results)
             assert evaluator.stats.per_worker.get("old", 0) == len(received) > 0
     assert set(received) == {1}  # never a batch
+
+
+def versioned_answerer(name: str, versions: tuple[int, ...], received: list[int]):
+    """A hand-made worker serving request ``versions`` (a grouped reply to a version-3
+    batch, else a reply per job), recording the version of every request it gets."""
+    ok = EvalResult(status=Status.OK, fitness=1.0, wall_seconds=0.0001)
+
+    def answer(query):
+        with query:
+            version, jobs = decode_requests(query.payload.to_bytes())
+            received.append(version)
+            if version == GROUP_VERSION:
+                query.reply(query.key_expr,
+                            encode_grouped_reply([(job.id, ok) for job in jobs], name))
+                return
+            for job in jobs:
+                query.reply(query.key_expr, encode_reply(job.id, ok, name, version, versions))
+    return answer
+
+
+def test_grouped_batches_go_only_to_workers_that_serve_version_3(deployment):
+    received: dict[str, list[int]] = {"two": [], "three": []}
+    docs = documents(300)
+    with deployment.session() as session, \
+            hand_made_worker(session, deployment.prefix, "two",
+                             versioned_answerer("two", (1, 2), received["two"])), \
+            hand_made_worker(session, deployment.prefix, "three",
+                             versioned_answerer("three", (1, 2, 3), received["three"])), \
+            deployment.evaluator(session, TINY) as evaluator:
+        assert evaluator.wait_for_workers(2, WAIT_S)
+        for _ in range(2):  # the first generation measures, the second batches
+            results = evaluator.evaluate(docs)
+            assert all(r.status is Status.OK and r.fitness == 1.0 for r in results)
+        assert evaluator.stats.ignored == 0 and evaluator.stats.resubmitted == 0
+        assert sum(evaluator.stats.per_worker.values()) == 2 * len(docs)
+    assert set(received["two"]) == {1, 2} and set(received["three"]) == {1, 3}
 
 
 def test_two_masters_share_the_same_workers_and_both_get_their_results(deployment):

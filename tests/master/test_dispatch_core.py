@@ -357,6 +357,50 @@ def test_short_evaluations_go_in_batches_each_job_answered_once():
     assert core.stats.ignored == 0 and core.stats.sent - measuring == 16  # 1000 / 64
 
 
+def grouped_core(eval_s: float, overhead_s: float, worker: str = "a"):
+    """A core whose one worker serves grouped batches (version 3), measured like
+    :func:`measured_core`."""
+    core, _ = core_with(worker)
+    for _ in range(MIN_MEASURES):
+        core.start_batch(1)
+        (q,) = core.queries(0.0)
+        core.serves_batches_at(q.tag, grouped=True)
+        core.reply(q.tag, q.tag, ok_after(eval_s), now=eval_s + overhead_s)
+        core.ended(q.tag, eval_s + overhead_s)
+    return core
+
+
+def test_batches_to_a_worker_serving_version_3_are_grouped_and_singles_are_not():
+    core = grouped_core(0.001, 0.0005)
+    core.start_batch(100)
+    (q,) = core.queries(1.0)
+    assert q.batched and q.grouped
+    version_2, _ = measured_core(0.001, 0.0005, "b")  # said it serves 2, not 3
+    version_2.start_batch(100)
+    (q,) = version_2.queries(1.0)
+    assert q.batched and not q.grouped
+
+
+def test_a_grouped_reply_counts_one_round_trip_beyond_all_its_evaluations():
+    eval_s, overhead_s = 0.001, 0.0005
+    core = grouped_core(eval_s, overhead_s)
+    core.start_batch(3000)
+    now, sizes = 1.0, []
+    while not core.done:
+        (q,) = core.queries(now)
+        sizes.append(len(q.ids))
+        now += overhead_s + eval_s * len(q.ids)  # one reply after the whole group
+        covered = eval_s * len(q.ids)
+        for job_id in q.ids:
+            core.reply(q.tag, job_id, ok_after(eval_s), now=now, evaluated_s=covered)
+            covered = None
+        core.ended(q.tag, now)
+    # 20 x 0.5 ms / 1 ms = 10 jobs per query throughout (11 where rounding tips the
+    # ceiling): counting the group's other evaluations as round trip would make the
+    # overhead creep up 5% a query, and the batches grow to 64.
+    assert len(sizes) > 100 and max(sizes) <= 11
+
+
 def test_long_evaluations_stay_one_per_query():
     core, _ = measured_core(0.1, 0.0005, "a", "b")
     core.start_batch(100)

@@ -98,7 +98,7 @@ def test_human_output_says_which_trial_it_ran():
 def test_version_names_the_package_protocol_and_engines():
     proc = snakebot("--version")
     assert proc.returncode == 0
-    assert proc.stdout.startswith("snakebot ") and "protocol versions 1, 2" in proc.stdout
+    assert proc.stdout.startswith("snakebot ") and "protocol versions 1, 2, 3" in proc.stdout
     assert "MuJoCo" in proc.stdout and "eclipse-zenoh" in proc.stdout
 
 

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import signal
 import subprocess
 
@@ -12,6 +13,7 @@ from snakebot.common.config import SimConfig
 from snakebot.common.genotype import GenotypeLimits
 from snakebot.common.protocol import (
     Request,
+    decode_replies,
     decode_reply,
     encode_batch_request,
     encode_request,
@@ -100,7 +102,34 @@ def test_a_batch_gets_one_reply_per_job_in_order_with_the_same_results_as_single
     assert [r.id for r in replies] == ["j0", "j1", "j2"]
     singles = [handle(encode_request(Request(i, g, SHORT))) for i, g in jobs]
     assert [r.result.fitness for r in replies] == [r.result.fitness for r in singles]
-    assert all(r.versions == (1, 2) for r in replies)
+    assert all(r.versions == (1, 2, 3) for r in replies)
+
+
+def test_a_version_3_batch_of_fast_jobs_gets_one_grouped_reply_with_the_same_results():
+    jobs = [(f"j{i}", example(name)) for i, name in enumerate(("sidewinder", "zero", "coil"))]
+    single_replies = [decode_reply(p) for p in reply_payloads(
+        encode_batch_request(jobs, SHORT), "w", WorkerModels(), GenotypeLimits(), 10.0)]
+    (grouped,) = list(reply_payloads(encode_batch_request(jobs, SHORT, version=3), "w",
+                                     WorkerModels(), GenotypeLimits(), 10.0, flush_s=60.0))
+    replies = decode_replies(grouped)
+    assert [r.id for r in replies] == ["j0", "j1", "j2"] and {r.worker for r in replies} == {"w"}
+    assert [r.result for r in replies] == [
+        dataclasses.replace(r.result, wall_seconds=g.result.wall_seconds)
+        for r, g in zip(single_replies, replies, strict=True)]
+
+
+def test_a_version_3_batch_sends_what_is_done_once_the_flush_interval_has_passed():
+    jobs = [(f"j{i}", example("zero")) for i in range(3)]
+    payloads = list(reply_payloads(encode_batch_request(jobs, SHORT, version=3), "w",
+                                   WorkerModels(), GenotypeLimits(), 10.0, flush_s=0.0))
+    assert [[r.id for r in decode_replies(p)] for p in payloads] == [["j0"], ["j1"], ["j2"]]
+
+
+def test_a_version_3_batch_cut_at_the_wall_bound_still_sends_the_jobs_it_did():
+    jobs = [(f"j{i}", example("sidewinder")) for i in range(5)]
+    payloads = list(reply_payloads(encode_batch_request(jobs, {}, version=3), "w",
+                                   WorkerModels(), GenotypeLimits(), 0.05, flush_s=60.0))
+    assert [[r.id for r in decode_replies(p)] for p in payloads] == [["j0"]]
 
 
 def test_a_batch_stops_after_one_evaluations_wall_bound_and_leaves_the_rest_unanswered():
