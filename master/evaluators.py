@@ -4,6 +4,9 @@ The evolution loop talks only to the :class:`Evaluator` protocol. Two implementa
 here: in the master's own process (for tests and debugging) and a local pool of worker
 processes (spawn context). Failures are results, never exceptions: a worker process that
 dies costs a retry, and a job that keeps failing comes back as a failed result.
+
+The simulation (MuJoCo) is imported only when one of them is made: a master that evaluates
+over Zenoh never loads it.
 """
 
 from __future__ import annotations
@@ -17,8 +20,6 @@ from typing import Protocol
 from snakebot.common.config import SimConfig
 from snakebot.common.genotype import GenotypeLimits
 from snakebot.common.result import EvalResult, Status
-from snakebot.master import pool_process
-from snakebot.worker.problems import WorkerModels, evaluate_document
 
 ResultHook = Callable[[int, EvalResult, str], None]
 
@@ -62,8 +63,13 @@ class InProcessEvaluator:
 
     def __init__(self, sim: SimConfig, limits: GenotypeLimits = GenotypeLimits(),
                  wall_limit_s: float | None = None) -> None:
+        from snakebot.master import pool_process
+        from snakebot.worker.problems import WorkerModels, evaluate_document
+
         self._sim, self._limits, self._wall_limit_s = sim, limits, wall_limit_s
         self._models = WorkerModels()
+        self._evaluate_document, self._without_path = (evaluate_document,
+                                                       pool_process.without_path)
         self.on_result: ResultHook | None = None
 
     def evaluate(self, documents: Sequence[str],
@@ -71,7 +77,7 @@ class InProcessEvaluator:
         """Evaluate every document (paths dropped: the GP needs only the numbers)."""
         results = []
         for index, document in enumerate(documents):
-            results.append(pool_process.without_path(evaluate_document(
+            results.append(self._without_path(self._evaluate_document(
                 document, sim or self._sim, self._models, self._limits, self._wall_limit_s)))
             if self.on_result is not None:
                 self.on_result(index, results[-1], "in-process")
@@ -98,6 +104,9 @@ class LocalPoolEvaluator:
                  wall_limit_s: float | None = None, retries: int = 2) -> None:
         if workers < 1:
             raise ValueError("a local pool needs at least one worker")
+        from snakebot.master import pool_process
+
+        self._process = pool_process  # what the pool's processes run
         self._init_args = (sim, limits, wall_limit_s)
         self._workers = workers
         self._retries = retries
@@ -107,7 +116,7 @@ class LocalPoolEvaluator:
     def _start(self) -> concurrent.futures.ProcessPoolExecutor:
         return concurrent.futures.ProcessPoolExecutor(
             max_workers=self._workers, mp_context=multiprocessing.get_context("spawn"),
-            initializer=pool_process.initialise, initargs=self._init_args)
+            initializer=self._process.initialise, initargs=self._init_args)
 
     def evaluate(self, documents: Sequence[str],
                  sim: SimConfig | None = None) -> list[EvalResult]:
@@ -128,7 +137,7 @@ class LocalPoolEvaluator:
         """Submit the pending jobs once; return those lost to a dead process."""
         lost: list[int] = []
         try:
-            futures = {self._pool.submit(pool_process.evaluate, documents[i], sim): i
+            futures = {self._pool.submit(self._process.evaluate, documents[i], sim): i
                        for i in pending}
             for future in concurrent.futures.as_completed(futures):
                 try:

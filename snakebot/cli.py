@@ -3,35 +3,46 @@
 from __future__ import annotations
 
 import argparse
+import importlib
 import sys
 from collections.abc import Sequence
 from importlib import metadata
 
-from snakebot import (
-    campaign_command,
-    dashboard_command,
-    evaluate_command,
-    evolve_command,
-    info_commands,
-    service_commands,
-)
 from snakebot.common.protocol import VERSIONS
+from snakebot.entry import command_named
+
+# The modules that define the subcommands, in the order of the help, each with the
+# commands it defines: a command line imports only its command's module, so that a router
+# does not load MuJoCo nor a worker the master's code (each costs start-up time).
+COMMAND_MODULES: dict[str, tuple[str, ...]] = {
+    "snakebot.evaluate_command": ("evaluate",),
+    "snakebot.evolve_command": ("evolve", "master"),
+    "snakebot.campaign_command": ("campaign",),
+    "snakebot.dashboard_command": ("dashboard",),
+    "snakebot.info_commands": ("schema", "show", "report", "replay", "model"),
+    "snakebot.service_commands": ("router", "worker"),
+}
 
 
-def build_parser() -> argparse.ArgumentParser:
-    """The argument parser of every subcommand."""
+def build_parser(command: str = "") -> argparse.ArgumentParser:
+    """The argument parser of every subcommand, or of ``command``'s alone (its module is
+    then the only one imported).
+
+    Args:
+        command: A subcommand's name; "" or an unknown name gives the whole parser (for
+            the help and its error messages).
+    """
     parser = argparse.ArgumentParser(
         prog="snakebot",
         description="Evolve Snakebot locomotion by distributed genetic programming.")
     parser.add_argument("--version", action=_VersionAction,
                         help="print the versions of snakebot, its protocol, MuJoCo and Zenoh")
     commands = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
-    evaluate_command.add_parser(commands)
-    evolve_command.add_parser(commands)
-    campaign_command.add_parser(commands)
-    dashboard_command.add_parser(commands)
-    info_commands.add_parsers(commands)
-    service_commands.add_parsers(commands)
+    chosen = [name for name, defined in COMMAND_MODULES.items() if command in defined]
+    for name in chosen or COMMAND_MODULES:
+        module = importlib.import_module(name)
+        register = getattr(module, "add_parsers", None) or module.add_parser
+        register(commands)
     return parser
 
 
@@ -78,7 +89,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     Returns:
         The process exit status.
     """
-    args = build_parser().parse_args(argv)
+    words = list(sys.argv[1:] if argv is None else argv)
+    args = build_parser(command_named(words)).parse_args(words)
     try:
         return args.run(args)
     except KeyboardInterrupt:  # the second Ctrl-C of a two-stage shutdown

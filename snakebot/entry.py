@@ -19,7 +19,7 @@ RENDERING_COMMANDS = frozenset({"replay"})
 BACKENDS = ("egl", "osmesa", "glfw")  # MuJoCo's values of MUJOCO_GL on Linux
 
 
-def _command(argv: Sequence[str]) -> str:
+def command_named(argv: Sequence[str]) -> str:
     """The subcommand named on the command line ("" when none is)."""
     return next((word for word in argv if not word.startswith("-")), "")
 
@@ -28,7 +28,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     """Import and run the command line."""
     words = list(sys.argv[1:] if argv is None else argv)
     backend = os.environ.get("MUJOCO_GL")
-    if backend is not None and _command(words) not in RENDERING_COMMANDS:
+    if backend is not None and command_named(words) not in RENDERING_COMMANDS:
         del os.environ["MUJOCO_GL"]  # nothing here renders: no backend to load
     elif backend is not None and backend.lower() not in BACKENDS:
         print(f"snakebot: invalid value MUJOCO_GL={backend!r} (MuJoCo knows "

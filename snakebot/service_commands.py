@@ -11,6 +11,7 @@ import os
 import socket
 import sys
 import threading
+from typing import TYPE_CHECKING
 
 import zenoh
 
@@ -20,7 +21,9 @@ from snakebot.common.protocol import valid_worker_id
 from snakebot.common.shutdown import GracefulStop
 from snakebot.common.transport import TransportError, client_config, open_session, router_config
 from snakebot.options import Override, add_config_options, config_from_args
-from snakebot.worker.service import WorkerService
+
+if TYPE_CHECKING:
+    from snakebot.worker.service import WorkerService
 
 EXIT_OK, EXIT_BAD_INPUT, EXIT_NO_ROUTER = 0, 2, 3
 
@@ -81,6 +84,8 @@ def run_router(args: argparse.Namespace) -> int:
 
 def run_worker(args: argparse.Namespace) -> int:
     """Serve evaluations until interrupted."""
+    from snakebot.worker.service import WorkerService  # MuJoCo: loaded by workers only
+
     worker_id = args.worker_id or f"{socket.gethostname()}-{os.getpid()}"
     if not valid_worker_id(worker_id):
         print(f"snakebot worker: {worker_id!r} cannot name a worker (one key chunk, no "

@@ -1,0 +1,106 @@
+<genotype version="1" fitness="265.0609910143327" generation="22" gait="sidewinding" sidewinding_index="0.9958">
+  <horizontal>
+    <sin>
+      <add>
+        <div>
+          <cos>
+            <cos>
+              <sub>
+                <div>
+                  <cos>
+                    <div>
+                      <cos>
+                        <time/>
+                      </cos>
+                      <sub>
+                        <mul>
+                          <time/>
+                          <add>
+                            <pi/>
+                            <pi/>
+                          </add>
+                        </mul>
+                        <segment/>
+                      </sub>
+                    </div>
+                  </cos>
+                  <mul>
+                    <const value="0.8570282926191242"/>
+                    <segment/>
+                  </mul>
+                </div>
+                <sub>
+                  <add>
+                    <pi/>
+                    <add>
+                      <segment/>
+                      <mul>
+                        <sub>
+                          <const value="1.9940113783420967"/>
+                          <time/>
+                        </sub>
+                        <time/>
+                      </mul>
+                    </add>
+                  </add>
+                  <sin>
+                    <sub>
+                      <div>
+                        <segment/>
+                        <const value="1.5676373563350032"/>
+                      </div>
+                      <sub>
+                        <div>
+                          <segment/>
+                          <const value="0.8954225285765325"/>
+                        </div>
+                        <add>
+                          <sub>
+                            <time/>
+                            <const value="1.5676373563350032"/>
+                          </sub>
+                          <mul>
+                            <pi/>
+                            <time/>
+                          </mul>
+                        </add>
+                      </sub>
+                    </sub>
+                  </sin>
+                </sub>
+              </sub>
+            </cos>
+          </cos>
+          <mul>
+            <time/>
+            <add>
+              <pi/>
+              <pi/>
+            </add>
+          </mul>
+        </div>
+        <sin>
+          <sub>
+            <mul>
+              <time/>
+              <add>
+                <pi/>
+                <pi/>
+              </add>
+            </mul>
+            <mul>
+              <const value="0.8570282926191242"/>
+              <segment/>
+            </mul>
+          </sub>
+        </sin>
+      </add>
+    </sin>
+  </horizontal>
+  <vertical>
+    <div>
+      <adf/>
+      <const value="1.6257108375054663"/>
+    </div>
+  </vertical>
+</genotype>
