@@ -183,7 +183,20 @@ TRIED = [
     "iterations already); CG 5.9 s, PGS 23.9 s; one Newton iteration 1.0 s but the "
     "undulation diverges and the sidewinder's fitness falls from 182 to 55. The pile's "
     "cost is its 108 loose boxes: 400 contacts and 682 degrees of freedom every step, 62% "
-    "of the time in the constraint solver.", ""]
+    "of the time in the constraint solver.",
+    "- **The Jacobian and the cone in `pile`** (sidewinder, undulation, coil; CPU time, 2 "
+    "rounds beside a running campaign, 2026-12-14): MuJoCo's automatic choice is already "
+    "the sparse Jacobian at 682 degrees of freedom (7.0 s for the three, sparse forced "
+    "7.0-7.7 s); a dense Jacobian takes 49-51 s; elliptic cones 6.6-6.9 s, no faster, and "
+    "the sidewinder's fitness falls from 182 to 122.",
+    "- **Finer bookkeeping of a trial** (2026-12-14, cProfile of 30 evaluations): 74% of "
+    "the time is `mj_step` over the 4 later substeps of each control step, 20% the first "
+    "substep split into `mj_step1`/`mj_step2` (so that the centre of mass and the sensors "
+    "are read at the control instant), 2.6% the Python loop, 2% the gait measures. "
+    "Stepping all 5 substeps at once would save at most 1.4% (the split's own cost), but "
+    "the sensors and the centre of mass would then be those of one physics step (8 ms) "
+    "before the control instant, or cost a kinematics pass each to bring up to date, and "
+    "every recorded fitness would change: not done.", ""]
 
 
 def main() -> int:
