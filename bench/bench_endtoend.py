@@ -10,7 +10,11 @@ Measured side by side, in this order, on the same machine:
    ``multiprocessing.Pool(2)``), population 200, 8 generations from the same initial
    population: simulations per second, timed after the pool started;
 3. ``mujoco.rollout`` with 2 threads over the final population of run 1 (control tables
-   computed beforehand, untimed): the physical limit of these 2 cores on such genotypes.
+   computed beforehand, untimed): the physical limit of these 2 cores on such genotypes,
+   measured after run 1 and again after run 2.
+
+The sequence is repeated (two rounds by default) and each rate is the best of its
+measurements: on a shared host the machine's speed drifts by 20% within minutes.
 
 Reported: the three rates and the ratios evolve / rollout and evolve / DEAP.
 """
@@ -130,18 +134,33 @@ def rollout_limit(population_xml: Path) -> dict:
             "evaluations_per_s": len(controls) / wall}
 
 
-def measure() -> dict:
-    """The three rates and their ratios."""
+def measure(rounds: int = 2) -> dict:
+    """The three rates and their ratios, best of ``rounds`` alternations (evolve, the
+    limit, DEAP, the limit again: the machine's speed drifts on a shared host, and drift
+    only ever slows a run down)."""
+    evolves, deaps, limits = [], [], []
     with tempfile.TemporaryDirectory() as scratch:
-        run = Path(scratch) / "run"
-        print("  snakebot evolve ...", file=sys.stderr, flush=True)
-        ours = evolve(run)
-        print("  DEAP eaSimple + Pool(2) ...", file=sys.stderr, flush=True)
-        deap = deap_loop()
-        print("  mujoco.rollout, 2 threads ...", file=sys.stderr, flush=True)
-        limit = rollout_limit(run / "population.xml")
-    return {"population": POPULATION, "generations": GENERATIONS, "evolve": ours,
-            "deap": deap, "rollout": limit,
+        for number in range(1, rounds + 1):
+            run = Path(scratch) / f"run-{number}"
+            print(f"  round {number}/{rounds}: snakebot evolve ...", file=sys.stderr,
+                  flush=True)
+            evolves.append(evolve(run))
+            print("  mujoco.rollout, 2 threads ...", file=sys.stderr, flush=True)
+            limits.append(rollout_limit(run / "population.xml"))
+            print("  DEAP eaSimple + Pool(2) ...", file=sys.stderr, flush=True)
+            deaps.append(deap_loop())
+            print("  mujoco.rollout, 2 threads, again ...", file=sys.stderr, flush=True)
+            limits.append(rollout_limit(run / "population.xml"))
+
+    def fastest(rows: list[dict]) -> dict:
+        return max(rows, key=lambda row: row["evaluations_per_s"])
+
+    ours, deap, limit = fastest(evolves), fastest(deaps), fastest(limits)
+    return {"population": POPULATION, "generations": GENERATIONS, "rounds": rounds,
+            "evolve": ours, "deap": deap, "rollout": limit,
+            "evolve_rates": [row["evaluations_per_s"] for row in evolves],
+            "deap_rates": [row["evaluations_per_s"] for row in deaps],
+            "rollout_rates": [row["evaluations_per_s"] for row in limits],
             "evolve_to_rollout": ours["evaluations_per_s"] / limit["evaluations_per_s"],
             "evolve_generations_to_rollout": (ours["evaluations_per_s_generations_only"]
                                               / limit["evaluations_per_s"]),

@@ -18,6 +18,18 @@ RESULTS = ROOT / "bench" / "results.json"
 PAGE = ROOT / "docs" / "benchmarks.md"
 
 
+def _later_sections(results: dict) -> str:
+    """A sentence naming the sections measured on another day than the whole run."""
+    later: dict[str, list[str]] = {}
+    for name, day in results.get("measured_on", {}).items():
+        if day != results["date"]:
+            later.setdefault(day, []).append(name)
+    if not later:
+        return ""
+    return " Measured again since (`make bench ONLY=...`): " + "; ".join(
+        f"{', '.join(sorted(names))} on {day}" for day, names in sorted(later.items())) + "."
+
+
 def render(results: dict) -> str:
     """The benchmarks page (Markdown) of one ``make bench`` run's results."""
     physics, evolve, deap = results["physics"], results["evaluators"], results["deap"]
@@ -34,7 +46,8 @@ def render(results: dict) -> str:
         f"{results['machine']['zenoh']}. The same 200 genotypes (fixed-seed random population "
         f"+ 4 hand-written gaits), 16 s trials of {steps} physics steps; best of "
         f"{rounds} rounds, methods interleaved. A shared machine: ratios measured in one "
-        f"run are what counts, and they move by a few percent from run to run.", "",
+        f"run are what counts, and they move by a few percent from run to run."
+        + _later_sections(results), "",
         "## Throughput", "",
         "| what | evaluations/s | physics steps/s |", "| --- | --- | --- |",
     ]
@@ -100,6 +113,10 @@ def render(results: dict) -> str:
     return "\n".join(lines)
 
 
+def _rates(rates: list[float]) -> str:
+    return ", ".join(f"{rate:.2f}" for rate in rates)
+
+
 def endtoend_lines(end: dict | None) -> list[str]:
     """The end-to-end comparison (bench/bench_endtoend.py), if it was measured."""
     if not end:
@@ -107,7 +124,12 @@ def endtoend_lines(end: dict | None) -> list[str]:
     ours, deap, limit = end["evolve"], end["deap"], end["rollout"]
     return ["## End to end", "",
             f"Population {end['population']}, {end['generations']} generations, 2 workers "
-            f"or threads, measured one after the other (bench/bench_endtoend.py).", "",
+            f"or threads, measured one after the other (bench/bench_endtoend.py)"
+            + (f", {end['rounds']} rounds of evolve, limit, DEAP, limit, each rate the "
+               f"best of its measurements (evolve {_rates(end['evolve_rates'])}, DEAP "
+               f"{_rates(end['deap_rates'])}, limit {_rates(end['rollout_rates'])} "
+               f"simulations/s: the host's speed drifts)" if end.get("rounds") else "")
+            + ".", "",
             "| what | simulations | seconds | simulations/s |", "| --- | --- | --- | --- |",
             f"| `snakebot evolve`, start-up included | {ours['simulations']} | "
             f"{ours['wall_s']:.1f} | {ours['evaluations_per_s']:.2f} |",

@@ -131,8 +131,15 @@ def main() -> int:
         title, measure = SECTIONS[name]
         print(f"{number}/{len(chosen)} {title} ...", file=sys.stderr, flush=True)
         results[name] = measure(documents, args.rounds)
+    today = datetime.date.today().isoformat()
+    measured_on = results.setdefault("measured_on", {})
+    for name in SECTIONS:  # results of before this field: the day of their whole run
+        if name in results and name not in measured_on and "date" in results:
+            measured_on[name] = results["date"]
+    measured_on.update({name: today for name in chosen})
     results.update({
-        "date": datetime.date.today().isoformat(), "rounds": args.rounds,
+        "date": today if set(chosen) == set(SECTIONS) else results.get("date", today),
+        "rounds": args.rounds,
         "machine": {"cpu": cpu_model(), "cores": os.cpu_count(),
                     "python": platform.python_version(), "mujoco": mujoco.__version__,
                     "zenoh": getattr(zenoh, "__version__", "1.x")},
