@@ -5,7 +5,9 @@
 - :func:`clopper_pearson`: the exact binomial confidence interval of a probability
   estimated from k successes in n runs;
 - :func:`fisher_exact`: the two-sided exact test of two success counts;
-- :func:`rank_correlation`: Spearman's rank correlation, ties given their average rank.
+- :func:`rank_correlation`: Spearman's rank correlation, ties given their average rank;
+- :func:`mann_whitney`: the two-sided Mann-Whitney test of two samples (exact for the
+  sizes of our experiments).
 
 Pure Python (``math`` only): exact sums over the binomial and hypergeometric laws, which
 are small for the tens of runs an experiment has.
@@ -13,6 +15,7 @@ are small for the tens of runs an experiment has.
 
 from __future__ import annotations
 
+import itertools
 import math
 from collections.abc import Sequence
 
@@ -151,3 +154,47 @@ def rank_correlation(first: Sequence[float], second: Sequence[float]) -> float:
     var_a = sum((x - mean_a) ** 2 for x in a)
     var_b = sum((y - mean_b) ** 2 for y in b)
     return cov / math.sqrt(var_a * var_b) if var_a > 0 and var_b > 0 else math.nan
+
+
+MAX_EXACT_SPLITS = 200_000  # beyond this many ways to split the pooled samples: normal law
+
+
+def mann_whitney(first: Sequence[float], second: Sequence[float]) -> tuple[float, float]:
+    """Mann-Whitney U of ``first`` against ``second`` and its two-sided p-value.
+
+    The p-value is exact (a permutation test on the average ranks, so ties are handled)
+    when the pooled samples split in at most ``MAX_EXACT_SPLITS`` ways (10 against 10
+    runs and below), else from the normal approximation with the tie correction.
+
+    Returns:
+        U (the number of pairs in which ``first``'s value is the larger, ties counting a
+        half) and p.
+
+    Raises:
+        ValueError: When either sample is empty.
+    """
+    if not first or not second:
+        raise ValueError("the Mann-Whitney test needs two non-empty samples")
+    n, m = len(first), len(second)
+    ranks = _average_ranks([*first, *second])
+    expected = n * (n + m + 1) / 2
+    observed = abs(sum(ranks[:n]) - expected)
+    u = sum(1.0 if a > b else 0.5 if a == b else 0.0 for a in first for b in second)
+    if math.comb(n + m, n) <= MAX_EXACT_SPLITS:
+        splits = itertools.combinations(ranks, n)
+        extreme = sum(1 for split in splits if abs(sum(split) - expected) >= observed - 1e-9)
+        return u, min(1.0, extreme / math.comb(n + m, n))
+    total = n + m
+    ties = sum(c ** 3 - c for c in _tie_sizes(ranks))
+    variance = n * m / 12 * (total + 1 - ties / (total * (total - 1)))
+    if variance <= 0:
+        return u, 1.0
+    z = observed / math.sqrt(variance)
+    return u, min(1.0, math.erfc(z / math.sqrt(2)))
+
+
+def _tie_sizes(ranks: Sequence[float]) -> list[int]:
+    counts: dict[float, int] = {}
+    for rank in ranks:
+        counts[rank] = counts.get(rank, 0) + 1
+    return [c for c in counts.values() if c > 1]

@@ -33,6 +33,7 @@ import numpy as np
 
 from snakebot.analysis.campaign_report import CaseResults, build_campaign_report, load_results
 from snakebot.analysis.gait import record_gait
+from snakebot.analysis.stats import mann_whitney
 from snakebot.common.config import SimConfig
 from snakebot.common.files import write_atomic
 from snakebot.common.genotype import Genotype, parse
@@ -266,6 +267,27 @@ def _damage_rows(results: Path, cases: list[CaseResults], line: float, fastest: 
     return rows
 
 
+def _robust_against_flat(flat: dict[str, list[float]],
+                         robust: dict[str, list[float]]) -> list[str]:
+    """Per case, the final best fitness from robust seeds against flat-evolved ones: the
+    medians, the share of (robust, flat) pairs the robust run wins, and the two-sided
+    Mann-Whitney p-value (exact at these sizes)."""
+    shared = [name for name in flat if name in robust]
+    if not shared:
+        return []
+    lines = ["**Robust against flat-evolved seeds**, the best fitness after 30 generations "
+             "(Mann-Whitney, two-sided, exact):", "",
+             "| case | flat-evolved: n, median | terrain-adapted: n, median | pairs won by "
+             "the terrain-adapted run | p |", "|---|---|---|---|---|"]
+    for name in shared:
+        u, p = mann_whitney(robust[name], flat[name])
+        pairs = len(robust[name]) * len(flat[name])
+        lines.append(f"| {name} | {len(flat[name])}, {statistics.median(flat[name]):.1f} | "
+                     f"{len(robust[name])}, {statistics.median(robust[name]):.1f} | "
+                     f"{u:g} of {pairs} | {p:.3f} |")
+    return [*lines, ""]
+
+
 def damage_page(args: argparse.Namespace) -> int:
     """Write docs/experiments/damage.md from the committed summaries."""
     campaign = load_campaign(CAMPAIGNS / "damage.toml")
@@ -275,6 +297,7 @@ def damage_page(args: argparse.Namespace) -> int:
     seeds, sim = campaign_seeds(CAMPAIGNS / "damage.toml")
     fastest = max(intact_fitness(seeds, sim, ModelCache()))
     rows, figures, summaries = [], [], []
+    finals: dict[str, dict[str, list[float]]] = {}
     for file, label in (("damage.toml", "flat-evolved seeds"),
                         ("damage-robust.toml", "terrain-adapted seeds")):
         results = ROOT / load_campaign(CAMPAIGNS / file).spec.results
@@ -282,6 +305,8 @@ def damage_page(args: argparse.Namespace) -> int:
             continue  # that campaign has no finished run yet
         cases = _report(results, out / f"report-{results.name}")
         rows += _damage_rows(results, cases, line, fastest, paper)
+        finals[file] = {case.name: [run["per_generation"]["best_so_far"][-1]
+                                    for run in case.runs] for case in cases}
         figures += [f"![Fitness convergence, {label}](damage/report-{results.name}/"
                     f"convergence.png)"]
         summaries += [f"### {label}", "",
@@ -311,6 +336,8 @@ def damage_page(args: argparse.Namespace) -> int:
         "and 8 damaged segments, one damaged segment in about 7 generations, and faster and "
         "higher from robust (terrain-adapted) seeds.",
         "",
+        *_robust_against_flat(finals.get("damage.toml", {}),
+                              finals.get("damage-robust.toml", {})),
         *figures,
         "",
         "## Campaign summaries",

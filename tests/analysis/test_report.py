@@ -119,3 +119,28 @@ def test_rank_correlation_gives_ties_their_average_rank():
     assert math.isnan(rank_correlation([2, 2, 2], [1, 2, 3]))
     with pytest.raises(ValueError):
         rank_correlation([1], [1])
+
+
+def test_mann_whitney_is_exact_for_small_samples_and_symmetric_with_ties():
+    from snakebot.analysis.stats import mann_whitney
+
+    # 3 against 3 fully separated: 2 of the C(6, 3) = 20 splits are as extreme (p = 0.1,
+    # scipy's exact two-sided value), the least p that 3 against 3 can give.
+    assert mann_whitney([1, 2, 3], [4, 5, 6]) == (0.0, pytest.approx(0.1))
+    assert mann_whitney([6, 5, 4], [1, 2, 3]) == (9.0, pytest.approx(0.1))
+    assert mann_whitney([1, 2, 3, 4, 5], [6, 7, 8, 9, 10])[1] == pytest.approx(2 / 252)
+    assert mann_whitney([1, 4, 5], [2, 3, 6])[1] == pytest.approx(1.0)
+    u_ab, p_ab = mann_whitney([1, 1, 2], [1, 2, 2])  # ties: half a pair each
+    u_ba, p_ba = mann_whitney([1, 2, 2], [1, 1, 2])
+    assert u_ab + u_ba == 9 and u_ab == 3.0 and p_ab == pytest.approx(p_ba)
+    with pytest.raises(ValueError):
+        mann_whitney([], [1.0])
+
+
+def test_mann_whitney_uses_the_normal_law_beyond_exact_sizes():
+    from snakebot.analysis.stats import mann_whitney
+
+    # 12 against 12 (2.7 million splits): |U - 72| = 72, sd = sqrt(300), z = 4.157
+    u, p = mann_whitney(list(range(12)), list(range(12, 24)))
+    assert u == 0.0 and p == pytest.approx(math.erfc(72 / math.sqrt(300) / math.sqrt(2)))
+    assert p < 1e-4
