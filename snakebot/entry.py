@@ -37,6 +37,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         return EXIT_BAD_INPUT
     try:
         from snakebot.cli import main as cli_main
+
+        if os.environ.get("MUJOCO_GL"):  # left set for a rendering command only
+            import mujoco  # noqa: F401  (it binds the backend now: a failure is explained)
     except (ImportError, AttributeError, RuntimeError, OSError) as exc:
         backend = os.environ.get("MUJOCO_GL")
         if not backend:
