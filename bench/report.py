@@ -107,6 +107,8 @@ def render(results: dict) -> str:
         "",
     ]
     lines += endtoend_lines(results.get("endtoend"))
+    if results.get("endtoend"):
+        lines += WHERE_THE_TIME_GOES
     lines += solver_lines(results.get("solver"))
     lines += dispatch_lines(results.get("dispatch"))
     lines += TRIED
@@ -183,6 +185,27 @@ def dispatch_lines(dispatch: dict | None) -> list[str]:
                   + ", ".join(f"{row['core_cpu_us_per_job']:.1f} us with {row['workers']:,} "
                               f"workers" for row in dispatch["core"]) + "."]
     return [*lines, ""]
+
+
+# Where the end-to-end gap comes from (measured once, by hand: a 3-generation run's process
+# times and a cProfile of its master).
+WHERE_THE_TIME_GOES = [
+    "Where the rest goes (2026-12-14, `snakebot evolve`, population 200, 3 generations, "
+    "2 workers, the processes' CPU times read while it ran): each worker spent 27 s of "
+    "CPU in 28.2 s of generations (96% busy); the master 1 s in all (0.45 s of it "
+    "importing), the router under 1 s. A simulation costs a worker 116 ms of CPU against "
+    "109 ms per thread for `mujoco.rollout` on 2 threads: 6% is the evaluation's own "
+    "work beyond bare physics (the per-control-step loop that reads the centre of mass "
+    "and sensors at the control instant, the stability checks, the gait measures, "
+    "parsing and compiling the program), the same 6% as in process. The 4% of idle "
+    "worker time is the generation barrier (the last job of a generation, then the "
+    "master's ask, checkpoint and log: about 0.1 s a generation) and the round trip "
+    "between one job's reply and the next query (about 1 ms a job). DEAP's loop pays the "
+    "same 6% (it runs the same evaluate) but starts its clock after the pool is up, where "
+    "ours includes 1.8 s of start-up (router, 2 workers, sessions) and 0.2 s of shutdown "
+    "in a 73 s run. Closing the barrier would take evaluating the next generation's "
+    "children speculatively while the last jobs run (tournaments of 2 make most of them "
+    "predictable); not done.", ""]
 
 
 # Levers measured once and not adopted (by hand, not from results.json): kept so that
