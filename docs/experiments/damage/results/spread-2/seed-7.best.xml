@@ -1,0 +1,95 @@
+<genotype version="1" fitness="365.4322747977126" generation="29" gait="tumbling" sidewinding_index="0.3366">
+  <horizontal>
+    <cos>
+      <add>
+        <sub>
+          <mul>
+            <div>
+              <cos>
+                <sub>
+                  <add>
+                    <pi/>
+                    <pi/>
+                  </add>
+                  <time/>
+                </sub>
+              </cos>
+              <add>
+                <div>
+                  <const value="1.5676373563350032"/>
+                  <segment/>
+                </div>
+                <mul>
+                  <div>
+                    <const value="1.5676373563350032"/>
+                    <const value="0.5798703165827932"/>
+                  </div>
+                  <sub>
+                    <const value="0.4550722199125179"/>
+                    <const value="0.09422632563740563"/>
+                  </sub>
+                </mul>
+              </add>
+            </div>
+            <div>
+              <const value="0.0635546525907782"/>
+              <time/>
+            </div>
+          </mul>
+          <sub>
+            <mul>
+              <time/>
+              <pi/>
+            </mul>
+            <add>
+              <sub>
+                <mul>
+                  <div>
+                    <cos>
+                      <pi/>
+                    </cos>
+                    <add>
+                      <time/>
+                      <segment/>
+                    </add>
+                  </div>
+                  <segment/>
+                </mul>
+                <sub>
+                  <add>
+                    <time/>
+                    <time/>
+                  </add>
+                  <sin>
+                    <cos>
+                      <cos>
+                        <sub>
+                          <add>
+                            <time/>
+                            <time/>
+                          </add>
+                          <time/>
+                        </sub>
+                      </cos>
+                    </cos>
+                  </sin>
+                </sub>
+              </sub>
+              <div>
+                <segment/>
+                <pi/>
+              </div>
+            </add>
+          </sub>
+        </sub>
+        <div>
+          <segment/>
+          <pi/>
+        </div>
+      </add>
+    </cos>
+  </horizontal>
+  <vertical>
+    <adf/>
+  </vertical>
+</genotype>
