@@ -1,0 +1,100 @@
+<genotype version="1" fitness="271.5531415737607" generation="25" gait="sidewinding" sidewinding_index="0.9889">
+  <horizontal>
+    <sin>
+      <add>
+        <div>
+          <cos>
+            <div>
+              <cos>
+                <const value="0.1980364143011346"/>
+              </cos>
+              <sub>
+                <sub>
+                  <pi/>
+                  <add>
+                    <const value="1.8174980685724829"/>
+                    <sub>
+                      <mul>
+                        <div>
+                          <const value="0.3049243478724877"/>
+                          <mul>
+                            <time/>
+                            <segment/>
+                          </mul>
+                        </div>
+                        <cos>
+                          <div>
+                            <const value="0.3049243478724877"/>
+                            <mul>
+                              <segment/>
+                              <segment/>
+                            </mul>
+                          </div>
+                        </cos>
+                      </mul>
+                      <sub>
+                        <segment/>
+                        <div>
+                          <cos>
+                            <time/>
+                          </cos>
+                          <sub>
+                            <div>
+                              <segment/>
+                              <const value="1.5676373563350032"/>
+                            </div>
+                            <sub>
+                              <div>
+                                <time/>
+                                <time/>
+                              </div>
+                              <add>
+                                <time/>
+                                <time/>
+                              </add>
+                            </sub>
+                          </sub>
+                        </div>
+                      </sub>
+                    </sub>
+                  </add>
+                </sub>
+                <sin>
+                  <mul>
+                    <segment/>
+                    <segment/>
+                  </mul>
+                </sin>
+              </sub>
+            </div>
+          </cos>
+          <mul>
+            <segment/>
+            <segment/>
+          </mul>
+        </div>
+        <sin>
+          <sub>
+            <mul>
+              <time/>
+              <add>
+                <pi/>
+                <pi/>
+              </add>
+            </mul>
+            <mul>
+              <const value="0.8570282926191242"/>
+              <segment/>
+            </mul>
+          </sub>
+        </sin>
+      </add>
+    </sin>
+  </horizontal>
+  <vertical>
+    <div>
+      <adf/>
+      <const value="1.5228032537841092"/>
+    </div>
+  </vertical>
+</genotype>
