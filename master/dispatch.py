@@ -194,13 +194,10 @@ class ZenohEvaluator:
         if BATCH_VERSION in versions:
             core.serves_batches_at(event.tag, grouped=GROUP_VERSION in versions)
         now = time.monotonic()
-        if len(replies) == 1:
-            completed = core.reply(event.tag, replies[0].id, replies[0].result,
-                                   event.replier, now)
-            return [] if completed is None else [completed]
-        covered: float | None = sum(r.result.wall_seconds for r in replies)
+        # A grouped reply's first job stands for the round trip of the whole group.
+        covered = sum(r.result.wall_seconds for r in replies) if len(replies) > 1 else None
         done = []
-        for reply in replies:  # the group's first job stands for the whole round trip
+        for reply in replies:
             completed = core.reply(event.tag, reply.id, reply.result, event.replier, now,
                                    covered)
             covered = None
