@@ -1,0 +1,67 @@
+<genotype version="1" fitness="127.61065491325775" generation="17" gait="rolling" sidewinding_index="0.9816">
+  <horizontal>
+    <cos>
+      <sub>
+        <sub>
+          <sub>
+            <sub>
+              <add>
+                <sub>
+                  <sub>
+                    <sub>
+                      <mul>
+                        <pi/>
+                        <time/>
+                      </mul>
+                      <sub>
+                        <mul>
+                          <time/>
+                          <pi/>
+                        </mul>
+                        <add>
+                          <time/>
+                          <const value="1.6338821087923772"/>
+                        </add>
+                      </sub>
+                    </sub>
+                    <mul>
+                      <pi/>
+                      <time/>
+                    </mul>
+                  </sub>
+                  <mul>
+                    <pi/>
+                    <time/>
+                  </mul>
+                </sub>
+                <mul>
+                  <const value="0.8822433806337524"/>
+                  <segment/>
+                </mul>
+              </add>
+              <time/>
+            </sub>
+            <mul>
+              <pi/>
+              <time/>
+            </mul>
+          </sub>
+          <mul>
+            <time/>
+            <pi/>
+          </mul>
+        </sub>
+        <mul>
+          <pi/>
+          <time/>
+        </mul>
+      </sub>
+    </cos>
+  </horizontal>
+  <vertical>
+    <div>
+      <adf/>
+      <const value="1.7338097882691106"/>
+    </div>
+  </vertical>
+</genotype>
