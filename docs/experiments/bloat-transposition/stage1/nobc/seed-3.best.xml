@@ -1,0 +1,43 @@
+<genotype version="1" fitness="107.0015749192562" generation="20" gait="rolling" sidewinding_index="0.9203">
+  <horizontal>
+    <sin>
+      <mul>
+        <sub>
+          <sin>
+            <time/>
+          </sin>
+          <add>
+            <time/>
+            <segment/>
+          </add>
+        </sub>
+        <sin>
+          <sub>
+            <const value="1.3377226456563622"/>
+            <time/>
+          </sub>
+        </sin>
+      </mul>
+    </sin>
+  </horizontal>
+  <vertical>
+    <sin>
+      <sin>
+        <div>
+          <mul>
+            <mul>
+              <const value="0.6131528213810633"/>
+              <adf/>
+            </mul>
+            <sin>
+              <time/>
+            </sin>
+          </mul>
+          <cos>
+            <time/>
+          </cos>
+        </div>
+      </sin>
+    </sin>
+  </vertical>
+</genotype>

@@ -1,0 +1,23 @@
+<genotype version="1" fitness="115.38589967847531" generation="11" gait="sidewinding" sidewinding_index="0.7992">
+  <horizontal>
+    <sin>
+      <sub>
+        <mul>
+          <time/>
+          <pi/>
+        </mul>
+        <segment/>
+      </sub>
+    </sin>
+  </horizontal>
+  <vertical>
+    <div>
+      <adf/>
+      <sin>
+        <cos>
+          <pi/>
+        </cos>
+      </sin>
+    </div>
+  </vertical>
+</genotype>

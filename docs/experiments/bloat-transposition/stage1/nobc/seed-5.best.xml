@@ -1,0 +1,48 @@
+<genotype version="1" fitness="142.4347580959634" generation="17" gait="tumbling" sidewinding_index="0.5273">
+  <horizontal>
+    <sin>
+      <sub>
+        <div>
+          <segment/>
+          <const value="1.5676373563350032"/>
+        </div>
+        <sub>
+          <add>
+            <time/>
+            <time/>
+          </add>
+          <sin>
+            <cos>
+              <cos>
+                <sub>
+                  <add>
+                    <time/>
+                    <time/>
+                  </add>
+                  <sin>
+                    <cos>
+                      <sub>
+                        <add>
+                          <pi/>
+                          <segment/>
+                        </add>
+                        <sin>
+                          <const value="1.8207906360700046"/>
+                        </sin>
+                      </sub>
+                    </cos>
+                  </sin>
+                </sub>
+              </cos>
+            </cos>
+          </sin>
+        </sub>
+      </sub>
+    </sin>
+  </horizontal>
+  <vertical>
+    <sin>
+      <adf/>
+    </sin>
+  </vertical>
+</genotype>
