@@ -11,7 +11,9 @@ All are started first, then each evaluates the generation once per round, in an 
 that rotates from round to round (``--rounds``, default 3); each keeps its best round. It
 prints evaluations/s of each, the 2-vs-1 ratios, the 1-worker-vs-in-process ratios, and
 the master's CPU time per generation for the GP itself (ask + serialise + tell) and for
-Zenoh dispatch. Results also go to ``bench/out/evolve.json``.
+Zenoh dispatch, and the master's whole per-generation work in a long run (``evolve`` with an
+instant evaluator, 80 generations into a run directory: the GP, the log, the best program
+and the checkpoint), early and late in the run. Results also go to ``bench/out/evolve.json``.
 
 Usage: ``python bench/bench_evolve.py [--population 200] [--rounds 3]``
 """
@@ -23,7 +25,9 @@ import contextlib
 import json
 import os
 import sys
+import tempfile
 import time
+import zlib
 from pathlib import Path
 
 import numpy as np
@@ -32,13 +36,26 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
 from bench.genotypes import benchmark_documents  # noqa: E402
-from snakebot.common.config import GPConfig, SimConfig, TransportConfig  # noqa: E402
+from snakebot.common.config import (  # noqa: E402
+    GPConfig,
+    SimConfig,
+    TransportConfig,
+    load_config,
+    parse_override,
+)
 from snakebot.common.genotype import parse, serialise  # noqa: E402
+from snakebot.common.result import EvalResult  # noqa: E402
 from snakebot.common.transport import client_config, open_session  # noqa: E402
 from snakebot.master import engine  # noqa: E402
 from snakebot.master.cluster import LocalCluster  # noqa: E402
 from snakebot.master.dispatch import ZenohEvaluator  # noqa: E402
 from snakebot.master.evaluators import InProcessEvaluator, LocalPoolEvaluator  # noqa: E402
+from snakebot.master.evolve import evolve  # noqa: E402
+from snakebot.master.rundir import RunDirectory  # noqa: E402
+from snakebot.worker.evaluate import evaluate_xml  # noqa: E402
+from snakebot.worker.model import ModelCache  # noqa: E402
+
+LONG_RUN_GENERATIONS = 80
 
 
 def zenoh_evaluator(stack: contextlib.ExitStack, sim: SimConfig,
@@ -66,6 +83,52 @@ def master_cpu_per_generation(gp: GPConfig, population: list, repeats: int = 5) 
         _documents = [serialise(g) for g in children]
         state = engine.tell(state, gp, children, fitness)
     return (time.process_time() - started) / repeats
+
+
+class InstantEvaluator:
+    """Answers at once with a real result's fields and a fitness drawn from the document
+    (the master's own costs alone: no simulation, the cache and files as in a real run)."""
+
+    on_result = None
+
+    def __init__(self, template: EvalResult) -> None:
+        self._summary = template.summary()
+
+    def evaluate(self, documents: list[str], sim: SimConfig | None = None) -> list[EvalResult]:
+        """A result per document, its fitness a hash of the document."""
+        return [EvalResult.from_summary({**self._summary,
+                                         "fitness": zlib.crc32(d.encode()) % 20_000 / 100})
+                for d in documents]
+
+    def close(self) -> None:
+        """Nothing to release."""
+
+
+def master_cpu_in_a_long_run(count: int, generations: int = LONG_RUN_GENERATIONS) -> dict:
+    """The master's CPU per generation in an ``evolve`` run into a run directory, with an
+    instant evaluator: the mean of the first and of the last 10 generations (and the last
+    10's wall time: the checkpoint's syncs wait without CPU)."""
+    template = evaluate_xml((ROOT / "examples" / "sidewinder.xml").read_text(), SimConfig(),
+                            ModelCache())
+    config = load_config(None, [parse_override(text) for text in (
+        f"gp.population={count}", f"gp.generations={generations}", "gp.target_fitness=1e9")])
+    times: list[tuple[float, float]] = []  # (CPU, wall) per generation
+    last = [(time.process_time(), time.perf_counter())]
+
+    def progress(record: dict) -> None:
+        now = (time.process_time(), time.perf_counter())
+        times.append((now[0] - last[0][0], now[1] - last[0][1]))
+        last[0] = now
+
+    with tempfile.TemporaryDirectory() as scratch:
+        with RunDirectory(Path(scratch) / "run", config=config) as run_dir:
+            evolve(config, InstantEvaluator(template), run_dir, progress=progress)
+        files = [Path(scratch) / "run" / name for name in ("checkpoint.json", "cache.jsonl")]
+        checkpoint_mb = sum(f.stat().st_size for f in files if f.exists()) / 1e6
+    cpu, wall = np.array(times).T
+    return {"generations": generations, "first_10_s": float(np.mean(cpu[:10])),
+            "last_10_s": float(np.mean(cpu[-10:])), "last_10_wall_s": float(np.mean(wall[-10:])),
+            "checkpoint_mb": checkpoint_mb}
 
 
 def measure(count: int = 200, rounds: int = 3) -> dict:
@@ -111,6 +174,7 @@ def measure(count: int = 200, rounds: int = 3) -> dict:
     rates = {name: n / best[name][0] for name in order}
     master_cpu = {name: best[name][1] for name in order}
     cpu = master_cpu_per_generation(gp, population)
+    long_run = master_cpu_in_a_long_run(count)
     generation_s = n / rates["zenoh, 2 workers"]
     ratios = {
         "zenoh 2 workers / 1 worker (target >= 1.85)":
@@ -123,6 +187,7 @@ def measure(count: int = 200, rounds: int = 3) -> dict:
     return {"population": n, "evaluations_per_s": rates, "ratios": ratios,
             "master_cpu_s_per_generation_gp": cpu,
             "master_cpu_s_per_generation_dispatch": master_cpu["zenoh, 2 workers"],
+            "master_cpu_long_run": long_run,
             "generation_s_2_zenoh_workers": generation_s, "worker_peak_rss_mb": worker_rss}
 
 
@@ -153,6 +218,10 @@ def main() -> int:
     print(f"master CPU per generation: GP {report['master_cpu_s_per_generation_gp'] * 1000:.1f}"
           f" ms, Zenoh dispatch {report['master_cpu_s_per_generation_dispatch'] * 1000:.1f} ms"
           f" (generation {report['generation_s_2_zenoh_workers']:.1f} s on 2 workers)")
+    run = report["master_cpu_long_run"]
+    print(f"master CPU per generation of a {run['generations']}-generation run, files "
+          f"included: {run['first_10_s'] * 1000:.0f} ms early, {run['last_10_s'] * 1000:.0f} ms "
+          f"late")
     print(f"worker peak RSS (MB): {report['worker_peak_rss_mb']}")
     out = ROOT / "bench" / "out"
     out.mkdir(parents=True, exist_ok=True)

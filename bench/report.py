@@ -102,6 +102,7 @@ def render(results: dict) -> str:
         f"- Master CPU per generation: GP (ask + serialise + tell) "
         f"{evolve['master_cpu_s_per_generation_gp'] * 1000:.0f} ms, Zenoh dispatch "
         f"{evolve['master_cpu_s_per_generation_dispatch'] * 1000:.0f} ms.",
+        *_long_run_lines(evolve.get("master_cpu_long_run")),
         "- Worker peak RSS: "
         + ", ".join(f"{v:.0f} MB" for v in evolve["worker_peak_rss_mb"].values()) + ".",
         "",
@@ -117,6 +118,21 @@ def render(results: dict) -> str:
 
 def _rates(rates: list[float]) -> str:
     return ", ".join(f"{rate:.2f}" for rate in rates)
+
+
+def _long_run_lines(run: dict | None) -> list[str]:
+    """The master's per-generation work late in a long run, files included."""
+    if not run:
+        return []
+    return [
+        f"- The master's whole generation outside dispatch (GP, log, best program, "
+        f"checkpoint) in a {run['generations']}-generation run of 200 with an instant "
+        f"evaluator: {run['first_10_s'] * 1000:.0f} ms of CPU a generation over the first "
+        f"10, {run['last_10_s'] * 1000:.0f} ms over the last 10 ({run['last_10_wall_s'] * 1000:.0f}"
+        f" ms wall; the cache's results, {run['checkpoint_mb']:.0f} MB by then, are appended "
+        f"to the checkpoint's journal, not rewritten). Before the journal (2026-12-14, same "
+        f"measure): 116 ms early and 400 ms late, the whole cache rewritten and synced every "
+        f"generation; at a 7-12 s generation that was 3-5% of it with the workers idle."]
 
 
 def endtoend_lines(end: dict | None) -> list[str]:

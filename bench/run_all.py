@@ -71,6 +71,13 @@ SECTIONS = {
 }
 
 
+def _master_gp_and_files_s(evolve: dict) -> float:
+    """The master's CPU per generation outside dispatch: late in a long run, files
+    included, where measured (older results: the GP alone)."""
+    long_run = evolve.get("master_cpu_long_run")
+    return long_run["last_10_s"] if long_run else evolve["master_cpu_s_per_generation_gp"]
+
+
 def targets(results: dict) -> list[dict]:
     """Each target with its measured value (those whose sections were measured)."""
     physics, evolve, deap = (results.get(k) for k in ("physics", "evaluators", "deap"))
@@ -87,7 +94,7 @@ def targets(results: dict) -> list[dict]:
         ("2 Zenoh workers / DEAP + Pool(2)",
          rates["zenoh, 2 workers"] / deap["evaluations_per_s"], 1.0),
         ("master CPU per generation / generation time (target <= 2%)",
-         (evolve["master_cpu_s_per_generation_gp"]
+         (_master_gp_and_files_s(evolve)
           + evolve["master_cpu_s_per_generation_dispatch"]) / generation_s, 0.02),
         ("worker peak RSS, MB (target <= 200)", rss, 200.0),
     ]

@@ -28,6 +28,7 @@ class FitnessCache:
 
     def __init__(self) -> None:
         self._results: dict[tuple[str, str], EvalResult] = {}
+        self._journal: list[tuple[str, str, EvalResult]] = []
         self.hits = 0
         self.misses = 0
 
@@ -44,8 +45,19 @@ class FitnessCache:
         return result
 
     def items(self) -> Iterable[tuple[tuple[str, str], EvalResult]]:
-        """``((xml, sim_key), result)`` pairs held (for checkpoints)."""
+        """``((xml, sim_key), result)`` pairs held."""
         return self._results.items()
+
+    def journal(self, start: int = 0) -> Sequence[tuple[str, str, EvalResult]]:
+        """Every ``(xml, sim_key, result)`` remembered, in order, from the ``start``-th on:
+        replaying them into an empty cache rebuilds this one (checkpoints append only what
+        is new since their last save)."""
+        return self._journal[start:]
+
+    @property
+    def journal_length(self) -> int:
+        """How many results have been remembered (overwrites included)."""
+        return len(self._journal)
 
     def peek(self, xml: str, sim_key: str) -> EvalResult | None:
         """The cached result without counting a lookup."""
@@ -55,6 +67,7 @@ class FitnessCache:
         """Remember a result if it is deterministic (see ``CACHEABLE``)."""
         if result.status in CACHEABLE:
             self._results[(xml, sim_key)] = result
+            self._journal.append((xml, sim_key, result))
 
 
 class BatchEvaluation:

@@ -2,16 +2,28 @@
 
 ``checkpoint.json`` holds the generation count, the random generator's state, the last
 evaluated population (as one XML document, with fitness and score), the best individual,
-and the fitness cache with its hit counts. It is written to a temporary file and renamed
-over the old one, so a kill at any moment leaves either the previous or the new checkpoint,
-never a torn one. A resumed run continues with the same random stream and the same cache,
-so its log is the one an uninterrupted run would have written (wall times aside).
+the fitness cache's hit counts and how many lines of the cache's journal belong to it. It is
+written to a temporary file and renamed over the old one, so a kill at any moment leaves
+either the previous or the new checkpoint, never a torn one.
+
+The fitness cache itself is the journal ``cache.jsonl`` beside it, one result per line in
+the order the cache remembered them: a save appends only the results that are new since
+the last one (and syncs them) before it renames the checkpoint, so a checkpoint costs the
+same at generation 80 as at generation 1. Lines beyond the checkpoint's count (a kill
+between the two writes) are ignored, and the first save of a resumed run writes the
+journal anew. A resumed run continues with the same random stream and the same cache, so
+its log is the one an uninterrupted run would have written (wall times aside).
+
+Format 1 checkpoints (the whole cache inside ``checkpoint.json``) still load; the run's
+next save writes format 2.
 """
 
 from __future__ import annotations
 
 import dataclasses
 import json
+import os
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
@@ -26,8 +38,10 @@ from snakebot.common.result import EvalResult
 from snakebot.master.cache import FitnessCache
 from snakebot.master.engine import GPState, Individual
 
-FORMAT = 1
+FORMAT = 2
+READABLE_FORMATS = (1, 2)
 NAME = "checkpoint.json"
+JOURNAL = "cache.jsonl"
 
 
 class CheckpointError(ValueError):
@@ -85,29 +99,89 @@ def _individuals_from_xml(text: str, limits: GenotypeLimits,
     return tuple(individuals)
 
 
-def save(path: Path, state: GPState, rng: np.random.Generator, cache: FitnessCache,
-         stage: int = 0, stage_start: int = 0, problem: str = DEFAULT_PROBLEM) -> None:
-    """Write the checkpoint atomically (a temporary file renamed over the old one)."""
-    codec = PROBLEMS[problem]
-    data = {
-        "format": FORMAT,
-        "problem": problem,
-        "generation": state.generation,
-        "phase": state.phase,
-        "stage": stage,
-        "stage_start": stage_start,
-        "rng_state": rng.bit_generator.state,
-        "parents": _individuals_xml(state.parents, codec),
-        "best": _individuals_xml((state.best,), codec) if state.best else None,
-        "cache": {"hits": cache.hits, "misses": cache.misses,
-                  "entries": [[xml, sim_key, result.summary()]
-                              for (xml, sim_key), result in cache.items()]},
-    }
-    write_atomic(path, json.dumps(data), durable=True)
+def _journal_lines(entries: Sequence[tuple[str, str, EvalResult]]) -> str:
+    return "".join(json.dumps([xml, sim_key, result.summary()]) + "\n"
+                   for xml, sim_key, result in entries)
+
+
+class CheckpointWriter:
+    """Writes a run directory's checkpoints, the cache as an append-only journal.
+
+    Args:
+        directory: The run directory (``checkpoint.json`` and ``cache.jsonl`` go there).
+    """
+
+    def __init__(self, directory: Path) -> None:
+        self.path = Path(directory) / NAME
+        self._journal = Path(directory) / JOURNAL
+        self._written: int | None = None  # journal lines this writer has put on disk
+
+    def save(self, state: GPState, rng: np.random.Generator, cache: FitnessCache,
+             stage: int = 0, stage_start: int = 0, problem: str = DEFAULT_PROBLEM) -> None:
+        """Append the cache's new results to the journal (synced), then write the
+        checkpoint atomically.
+
+        Args:
+            state: The engine state after the generation just completed.
+            rng: The run's generator, as the next generation will find it.
+            cache: The run's fitness cache.
+            stage: Index of the stage that generation belonged to.
+            stage_start: The generation at which that stage began.
+            problem: The problem's name (its genotype codec).
+        """
+        length = cache.journal_length
+        if self._written is None:  # this process's first save: the journal anew
+            write_atomic(self._journal, _journal_lines(cache.journal()), durable=True)
+        elif length > self._written:
+            with self._journal.open("a", encoding="utf-8") as handle:
+                handle.write(_journal_lines(cache.journal(self._written)))
+                handle.flush()
+                os.fsync(handle.fileno())
+        self._written = length
+        codec = PROBLEMS[problem]
+        data = {
+            "format": FORMAT,
+            "problem": problem,
+            "generation": state.generation,
+            "phase": state.phase,
+            "stage": stage,
+            "stage_start": stage_start,
+            "rng_state": rng.bit_generator.state,
+            "parents": _individuals_xml(state.parents, codec),
+            "best": _individuals_xml((state.best,), codec) if state.best else None,
+            "cache": {"hits": cache.hits, "misses": cache.misses, "journal": JOURNAL,
+                      "entries": length},
+        }
+        write_atomic(self.path, json.dumps(data), durable=True)
+
+
+def _cache_entries(data: dict[str, Any], path: Path) -> list[Any]:
+    """The ``[xml, sim_key, summary]`` entries a checkpoint's cache holds: inline (format
+    1) or the first ``entries`` lines of its journal (format 2)."""
+    if data["format"] == 1:
+        return data["cache"]["entries"]
+    wanted = int(data["cache"]["entries"])
+    journal = path.with_name(JOURNAL)
+    entries: list[Any] = []
+    try:
+        with journal.open(encoding="utf-8") as handle:
+            for line in handle:
+                if len(entries) == wanted:
+                    break
+                entries.append(json.loads(line))
+    except FileNotFoundError:
+        raise CheckpointError(f"{path} needs its cache journal {journal}, which is missing"
+                              ) from None
+    except (OSError, ValueError) as exc:
+        raise CheckpointError(f"cannot read {journal}: {exc}") from None
+    if len(entries) < wanted:
+        raise CheckpointError(f"{journal} holds {len(entries)} results where {path} "
+                              f"counts {wanted}")
+    return entries
 
 
 def load(path: Path, limits: GenotypeLimits = GenotypeLimits()) -> Checkpoint:
-    """Read a checkpoint written by :func:`save`.
+    """Read a checkpoint written by :meth:`CheckpointWriter.save` (or a format-1 one).
 
     Raises:
         CheckpointError: When it is missing, unreadable or of another format.
@@ -118,9 +192,9 @@ def load(path: Path, limits: GenotypeLimits = GenotypeLimits()) -> Checkpoint:
         raise CheckpointError(f"no checkpoint in {path.parent}") from None
     except (OSError, ValueError) as exc:
         raise CheckpointError(f"cannot read {path}: {exc}") from None
-    if data.get("format") != FORMAT:
+    if data.get("format") not in READABLE_FORMATS:
         raise CheckpointError(f"{path} has checkpoint format {data.get('format')!r}, "
-                              f"expected {FORMAT}")
+                              f"expected one of {', '.join(map(str, READABLE_FORMATS))}")
     codec = PROBLEMS.get(str(data.get("problem", DEFAULT_PROBLEM)))
     if codec is None:
         raise CheckpointError(f"{path} is of an unknown problem {data.get('problem')!r}")
@@ -129,8 +203,12 @@ def load(path: Path, limits: GenotypeLimits = GenotypeLimits()) -> Checkpoint:
                     parents=_individuals_from_xml(data["parents"], limits, codec), best=best,
                     phase=int(data.get("phase", 0)))
     cache = FitnessCache()
-    for xml, sim_key, summary in data["cache"]["entries"]:
-        cache.put(xml, sim_key, EvalResult.from_summary(summary))
+    entries = _cache_entries(data, path)
+    try:
+        for xml, sim_key, summary in entries:
+            cache.put(xml, sim_key, EvalResult.from_summary(summary))
+    except (TypeError, ValueError) as exc:
+        raise CheckpointError(f"{path}: a cache entry is damaged ({exc})") from None
     cache.hits, cache.misses = int(data["cache"]["hits"]), int(data["cache"]["misses"])
     return Checkpoint(state=state, rng_state=data["rng_state"], cache=cache,
                       stage=int(data.get("stage", 0)), stage_start=int(data.get("stage_start", 0)))

@@ -145,6 +145,7 @@ def evolve(config: Config, evaluator: Evaluator, run_dir: RunDirectory | None = 
     curriculum = curriculum_for(batch.sim)
     records: list[dict[str, Any]] = []
     if run_dir is not None:
+        checkpoints = checkpoint.CheckpointWriter(run_dir.path)
         if resume is None:
             run_dir.write_config(config)
         else:
@@ -222,8 +223,7 @@ def evolve(config: Config, evaluator: Evaluator, run_dir: RunDirectory | None = 
             run_dir.append_log(record)
             if state.best is not None:
                 run_dir.write_best(state.best, best_result)
-            checkpoint.save(run_dir.path / checkpoint.NAME, state, rng, cache, index, start,
-                            problem.name)
+            checkpoints.save(state, rng, cache, index, start, problem.name)
         if progress is not None:
             progress(record)
         if gp.stop_at_target and reached_at is not None and index + 1 == len(stages):

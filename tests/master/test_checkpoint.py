@@ -77,3 +77,101 @@ def test_a_damaged_checkpoint_is_reported_not_trusted(tmp_path):
     path.write_text("{not json")
     with pytest.raises(checkpoint.CheckpointError, match="cannot read"):
         checkpoint.load(path)
+
+
+def _state_and_cache(count: int):
+    import numpy as np
+
+    from snakebot.common.config import GPConfig
+    from snakebot.common.genotype import serialise
+    from snakebot.common.result import EvalResult, Status
+    from snakebot.master import engine
+    from snakebot.master.cache import FitnessCache
+    from snakebot.master.operators import ramped_half_and_half
+
+    gp, rng = GPConfig(population=count), np.random.default_rng(3)
+    population = ramped_half_and_half(rng, gp, count)
+    fitness = [float(f) for f in rng.uniform(0, 100, count)]
+    state = engine.tell(engine.init(gp), gp, population, fitness)
+    cache = FitnessCache()
+    results = [EvalResult(status=Status.OK, fitness=f, sim_seconds=16.0) for f in fitness]
+    documents = [serialise(g) for g in population]
+    return state, rng, cache, list(zip(documents, results, strict=True))
+
+
+def _cache_content(cache):
+    return {key: result.summary() for key, result in cache.items()}
+
+
+def test_checkpoints_append_only_the_new_results_to_the_cache_journal(tmp_path):
+    state, rng, cache, entries = _state_and_cache(30)
+    writer = checkpoint.CheckpointWriter(tmp_path)
+    for document, result in entries[:10]:
+        cache.put(document, "flat", result)
+    writer.save(state, rng, cache)
+    first = (tmp_path / checkpoint.JOURNAL).read_text()
+    small = (tmp_path / checkpoint.NAME).stat().st_size
+    for document, result in entries[10:]:
+        cache.put(document, "flat", result)
+    writer.save(state, rng, cache)
+    journal = (tmp_path / checkpoint.JOURNAL).read_text()
+    assert journal.startswith(first) and len(journal.splitlines()) == 30
+    # The checkpoint itself does not grow with the cache: its results are in the journal.
+    assert (tmp_path / checkpoint.NAME).stat().st_size == small
+    loaded = checkpoint.load(tmp_path / checkpoint.NAME)
+    assert _cache_content(loaded.cache) == _cache_content(cache)
+    assert loaded.cache.journal_length == 30
+
+
+def test_journal_lines_beyond_the_checkpoint_are_ignored_and_a_new_writer_drops_them(tmp_path):
+    state, rng, cache, entries = _state_and_cache(12)
+    for document, result in entries[:8]:
+        cache.put(document, "flat", result)
+    checkpoint.CheckpointWriter(tmp_path).save(state, rng, cache)
+    reference = _cache_content(cache)
+    journal = tmp_path / checkpoint.JOURNAL
+    # Killed after appending the next generation's results, before renaming its
+    # checkpoint: two whole lines and a torn one the checkpoint does not count.
+    extra = journal.read_text().splitlines(keepends=True)[:2]
+    journal.write_text(journal.read_text() + "".join(extra) + '["<torn')
+    loaded = checkpoint.load(tmp_path / checkpoint.NAME)
+    assert _cache_content(loaded.cache) == reference
+    # The resumed run's first save writes the journal anew, without the stray lines.
+    checkpoint.CheckpointWriter(tmp_path).save(state, rng, loaded.cache)
+    assert len(journal.read_text().splitlines()) == 8
+    assert _cache_content(checkpoint.load(tmp_path / checkpoint.NAME).cache) == reference
+
+
+def test_a_missing_or_short_cache_journal_is_reported(tmp_path):
+    state, rng, cache, entries = _state_and_cache(6)
+    for document, result in entries:
+        cache.put(document, "flat", result)
+    checkpoint.CheckpointWriter(tmp_path).save(state, rng, cache)
+    journal = tmp_path / checkpoint.JOURNAL
+    journal.write_text("".join(journal.read_text().splitlines(keepends=True)[:4]))
+    with pytest.raises(checkpoint.CheckpointError, match="holds 4 results where"):
+        checkpoint.load(tmp_path / checkpoint.NAME)
+    journal.write_text('{"not": "an entry"}\n' * 6)
+    with pytest.raises(checkpoint.CheckpointError, match="cache entry is damaged"):
+        checkpoint.load(tmp_path / checkpoint.NAME)
+    journal.unlink()
+    with pytest.raises(checkpoint.CheckpointError, match=r"journal .* is missing"):
+        checkpoint.load(tmp_path / checkpoint.NAME)
+
+
+def test_a_format_1_checkpoint_with_its_cache_inline_still_loads(tmp_path):
+    state, rng, cache, entries = _state_and_cache(5)
+    for document, result in entries:
+        cache.put(document, "flat", result)
+    checkpoint.CheckpointWriter(tmp_path).save(state, rng, cache)
+    data = json.loads((tmp_path / checkpoint.NAME).read_text())
+    data["format"] = 1
+    data["cache"] = {"hits": 3, "misses": 5,
+                     "entries": [[xml, key, result.summary()] for (xml, key), result
+                                 in cache.items()]}
+    (tmp_path / checkpoint.JOURNAL).unlink()
+    (tmp_path / checkpoint.NAME).write_text(json.dumps(data))
+    loaded = checkpoint.load(tmp_path / checkpoint.NAME)
+    assert _cache_content(loaded.cache) == _cache_content(cache)
+    assert (loaded.cache.hits, loaded.cache.misses) == (3, 5)
+    assert loaded.state.parents == state.parents
