@@ -159,7 +159,16 @@ def endtoend_lines(end: dict | None) -> list[str]:
             f"{limit['wall_s']:.1f} | {limit['evaluations_per_s']:.2f} |", "",
             f"Ratios: evolve / rollout {end['evolve_to_rollout']:.3f} (its generations only: "
             f"{end['evolve_generations_to_rollout']:.3f}); evolve / DEAP "
-            f"{end['evolve_to_deap']:.3f}.", ""]
+            f"{end['evolve_to_deap']:.3f}. For the same {end['generations']} generations of "
+            f"{end['population']}, `snakebot evolve` took {ours['wall_s']:.1f} s start-up "
+            f"included and DEAP's loop {deap['wall_s']:.1f} s after its pool started "
+            f"({deap['wall_s'] / ours['wall_s']:.2f} x as long): evolve ran "
+            f"{deap['simulations'] - ours['simulations']} fewer simulations (its fitness "
+            f"cache: a program met before, or twice in a generation, is not simulated again), "
+            f"which the simulations/s ratio above does not count; the target is that ratio, "
+            f"per simulation"
+            f"{', and it is met' if end['evolve_to_deap'] >= 1.0 else ', and it is not met'}.",
+            ""]
 
 
 def solver_lines(solver: dict | None) -> list[str]:
