@@ -228,9 +228,16 @@ WHERE_THE_TIME_GOES = [
     "between one job's reply and the next query (about 1 ms a job). DEAP's loop pays the "
     "same 6% (it runs the same evaluate) but starts its clock after the pool is up, where "
     "ours includes 1.8 s of start-up (router, 2 workers, sessions) and 0.2 s of shutdown "
-    "in a 73 s run. Closing the barrier would take evaluating the next generation's "
-    "children speculatively while the last jobs run (tournaments of 2 make most of them "
-    "predictable); not done.", ""]
+    "in a 73 s run. The budget this leaves: with the evaluation's own 6% the ceiling of "
+    "evolve / rollout is about 0.94 with no idle worker at all and no start-up, so 0.95 "
+    "needs the evaluation itself made cheaper, and 1.0 x DEAP needs the whole 4% of idle "
+    "time and the start-up gone. Closing the barrier would take evaluating the next "
+    "generation's first children speculatively while the last jobs run (a copy of the "
+    "generator and the pending jobs scored worst: the children before the first tournament "
+    "that meets a pending job are the real ones), and the dispatcher carrying those jobs "
+    "into the next batch; about 1.5% at stake (half a job per worker and the master's "
+    "0.1 s, each generation of 7-12 s), and the one-result-per-job bookkeeping across "
+    "batches at risk: not done.", ""]
 
 
 # Levers measured once and not adopted (by hand, not from results.json): kept so that
