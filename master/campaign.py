@@ -458,14 +458,17 @@ class CampaignRunner:
                 name = f"{job.case.name}/seed-{job.seed}"
                 if code == 0 and _finished(job.run_dir):
                     record = self.record(job.case, job.seed, job.run_dir)
-                    self._durations.append(time.monotonic() - job.started)
+                    took = time.monotonic() - job.started
+                    self._durations.append(took)
                     done += 1
                     best = record.get("best") or {}
                     gait = ((best.get("gait") or {}).get("gait")
                             or (best.get("facts") or {}).get("gait", "-"))
-                    self._notify(f"finished {name}: best {best.get('fitness', 0.0):.1f} "
-                                 f"({gait}), success at generation "
-                                 f"{record['success_generation']}")
+                    success = record["success_generation"]
+                    self._notify(f"finished {name} in {_duration(took)}: best "
+                                 f"{best.get('fitness', 0.0):.1f} ({gait}), "
+                                 + ("no success" if success is None
+                                    else f"success at generation {success}"))
                     self.on_progress(self.progress())
                 elif stopping:
                     self._notify(f"stopped {name} (it resumes next time)")

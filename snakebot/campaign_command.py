@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import contextlib
 import sys
+import time
 from pathlib import Path
 
 from snakebot.common.proctitle import set_process_name
@@ -42,6 +43,12 @@ def add_parser(commands: argparse._SubParsersAction) -> None:
     parser.set_defaults(run=run)
 
 
+def _timestamped(line: str) -> None:
+    """A campaign's event line, after the wall-clock time (a campaign's log is read hours
+    later)."""
+    print(f"{time.strftime('%H:%M:%S')} {line}", flush=True)
+
+
 def run(args: argparse.Namespace) -> int:
     """Run the campaign named on the command line."""
     set_process_name("sb-campaign")
@@ -53,7 +60,7 @@ def run(args: argparse.Namespace) -> int:
     except CampaignError as exc:
         print(f"snakebot campaign: {exc}", file=sys.stderr)
         return EXIT_BAD_INPUT
-    runner = CampaignRunner(campaign)
+    runner = CampaignRunner(campaign, notify=_timestamped)
     pending = len(runner.pending())
     for case in campaign.cases if pending else ():
         if case.config.seeding.active:

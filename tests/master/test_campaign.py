@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -72,7 +73,10 @@ def test_a_campaign_killed_and_resumed_gives_the_summaries_of_an_uninterrupted_o
     cut_file = campaign_file(tmp_path / "cut")
     cut = campaign(cut_file, start_new_session=True)
     for line in cut.stdout:  # kill it once its first run has finished
-        if line.startswith("finished"):
+        clock, _, event = line.partition(" ")
+        if event.startswith("finished"):  # each event after its wall-clock time
+            assert re.fullmatch(r"\d\d:\d\d:\d\d", clock), line
+            assert re.search(r" in \d+m\d\ds: best \d+\.\d \(", event), line
             os.killpg(cut.pid, signal.SIGKILL)
             break
     cut.wait(timeout=60)
