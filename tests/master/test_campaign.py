@@ -262,7 +262,7 @@ def test_a_stopped_campaign_with_runs_left_exits_and_they_resume(tmp_path):
     path = campaign_file(tmp_path / "stopped")  # 4 runs, 2 at a time
     proc = campaign(path)
     for line in proc.stdout:  # stop it once its first runs are under way
-        if line.startswith("started"):
+        if line.partition(" ")[2].startswith("started"):
             proc.send_signal(signal.SIGINT)
             break
     rest, _ = proc.communicate(timeout=300)  # it exits, the runs left not started
