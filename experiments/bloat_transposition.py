@@ -54,15 +54,29 @@ def _effort(row: dict) -> str:
             f"[{row['effort_low']:,.0f}, {row['effort_high']:,.0f}]")
 
 
-def stage1_lines(stage1: Path) -> list[str]:
-    """The pools: runs, mean best fitness, mean final size."""
+# Table 2's stage-1 rows: Favr (the final generation's average fitness) and Savr (its
+# average program size), over 40 runs each; stage 1 stops at fitness 100.
+PAPER_STAGE1 = {"pbc": (100.5, 82.4), "nobc": (101.0, 105.3)}
+
+
+def stage1_lines(stage1: Path) -> tuple[list[str], int]:
+    """The pools beside Table 2's stage-1 rows, and the number of stage-1 runs."""
     if not any(stage1.glob("*/seed-*.json")):
-        return ["No stage-1 run has finished yet."]
-    lines = ["| pool | runs | mean best fitness (sd) | mean final size |", "|---|---|---|---|"]
-    for row in case_table(load_results(stage1)):
-        lines.append(f"| {row['case']} | {row['runs']} | {row['best_mean']:.1f} "
-                     f"({row['best_sd']:.1f}) | {row['final_nodes']:.0f} |")
-    return lines
+        return ["No stage-1 run has finished yet."], 0
+    cases = load_results(stage1)
+    lines = ["| pool | runs | reached 100 (95% CI) | mean best-of-run fitness (sd) | final "
+             "generation's mean fitness | final mean size (Savr) | best-of-run gaits | paper: "
+             "Favr, Savr |", "|---|---|---|---|---|---|---|---|"]
+    for case, row in zip(cases, case_table(cases), strict=True):
+        final_mean = statistics.fmean(r["per_generation"]["mean"][-1] for r in case.runs)
+        favr, savr = PAPER_STAGE1.get(row["case"], (float("nan"), float("nan")))
+        lines.append(f"| {row['case']} | {row['runs']} | "
+                     f"{success_interval(row['successes'], row['runs'])} | "
+                     f"{row['best_mean']:.1f} ({row['best_sd']:.1f}) | {final_mean:.1f} | "
+                     f"{row['final_nodes']:.0f} | "
+                     f"{', '.join(f'{g} {c}' for g, c in row['gaits'].items())} | "
+                     f"{favr:g}, {savr:g} |")
+    return lines, sum(len(case.runs) for case in cases)
 
 
 def seed_sizes(stage1: Path) -> dict[str, float | None]:
@@ -128,11 +142,13 @@ def main() -> int:
     stage2 = args.stage2 or ROOT / load_campaign(
         CAMPAIGNS / "bloat-transposition-stage2.toml").spec.results
     table, runs = stage2_lines(stage2, stage1, args.report)
-    pools = stage1_lines(stage1)
+    pools, pool_runs = stage1_lines(stage1)
     print("\n".join(["stage 1", *pools, "", "stage 2", *table]))
     page = [
         "# Bloat and genetic transposition", "",
-        f"**n = {runs} stage-2 runs** in all (40 planned per cell; per cell below). "
+        f"**n = {runs} stage-2 runs** in all (40 planned per cell; per cell below), "
+        f"**{pool_runs} stage-1 runs** (40 planned per pool; stage 2 starts once the pools "
+        "are final, so that every stage-2 run of a cell has the same 6 seeds). "
         "Commands: `snakebot campaign experiments/campaigns/bloat-transposition-stage1.toml`, "
         "then `... bloat-transposition-stage2.toml` (the two extreme cells first: "
         "`--runs 20`); this page: `python experiments/bloat_transposition.py --page`. "
@@ -142,12 +158,12 @@ def main() -> int:
         "built around them, docs/gp.md).", "",
         "## Stage 1: the pools", "", *pools, "",
         "## Stage 2: Table 2 beside the paper's", "", *table, "",
-        "![Fitness convergence](bloat-transposition/report/convergence.png)",
-        "![P(success)](bloat-transposition/report/success.png)",
-        "![Program size](bloat-transposition/report/size.png)", "",
+        *(["![Fitness convergence](bloat-transposition/report/convergence.png)",
+           "![P(success)](bloat-transposition/report/success.png)",
+           "![Program size](bloat-transposition/report/size.png)", ""] if runs else []),
         *discussion("bloat-transposition"),
     ]
-    return publish(PAGE, page, runs, args.page)
+    return publish(PAGE, page, runs + pool_runs, args.page)
 
 
 if __name__ == "__main__":
