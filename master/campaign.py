@@ -33,6 +33,7 @@ import dataclasses
 import json
 import math
 import signal
+import statistics
 import subprocess
 import time
 import tomllib
@@ -343,6 +344,14 @@ class CampaignRunner:
                 "runs_done": sum(c["done"] for c in cases.values()),
                 "runs_total": len(self.campaign.jobs())}
 
+    def _recorded_wall_s(self, case: Case, seed: int) -> float:
+        """A recorded run's wall time (its generations'), 0 where unreadable."""
+        try:
+            record = json.loads(self.result_path(case, seed).read_text(encoding="utf-8"))
+            return float(record.get("wall_s") or 0.0)
+        except (OSError, ValueError, TypeError, AttributeError):
+            return 0.0
+
     def result_path(self, case: Case, seed: int) -> Path:
         """Where a run's summary goes."""
         return self.campaign.results / case.name / f"seed-{seed}.json"
@@ -404,8 +413,8 @@ class CampaignRunner:
             states.append(f"{job.case.name}/seed-{job.seed} {generation}")
         left = total - done
         if self._durations and left:
-            eta = math.ceil(left / self.campaign.spec.parallel) * (
-                sum(self._durations) / len(self._durations))
+            eta = math.ceil(left / self.campaign.spec.parallel) * statistics.median(
+                self._durations)
             eta_text = f", ETA ~{_duration(eta)}"
         else:
             eta_text = ""
@@ -433,6 +442,11 @@ class CampaignRunner:
                 self.record(case, seed, run_dir)
                 queue.remove((case, seed))
                 done += 1
+        # The ETA's run length: the median of the runs recorded so far (an earlier sitting's
+        # too, by their generations' wall time) and of those that finish now.
+        recorded = (self._recorded_wall_s(case, seed) for case, seed in self.campaign.jobs()
+                    if (case, seed) not in queue)
+        self._durations = [wall for wall in recorded if wall > 0]
         running: list[_Running] = []
         failed: list[str] = []
         stopping = False

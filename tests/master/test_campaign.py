@@ -86,6 +86,9 @@ def test_a_campaign_killed_and_resumed_gives_the_summaries_of_an_uninterrupted_o
     output, _ = again.communicate(timeout=600)
     assert again.returncode == 0, output
     assert f"{4 - done} to run" in output  # the finished ones were not run again
+    # The first status line already has an ETA: from the runs recorded before the kill.
+    status = next(line for line in output.splitlines() if " runs done" in line)
+    assert re.search(r"runs done, ETA ~\d+m\d\ds; running: -", status), status
     assert summaries(tmp_path / "cut") == summaries(tmp_path / "whole")
     assert len(summaries(tmp_path / "whole")) == 4
     # What a later campaign seeds from: the best and the top programs of each run.
