@@ -1,0 +1,106 @@
+<genotype version="1" fitness="230.07505635517202" generation="25" gait="sidewinding" sidewinding_index="0.9704">
+  <horizontal>
+    <cos>
+      <add>
+        <sub>
+          <mul>
+            <div>
+              <segment/>
+              <pi/>
+            </div>
+            <div>
+              <const value="0.0635546525907782"/>
+              <time/>
+            </div>
+          </mul>
+          <sub>
+            <mul>
+              <time/>
+              <pi/>
+            </mul>
+            <add>
+              <sub>
+                <mul>
+                  <div>
+                    <cos>
+                      <const value="1.0121592881036963"/>
+                    </cos>
+                    <sub>
+                      <sub>
+                        <sub>
+                          <pi/>
+                          <add>
+                            <const value="1.8174980685724829"/>
+                            <sub>
+                              <mul>
+                                <segment/>
+                                <pi/>
+                              </mul>
+                              <pi/>
+                            </sub>
+                          </add>
+                        </sub>
+                        <sin>
+                          <sub>
+                            <const value="1.49307710453869"/>
+                            <cos>
+                              <sub>
+                                <add>
+                                  <time/>
+                                  <time/>
+                                </add>
+                                <time/>
+                              </sub>
+                            </cos>
+                          </sub>
+                        </sin>
+                      </sub>
+                      <sin>
+                        <div>
+                          <segment/>
+                          <const value="0.15526349766641756"/>
+                        </div>
+                      </sin>
+                    </sub>
+                  </div>
+                  <segment/>
+                </mul>
+                <sub>
+                  <mul>
+                    <time/>
+                    <pi/>
+                  </mul>
+                  <add>
+                    <time/>
+                    <const value="1.6338821087923772"/>
+                  </add>
+                </sub>
+              </sub>
+              <div>
+                <segment/>
+                <pi/>
+              </div>
+            </add>
+          </sub>
+        </sub>
+        <div>
+          <segment/>
+          <pi/>
+        </div>
+      </add>
+    </cos>
+  </horizontal>
+  <vertical>
+    <mul>
+      <pi/>
+      <mul>
+        <adf/>
+        <sin>
+          <cos>
+            <const value="1.8179578551821813"/>
+          </cos>
+        </sin>
+      </mul>
+    </mul>
+  </vertical>
+</genotype>

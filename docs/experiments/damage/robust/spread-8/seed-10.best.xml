@@ -1,0 +1,67 @@
+<genotype version="1" fitness="136.13789841669532" generation="20" gait="rolling" sidewinding_index="0.9961">
+  <horizontal>
+    <cos>
+      <add>
+        <sub>
+          <mul>
+            <time/>
+            <pi/>
+          </mul>
+          <add>
+            <sub>
+              <mul>
+                <div>
+                  <cos>
+                    <pi/>
+                  </cos>
+                  <add>
+                    <time/>
+                    <segment/>
+                  </add>
+                </div>
+                <segment/>
+              </mul>
+              <sub>
+                <mul>
+                  <time/>
+                  <pi/>
+                </mul>
+                <add>
+                  <pi/>
+                  <const value="1.6338821087923772"/>
+                </add>
+              </sub>
+            </sub>
+            <div>
+              <segment/>
+              <pi/>
+            </div>
+          </add>
+        </sub>
+        <div>
+          <segment/>
+          <pi/>
+        </div>
+      </add>
+    </cos>
+  </horizontal>
+  <vertical>
+    <mul>
+      <add>
+        <mul>
+          <sin>
+            <const value="0.5629690354255363"/>
+          </sin>
+          <sin>
+            <const value="0.1635911961880825"/>
+          </sin>
+        </mul>
+        <add>
+          <const value="1.9834351748863313"/>
+          <adf/>
+        </add>
+      </add>
+      <adf/>
+    </mul>
+  </vertical>
+</genotype>
