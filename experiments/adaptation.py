@@ -282,9 +282,10 @@ def _robust_against_flat(flat: dict[str, list[float]],
     for name in shared:
         u, p = mann_whitney(robust[name], flat[name])
         pairs = len(robust[name]) * len(flat[name])
+        p_text = f"{p:.3f}" if p >= 0.001 else f"{p:.1g}"  # exact p, not 0.000
         lines.append(f"| {name} | {len(flat[name])}, {statistics.median(flat[name]):.1f} | "
                      f"{len(robust[name])}, {statistics.median(robust[name]):.1f} | "
-                     f"{u:g} of {pairs} | {p:.3f} |")
+                     f"{u:g} of {pairs} | {p_text} |")
     return [*lines, ""]
 
 
