@@ -1,0 +1,221 @@
+<population size="6">
+  <genotype version="1" fitness="116.4043497776275">
+    <horizontal>
+      <cos>
+        <mul>
+          <cos>
+            <sub>
+              <pi/>
+              <time/>
+            </sub>
+          </cos>
+          <add>
+            <time/>
+            <segment/>
+          </add>
+        </mul>
+      </cos>
+    </horizontal>
+    <vertical>
+      <sin>
+        <div>
+          <adf/>
+          <const value="1.6257108375054663"/>
+        </div>
+      </sin>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="97.32818843717989">
+    <horizontal>
+      <mul>
+        <sin>
+          <const value="0.9137149553239907"/>
+        </sin>
+        <cos>
+          <mul>
+            <cos>
+              <sub>
+                <pi/>
+                <time/>
+              </sub>
+            </cos>
+            <add>
+              <add>
+                <const value="0.20618832110446927"/>
+                <pi/>
+              </add>
+              <add>
+                <const value="1.8759183204020633"/>
+                <segment/>
+              </add>
+            </add>
+          </mul>
+        </cos>
+      </mul>
+    </horizontal>
+    <vertical>
+      <mul>
+        <sub>
+          <add>
+            <cos>
+              <const value="1.1971393534910775"/>
+            </cos>
+            <time/>
+          </add>
+          <pi/>
+        </sub>
+        <sin>
+          <adf/>
+        </sin>
+      </mul>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="76.34380141269509">
+    <horizontal>
+      <sin>
+        <div>
+          <div>
+            <segment/>
+            <time/>
+          </div>
+          <cos>
+            <mul>
+              <cos>
+                <sub>
+                  <pi/>
+                  <time/>
+                </sub>
+              </cos>
+              <add>
+                <const value="1.2406225900287546"/>
+                <add>
+                  <const value="1.127969097736028"/>
+                  <segment/>
+                </add>
+              </add>
+            </mul>
+          </cos>
+        </div>
+      </sin>
+    </horizontal>
+    <vertical>
+      <div>
+        <adf/>
+        <segment/>
+      </div>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="71.67506069403642">
+    <horizontal>
+      <mul>
+        <sin>
+          <time/>
+        </sin>
+        <cos>
+          <mul>
+            <cos>
+              <sub>
+                <pi/>
+                <time/>
+              </sub>
+            </cos>
+            <add>
+              <add>
+                <const value="1.127969097736028"/>
+                <segment/>
+              </add>
+              <add>
+                <const value="1.8759183204020633"/>
+                <segment/>
+              </add>
+            </add>
+          </mul>
+        </cos>
+      </mul>
+    </horizontal>
+    <vertical>
+      <mul>
+        <const value="1.7259908577516998"/>
+        <adf/>
+      </mul>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="68.26550002963417">
+    <horizontal>
+      <mul>
+        <sin>
+          <time/>
+        </sin>
+        <cos>
+          <mul>
+            <cos>
+              <sub>
+                <pi/>
+                <time/>
+              </sub>
+            </cos>
+            <add>
+              <add>
+                <const value="0.20618832110446927"/>
+                <pi/>
+              </add>
+              <add>
+                <const value="1.8759183204020633"/>
+                <segment/>
+              </add>
+            </add>
+          </mul>
+        </cos>
+      </mul>
+    </horizontal>
+    <vertical>
+      <mul>
+        <sub>
+          <adf/>
+          <pi/>
+        </sub>
+        <sin>
+          <adf/>
+        </sin>
+      </mul>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="67.95568561348493">
+    <horizontal>
+      <sin>
+        <div>
+          <div>
+            <segment/>
+            <time/>
+          </div>
+          <cos>
+            <mul>
+              <cos>
+                <sub>
+                  <pi/>
+                  <time/>
+                </sub>
+              </cos>
+              <add>
+                <add>
+                  <const value="0.20618832110446927"/>
+                  <pi/>
+                </add>
+                <add>
+                  <const value="1.8759183204020633"/>
+                  <segment/>
+                </add>
+              </add>
+            </mul>
+          </cos>
+        </div>
+      </sin>
+    </horizontal>
+    <vertical>
+      <div>
+        <adf/>
+        <segment/>
+      </div>
+    </vertical>
+  </genotype>
+</population>

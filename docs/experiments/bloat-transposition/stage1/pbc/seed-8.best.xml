@@ -1,0 +1,59 @@
+<genotype version="1" fitness="107.15437780851632" generation="16" gait="tumbling" sidewinding_index="0.4738">
+  <horizontal>
+    <sin>
+      <div>
+        <div>
+          <sub>
+            <segment/>
+            <sub>
+              <segment/>
+              <sub>
+                <div>
+                  <time/>
+                  <cos>
+                    <const value="1.4661089754538856"/>
+                  </cos>
+                </div>
+                <segment/>
+              </sub>
+            </sub>
+          </sub>
+          <mul>
+            <cos>
+              <pi/>
+            </cos>
+            <sub>
+              <pi/>
+              <const value="1.9495387599152343"/>
+            </sub>
+          </mul>
+        </div>
+        <add>
+          <add>
+            <mul>
+              <const value="0.4915778567933944"/>
+              <pi/>
+            </mul>
+            <div>
+              <segment/>
+              <time/>
+            </div>
+          </add>
+          <div>
+            <add>
+              <pi/>
+              <time/>
+            </add>
+            <add>
+              <time/>
+              <segment/>
+            </add>
+          </div>
+        </add>
+      </div>
+    </sin>
+  </horizontal>
+  <vertical>
+    <adf/>
+  </vertical>
+</genotype>
