@@ -1,0 +1,50 @@
+<genotype version="1" fitness="114.14549086812379" generation="17" gait="rolling" sidewinding_index="0.6263">
+  <horizontal>
+    <cos>
+      <add>
+        <sub>
+          <mul>
+            <div>
+              <cos>
+                <pi/>
+              </cos>
+              <add>
+                <time/>
+                <segment/>
+              </add>
+            </div>
+            <cos>
+              <div>
+                <const value="0.3049243478724877"/>
+                <mul>
+                  <segment/>
+                  <segment/>
+                </mul>
+              </div>
+            </cos>
+          </mul>
+          <sub>
+            <mul>
+              <time/>
+              <pi/>
+            </mul>
+            <add>
+              <time/>
+              <const value="1.6338821087923772"/>
+            </add>
+          </sub>
+        </sub>
+        <div>
+          <segment/>
+          <pi/>
+        </div>
+      </add>
+    </cos>
+  </horizontal>
+  <vertical>
+    <mul>
+      <adf/>
+      <pi/>
+    </mul>
+  </vertical>
+</genotype>

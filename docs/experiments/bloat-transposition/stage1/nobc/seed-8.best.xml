@@ -1,0 +1,97 @@
+<genotype version="1" fitness="109.82141359447729" generation="39" gait="sidewinding" sidewinding_index="0.9532">
+  <horizontal>
+    <cos>
+      <mul>
+        <div>
+          <sub>
+            <segment/>
+            <time/>
+          </sub>
+          <sub>
+            <div>
+              <segment/>
+              <segment/>
+            </div>
+            <cos>
+              <pi/>
+            </cos>
+          </sub>
+        </div>
+        <add>
+          <sin>
+            <const value="0.3694196320832652"/>
+          </sin>
+          <sub>
+            <cos>
+              <time/>
+            </cos>
+            <add>
+              <pi/>
+              <add>
+                <add>
+                  <pi/>
+                  <pi/>
+                </add>
+                <sin>
+                  <sub>
+                    <const value="1.9417996332457164"/>
+                    <const value="1.2907598328481473"/>
+                  </sub>
+                </sin>
+              </add>
+            </add>
+          </sub>
+        </add>
+      </mul>
+    </cos>
+  </horizontal>
+  <vertical>
+    <mul>
+      <add>
+        <sin>
+          <cos>
+            <add>
+              <add>
+                <const value="1.0246376131496016"/>
+                <pi/>
+              </add>
+              <add>
+                <time/>
+                <adf/>
+              </add>
+            </add>
+          </cos>
+        </sin>
+        <add>
+          <div>
+            <time/>
+            <adf/>
+          </div>
+          <mul>
+            <sub>
+              <pi/>
+              <pi/>
+            </sub>
+            <cos>
+              <pi/>
+            </cos>
+          </mul>
+        </add>
+      </add>
+      <sub>
+        <add>
+          <const value="0.23433214019054316"/>
+          <sin>
+            <cos>
+              <pi/>
+            </cos>
+          </sin>
+        </add>
+        <div>
+          <const value="1.5885738806390048"/>
+          <time/>
+        </div>
+      </sub>
+    </mul>
+  </vertical>
+</genotype>
