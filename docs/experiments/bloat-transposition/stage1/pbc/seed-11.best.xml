@@ -1,0 +1,30 @@
+<genotype version="1" fitness="108.25869387928002" generation="44" gait="rolling" sidewinding_index="0.8317">
+  <horizontal>
+    <cos>
+      <mul>
+        <time/>
+        <add>
+          <segment/>
+          <sin>
+            <const value="0.7581165496606233"/>
+          </sin>
+        </add>
+      </mul>
+    </cos>
+  </horizontal>
+  <vertical>
+    <sin>
+      <sin>
+        <mul>
+          <mul>
+            <adf/>
+            <pi/>
+          </mul>
+          <cos>
+            <adf/>
+          </cos>
+        </mul>
+      </sin>
+    </sin>
+  </vertical>
+</genotype>

@@ -1,0 +1,27 @@
+<genotype version="1" fitness="108.51275283799139" generation="11" gait="sidewinding" sidewinding_index="0.9357">
+  <horizontal>
+    <cos>
+      <sub>
+        <add>
+          <time/>
+          <mul>
+            <sin>
+              <div>
+                <pi/>
+                <pi/>
+              </div>
+            </sin>
+            <time/>
+          </mul>
+        </add>
+        <sub>
+          <segment/>
+          <time/>
+        </sub>
+      </sub>
+    </cos>
+  </horizontal>
+  <vertical>
+    <adf/>
+  </vertical>
+</genotype>
