@@ -1,0 +1,21 @@
+<genotype version="1" fitness="124.28539548040965" generation="12" gait="sidewinding" sidewinding_index="0.9292">
+  <horizontal>
+    <sin>
+      <sub>
+        <mul>
+          <pi/>
+          <time/>
+        </mul>
+        <add>
+          <pi/>
+          <segment/>
+        </add>
+      </sub>
+    </sin>
+  </horizontal>
+  <vertical>
+    <sin>
+      <adf/>
+    </sin>
+  </vertical>
+</genotype>

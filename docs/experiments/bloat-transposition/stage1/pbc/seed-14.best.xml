@@ -1,0 +1,23 @@
+<genotype version="1" fitness="121.28617458844337" generation="25" gait="sidewinding" sidewinding_index="0.9467">
+  <horizontal>
+    <sin>
+      <sub>
+        <add>
+          <sin>
+            <time/>
+          </sin>
+          <mul>
+            <pi/>
+            <time/>
+          </mul>
+        </add>
+        <segment/>
+      </sub>
+    </sin>
+  </horizontal>
+  <vertical>
+    <sin>
+      <adf/>
+    </sin>
+  </vertical>
+</genotype>

@@ -1,0 +1,163 @@
+<population size="6">
+  <genotype version="1" fitness="121.28617458844337">
+    <horizontal>
+      <sin>
+        <sub>
+          <add>
+            <sin>
+              <time/>
+            </sin>
+            <mul>
+              <pi/>
+              <time/>
+            </mul>
+          </add>
+          <segment/>
+        </sub>
+      </sin>
+    </horizontal>
+    <vertical>
+      <sin>
+        <adf/>
+      </sin>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="89.49336844294656">
+    <horizontal>
+      <div>
+        <cos>
+          <add>
+            <mul>
+              <pi/>
+              <segment/>
+            </mul>
+            <mul>
+              <segment/>
+              <time/>
+            </mul>
+          </add>
+        </cos>
+        <const value="0.6005531712495218"/>
+      </div>
+    </horizontal>
+    <vertical>
+      <div>
+        <adf/>
+        <pi/>
+      </div>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="80.86196594945302">
+    <horizontal>
+      <div>
+        <cos>
+          <add>
+            <mul>
+              <pi/>
+              <segment/>
+            </mul>
+            <mul>
+              <segment/>
+              <time/>
+            </mul>
+          </add>
+        </cos>
+        <const value="0.5651729008588053"/>
+      </div>
+    </horizontal>
+    <vertical>
+      <div>
+        <adf/>
+        <pi/>
+      </div>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="73.81436130791478">
+    <horizontal>
+      <div>
+        <cos>
+          <add>
+            <mul>
+              <pi/>
+              <segment/>
+            </mul>
+            <mul>
+              <time/>
+              <const value="0.6223080441242121"/>
+            </mul>
+          </add>
+        </cos>
+        <const value="0.5651729008588053"/>
+      </div>
+    </horizontal>
+    <vertical>
+      <div>
+        <segment/>
+        <div>
+          <adf/>
+          <cos>
+            <adf/>
+          </cos>
+        </div>
+      </div>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="72.65321616091181">
+    <horizontal>
+      <div>
+        <cos>
+          <add>
+            <mul>
+              <segment/>
+              <time/>
+            </mul>
+            <mul>
+              <time/>
+              <const value="0.6223080441242121"/>
+            </mul>
+          </add>
+        </cos>
+        <const value="0.5651729008588053"/>
+      </div>
+    </horizontal>
+    <vertical>
+      <div>
+        <segment/>
+        <div>
+          <adf/>
+          <cos>
+            <pi/>
+          </cos>
+        </div>
+      </div>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="72.19301853057759">
+    <horizontal>
+      <div>
+        <cos>
+          <add>
+            <mul>
+              <segment/>
+              <time/>
+            </mul>
+            <mul>
+              <time/>
+              <const value="0.6223080441242121"/>
+            </mul>
+          </add>
+        </cos>
+        <const value="0.5651729008588053"/>
+      </div>
+    </horizontal>
+    <vertical>
+      <div>
+        <segment/>
+        <div>
+          <adf/>
+          <segment/>
+        </div>
+      </div>
+    </vertical>
+  </genotype>
+</population>

@@ -1,0 +1,45 @@
+<genotype version="1" fitness="122.45017595353518" generation="7" gait="sidewinding" sidewinding_index="0.9968">
+  <horizontal>
+    <sin>
+      <sub>
+        <cos>
+          <time/>
+        </cos>
+        <sub>
+          <div>
+            <add>
+              <add>
+                <time/>
+                <add>
+                  <time/>
+                  <segment/>
+                </add>
+              </add>
+              <time/>
+            </add>
+            <const value="0.8625762963328663"/>
+          </div>
+          <const value="0.7593662339844529"/>
+        </sub>
+      </sub>
+    </sin>
+  </horizontal>
+  <vertical>
+    <add>
+      <mul>
+        <pi/>
+        <adf/>
+      </mul>
+      <div>
+        <div>
+          <segment/>
+          <segment/>
+        </div>
+        <add>
+          <segment/>
+          <time/>
+        </add>
+      </div>
+    </add>
+  </vertical>
+</genotype>
