@@ -126,7 +126,8 @@ def master_cpu_in_a_long_run(count: int, generations: int = LONG_RUN_GENERATIONS
         files = [Path(scratch) / "run" / name for name in ("checkpoint.json", "cache.jsonl")]
         checkpoint_mb = sum(f.stat().st_size for f in files if f.exists()) / 1e6
     cpu, wall = np.array(times).T
-    return {"generations": generations, "first_10_s": float(np.mean(cpu[:10])),
+    return {"generations": generations, "population": count,
+            "first_10_s": float(np.mean(cpu[:10])),
             "last_10_s": float(np.mean(cpu[-10:])), "last_10_wall_s": float(np.mean(wall[-10:])),
             "checkpoint_mb": checkpoint_mb}
 

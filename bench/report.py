@@ -126,7 +126,8 @@ def _long_run_lines(run: dict | None) -> list[str]:
         return []
     return [
         f"- The master's whole generation outside dispatch (GP, log, best program, "
-        f"checkpoint) in a {run['generations']}-generation run of 200 with an instant "
+        f"checkpoint) in a {run['generations']}-generation run of "
+        f"{run.get('population', 200)} with an instant "
         f"evaluator: {run['first_10_s'] * 1000:.0f} ms of CPU a generation over the first "
         f"10, {run['last_10_s'] * 1000:.0f} ms over the last 10 ({run['last_10_wall_s'] * 1000:.0f}"
         f" ms wall; the cache's results, {run['checkpoint_mb']:.0f} MB by then, are appended "
