@@ -10,6 +10,10 @@ the share of failed trials, and against the reference, over the programs that mo
 median relative fitness error and the Spearman rank correlation; the default 8 ms model is
 the first row, so a candidate is as faithful as today's model when its error and
 correlation match that row.
+
+The same measure in the pile (:func:`measure_pile`), the costliest world, where the
+candidates are the levers that matter there: the timestep either side of the default (the
+timestep noise a candidate must stay within) and MuJoCo's sleeping at several tolerances.
 """
 
 from __future__ import annotations
@@ -44,14 +48,28 @@ def _flag(attribute: str, bit: int, on: bool) -> Callable[[mujoco.MjModel], None
     return tweak
 
 
+def _sleeping(tolerance: float) -> Callable[[mujoco.MjModel], None]:
+    def tweak(model: mujoco.MjModel) -> None:
+        model.opt.enableflags |= int(mujoco.mjtEnableBit.mjENBL_SLEEP)
+        model.opt.sleep_tolerance = tolerance
+    return tweak
+
+
 def _margin(value: float) -> Callable[[mujoco.MjModel], None]:
     def tweak(model: mujoco.MjModel) -> None:
         model.geom_margin[:] = value
     return tweak
 
 
+def _unchanged(model: mujoco.MjModel) -> None:
+    del model
+
+
+# Each candidate: the SimConfig fields it changes and the tweak of the compiled model.
+Candidate = tuple[dict, Callable[[mujoco.MjModel], None]]
+
 CANDIDATES: dict[str, Callable[[mujoco.MjModel], None]] = {
-    "default (8 ms)": lambda model: None,
+    "default (8 ms)": _unchanged,
     "iterations 20 (of 100)": _set("iterations", 20),
     "iterations 5": _set("iterations", 5),
     "tolerance 1e-6 (of 1e-8)": _set("tolerance", 1e-6),
@@ -66,10 +84,23 @@ CANDIDATES: dict[str, Callable[[mujoco.MjModel], None]] = {
     "contact margin 2 mm (of 0)": _margin(0.002),
 }
 
+PILE_CANDIDATES: dict[str, Candidate] = {
+    "default (8 ms)": ({}, _unchanged),
+    "5 ms step (timestep noise)": ({"timestep": 0.005}, _unchanged),
+    "10 ms step (timestep noise)": ({"timestep": 0.01}, _unchanged),
+    "sleeping on, tolerance 1e-3 (MuJoCo's default)": ({}, _sleeping(1e-3)),
+    "sleeping on, tolerance 1e-4": ({}, _sleeping(1e-4)),
+    "sleeping on, tolerance 1e-5": ({}, _sleeping(1e-5)),
+}
+
+
+def _hand_written() -> list[Path]:
+    return sorted((ROOT / "examples").glob("*.xml"))
+
 
 def programs(random: int) -> list[str]:
     """The hand-written gaits, the emergence best-of-run programs, ``random`` genotypes."""
-    hand = [p.read_text() for p in sorted((ROOT / "examples").glob("*.xml"))]
+    hand = [p.read_text() for p in _hand_written()]
     evolved = [p.read_text() for p in sorted((ROOT / "docs" / "experiments" / "emergence")
                                              .glob("seed-*.xml"))
                if not p.name.endswith(".top.xml")]
@@ -92,20 +123,38 @@ def _ranks(values: np.ndarray) -> np.ndarray:
     return np.argsort(np.argsort(values)).astype(float)
 
 
-def measure(random: int = 30) -> dict:
-    """Per candidate: evaluations/s, failures, median error and rank correlation."""
-    documents = programs(random)
-    reference, reference_rate, _ = _run(documents, SimConfig(timestep=REFERENCE_STEP),
-                                        lambda model: None)
+def _compare(documents: list[str], env: str,
+             candidates: dict[str, Candidate]) -> dict:
+    """Each candidate against the 2 ms reference in ``env``."""
+    reference, reference_rate, _ = _run(documents, SimConfig(env=env, timestep=REFERENCE_STEP),
+                                        _unchanged)
+    hand = [path.stem for path in _hand_written()]
+
+    def by_gait(values: np.ndarray) -> dict[str, float]:
+        return dict(zip(hand, values[:len(hand)].tolist(), strict=True))
+
     rows = {}
-    for name, tweak in CANDIDATES.items():
-        fitness, rate, failed = _run(documents, SimConfig(), tweak)
+    for name, (fields, tweak) in candidates.items():
+        fitness, rate, failed = _run(documents, SimConfig(env=env, **fields), tweak)
         both = np.isfinite(fitness) & np.isfinite(reference) & (reference >= MOVING)
         error = np.abs(fitness[both] - reference[both]) / reference[both]
         rho = float(np.corrcoef(_ranks(fitness[both]), _ranks(reference[both]))[0, 1])
         rows[name] = {"evaluations_per_s": rate, "failed_share": failed,
                       "compared": int(both.sum()),
                       "median_relative_error": float(np.median(error)),
-                      "rank_correlation": rho}
-    return {"programs": len(documents), "reference_ms": REFERENCE_STEP * 1000,
-            "reference_evaluations_per_s": reference_rate, "candidates": rows}
+                      "rank_correlation": rho,
+                      "hand_written_fitness": by_gait(fitness)}
+    return {"programs": len(documents), "env": env, "reference_ms": REFERENCE_STEP * 1000,
+            "reference_evaluations_per_s": reference_rate, "candidates": rows,
+            "reference_hand_written_fitness": by_gait(reference)}
+
+
+def measure(random: int = 30) -> dict:
+    """Per candidate on flat ground: evaluations/s, failures, median error, rank correlation."""
+    return _compare(programs(random), "flat",
+                    {name: ({}, tweak) for name, tweak in CANDIDATES.items()})
+
+
+def measure_pile(random: int = 20) -> dict:
+    """The same in the pile, for the timestep either side and sleeping (PILE_CANDIDATES)."""
+    return _compare(programs(random), "pile", PILE_CANDIDATES)

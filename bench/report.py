@@ -111,6 +111,7 @@ def render(results: dict) -> str:
     if results.get("endtoend"):
         lines += WHERE_THE_TIME_GOES
     lines += solver_lines(results.get("solver"))
+    lines += pile_lever_lines(results.get("solver-pile"))
     lines += dispatch_lines(results.get("dispatch"))
     lines += TRIED
     return "\n".join(lines)
@@ -191,6 +192,36 @@ def solver_lines(solver: dict | None) -> list[str]:
     return [*lines, ""]
 
 
+def pile_lever_lines(pile: dict | None) -> list[str]:
+    """The pile's levers against its 2 ms reference (bench_physics.measure_pile)."""
+    if not pile:
+        return []
+    lines = ["## The levers in the pile", "",
+             f"The pile costs most of all worlds (108 loose boxes: about 470 contacts and 682 "
+             f"degrees of freedom a step). {pile['programs']} programs (the hand-written gaits, "
+             f"the emergence best-of-run programs, random genotypes), 16 s in the pile, "
+             f"in process, against the pile at a {pile['reference_ms']:g} ms step "
+             f"({pile['reference_evaluations_per_s']:.2f} evaluations/s). The 5 and 10 ms "
+             f"rows are the timestep noise a lever must stay within (bench/bench_physics.py).",
+             "", "| setting | evaluations/s | failed | moving programs compared | median "
+             "fitness error | rank correlation |", "| --- | --- | --- | --- | --- | --- |"]
+    for name, row in pile["candidates"].items():
+        lines.append(f"| {name} | {row['evaluations_per_s']:.2f} | {row['failed_share']:.0%} "
+                     f"| {row['compared']} | {row['median_relative_error']:.1%} | "
+                     f"{row['rank_correlation']:.2f} |")
+    reference = pile["reference_hand_written_fitness"]
+    moving = [gait for gait, value in reference.items() if value >= 10.0]
+    lines += ["", "The hand-written gaits that move in the pile, fitness:", "",
+              "| setting | " + " | ".join(moving) + " |",
+              "| --- |" + " --- |" * len(moving),
+              f"| {pile['reference_ms']:g} ms reference | "
+              + " | ".join(f"{reference[gait]:.1f}" for gait in moving) + " |"]
+    for name, row in pile["candidates"].items():
+        lines.append(f"| {name} | " + " | ".join(
+            f"{row['hand_written_fitness'][gait]:.1f}" for gait in moving) + " |")
+    return [*lines, ""]
+
+
 def dispatch_lines(dispatch: dict | None) -> list[str]:
     """The dispatcher's ceiling section (bench/bench_dispatch.py), if it was measured."""
     if not dispatch:
@@ -252,9 +283,16 @@ TRIED = [
     "loop (one core, best of 3 x 5 programs, both in one session, 2026-12-14). At 400 "
     "control steps of 5 physics steps each, the Python loop costs under 2% of a trial; "
     "MuJoCo's own stepping is the rest.",
-    "- **Sleeping bodies in `pile`** (MuJoCo's island sleeping): 3x faster on the pile, "
-    "but the hand-written gaits' fitness moved by 19 to 55% there, against 6 to 11% for "
-    "the timestep lever: not equal fidelity.",
+    "- **Sleeping bodies in `pile`** (MuJoCo's island sleeping, the table of the pile's "
+    "levers above; measured 2026-12-14 with the campaign running beside, CPU time): at "
+    "tolerance 1e-3 or 1e-4, 2.5 to 3x faster, but the rank correlation with the 2 ms "
+    "reference falls to 0.56-0.59, against 0.77-0.90 for the 5, 8 and 10 ms steps, and "
+    "the sidewinder loses a quarter of its fitness (142-148 against 156-182 at those "
+    "steps, 193 at 2 ms; 14 moving programs, so the correlations are rough): probably "
+    "because a box that sleeps is immovable until a contact wakes it, so the "
+    "robot meets a stiffer pile. At 1e-5 the fidelity is back (0.87) and the gain gone "
+    "(1.2x). Not adopted; and even at 3x the pile would cost about 6x flat, not the 3x "
+    "asked: with the boxes the same, the levers MuJoCo offers do not reach it.",
     "- **The solver in `pile`** (the hand-written gaits, 16 s, one core beside a running "
     "campaign, so +-10%): Newton as it is 3.9 s per evaluation; iterations capped at 5, 10 "
     "or 20, or tolerance 1e-6: 3.6 to 3.7 s (no lever: the steps converge within a few "

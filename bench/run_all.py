@@ -63,6 +63,8 @@ SECTIONS = {
     "worlds": ("environments and sensing", lambda docs, rounds: bench_worlds.measure()),
     "timestep": ("the timestep lever", lambda docs, rounds: bench_timestep.measure()),
     "solver": ("the physics settings lever", lambda docs, rounds: bench_physics.measure()),
+    "solver-pile": ("the physics settings lever in the pile",
+                    lambda docs, rounds: bench_physics.measure_pile()),
     "hexapod": ("the hexapod", lambda docs, rounds: bench_hexapod.measure()),
     "endtoend": ("end to end: snakebot evolve, DEAP's loop, rollout on 2 threads",
                  lambda docs, rounds: bench_endtoend.measure()),
@@ -158,7 +160,8 @@ def main() -> int:
     results_path.parent.mkdir(exist_ok=True)
     results_path.write_text(json.dumps(results, indent=2) + "\n")
     print(f"wrote {results_path}", file=sys.stderr)
-    if all(k in results for k in SECTIONS if k not in ("dispatch", "solver", "endtoend")):
+    optional = ("dispatch", "solver", "solver-pile", "endtoend")
+    if all(k in results for k in SECTIONS if k not in optional):
         page = report.render(results)
         print(page)
         if args.docs:
