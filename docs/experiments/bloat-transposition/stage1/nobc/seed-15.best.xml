@@ -1,0 +1,79 @@
+<genotype version="1" fitness="100.19596624359404" generation="57" gait="rolling" sidewinding_index="0.863">
+  <horizontal>
+    <sin>
+      <sub>
+        <cos>
+          <mul>
+            <time/>
+            <const value="1.895806569517586"/>
+          </mul>
+        </cos>
+        <sub>
+          <div>
+            <add>
+              <div>
+                <add>
+                  <div>
+                    <pi/>
+                    <segment/>
+                  </div>
+                  <cos>
+                    <mul>
+                      <time/>
+                      <const value="0.8625762963328663"/>
+                    </mul>
+                  </cos>
+                </add>
+                <const value="0.05115848283357338"/>
+              </div>
+              <cos>
+                <mul>
+                  <time/>
+                  <const value="1.895806569517586"/>
+                </mul>
+              </cos>
+            </add>
+            <const value="0.8625762963328663"/>
+          </div>
+          <sin>
+            <cos>
+              <segment/>
+            </cos>
+          </sin>
+        </sub>
+      </sub>
+    </sin>
+  </horizontal>
+  <vertical>
+    <add>
+      <mul>
+        <pi/>
+        <adf/>
+      </mul>
+      <div>
+        <cos>
+          <sin>
+            <cos>
+              <sin>
+                <pi/>
+              </sin>
+            </cos>
+          </sin>
+        </cos>
+        <div>
+          <sub>
+            <adf/>
+            <mul>
+              <segment/>
+              <const value="1.5445562467297371"/>
+            </mul>
+          </sub>
+          <div>
+            <segment/>
+            <pi/>
+          </div>
+        </div>
+      </div>
+    </add>
+  </vertical>
+</genotype>

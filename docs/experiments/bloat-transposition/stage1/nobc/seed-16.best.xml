@@ -1,0 +1,43 @@
+<genotype version="1" fitness="100.49989189876362" generation="20" gait="sidewinding" sidewinding_index="0.9109">
+  <horizontal>
+    <sin>
+      <mul>
+        <sub>
+          <add>
+            <div>
+              <pi/>
+              <segment/>
+            </div>
+            <add>
+              <const value="0.21391334892517588"/>
+              <segment/>
+            </add>
+          </add>
+          <sub>
+            <div>
+              <time/>
+              <time/>
+            </div>
+            <mul>
+              <time/>
+              <time/>
+            </mul>
+          </sub>
+        </sub>
+        <const value="0.8198815608009746"/>
+      </mul>
+    </sin>
+  </horizontal>
+  <vertical>
+    <sub>
+      <div>
+        <segment/>
+        <adf/>
+      </div>
+      <div>
+        <segment/>
+        <segment/>
+      </div>
+    </sub>
+  </vertical>
+</genotype>

@@ -1,0 +1,38 @@
+<genotype version="1" fitness="117.47007998119007" generation="23" gait="rolling" sidewinding_index="0.7159">
+  <horizontal>
+    <cos>
+      <sub>
+        <cos>
+          <time/>
+        </cos>
+        <mul>
+          <sin>
+            <time/>
+          </sin>
+          <segment/>
+        </mul>
+      </sub>
+    </cos>
+  </horizontal>
+  <vertical>
+    <div>
+      <mul>
+        <adf/>
+        <segment/>
+      </mul>
+      <cos>
+        <mul>
+          <cos>
+            <add>
+              <time/>
+              <segment/>
+            </add>
+          </cos>
+          <sin>
+            <const value="0.38965437298982253"/>
+          </sin>
+        </mul>
+      </cos>
+    </div>
+  </vertical>
+</genotype>

@@ -1,0 +1,39 @@
+<genotype version="1" fitness="125.34468707196864" generation="4" gait="sidewinding" sidewinding_index="0.7612">
+  <horizontal>
+    <sin>
+      <sub>
+        <sub>
+          <const value="1.133777460854665"/>
+          <segment/>
+        </sub>
+        <mul>
+          <time/>
+          <pi/>
+        </mul>
+      </sub>
+    </sin>
+  </horizontal>
+  <vertical>
+    <add>
+      <sub>
+        <cos>
+          <pi/>
+        </cos>
+        <sub>
+          <sub>
+            <segment/>
+            <segment/>
+          </sub>
+          <sin>
+            <adf/>
+          </sin>
+        </sub>
+      </sub>
+      <sin>
+        <cos>
+          <adf/>
+        </cos>
+      </sin>
+    </add>
+  </vertical>
+</genotype>
