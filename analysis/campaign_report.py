@@ -3,11 +3,13 @@
 ``snakebot report RESULTS`` (a campaign's results folder) writes, into ``--out``:
 
 - ``convergence.png``: per case, the best fitness so far averaged over its runs, with the
-  band from the worst run to the best; stage boundaries dashed;
+  band from the worst run to the best; stage boundaries dashed; a run that stopped early
+  (at its target) keeps its last best, so the curves run to the longest run's end;
 - ``success.png``: per case, P(success) by generation with its 95% Clopper-Pearson band,
   success being the campaign's rule (a fitness line, and a gait class if the campaign
   names one);
-- ``size.png``: per case, the mean program size by generation, averaged over runs;
+- ``size.png``: per case, the mean program size by generation, averaged over the runs
+  still going at that generation (dotted where fewer than half of them are);
 - ``summary.md`` and ``index.html``: per case n, successes k/n with the interval, Koza's
   minimum effort E with a bootstrap interval over runs, the mean best-of-run fitness, the
   gait classes of the best-of-run programs, the mean final program size and the
@@ -59,6 +61,31 @@ class CaseResults:
             first = run.get("success_generation")
             rows.append([first is not None and g >= first for g in range(length)])
         return rows
+
+    def best_so_far_by_generation(self) -> np.ndarray:
+        """Per run (rows), per generation up to the longest run: its best fitness so far.
+
+        A run that stopped early (at its target) keeps its last best; a generation with
+        no valid program counts 0.
+        """
+        curves = [[v or 0.0 for v in r["per_generation"]["best_so_far"]] for r in self.runs]
+        length = max(len(c) for c in curves)
+        return np.array([c + [c[-1]] * (length - len(c)) for c in curves])
+
+    def mean_size_by_generation(self) -> tuple[np.ndarray, np.ndarray]:
+        """The mean program size by generation over the runs still going, and their count.
+
+        Returns:
+            (sizes, running): per generation up to the longest run, the mean of the runs'
+            own mean sizes, and how many runs reached that generation.
+        """
+        sizes = [r["per_generation"]["mean_nodes"] for r in self.runs]
+        length = max(len(s) for s in sizes)
+        table = np.full((len(sizes), length), np.nan)
+        for row, values in zip(table, sizes, strict=True):
+            row[:len(values)] = values
+        running = np.isfinite(table).sum(axis=0)
+        return np.nansum(table, axis=0) / running, running
 
     def success_probability(self) -> list[float]:
         """P(M, i) over the runs."""
@@ -195,18 +222,17 @@ def figures(cases: Sequence[CaseResults], out: Path) -> list[tuple[str, str]]:
     made = []
     figure, axis = plt.subplots(figsize=(7.5, 4.5))
     for index, case in enumerate(cases):
-        curves = [[v or 0.0 for v in r["per_generation"]["best_so_far"]] for r in case.runs]
-        length = min(len(c) for c in curves)
-        values = np.array([c[:length] for c in curves])
+        values = case.best_so_far_by_generation()
         color = f"C{index % 10}"
-        axis.plot(values.mean(axis=0), color=color, label=f"{case.name} (n = {len(curves)})")
-        axis.fill_between(range(length), values.min(axis=0), values.max(axis=0), color=color,
-                          alpha=0.15)
+        axis.plot(values.mean(axis=0), color=color, label=f"{case.name} (n = {len(values)})")
+        axis.fill_between(range(values.shape[1]), values.min(axis=0), values.max(axis=0),
+                          color=color, alpha=0.15)
         for start in _stage_starts(case):
             axis.axvline(start, color=color, ls="--", lw=1)
     generation_axis(axis)
     axis.set_ylabel("best fitness so far")
-    axis.set_title("Mean over runs, band from the worst run to the best")
+    axis.set_title("Mean over runs, band from the worst run to the best\n"
+                   "(a run stopped at its target keeps its last best)", fontsize=10)
     axis.grid(alpha=0.3)
     axis.legend(fontsize=8)
     figure.tight_layout()
@@ -236,12 +262,17 @@ def figures(cases: Sequence[CaseResults], out: Path) -> list[tuple[str, str]]:
     made.append(("success.png", "Probability of success by generation"))
     figure, axis = plt.subplots(figsize=(7.5, 4.0))
     for index, case in enumerate(cases):
-        sizes = [r["per_generation"]["mean_nodes"] for r in case.runs]
-        length = min(len(s) for s in sizes)
-        axis.plot(np.mean([s[:length] for s in sizes], axis=0), color=f"C{index % 10}",
-                  label=case.name)
+        sizes, running = case.mean_size_by_generation()
+        color = f"C{index % 10}"
+        most = running * 2 >= len(case.runs)  # from the start to where half have stopped
+        last = int(np.flatnonzero(most)[-1])
+        axis.plot(range(last + 1), sizes[:last + 1], color=color, label=case.name)
+        if last + 1 < len(sizes):
+            axis.plot(range(last, len(sizes)), sizes[last:], color=color, ls=":")
     generation_axis(axis)
     axis.set_ylabel("mean program size (nodes)")
+    axis.set_title("Mean over the runs still going (dotted: fewer than half of them)",
+                   fontsize=10)
     axis.grid(alpha=0.3)
     axis.legend(fontsize=8)
     figure.tight_layout()

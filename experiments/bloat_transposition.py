@@ -16,7 +16,7 @@ The page (docs/experiments/bloat-transposition.md) gives per cell its n, success
 cells (and the same test on the paper's own counts), the mean best-of-run fitness, the mean
 program size of the final generation (the paper's Savr) and of the 6 seeds (SSeedavr),
 Koza's effort with its bootstrap interval, and P(success) by generation
-(``snakebot report``'s figures of the stage-2 results).
+(``snakebot report``'s figures of the stage-1 and the stage-2 results).
 """
 
 from __future__ import annotations
@@ -59,11 +59,13 @@ def _effort(row: dict) -> str:
 PAPER_STAGE1 = {"pbc": (100.5, 82.4), "nobc": (101.0, 105.3)}
 
 
-def stage1_lines(stage1: Path) -> tuple[list[str], int]:
-    """The pools beside Table 2's stage-1 rows, and the number of stage-1 runs."""
+def stage1_lines(stage1: Path, report: Path) -> tuple[list[str], int]:
+    """The pools beside Table 2's stage-1 rows (their figures into ``report``), and the
+    number of stage-1 runs."""
     if not any(stage1.glob("*/seed-*.json")):
         return ["No stage-1 run has finished yet."], 0
     cases = load_results(stage1)
+    build_campaign_report(stage1, report)
     lines = ["| pool | runs | reached 100 (95% CI) | mean best-of-run fitness (sd) | final "
              "generation's mean fitness | final mean size (Savr) | best-of-run gaits | paper: "
              "Favr, Savr |", "|---|---|---|---|---|---|---|---|"]
@@ -76,6 +78,10 @@ def stage1_lines(stage1: Path) -> tuple[list[str], int]:
                      f"{row['final_nodes']:.0f} | "
                      f"{', '.join(f'{g} {c}' for g, c in row['gaits'].items())} | "
                      f"{favr:g}, {savr:g} |")
+    folder = report.relative_to(EXPERIMENTS).as_posix()
+    lines += ["", f"![Stage 1: fitness convergence]({folder}/convergence.png)",
+              f"![Stage 1: P(fitness 100) by generation]({folder}/success.png)",
+              f"![Stage 1: program size]({folder}/size.png)"]
     return lines, sum(len(case.runs) for case in cases)
 
 
@@ -136,13 +142,16 @@ def main() -> int:
     parser.add_argument("--stage2", type=Path, help="stage-2 results (default: the campaign's)")
     parser.add_argument("--report", type=Path, default=EXPERIMENTS / "bloat-transposition" /
                         "report", help="where the stage-2 figures go")
+    parser.add_argument("--report-stage1", type=Path, default=EXPERIMENTS /
+                        "bloat-transposition" / "report-stage1",
+                        help="where the stage-1 figures go")
     args = parser.parse_args()
     stage1 = args.stage1 or ROOT / load_campaign(
         CAMPAIGNS / "bloat-transposition-stage1.toml").spec.results
     stage2 = args.stage2 or ROOT / load_campaign(
         CAMPAIGNS / "bloat-transposition-stage2.toml").spec.results
     table, runs = stage2_lines(stage2, stage1, args.report)
-    pools, pool_runs = stage1_lines(stage1)
+    pools, pool_runs = stage1_lines(stage1, args.report_stage1)
     print("\n".join(["stage 1", *pools, "", "stage 2", *table]))
     page = [
         "# Bloat and genetic transposition", "",

@@ -11,7 +11,7 @@ import sys
 
 import pytest
 
-from snakebot.analysis.campaign_report import build_campaign_report, load_results
+from snakebot.analysis.campaign_report import CaseResults, build_campaign_report, load_results
 from snakebot.master.campaign import CampaignError, load_campaign
 
 CAMPAIGN = """
@@ -117,6 +117,42 @@ def test_the_report_of_a_campaign_puts_its_cases_side_by_side(tmp_path):
     assert index.exists() and (tmp_path / "report" / "success.png").exists()
     assert "| a | 2 | 2/2 [0.16, 1.00]" in table and "| b | 2 | 0/2 [0.00, 0.84]" in table
     assert [c.name for c in load_results(results)] == ["a", "b"]
+
+
+def _stopping_runs() -> CaseResults:
+    """Two runs of one case: one stopped at its target after 2 generations, one ran 4."""
+    return CaseResults(name="a", population=10, runs=(
+        {"per_generation": {"best_so_far": [40.0, 120.0], "mean_nodes": [10.0, 30.0]}},
+        {"per_generation": {"best_so_far": [None, 20.0, 50.0, 60.0],
+                            "mean_nodes": [20.0, 40.0, 50.0, 70.0]}}))
+
+
+def test_convergence_of_runs_that_stop_at_the_target_runs_to_the_longest_run():
+    curves = _stopping_runs().best_so_far_by_generation()
+    assert curves.tolist() == [[40.0, 120.0, 120.0, 120.0], [0.0, 20.0, 50.0, 60.0]]
+
+
+def test_mean_size_counts_only_the_runs_still_going():
+    sizes, running = _stopping_runs().mean_size_by_generation()
+    assert sizes.tolist() == [15.0, 35.0, 50.0, 70.0]
+    assert running.tolist() == [2, 2, 1, 1]
+
+
+def test_the_report_of_runs_of_unequal_length_draws_all_three_figures(tmp_path):
+    results = tmp_path / "results"
+    (results / "a").mkdir(parents=True)
+    for seed, run in enumerate(_stopping_runs().runs, start=1):
+        curve = run["per_generation"]["best_so_far"]
+        (results / "a" / f"seed-{seed}.json").write_text(json.dumps({
+            "best": {"fitness": curve[-1], "gait": {"gait": "sidewinding"}},
+            "evaluations": 10, "success": {"fitness": 100.0, "gait": ""},
+            "success_generation": 1 if curve[-1] >= 100 else None,
+            "per_generation": {**run["per_generation"], "best": curve,
+                               "best_gait": ["x"] * len(curve)}}))
+    (results / "campaign.toml").write_text("[case.a]\n")
+    build_campaign_report(results, tmp_path / "report")
+    for name in ("convergence.png", "success.png", "size.png"):
+        assert (tmp_path / "report" / name).stat().st_size > 1000
 
 
 @pytest.mark.parametrize("text, message", [
