@@ -1,0 +1,134 @@
+<genotype version="1" fitness="110.00073121855569" generation="71" gait="rolling" sidewinding_index="0.6198">
+  <horizontal>
+    <sin>
+      <mul>
+        <add>
+          <cos>
+            <sub>
+              <pi/>
+              <const value="1.0807392457749945"/>
+            </sub>
+          </cos>
+          <mul>
+            <sin>
+              <mul>
+                <sin>
+                  <const value="0.41034565036377213"/>
+                </sin>
+                <sin>
+                  <mul>
+                    <add>
+                      <time/>
+                      <pi/>
+                    </add>
+                    <sub>
+                      <segment/>
+                      <time/>
+                    </sub>
+                  </mul>
+                </sin>
+              </mul>
+            </sin>
+            <sin>
+              <mul>
+                <add>
+                  <time/>
+                  <const value="0.6806255263952192"/>
+                </add>
+                <sub>
+                  <mul>
+                    <sin>
+                      <add>
+                        <cos>
+                          <add>
+                            <const value="0.7894900072036584"/>
+                            <time/>
+                          </add>
+                        </cos>
+                        <const value="0.6806255263952192"/>
+                      </add>
+                    </sin>
+                    <sin>
+                      <mul>
+                        <sin>
+                          <const value="0.41034565036377213"/>
+                        </sin>
+                        <mul>
+                          <segment/>
+                          <const value="0.31946274990108336"/>
+                        </mul>
+                      </mul>
+                    </sin>
+                  </mul>
+                  <sin>
+                    <add>
+                      <time/>
+                      <pi/>
+                    </add>
+                  </sin>
+                </sub>
+              </mul>
+            </sin>
+          </mul>
+        </add>
+        <sub>
+          <segment/>
+          <pi/>
+        </sub>
+      </mul>
+    </sin>
+  </horizontal>
+  <vertical>
+    <mul>
+      <mul>
+        <mul>
+          <cos>
+            <add>
+              <mul>
+                <pi/>
+                <time/>
+              </mul>
+              <div>
+                <div>
+                  <segment/>
+                  <pi/>
+                </div>
+                <div>
+                  <const value="1.4679843254877298"/>
+                  <pi/>
+                </div>
+              </div>
+            </add>
+          </cos>
+          <sin>
+            <const value="1.4679843254877298"/>
+          </sin>
+        </mul>
+        <div>
+          <add>
+            <pi/>
+            <div>
+              <segment/>
+              <pi/>
+            </div>
+          </add>
+          <sin>
+            <cos>
+              <const value="1.3031146798603293"/>
+            </cos>
+          </sin>
+        </div>
+      </mul>
+      <div>
+        <div>
+          <segment/>
+          <pi/>
+        </div>
+        <div>
+          <const value="1.5071818855292074"/>
+          <pi/>
+        </div>
+      </div>
+    </mul>
+  </vertical>
+</genotype>
