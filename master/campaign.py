@@ -164,6 +164,22 @@ class Campaign:
         """Every (case, seed), run-major: each case's first run before any second one."""
         return [(case, seed) for seed in self.seeds() for case in self.cases]
 
+    def only(self, names: Sequence[str]) -> Campaign:
+        """The same campaign restricted to some of its cases (file order kept).
+
+        The results folder and the campaign file kept with it are the same, so the other
+        cases' runs, recorded or still to come, are untouched.
+
+        Raises:
+            CampaignError: When a name is not one of the campaign's cases.
+        """
+        known = [case.name for case in self.cases]
+        unknown = [name for name in names if name not in known]
+        if unknown or not names:
+            raise CampaignError(f"no case {', '.join(unknown) or '(none named)'} in campaign "
+                                f"{self.spec.name} (its cases: {', '.join(known)})")
+        return dataclasses.replace(self, cases=tuple(c for c in self.cases if c.name in names))
+
 
 def _merge(base: Mapping[str, Any], overrides: Mapping[str, Any]) -> dict[str, Any]:
     merged = {k: dict(v) if isinstance(v, Mapping) else v for k, v in base.items()}

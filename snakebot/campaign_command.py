@@ -33,6 +33,9 @@ def add_parser(commands: argparse._SubParsersAction) -> None:
                     "generation and stop (they resume next time); twice: abort.")
     parser.add_argument("file", type=Path, metavar="FILE.toml")
     parser.add_argument("--runs", type=int, help="runs per case (campaign.runs)")
+    parser.add_argument("--cases", default="", metavar="NAME,...",
+                        help="run only these cases (comma-separated; the others' runs "
+                             "stay as they are, for a later start without --cases)")
     parser.add_argument("--parallel", type=int, help="runs at once (campaign.parallel)")
     parser.add_argument("--workers", type=int, help="embedded workers (campaign.workers)")
     parser.add_argument("--connect", default="", metavar="ENDPOINT",
@@ -57,6 +60,8 @@ def run(args: argparse.Namespace) -> int:
                                                ("workers", args.workers)) if value is not None}
     try:
         campaign = load_campaign(args.file, overrides)
+        if args.cases:
+            campaign = campaign.only([n.strip() for n in args.cases.split(",") if n.strip()])
     except CampaignError as exc:
         print(f"snakebot campaign: {exc}", file=sys.stderr)
         return EXIT_BAD_INPUT

@@ -172,6 +172,31 @@ def test_bad_campaign_files_are_refused_before_anything_runs(tmp_path, text, mes
     assert proc.returncode == 2 and "Traceback" not in proc.stderr
 
 
+def test_a_campaign_can_run_some_of_its_cases_first(tmp_path):
+    whole = load_campaign(campaign_file(tmp_path))
+    tunnel = whole.only(["tunnel"])
+    assert [(case.name, seed) for case, seed in tunnel.jobs()] == [("tunnel", 1), ("tunnel", 2)]
+    assert tunnel.results == whole.results and tunnel.source == whole.source
+    with pytest.raises(CampaignError, match=r"no case moon .*its cases: flat, tunnel"):
+        whole.only(["moon"])
+    proc = subprocess.run([sys.executable, "-m", "snakebot", "campaign",
+                           campaign_file(tmp_path), "--cases", "flat,moon"],
+                          capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 2 and "no case moon" in proc.stderr
+    assert not (tmp_path / "results").exists()
+    first = subprocess.run([sys.executable, "-m", "snakebot", "campaign",
+                            campaign_file(tmp_path), "--cases", "tunnel", "--runs", "1"],
+                           capture_output=True, text=True, timeout=300)
+    assert first.returncode == 0, first.stdout + first.stderr
+    assert sorted(p.relative_to(tmp_path / "results").as_posix()
+                  for p in (tmp_path / "results").glob("*/seed-*.json")) == ["tunnel/seed-1.json"]
+    rest = subprocess.run([sys.executable, "-m", "snakebot", "campaign",
+                           campaign_file(tmp_path), "--runs", "1"],
+                          capture_output=True, text=True, timeout=300)
+    assert rest.returncode == 0 and "1 to run" in rest.stdout
+    assert (tmp_path / "results" / "flat" / "seed-1.json").exists()
+
+
 HEXAPOD_CAMPAIGN = """
 [campaign]
 name = "tiny-hexapod"
