@@ -1,0 +1,152 @@
+"""The page of the range-finders experiment (Tanev, Kuyucu and Shimohara 2012, sec. 4), from
+the committed campaign summaries and best-of-run programs.
+
+``experiments/campaigns/range-finders.toml``: the corridor with range finders (``sensing``)
+and without (``blind``), 10 runs each, seeded from the same stage-1 pool. Per case: n, the
+runs that cleared the corridor (fitness 120) with their 95% Clopper-Pearson interval,
+Fisher's exact test between the cases, the mean best-of-run fitness and the gait classes of
+the best-of-run programs; for the sensing runs, whether each clearing program reads its
+finders at all and whether it still clears the corridor with them blinded (every ``lrf``
+replaced by 0, simulated again in the same corridor): a program that clears only with its
+finders open is sensor-driven. ``snakebot report``'s figures of the results are on the page.
+
+Usage (from the repository's root)::
+
+    python experiments/range_finders.py            # print the tables
+    python experiments/range_finders.py --page     # and write the page
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from snakebot.analysis.campaign_report import build_campaign_report, case_table, load_results
+from snakebot.analysis.stats import fisher_exact
+from snakebot.common.config import load_config
+from snakebot.common.genotype import Genotype, Node, const, iter_nodes, parse, serialise
+from snakebot.master.campaign import load_campaign
+from snakebot.worker.evaluate import evaluate_xml
+from snakebot.worker.model import ModelCache
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from pages import CAMPAIGNS, EXPERIMENTS, ROOT, discussion, publish, success_interval
+
+PAGE = EXPERIMENTS / "range-finders.md"
+CAMPAIGN = CAMPAIGNS / "range-finders.toml"
+CLEARED = 120.0
+
+
+def _blinded(node: Node) -> Node:
+    if node.tag == "lrf":
+        return const(0.0)
+    return Node(node.tag, tuple(_blinded(child) for child in node.children), node.value)
+
+
+def blinded(genotype: Genotype) -> Genotype:
+    """The same program with every range-finder reading replaced by 0."""
+    return Genotype(horizontal=_blinded(genotype.horizontal),
+                    vertical=_blinded(genotype.vertical), sensor=genotype.sensor)
+
+
+def reads_finders(genotype: Genotype) -> bool:
+    """Whether either branch reads the range finders."""
+    return any(node.tag == "lrf" for branch in (genotype.horizontal, genotype.vertical)
+               for node in iter_nodes(branch))
+
+
+def sensing_lines(folder: Path) -> list[str]:
+    """Per clearing sensing run: does its best program read its finders, and does it
+    still clear the corridor blinded (simulated again here)."""
+    case = folder / "sensing"
+    config_path = case / "config.toml"
+    if not config_path.exists():
+        return []
+    sim = load_config(config_path).sim
+    models = ModelCache()
+    lines = ["| run | best-of-run fitness | gait | reads its finders | fitness blinded "
+             "(every lrf = 0) | clears blinded |", "|---|---|---|---|---|---|"]
+    clearing = 0
+    for path in sorted(case.glob("seed-*.best.xml"),
+                       key=lambda p: int(p.name.split(".")[0].split("-")[1])):
+        text = path.read_text(encoding="utf-8")
+        genotype = parse(text)
+        sighted = evaluate_xml(text, sim, models)
+        if not (sighted.ok and sighted.fitness >= CLEARED):
+            continue
+        clearing += 1
+        reads = reads_finders(genotype)
+        blind = evaluate_xml(serialise(blinded(genotype)), sim, models) if reads else sighted
+        blind_fitness = blind.fitness if blind.ok else 0.0
+        gait = sighted.gait.gait if sighted.gait else ""
+        lines.append(f"| {path.name.split('.')[0]} | {sighted.fitness:.1f} | {gait} | "
+                     f"{'yes' if reads else 'no'} | {blind_fitness:.1f} | "
+                     f"{'yes' if blind_fitness >= CLEARED else 'no'} |")
+    if not clearing:
+        return ["No sensing run's best program clears the corridor."]
+    return lines
+
+
+def table_lines(folder: Path, report: Path) -> tuple[list[str], int]:
+    """The two cases side by side (their figures into ``report``), and the number of runs."""
+    if not any(folder.glob("*/seed-*.json")):
+        return ["No run has finished yet."], 0
+    cases = load_results(folder)
+    build_campaign_report(folder, report)
+    rows = {row["case"]: row for row in case_table(cases)}
+    lines = ["| case | n | cleared the corridor (95% CI) | mean best-of-run fitness (sd) | "
+             "best-of-run gaits |", "|---|---|---|---|---|"]
+    for name, row in rows.items():
+        lines.append(f"| {name} | {row['runs']} | "
+                     f"{success_interval(row['successes'], row['runs'])} | "
+                     f"{row['best_mean']:.1f} ({row['best_sd']:.1f}) | "
+                     f"{', '.join(f'{g} {c}' for g, c in row['gaits'].items())} |")
+    if "sensing" in rows and "blind" in rows:
+        a, b = rows["sensing"], rows["blind"]
+        p = fisher_exact(a["successes"], a["runs"], b["successes"], b["runs"])
+        lines += ["", f"Fisher's exact test (two-sided), sensing against blind: p = {p:.3g}."]
+    folder_name = report.relative_to(EXPERIMENTS).as_posix()
+    lines += ["", f"![Fitness convergence]({folder_name}/convergence.png)",
+              f"![P(clearing the corridor)]({folder_name}/success.png)",
+              f"![Program size]({folder_name}/size.png)"]
+    return lines, sum(row["runs"] for row in rows.values())
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--page", action="store_true", help=f"write {PAGE.relative_to(ROOT)}")
+    parser.add_argument("--results", type=Path, help="the results (default: the campaign's)")
+    parser.add_argument("--report", type=Path, default=EXPERIMENTS / "range-finders" /
+                        "report", help="where the figures go")
+    args = parser.parse_args()
+    folder = args.results or ROOT / load_campaign(CAMPAIGN).spec.results
+    table, runs = table_lines(folder, args.report)
+    sensing = sensing_lines(folder) if runs else []
+    print("\n".join([*table, "", *sensing]))
+    page = [
+        "# Range finders: the corridor with and without sensing", "",
+        f"**n = {runs} runs** in all (10 planned per case; per case below). Command: "
+        "`snakebot campaign experiments/campaigns/range-finders.toml` (after "
+        "`bloat-transposition-stage1.toml`, whose parsimonious pool seeds both cases); "
+        "this page: `python experiments/range_finders.py --page`. The corridor is 5 D wide "
+        "and 3 m long, with 3 large obstacles on alternating sides and 20 small boxes; "
+        "fitness 120 = the corridor cleared (docs/environments.md). Both cases: the 6 best "
+        "programs of the stage-1 pool + 194 random, parsimony pressure on, until 120 or 80 "
+        "generations; `sensing` adds the range-finder chromosome and the `lrf` terminal.",
+        "", "## Clearing the corridor", "", *table, "",
+        "## Are the clearing programs sensor-driven?", "",
+        "Each sensing run whose best program clears the corridor, simulated again with its "
+        "range finders open and blinded (every `lrf` replaced by 0, the same corridor):", "",
+        *(sensing or ["No sensing run yet."]), "",
+        "The paper (sec. 4, after its ref. [11]) gives no success counts for this "
+        "comparison: it reports that the evolved sensing Snakebots follow the walls, with and "
+        "without touching them, by sensor-driven differential steering of a fast "
+        "sidewinding gait.", "",
+        *discussion("range-finders"),
+    ]
+    return publish(PAGE, page, runs, args.page)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
