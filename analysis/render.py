@@ -23,12 +23,15 @@ class RenderingUnavailable(RuntimeError):
 
 
 def usable_backend() -> str:
-    """The first backend that renders a frame here (``MUJOCO_GL`` if set).
+    """The first backend that renders a frame here (``MUJOCO_GL`` if set to a backend;
+    ``disable``, which the commands that do not render set for themselves and their
+    children, counts as unset).
 
     Raises:
         RenderingUnavailable: When none does.
     """
-    candidates = [os.environ["MUJOCO_GL"]] if os.environ.get("MUJOCO_GL") else list(BACKENDS)
+    chosen = os.environ.get("MUJOCO_GL", "")
+    candidates = [chosen] if chosen and chosen.lower() != "disable" else list(BACKENDS)
     probe = ("import mujoco; m = mujoco.MjModel.from_xml_string('<mujoco><worldbody><geom "
              "size=\".1\"/></worldbody></mujoco>'); r = mujoco.Renderer(m, 8, 8); "
              "d = mujoco.MjData(m); r.update_scene(d); r.render(); r.close()")

@@ -100,3 +100,26 @@ def test_a_gif_shares_one_palette_and_keeps_a_small_rare_colour(tmp_path):
     gif.seek(3)
     red, green, blue = gif.convert("RGB").getpixel((14, 21))
     assert abs(red - 218) < 12 and abs(green - 209) < 12 and abs(blue - 170) < 12
+
+
+def test_a_disable_inherited_from_a_command_that_does_not_render_counts_as_unset(tmp_path):
+    env = {**os.environ, "MUJOCO_GL": "disable"}
+    proc = replay("--out", str(tmp_path / "s.png"), "--frames", "1", "--width", "32",
+                  "--height", "24", "--set", "sim.duration=0.4", env=env)
+    assert "invalid value" not in proc.stderr
+    if proc.returncode == 0:  # a backend was found, as with MUJOCO_GL unset
+        assert (tmp_path / "s.png").stat().st_size > 0
+    else:
+        assert proc.returncode == 3 and "apt-get install" in proc.stderr
+
+
+def test_commands_that_do_not_render_bind_no_opengl_backend():
+    probe = ("import os, sys; from snakebot.entry import main; "
+             "code = main(['evaluate', sys.argv[1], '--set', 'sim.duration=0.4']); "
+             "import mujoco.rendering.classic.gl_context as gl; "
+             "print(os.environ['MUJOCO_GL'], 'glfw' in sys.modules, hasattr(gl, 'GLContext'))")
+    proc = subprocess.run([sys.executable, "-c", probe, str(EXAMPLES / "sidewinder.xml")],
+                          capture_output=True, text=True, timeout=120,
+                          env={**os.environ, "MUJOCO_GL": "egl"})
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stdout.splitlines()[-1] == "disable False False"
