@@ -1,0 +1,61 @@
+<genotype version="1" fitness="115.09011291781529" generation="17" gait="rolling" sidewinding_index="0.9937">
+  <horizontal>
+    <mul>
+      <sin>
+        <sub>
+          <mul>
+            <segment/>
+            <const value="1.4044686907554151"/>
+          </mul>
+          <sub>
+            <const value="1.367934682520642"/>
+            <time/>
+          </sub>
+        </sub>
+      </sin>
+      <sub>
+        <sub>
+          <mul>
+            <time/>
+            <time/>
+          </mul>
+          <sin>
+            <pi/>
+          </sin>
+        </sub>
+        <sub>
+          <add>
+            <mul>
+              <time/>
+              <time/>
+            </mul>
+            <sin>
+              <sin>
+                <add>
+                  <time/>
+                  <const value="1.2229177256584594"/>
+                </add>
+              </sin>
+            </sin>
+          </add>
+          <add>
+            <add>
+              <time/>
+              <pi/>
+            </add>
+            <div>
+              <segment/>
+              <segment/>
+            </div>
+          </add>
+        </sub>
+      </sub>
+    </mul>
+  </horizontal>
+  <vertical>
+    <add>
+      <const value="0.4709577836807426"/>
+      <adf/>
+    </add>
+  </vertical>
+</genotype>

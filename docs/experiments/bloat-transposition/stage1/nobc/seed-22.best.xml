@@ -1,0 +1,30 @@
+<genotype version="1" fitness="113.31993095120174" generation="19" gait="rolling" sidewinding_index="0.8622">
+  <horizontal>
+    <sin>
+      <mul>
+        <cos>
+          <time/>
+        </cos>
+        <add>
+          <time/>
+          <sub>
+            <segment/>
+            <const value="0.14182521406181325"/>
+          </sub>
+        </add>
+      </mul>
+    </sin>
+  </horizontal>
+  <vertical>
+    <div>
+      <mul>
+        <pi/>
+        <adf/>
+      </mul>
+      <mul>
+        <pi/>
+        <pi/>
+      </mul>
+    </div>
+  </vertical>
+</genotype>

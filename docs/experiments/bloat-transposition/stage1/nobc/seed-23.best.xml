@@ -1,0 +1,48 @@
+<genotype version="1" fitness="106.70975046306604" generation="8" gait="rolling" sidewinding_index="0.7632">
+  <horizontal>
+    <sin>
+      <sub>
+        <add>
+          <sub>
+            <div>
+              <pi/>
+              <segment/>
+            </div>
+            <time/>
+          </sub>
+          <add>
+            <segment/>
+            <const value="1.0705034613302242"/>
+          </add>
+        </add>
+        <add>
+          <div>
+            <time/>
+            <segment/>
+          </div>
+          <mul>
+            <pi/>
+            <time/>
+          </mul>
+        </add>
+      </sub>
+    </sin>
+  </horizontal>
+  <vertical>
+    <sub>
+      <mul>
+        <adf/>
+        <time/>
+      </mul>
+      <sub>
+        <sin>
+          <time/>
+        </sin>
+        <div>
+          <const value="0.7566575912093549"/>
+          <adf/>
+        </div>
+      </sub>
+    </sub>
+  </vertical>
+</genotype>

@@ -1,0 +1,48 @@
+<genotype version="1" fitness="131.2865169407215" generation="10" gait="sidewinding" sidewinding_index="0.9935">
+  <horizontal>
+    <mul>
+      <sin>
+        <add>
+          <add>
+            <add>
+              <time/>
+              <segment/>
+            </add>
+            <time/>
+          </add>
+          <time/>
+        </add>
+      </sin>
+      <const value="1.1055795736728402"/>
+    </mul>
+  </horizontal>
+  <vertical>
+    <add>
+      <cos>
+        <sin>
+          <time/>
+        </sin>
+      </cos>
+      <mul>
+        <add>
+          <sub>
+            <add>
+              <time/>
+              <pi/>
+            </add>
+            <sin>
+              <const value="0.5297735406584037"/>
+            </sin>
+          </sub>
+          <sin>
+            <add>
+              <time/>
+              <segment/>
+            </add>
+          </sin>
+        </add>
+        <adf/>
+      </mul>
+    </add>
+  </vertical>
+</genotype>

@@ -1,0 +1,50 @@
+<genotype version="1" fitness="107.44245464276867" generation="15" gait="rolling" sidewinding_index="0.6714">
+  <horizontal>
+    <cos>
+      <add>
+        <sub>
+          <sub>
+            <sub>
+              <segment/>
+              <time/>
+            </sub>
+            <add>
+              <time/>
+              <pi/>
+            </add>
+          </sub>
+          <add>
+            <time/>
+            <add>
+              <const value="0.45036226368311394"/>
+              <time/>
+            </add>
+          </add>
+        </sub>
+        <sin>
+          <time/>
+        </sin>
+      </add>
+    </cos>
+  </horizontal>
+  <vertical>
+    <add>
+      <div>
+        <div>
+          <mul>
+            <pi/>
+            <adf/>
+          </mul>
+          <mul>
+            <pi/>
+            <pi/>
+          </mul>
+        </div>
+        <sin>
+          <const value="0.1331993781115257"/>
+        </sin>
+      </div>
+      <adf/>
+    </add>
+  </vertical>
+</genotype>

@@ -1,0 +1,33 @@
+<genotype version="1" fitness="174.06541923300986" generation="15" gait="rolling" sidewinding_index="0.9928">
+  <horizontal>
+    <sin>
+      <add>
+        <sub>
+          <time/>
+          <segment/>
+        </sub>
+        <add>
+          <sub>
+            <time/>
+            <segment/>
+          </sub>
+          <add>
+            <time/>
+            <const value="0.32256960163363546"/>
+          </add>
+        </add>
+      </add>
+    </sin>
+  </horizontal>
+  <vertical>
+    <sub>
+      <div>
+        <time/>
+        <adf/>
+      </div>
+      <sin>
+        <time/>
+      </sin>
+    </sub>
+  </vertical>
+</genotype>

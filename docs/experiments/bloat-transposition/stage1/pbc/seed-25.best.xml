@@ -1,0 +1,36 @@
+<genotype version="1" fitness="114.45667938382128" generation="8" gait="sidewinding" sidewinding_index="0.9414">
+  <horizontal>
+    <sin>
+      <cos>
+        <mul>
+          <sin>
+            <cos>
+              <add>
+                <time/>
+                <div>
+                  <time/>
+                  <pi/>
+                </div>
+              </add>
+            </cos>
+          </sin>
+          <sub>
+            <add>
+              <time/>
+              <segment/>
+            </add>
+            <sin>
+              <const value="1.67297269902095"/>
+            </sin>
+          </sub>
+        </mul>
+      </cos>
+    </sin>
+  </horizontal>
+  <vertical>
+    <div>
+      <adf/>
+      <time/>
+    </div>
+  </vertical>
+</genotype>
