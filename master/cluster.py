@@ -9,8 +9,6 @@ last. On Linux each child also gets SIGTERM if the master dies, so none is left 
 from __future__ import annotations
 
 import contextlib
-import ctypes
-import ctypes.util
 import os
 import signal
 import subprocess
@@ -18,6 +16,7 @@ import sys
 from pathlib import Path
 
 from snakebot.common.config import toml_value
+from snakebot.common.proctitle import linux_libc
 from snakebot.common.protocol import PREFIX
 from snakebot.common.transport import free_loopback_endpoint
 
@@ -25,15 +24,10 @@ _PR_SET_PDEATHSIG = 1
 STOP_GRACE_S = 10.0
 
 
-def _load_libc() -> ctypes.CDLL | None:
-    """The C library, loaded once in the parent: a child between fork and exec must not
-    look it up (``find_library`` runs a program, and the forked copy of a multithreaded
-    parent can deadlock on a lock another thread held), nor ``dlopen`` it."""
-    path = ctypes.util.find_library("c") if sys.platform.startswith("linux") else None
-    return ctypes.CDLL(path) if path else None
-
-
-_LIBC = _load_libc()
+# The C library, loaded once in the parent: a child between fork and exec must not look it
+# up nor ``dlopen`` it (the forked copy of a multithreaded parent can deadlock on a lock
+# another thread held).
+_LIBC = linux_libc()
 
 
 def _die_with_parent(signum: int = signal.SIGTERM) -> None:  # in the child, fork to exec
