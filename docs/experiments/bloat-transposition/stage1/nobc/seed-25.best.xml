@@ -1,0 +1,29 @@
+<genotype version="1" fitness="106.73994864471138" generation="10" gait="rolling" sidewinding_index="0.9488">
+  <horizontal>
+    <cos>
+      <mul>
+        <sin>
+          <cos>
+            <time/>
+          </cos>
+        </sin>
+        <sub>
+          <add>
+            <time/>
+            <segment/>
+          </add>
+          <sub>
+            <time/>
+            <pi/>
+          </sub>
+        </sub>
+      </mul>
+    </cos>
+  </horizontal>
+  <vertical>
+    <div>
+      <adf/>
+      <pi/>
+    </div>
+  </vertical>
+</genotype>

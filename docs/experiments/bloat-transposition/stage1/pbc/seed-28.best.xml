@@ -1,0 +1,37 @@
+<genotype version="1" fitness="153.47070870385627" generation="8" gait="sidewinding" sidewinding_index="0.9995">
+  <horizontal>
+    <sin>
+      <add>
+        <mul>
+          <pi/>
+          <time/>
+        </mul>
+        <sub>
+          <segment/>
+          <const value="0.45616458845453667"/>
+        </sub>
+      </add>
+    </sin>
+  </horizontal>
+  <vertical>
+    <add>
+      <mul>
+        <div>
+          <adf/>
+          <adf/>
+        </div>
+        <adf/>
+      </mul>
+      <div>
+        <add>
+          <time/>
+          <pi/>
+        </add>
+        <mul>
+          <adf/>
+          <segment/>
+        </mul>
+      </div>
+    </add>
+  </vertical>
+</genotype>
