@@ -1,0 +1,30 @@
+<genotype version="1" fitness="107.99124413813679" generation="13" gait="rolling" sidewinding_index="0.5531">
+  <horizontal>
+    <sin>
+      <sub>
+        <sub>
+          <sub>
+            <segment/>
+            <time/>
+          </sub>
+          <mul>
+            <time/>
+            <div>
+              <time/>
+              <pi/>
+            </div>
+          </mul>
+        </sub>
+        <cos>
+          <pi/>
+        </cos>
+      </sub>
+    </sin>
+  </horizontal>
+  <vertical>
+    <mul>
+      <adf/>
+      <pi/>
+    </mul>
+  </vertical>
+</genotype>
