@@ -1,0 +1,30 @@
+<genotype version="1" fitness="173.04368875627873" generation="7" gait="sidewinding" sidewinding_index="0.9675">
+  <horizontal>
+    <sin>
+      <mul>
+        <add>
+          <add>
+            <time/>
+            <time/>
+          </add>
+          <add>
+            <time/>
+            <segment/>
+          </add>
+        </add>
+        <cos>
+          <div>
+            <pi/>
+            <const value="1.2349853181169226"/>
+          </div>
+        </cos>
+      </mul>
+    </sin>
+  </horizontal>
+  <vertical>
+    <mul>
+      <time/>
+      <adf/>
+    </mul>
+  </vertical>
+</genotype>

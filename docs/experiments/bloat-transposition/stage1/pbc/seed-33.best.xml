@@ -1,0 +1,46 @@
+<genotype version="1" fitness="101.97960053169847" generation="16" gait="rolling" sidewinding_index="0.9591">
+  <horizontal>
+    <div>
+      <cos>
+        <mul>
+          <time/>
+          <pi/>
+        </mul>
+      </cos>
+      <sin>
+        <sub>
+          <const value="1.1672925020883225"/>
+          <segment/>
+        </sub>
+      </sin>
+    </div>
+  </horizontal>
+  <vertical>
+    <sin>
+      <add>
+        <cos>
+          <mul>
+            <mul>
+              <segment/>
+              <adf/>
+            </mul>
+            <sin>
+              <adf/>
+            </sin>
+          </mul>
+        </cos>
+        <sin>
+          <mul>
+            <mul>
+              <adf/>
+              <const value="0.5929454030124739"/>
+            </mul>
+            <cos>
+              <pi/>
+            </cos>
+          </mul>
+        </sin>
+      </add>
+    </sin>
+  </vertical>
+</genotype>

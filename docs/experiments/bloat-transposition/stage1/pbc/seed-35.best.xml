@@ -1,0 +1,21 @@
+<genotype version="1" fitness="114.643030884712" generation="10" gait="sidewinding" sidewinding_index="0.9386">
+  <horizontal>
+    <sin>
+      <sin>
+        <add>
+          <add>
+            <time/>
+            <time/>
+          </add>
+          <add>
+            <time/>
+            <segment/>
+          </add>
+        </add>
+      </sin>
+    </sin>
+  </horizontal>
+  <vertical>
+    <adf/>
+  </vertical>
+</genotype>
