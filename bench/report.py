@@ -173,6 +173,17 @@ def endtoend_lines(end: dict | None) -> list[str]:
             ""]
 
 
+def _lever_table(candidates: dict) -> list[str]:
+    """A levers table: per setting its rate, failures and fidelity to the reference."""
+    lines = ["| setting | evaluations/s | failed | moving programs compared | median fitness "
+             "error | rank correlation |", "| --- | --- | --- | --- | --- | --- |"]
+    for name, row in candidates.items():
+        lines.append(f"| {name} | {row['evaluations_per_s']:.2f} | {row['failed_share']:.0%} "
+                     f"| {row['compared']} | {row['median_relative_error']:.1%} | "
+                     f"{row['rank_correlation']:.2f} |")
+    return lines
+
+
 def solver_lines(solver: dict | None) -> list[str]:
     """The physics settings table (bench/bench_physics.py), if it was measured."""
     if not solver:
@@ -183,12 +194,7 @@ def solver_lines(solver: dict | None) -> list[str]:
              f"against the default model at a {solver['reference_ms']:g} ms step "
              f"({solver['reference_evaluations_per_s']:.2f} evaluations/s); each row changes "
              f"one MuJoCo option of the default 8 ms model (bench/bench_physics.py).", "",
-             "| setting | evaluations/s | failed | moving programs compared | median fitness "
-             "error | rank correlation |", "| --- | --- | --- | --- | --- | --- |"]
-    for name, row in solver["candidates"].items():
-        lines.append(f"| {name} | {row['evaluations_per_s']:.2f} | {row['failed_share']:.0%} "
-                     f"| {row['compared']} | {row['median_relative_error']:.1%} | "
-                     f"{row['rank_correlation']:.2f} |")
+             *_lever_table(solver["candidates"])]
     return [*lines, ""]
 
 
@@ -203,12 +209,7 @@ def pile_lever_lines(pile: dict | None) -> list[str]:
              f"in process, against the pile at a {pile['reference_ms']:g} ms step "
              f"({pile['reference_evaluations_per_s']:.2f} evaluations/s). The 5 and 10 ms "
              f"rows are the timestep noise a lever must stay within (bench/bench_physics.py).",
-             "", "| setting | evaluations/s | failed | moving programs compared | median "
-             "fitness error | rank correlation |", "| --- | --- | --- | --- | --- | --- |"]
-    for name, row in pile["candidates"].items():
-        lines.append(f"| {name} | {row['evaluations_per_s']:.2f} | {row['failed_share']:.0%} "
-                     f"| {row['compared']} | {row['median_relative_error']:.1%} | "
-                     f"{row['rank_correlation']:.2f} |")
+             "", *_lever_table(pile["candidates"])]
     reference = pile["reference_hand_written_fitness"]
     moving = [gait for gait, value in reference.items() if value >= 10.0]
     lines += ["", "The hand-written gaits that move in the pile, fitness:", "",
