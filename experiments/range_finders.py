@@ -25,7 +25,7 @@ from pathlib import Path
 from snakebot.analysis.campaign_report import build_campaign_report, case_table, load_results
 from snakebot.analysis.stats import fisher_exact
 from snakebot.common.config import load_config
-from snakebot.common.genotype import Genotype, Node, const, iter_nodes, parse, serialise
+from snakebot.common.genotype import Genotype, Node, const, parse, serialise
 from snakebot.master.campaign import load_campaign
 from snakebot.worker.evaluate import evaluate_xml
 from snakebot.worker.model import ModelCache
@@ -50,12 +50,6 @@ def blinded(genotype: Genotype) -> Genotype:
                     vertical=_blinded(genotype.vertical), sensor=genotype.sensor)
 
 
-def reads_finders(genotype: Genotype) -> bool:
-    """Whether either branch reads the range finders."""
-    return any(node.tag == "lrf" for branch in (genotype.horizontal, genotype.vertical)
-               for node in iter_nodes(branch))
-
-
 def sensing_lines(folder: Path) -> list[str]:
     """Per clearing sensing run: does its best program read its finders, and does it
     still clear the corridor blinded (simulated again here)."""
@@ -76,7 +70,7 @@ def sensing_lines(folder: Path) -> list[str]:
         if not (sighted.ok and sighted.fitness >= CLEARED):
             continue
         clearing += 1
-        reads = reads_finders(genotype)
+        reads = genotype.uses_sensor
         blind = evaluate_xml(serialise(blinded(genotype)), sim, models) if reads else sighted
         blind_fitness = blind.fitness if blind.ok else 0.0
         gait = sighted.gait.gait if sighted.gait else ""
