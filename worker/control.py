@@ -27,7 +27,7 @@ from snakebot.common.config import SimConfig
 from snakebot.common.genotype import Genotype
 from snakebot.worker.model import MAX_SERVO_VELOCITY, SnakeModel
 from snakebot.worker.sensing import RangeFinders, SensingController
-from snakebot.worker.trial import Controller
+from snakebot.worker.trial import Controller, TableController
 
 _SCALE = {"radian": None, "degree": math.pi / 180.0}
 
@@ -76,17 +76,6 @@ class Reading:
         np.clip(first, -self.bound, self.bound, out=out[..., 0::2])
         np.clip(second, -self.bound, self.bound, out=out[..., 1::2])
         return out
-
-
-@dataclasses.dataclass(frozen=True)
-class TableController:
-    """Open-loop control from a precomputed (steps, 2 * joints) table."""
-
-    table: np.ndarray
-
-    def targets(self, step: int, sim_time: float) -> np.ndarray:
-        """Row ``step`` of the table."""
-        return self.table[step]
 
 
 def control_times(sim: SimConfig) -> np.ndarray:

@@ -20,8 +20,10 @@ geared-motor armature and damping.
 
 The model carries the sensors the gait measures read (:data:`SENSOR_LAYOUT`), recorded
 once per control step in one copy of ``sensordata``: each segment's contact with the
-ground or fixed obstacles, its position and orientation, and every actuator's force and
-velocity.
+ground or fixed obstacles, its position and orientation, every actuator's force and
+velocity, and last the centre of mass of the whole robot (a ``subtreecom`` sensor on the root
+segment, the same value as ``MjData.subtree_com``), so that a trial run by
+``mujoco.rollout`` records its path in C.
 """
 
 from __future__ import annotations
@@ -79,6 +81,7 @@ class SnakeModel:
                              else actuators)
             slices[name] = slice(start, start + count)
             start += count
+        slices["com"] = slice(start, start + 3)
         return slices
 
 
@@ -211,7 +214,7 @@ def mjcf_text(sim: SimConfig, markers: bool = False) -> str:
         for body in world.iter("body"):
             if body.get("name", "").startswith("seg") and body.get("name") != f"seg{middle}":
                 _add_marker(body, radius)
-    _add_sensors(root, n, actuators)
+    _add_sensors(root, n, actuators, f"seg{middle}")
     etree.indent(root, space="  ")
     return etree.tostring(root, encoding="unicode")
 
@@ -223,8 +226,9 @@ def _add_marker(body: etree._Element, radius: float) -> None:
                      rgba=".95 .95 .95 1")
 
 
-def _add_sensors(root: etree._Element, segments: int, actuators: etree._Element) -> None:
-    """The measurement sensors, in SENSOR_LAYOUT order."""
+def _add_sensors(root: etree._Element, segments: int, actuators: etree._Element,
+                 root_body: str) -> None:
+    """The measurement sensors, in SENSOR_LAYOUT order, then the centre of mass."""
     sensor = etree.SubElement(root, "sensor")
     for index in range(segments):  # contacts with the ground and fixed obstacles
         etree.SubElement(sensor, "contact", name=f"touch{index}", geom1=f"geom{index}",
@@ -236,6 +240,7 @@ def _add_sensors(root: etree._Element, segments: int, actuators: etree._Element)
     for kind in ("actuatorfrc", "actuatorvel"):
         for servo in actuators:
             etree.SubElement(sensor, kind, actuator=servo.get("name"))
+    etree.SubElement(sensor, "subtreecom", name="com", body=root_body)
 
 
 # Fields of SimConfig that only concern the trial or the fitness, not the compiled model.

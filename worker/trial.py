@@ -3,6 +3,15 @@
 The simulator knows controllers only through :class:`Controller`;
 :func:`snakebot.worker.control.controller_for` chooses a genotype's (open-loop table or
 closed-loop sensing), for evaluation and recording alike.
+
+An open-loop trial (a :class:`TableController`) runs through ``mujoco.rollout``, the physics
+stepped in C a chunk of control steps at a time; a closed-loop one is stepped from Python,
+one control step at a time. Both record the same instants and give the same trial bit for
+bit (tests/worker/test_trial.py): the rollout path reads the sensors of each control instant
+from the rollout's rows, the acceleration-stage ones (the actuator forces) from the physics
+step before it as stepping does, and it hands the trial to stepping whenever MuJoCo raises a
+warning in a chunk (``mujoco.rollout`` stops integrating at a warning, where stepping goes
+on).
 """
 
 from __future__ import annotations
@@ -13,6 +22,7 @@ from typing import Protocol
 
 import mujoco
 import numpy as np
+from mujoco import rollout
 
 from snakebot.common.config import SimConfig
 from snakebot.common.result import Status
@@ -20,7 +30,8 @@ from snakebot.worker.model import SnakeModel
 
 _DIVERGENCE_WARNINGS = (mujoco.mjtWarning.mjWARN_BADQACC, mujoco.mjtWarning.mjWARN_BADQPOS,
                         mujoco.mjtWarning.mjWARN_BADQVEL)
-_DEADLINE_CHECK_EVERY = 25  # control steps between wall-clock checks
+_DEADLINE_CHECK_EVERY = 25  # control steps between wall-clock checks (a rollout's chunk)
+_FULL_PHYSICS = mujoco.mjtState.mjSTATE_FULLPHYSICS
 
 
 class Controller(Protocol):
@@ -33,6 +44,17 @@ class Controller(Protocol):
     def targets(self, step: int, sim_time: float) -> np.ndarray:
         """Targets for control step ``step`` at simulated time ``sim_time``."""
         ...
+
+
+@dataclasses.dataclass(frozen=True)
+class TableController:
+    """Open-loop control from a precomputed (steps, 2 * joints) table."""
+
+    table: np.ndarray
+
+    def targets(self, step: int, sim_time: float) -> np.ndarray:
+        """Row ``step`` of the table."""
+        return self.table[step]
 
 
 @dataclasses.dataclass(frozen=True)
@@ -72,7 +94,21 @@ def run_trial(snake: SnakeModel, sim: SimConfig, controller: Controller,
         record_qpos: Also record the joint state every control step (to render frames).
 
     Returns:
-        The outcome, never raising for a diverging simulation.
+        The outcome, never raising for a diverging simulation: :func:`roll_out`'s for an
+        open-loop table where MuJoCo raised no warning, else :func:`step_through`'s.
+    """
+    if isinstance(controller, TableController):
+        outcome = roll_out(snake, sim, controller.table, deadline, record_qpos)
+        if outcome is not None:
+            return outcome
+    return step_through(snake, sim, controller, deadline, record_qpos)
+
+
+def step_through(snake: SnakeModel, sim: SimConfig, controller: Controller,
+                 deadline: float | None = None, record_qpos: bool = False) -> TrialOutcome:
+    """The trial stepped from Python, the controller asked every control step.
+
+    Arguments and result as :func:`run_trial`'s, for any controller.
     """
     model = snake.model
     data = snake.workspace
@@ -80,6 +116,7 @@ def run_trial(snake: SnakeModel, sim: SimConfig, controller: Controller,
     mujoco.mj_forward(model, data)
     steps = sim.control_steps
     substeps = sim.substeps
+    runge_kutta = sim.integrator == "RK4"
     com = data.subtree_com[snake.root_body]
     ctrl = data.ctrl
     sensordata = data.sensordata
@@ -96,9 +133,12 @@ def run_trial(snake: SnakeModel, sim: SimConfig, controller: Controller,
         sensors[step] = sensordata
         if qpos is not None:
             qpos[step] = data.qpos
-        mujoco.mj_step2(model, data)
-        if substeps > 1:
-            mujoco.mj_step(model, data, substeps - 1)
+        if runge_kutta:  # mj_step2 would integrate this physics step with Euler
+            mujoco.mj_step(model, data, substeps)
+        else:
+            mujoco.mj_step2(model, data)
+            if substeps > 1:
+                mujoco.mj_step(model, data, substeps - 1)
         if deadline is not None and step % _DEADLINE_CHECK_EVERY == 0 \
                 and time.monotonic() > deadline:
             status, error = Status.TIMEOUT, f"wall-clock limit reached at step {step + 1}"
@@ -113,6 +153,88 @@ def run_trial(snake: SnakeModel, sim: SimConfig, controller: Controller,
         status, error = _check_stability(data, path, sim)
     return TrialOutcome(status=status, com_path=path, sim_seconds=float(data.time), error=error,
                         sensor_path=sensors, qpos_path=qpos)
+
+
+def roll_out(snake: SnakeModel, sim: SimConfig, table: np.ndarray,
+             deadline: float | None = None, record_qpos: bool = False) -> TrialOutcome | None:
+    """The open-loop trial of a control table through ``mujoco.rollout``.
+
+    Each chunk of control steps is one rollout from the state and warmstart the last one
+    left, so the chunks are one uninterrupted simulation, and the deadline is checked
+    between them.
+
+    Args:
+        snake: The compiled model; its workspace ``MjData`` is reset and reused.
+        sim: Trial parameters (duration, control period).
+        table: The servo targets of every control step, (control steps, actuators).
+        deadline: ``time.monotonic()`` value after which the trial stops as ``timeout``.
+        record_qpos: Also record the joint state every control step.
+
+    Returns:
+        The outcome :func:`step_through` gives for the same table, or ``None`` where MuJoCo
+        raised a warning (the rollout stopped integrating there: step the trial instead).
+    """
+    model, data = snake.model, snake.workspace
+    mujoco.mj_resetData(model, data)
+    mujoco.mj_forward(model, data)
+    steps, substeps, nq = sim.control_steps, sim.substeps, model.nq
+    state = np.empty((1, mujoco.mj_stateSize(model, _FULL_PHYSICS)))
+    mujoco.mj_getState(model, data, state[0], _FULL_PHYSICS)
+    warmstart = np.zeros((1, model.nv))
+    chunk = min(_DEADLINE_CHECK_EVERY, steps) * substeps
+    states = np.empty((1, chunk, state.shape[1]))
+    rows = np.empty((1, chunk, model.nsensordata))
+    sensors = np.full((steps + 1, model.nsensordata), np.nan)
+    qpos = np.full((steps + 1, nq), np.nan) if record_qpos else None
+    qpos_at = mujoco.mj_stateSize(model, mujoco.mjtState.mjSTATE_TIME)
+    lagged = _acceleration_columns(model)
+    before = data.sensordata[lagged]  # what stepping reads at the first control instant
+    status, error = Status.OK, ""
+    with rollout.Rollout(nthread=0) as runner:
+        for first in range(0, steps, _DEADLINE_CHECK_EVERY):
+            count = min(_DEADLINE_CHECK_EVERY, steps - first)
+            length = count * substeps
+            controls = np.repeat(table[first:first + count], substeps, axis=0)[None]
+            runner.rollout([model], [data], state, controls, skip_checks=True, nstep=length,
+                           initial_warmstart=warmstart, state=states[:, :length],
+                           sensordata=rows[:, :length])
+            if data.warning.number.any():
+                return None
+            # Row j holds the sensors computed in physics step j, at the state it started from.
+            sensors[first:first + count] = rows[0, :length:substeps]
+            sensors[first, lagged] = before
+            sensors[first + 1:first + count, lagged] = \
+                rows[0, substeps - 1:length - substeps:substeps][:, lagged]
+            before = rows[0, length - 1, lagged]
+            if qpos is not None:  # state row j is the state after physics step j
+                qpos[first] = state[0, qpos_at:qpos_at + nq]
+                qpos[first + 1:first + count] = \
+                    states[0, substeps - 1:length - substeps:substeps, qpos_at:qpos_at + nq]
+            mujoco.mj_getState(model, data, state[0], _FULL_PHYSICS)
+            warmstart[0] = data.qacc_warmstart
+            if deadline is not None and time.monotonic() > deadline:
+                status = Status.TIMEOUT
+                error = f"wall-clock limit reached at step {first + count}"
+                break
+    if status is Status.OK:
+        data.ctrl[:] = table[steps - 1]
+        mujoco.mj_forward(model, data)  # the final state, sensors included
+        sensors[steps] = data.sensordata
+        if qpos is not None:
+            qpos[steps] = data.qpos
+    path = sensors[:, snake.sensor_slices()["com"]].copy()
+    if status is Status.OK:
+        status, error = _check_stability(data, path, sim)
+    return TrialOutcome(status=status, com_path=path, sim_seconds=float(data.time), error=error,
+                        sensor_path=sensors, qpos_path=qpos)
+
+
+def _acceleration_columns(model: mujoco.MjModel) -> np.ndarray:
+    """The ``sensordata`` columns computed at the acceleration stage (after the controls)."""
+    columns = [np.arange(model.sensor_adr[i], model.sensor_adr[i] + model.sensor_dim[i])
+               for i in range(model.nsensor)
+               if model.sensor_needstage[i] == mujoco.mjtStage.mjSTAGE_ACC]
+    return np.concatenate(columns) if columns else np.zeros(0, dtype=int)
 
 
 def _check_stability(data: mujoco.MjData, path: np.ndarray,
