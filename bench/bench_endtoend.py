@@ -5,24 +5,29 @@ Measured side by side, in this order, on the same machine:
 1. ``snakebot evolve`` (population 200, 8 generations, 2 local workers over the embedded
    router, no target): simulations per second of the whole command, start-up included, and
    of its generations alone (the log's generation times);
-2. DEAP's ``eaSimple`` as a user would write it (tournament of 2, crossover 0.9, mutation
+2. ``mujoco.rollout`` with 2 threads over a fixed sample of the genotypes run 1 simulated
+   (its fitness cache lists them; control tables computed beforehand, untimed): the
+   physical limit of these 2 cores on that work;
+3. DEAP's ``eaSimple`` as a user would write it (tournament of 2, crossover 0.9, mutation
    0.01, the project's own crossover, mutation and evaluate, a spawn
-   ``multiprocessing.Pool(2)``), population 200, 8 generations from the same initial
-   population: simulations per second, timed after the pool started;
-3. ``mujoco.rollout`` with 2 threads over the final population of run 1 (control tables
-   computed beforehand, untimed): the physical limit of these 2 cores on such genotypes,
-   measured after run 1 and again after run 2.
+   ``multiprocessing.Pool(2)``, Python's ``random`` seeded), population 200, 8 generations
+   from the same initial population: simulations per second, timed after the pool started;
+4. ``mujoco.rollout`` over the same size of sample of the genotypes DEAP simulated.
+
+The two loops evolve different populations, so their simulations differ in cost (a coiled
+body has more contacts than a straight one): each loop's rate over the limit on its own
+genotypes says how much of the physics it delivered, and the ratio of those two compares
+the loops per unit of physics, beside the raw ratio of their rates.
 
 The sequence is repeated (two rounds by default) and each rate is the best of its
 measurements: on a shared host the machine's speed drifts by 20% within minutes.
-
-Reported: the three rates and the ratios evolve / rollout and evolve / DEAP.
 """
 
 from __future__ import annotations
 
 import json
 import multiprocessing
+import random
 import subprocess
 import sys
 import tempfile
@@ -37,16 +42,15 @@ from snakebot.common.compiler import compile_genotype
 from snakebot.common.config import GPConfig, SimConfig
 from snakebot.common.files import read_jsonl
 from snakebot.common.genotype import GenotypeLimits, parse, serialise
-from snakebot.common.problems import PROBLEMS
 from snakebot.master import pool_process
 from snakebot.master.cluster import snakebot_command
 from snakebot.master.operators import crossover, mutate, ramped_half_and_half
-from snakebot.master.pool import read_programs
 from snakebot.worker.control import control_table
 from snakebot.worker.model import ModelCache
 
 POPULATION, GENERATIONS, WORKERS, SEED = 200, 8, 2, 1
 CHUNK = 25  # genotypes per rollout call (bounds the state arrays' memory)
+LIMIT_SAMPLE = 300  # simulated genotypes the limit is measured on, per loop
 
 
 def evolve(out: Path) -> dict:
@@ -59,7 +63,8 @@ def evolve(out: Path) -> dict:
     wall = time.perf_counter() - started
     simulations = json.loads((out / "summary.json").read_text())["evaluations"]
     generations_s = sum(r["wall_s"] for r in read_jsonl(out / "log.jsonl"))
-    return {"simulations": simulations, "wall_s": wall,
+    documents = [row[0] for row in read_jsonl(out / "cache.jsonl")]
+    return {"simulations": simulations, "wall_s": wall, "documents": documents,
             "evaluations_per_s": simulations / wall,
             "evaluations_per_s_generations_only": simulations / generations_s}
 
@@ -76,7 +81,8 @@ def deap_loop() -> dict:
         creator.create("SnakebotFitness", base.Fitness, weights=(1.0,))
         creator.create("SnakebotIndividual", list, fitness=creator.SnakebotFitness)
     gp, rng = GPConfig(population=POPULATION), np.random.default_rng(SEED)
-    counted = {"evaluations": 0}
+    random.seed(SEED)  # DEAP's selection and variation draw from Python's random
+    documents: list[str] = []
 
     def mate(a: list[str], b: list[str]):
         a[0], b[0] = (serialise(g) for g in crossover(rng, parse(a[0]), parse(b[0]), gp))
@@ -91,7 +97,7 @@ def deap_loop() -> dict:
                       initargs=(SimConfig(), GenotypeLimits(), 30.0)) as pool:
         def counting_map(function, individuals):
             individuals = list(individuals)
-            counted["evaluations"] += len(individuals)
+            documents.extend(individual[0] for individual in individuals)
             return pool.map(function, individuals)
 
         toolbox = base.Toolbox()
@@ -109,17 +115,24 @@ def deap_loop() -> dict:
         algorithms.eaSimple(population, toolbox, cxpb=0.9, mutpb=0.01, ngen=GENERATIONS - 1,
                             verbose=False)
         wall = time.perf_counter() - started
-    return {"simulations": counted["evaluations"], "wall_s": wall,
-            "evaluations_per_s": counted["evaluations"] / wall}
+    return {"simulations": len(documents), "wall_s": wall, "documents": documents,
+            "evaluations_per_s": len(documents) / wall}
 
 
-def rollout_limit(population_xml: Path) -> dict:
-    """mujoco.rollout with 2 threads over a population's genotypes: simulations/s."""
+def rollout_limit(documents: list[str]) -> dict:
+    """mujoco.rollout with 2 threads over a fixed sample of simulated genotypes.
+
+    Args:
+        documents: The genotype documents a loop simulated.
+
+    Returns:
+        The sample's size, the wall time and the simulations per second.
+    """
     sim = SimConfig()
     model = ModelCache().get(sim).model
-    genotypes = [s.genotype for s in read_programs(population_xml, PROBLEMS["snakebot"])]
-    controls = [np.repeat(control_table(compile_genotype(g), sim), sim.substeps, axis=0)
-                for g in genotypes]
+    sample = np.random.default_rng(SEED).permutation(len(documents))[:LIMIT_SAMPLE]
+    controls = [np.repeat(control_table(compile_genotype(parse(documents[i])), sim),
+                          sim.substeps, axis=0) for i in np.sort(sample)]
     spec = mujoco.mjtState.mjSTATE_FULLPHYSICS
     datas = [mujoco.MjData(model) for _ in range(WORKERS)]
     state0 = np.empty(mujoco.mj_stateSize(model, spec))
@@ -135,36 +148,45 @@ def rollout_limit(population_xml: Path) -> dict:
 
 
 def measure(rounds: int = 2) -> dict:
-    """The three rates and their ratios, best of ``rounds`` alternations (evolve, the
-    limit, DEAP, the limit again: the machine's speed drifts on a shared host, and drift
-    only ever slows a run down)."""
-    evolves, deaps, limits = [], [], []
+    """The rates and their ratios, best of ``rounds`` alternations (evolve, the limit on
+    its genotypes, DEAP, the limit on DEAP's: the machine's speed drifts on a shared host,
+    and drift only ever slows a run down; each loop is seeded, so every round repeats the
+    same work)."""
+    evolves, deaps, limits, deap_limits = [], [], [], []
     with tempfile.TemporaryDirectory() as scratch:
         for number in range(1, rounds + 1):
             run = Path(scratch) / f"run-{number}"
             print(f"  round {number}/{rounds}: snakebot evolve ...", file=sys.stderr,
                   flush=True)
             evolves.append(evolve(run))
-            print("  mujoco.rollout, 2 threads ...", file=sys.stderr, flush=True)
-            limits.append(rollout_limit(run / "population.xml"))
+            print("  mujoco.rollout, 2 threads, on its genotypes ...", file=sys.stderr,
+                  flush=True)
+            limits.append(rollout_limit(evolves[-1].pop("documents")))
             print("  DEAP eaSimple + Pool(2) ...", file=sys.stderr, flush=True)
             deaps.append(deap_loop())
-            print("  mujoco.rollout, 2 threads, again ...", file=sys.stderr, flush=True)
-            limits.append(rollout_limit(run / "population.xml"))
+            print("  mujoco.rollout, 2 threads, on DEAP's genotypes ...", file=sys.stderr,
+                  flush=True)
+            deap_limits.append(rollout_limit(deaps[-1].pop("documents")))
 
     def fastest(rows: list[dict]) -> dict:
         return max(rows, key=lambda row: row["evaluations_per_s"])
 
-    ours, deap, limit = fastest(evolves), fastest(deaps), fastest(limits)
+    ours, deap = fastest(evolves), fastest(deaps)
+    limit, deap_limit = fastest(limits), fastest(deap_limits)
+    evolve_share = ours["evaluations_per_s"] / limit["evaluations_per_s"]
+    deap_share = deap["evaluations_per_s"] / deap_limit["evaluations_per_s"]
     return {"population": POPULATION, "generations": GENERATIONS, "rounds": rounds,
-            "evolve": ours, "deap": deap, "rollout": limit,
+            "evolve": ours, "deap": deap, "rollout": limit, "rollout_deap": deap_limit,
             "evolve_rates": [row["evaluations_per_s"] for row in evolves],
             "deap_rates": [row["evaluations_per_s"] for row in deaps],
             "rollout_rates": [row["evaluations_per_s"] for row in limits],
-            "evolve_to_rollout": ours["evaluations_per_s"] / limit["evaluations_per_s"],
+            "rollout_deap_rates": [row["evaluations_per_s"] for row in deap_limits],
+            "evolve_to_rollout": evolve_share,
             "evolve_generations_to_rollout": (ours["evaluations_per_s_generations_only"]
                                               / limit["evaluations_per_s"]),
-            "evolve_to_deap": ours["evaluations_per_s"] / deap["evaluations_per_s"]}
+            "deap_to_rollout": deap_share,
+            "evolve_to_deap": ours["evaluations_per_s"] / deap["evaluations_per_s"],
+            "evolve_to_deap_per_physics": evolve_share / deap_share}
 
 
 if __name__ == "__main__":

@@ -142,35 +142,57 @@ def endtoend_lines(end: dict | None) -> list[str]:
     if not end:
         return []
     ours, deap, limit = end["evolve"], end["deap"], end["rollout"]
-    return ["## End to end", "",
-            f"Population {end['population']}, {end['generations']} generations, 2 workers "
-            f"or threads, measured one after the other (bench/bench_endtoend.py)"
-            + (f", {end['rounds']} rounds of evolve, limit, DEAP, limit, each rate the "
-               f"best of its measurements (evolve {_rates(end['evolve_rates'])}, DEAP "
-               f"{_rates(end['deap_rates'])}, limit {_rates(end['rollout_rates'])} "
-               f"simulations/s: the host's speed drifts)" if end.get("rounds") else "")
-            + ".", "",
-            "| what | simulations | seconds | simulations/s |", "| --- | --- | --- | --- |",
-            f"| `snakebot evolve`, start-up included | {ours['simulations']} | "
-            f"{ours['wall_s']:.1f} | {ours['evaluations_per_s']:.2f} |",
-            f"| `snakebot evolve`, its generations only | {ours['simulations']} | | "
-            f"{ours['evaluations_per_s_generations_only']:.2f} |",
-            f"| DEAP eaSimple + Pool(2), our operators, after the pool started | "
-            f"{deap['simulations']} | {deap['wall_s']:.1f} | {deap['evaluations_per_s']:.2f} |",
-            f"| mujoco.rollout, 2 threads, the run's final population | {limit['genotypes']} | "
-            f"{limit['wall_s']:.1f} | {limit['evaluations_per_s']:.2f} |", "",
-            f"Ratios: evolve / rollout {end['evolve_to_rollout']:.3f} (its generations only: "
-            f"{end['evolve_generations_to_rollout']:.3f}); evolve / DEAP "
-            f"{end['evolve_to_deap']:.3f}. For the same {end['generations']} generations of "
-            f"{end['population']}, `snakebot evolve` took {ours['wall_s']:.1f} s start-up "
-            f"included and DEAP's loop {deap['wall_s']:.1f} s after its pool started "
-            f"({deap['wall_s'] / ours['wall_s']:.2f} x as long): evolve ran "
-            f"{deap['simulations'] - ours['simulations']} fewer simulations (its fitness "
-            f"cache: a program met before, or twice in a generation, is not simulated again), "
-            f"which the simulations/s ratio above does not count; the target is that ratio, "
-            f"per simulation"
-            f"{', and it is met' if end['evolve_to_deap'] >= 1.0 else ', and it is not met'}.",
-            ""]
+    deap_limit = end.get("rollout_deap")
+    lines = ["## End to end", "",
+             f"Population {end['population']}, {end['generations']} generations, 2 workers "
+             f"or threads, measured one after the other (bench/bench_endtoend.py)"
+             + (f", {end['rounds']} rounds, each rate the best of its measurements (evolve "
+                f"{_rates(end['evolve_rates'])}, DEAP {_rates(end['deap_rates'])}, limit "
+                f"{_rates(end['rollout_rates'])}"
+                + (f" and {_rates(end['rollout_deap_rates'])}" if deap_limit else "")
+                + " simulations/s: the host's speed drifts)" if end.get("rounds") else "")
+             + ".", "",
+             "| what | simulations | seconds | simulations/s |", "| --- | --- | --- | --- |",
+             f"| `snakebot evolve`, start-up included | {ours['simulations']} | "
+             f"{ours['wall_s']:.1f} | {ours['evaluations_per_s']:.2f} |",
+             f"| `snakebot evolve`, its generations only | {ours['simulations']} | | "
+             f"{ours['evaluations_per_s_generations_only']:.2f} |",
+             f"| DEAP eaSimple + Pool(2), our operators, after the pool started | "
+             f"{deap['simulations']} | {deap['wall_s']:.1f} | {deap['evaluations_per_s']:.2f} |"]
+    if deap_limit:
+        lines += [f"| mujoco.rollout, 2 threads, {limit['genotypes']} of the genotypes evolve "
+                  f"simulated | {limit['genotypes']} | {limit['wall_s']:.1f} | "
+                  f"{limit['evaluations_per_s']:.2f} |",
+                  f"| mujoco.rollout, 2 threads, {deap_limit['genotypes']} of the genotypes "
+                  f"DEAP simulated | {deap_limit['genotypes']} | {deap_limit['wall_s']:.1f} | "
+                  f"{deap_limit['evaluations_per_s']:.2f} |", "",
+                  f"Ratios: evolve / rollout on its genotypes {end['evolve_to_rollout']:.3f} "
+                  f"(its generations only: {end['evolve_generations_to_rollout']:.3f}); DEAP "
+                  f"/ rollout on its genotypes {end['deap_to_rollout']:.3f}; evolve / DEAP "
+                  f"{end['evolve_to_deap']:.3f} in simulations/s, "
+                  f"{end['evolve_to_deap_per_physics']:.3f} per unit of physics (the first "
+                  f"ratio over the second: the two loops breed different populations, and "
+                  f"their simulations cost "
+                  f"{limit['evaluations_per_s'] / deap_limit['evaluations_per_s']:.2f} x as "
+                  f"much time for DEAP's as for evolve's, on the same rollout)."]
+    else:  # results from before the limit was measured on each loop's own genotypes
+        lines += [f"| mujoco.rollout, 2 threads, the run's final population | "
+                  f"{limit['genotypes']} | {limit['wall_s']:.1f} | "
+                  f"{limit['evaluations_per_s']:.2f} |", "",
+                  f"Ratios: evolve / rollout {end['evolve_to_rollout']:.3f} (its generations "
+                  f"only: {end['evolve_generations_to_rollout']:.3f}); evolve / DEAP "
+                  f"{end['evolve_to_deap']:.3f}."]
+    lines += ["", f"For the same {end['generations']} generations of {end['population']}, "
+              f"`snakebot evolve` took {ours['wall_s']:.1f} s start-up included and DEAP's "
+              f"loop {deap['wall_s']:.1f} s after its pool started "
+              f"({deap['wall_s'] / ours['wall_s']:.2f} x as long): evolve ran "
+              f"{deap['simulations'] - ours['simulations']} fewer simulations (its fitness "
+              f"cache: a program met before, or twice in a generation, is not simulated "
+              f"again), which the simulations/s ratios do not count; the target is the "
+              f"ratio in simulations/s"
+              f"{', and it is met' if end['evolve_to_deap'] >= 1.0 else ', and it is not met'}"
+              f".", ""]
+    return lines
 
 
 def _lever_table(candidates: dict) -> list[str]:
