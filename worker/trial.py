@@ -30,7 +30,8 @@ from snakebot.worker.model import SnakeModel
 
 _DIVERGENCE_WARNINGS = (mujoco.mjtWarning.mjWARN_BADQACC, mujoco.mjtWarning.mjWARN_BADQPOS,
                         mujoco.mjtWarning.mjWARN_BADQVEL)
-_DEADLINE_CHECK_EVERY = 25  # control steps between wall-clock checks (a rollout's chunk)
+_DEADLINE_CHECK_EVERY = 25  # control steps between wall-clock checks, stepping
+_ROLLOUT_CHUNK = 100  # control steps per rollout call (the deadline is checked between them)
 _FULL_PHYSICS = mujoco.mjtState.mjSTATE_FULLPHYSICS
 
 
@@ -181,8 +182,8 @@ def roll_out(snake: SnakeModel, sim: SimConfig, table: np.ndarray,
     state = np.empty((1, mujoco.mj_stateSize(model, _FULL_PHYSICS)))
     mujoco.mj_getState(model, data, state[0], _FULL_PHYSICS)
     warmstart = np.zeros((1, model.nv))
-    chunk = min(_DEADLINE_CHECK_EVERY, steps) * substeps
-    states = np.empty((1, chunk, state.shape[1]))
+    chunk = min(_ROLLOUT_CHUNK, steps) * substeps
+    states = np.empty((1, chunk, state.shape[1])) if record_qpos else None
     rows = np.empty((1, chunk, model.nsensordata))
     sensors = np.full((steps + 1, model.nsensordata), np.nan)
     qpos = np.full((steps + 1, nq), np.nan) if record_qpos else None
@@ -191,12 +192,13 @@ def roll_out(snake: SnakeModel, sim: SimConfig, table: np.ndarray,
     before = data.sensordata[lagged]  # what stepping reads at the first control instant
     status, error = Status.OK, ""
     with rollout.Rollout(nthread=0) as runner:
-        for first in range(0, steps, _DEADLINE_CHECK_EVERY):
-            count = min(_DEADLINE_CHECK_EVERY, steps - first)
+        for first in range(0, steps, _ROLLOUT_CHUNK):
+            count = min(_ROLLOUT_CHUNK, steps - first)
             length = count * substeps
             controls = np.repeat(table[first:first + count], substeps, axis=0)[None]
             runner.rollout([model], [data], state, controls, skip_checks=True, nstep=length,
-                           initial_warmstart=warmstart, state=states[:, :length],
+                           initial_warmstart=warmstart,
+                           state=None if qpos is None else states[:, :length],
                            sensordata=rows[:, :length])
             if data.warning.number.any():
                 return None

@@ -40,10 +40,10 @@ def table_of(name: str, sim: SimConfig) -> np.ndarray:
     return control_table(compile_genotype(parse(example(name))), sim)
 
 
-SETTINGS = {
-    "flat": SimConfig(duration=4.0),
+SETTINGS = {  # 150, 25, 125 and 125 control steps: rollout chunks of 100 and less
+    "flat": SimConfig(duration=6.0),
     "pile": SimConfig(env="pile", duration=1.0),
-    "frozen-joints": SimConfig(damage="frozen:3,frozen:9", duration=2.0),
+    "frozen-joints": SimConfig(damage="frozen:3,frozen:9", duration=5.0),
     "RK4-control-every-step": SimConfig(integrator="RK4", control_dt=0.008, duration=1.0),
 }
 
@@ -99,8 +99,8 @@ def test_the_deadline_stops_a_rolled_out_trial_between_chunks(models: ModelCache
     sim = SimConfig(duration=4.0)
     outcome = roll_out(models.get(sim), sim, table_of("sidewinder", sim), deadline=0.0)
     assert outcome.status is Status.TIMEOUT
-    assert "step 25" in outcome.error
-    assert np.isfinite(outcome.com_path[:25]).all() and np.isnan(outcome.com_path[25:]).all()
+    assert "step 100" in outcome.error
+    assert np.isfinite(outcome.com_path[:100]).all() and np.isnan(outcome.com_path[100:]).all()
 
 
 def test_a_runge_kutta_trial_is_integrated_with_runge_kutta(models: ModelCache):
