@@ -1,0 +1,61 @@
+<genotype version="1" fitness="113.66516881848052" generation="27" gait="tumbling" sidewinding_index="0.7698">
+  <horizontal>
+    <add>
+      <cos>
+        <add>
+          <cos>
+            <const value="0.22078858616710773"/>
+          </cos>
+          <sin>
+            <pi/>
+          </sin>
+        </add>
+      </cos>
+      <sin>
+        <mul>
+          <add>
+            <mul>
+              <add>
+                <segment/>
+                <time/>
+              </add>
+              <mul>
+                <time/>
+                <const value="1.59029960641684"/>
+              </mul>
+            </mul>
+            <mul>
+              <const value="1.6740843416172875"/>
+              <const value="0.1413167241342299"/>
+            </mul>
+          </add>
+          <cos>
+            <segment/>
+          </cos>
+        </mul>
+      </sin>
+    </add>
+  </horizontal>
+  <vertical>
+    <cos>
+      <add>
+        <cos>
+          <adf/>
+        </cos>
+        <mul>
+          <sub>
+            <mul>
+              <pi/>
+              <segment/>
+            </mul>
+            <add>
+              <segment/>
+              <time/>
+            </add>
+          </sub>
+          <pi/>
+        </mul>
+      </add>
+    </cos>
+  </vertical>
+</genotype>

@@ -1,0 +1,39 @@
+<genotype version="1" fitness="110.91300504297094" generation="5" gait="sidewinding" sidewinding_index="0.9277">
+  <horizontal>
+    <cos>
+      <add>
+        <sub>
+          <mul>
+            <time/>
+            <mul>
+              <time/>
+              <const value="0.19022338159453134"/>
+            </mul>
+          </mul>
+          <sub>
+            <pi/>
+            <pi/>
+          </sub>
+        </sub>
+        <sub>
+          <cos>
+            <pi/>
+          </cos>
+          <sub>
+            <div>
+              <pi/>
+              <pi/>
+            </div>
+            <add>
+              <const value="0.46414357876206047"/>
+              <segment/>
+            </add>
+          </sub>
+        </sub>
+      </add>
+    </cos>
+  </horizontal>
+  <vertical>
+    <adf/>
+  </vertical>
+</genotype>

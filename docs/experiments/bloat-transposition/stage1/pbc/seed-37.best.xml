@@ -1,0 +1,34 @@
+<genotype version="1" fitness="140.2009093696313" generation="9" gait="sidewinding" sidewinding_index="0.861">
+  <horizontal>
+    <cos>
+      <add>
+        <sub>
+          <mul>
+            <pi/>
+            <mul>
+              <time/>
+              <const value="1.5493204125362587"/>
+            </mul>
+          </mul>
+          <sub>
+            <pi/>
+            <pi/>
+          </sub>
+        </sub>
+        <sub>
+          <div>
+            <pi/>
+            <pi/>
+          </div>
+          <add>
+            <time/>
+            <segment/>
+          </add>
+        </sub>
+      </add>
+    </cos>
+  </horizontal>
+  <vertical>
+    <adf/>
+  </vertical>
+</genotype>

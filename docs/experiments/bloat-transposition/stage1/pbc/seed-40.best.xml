@@ -1,0 +1,24 @@
+<genotype version="1" fitness="111.76261273124533" generation="7" gait="sidewinding" sidewinding_index="0.8784">
+  <horizontal>
+    <sin>
+      <add>
+        <cos>
+          <add>
+            <time/>
+            <pi/>
+          </add>
+        </cos>
+        <sub>
+          <segment/>
+          <mul>
+            <pi/>
+            <time/>
+          </mul>
+        </sub>
+      </add>
+    </sin>
+  </horizontal>
+  <vertical>
+    <adf/>
+  </vertical>
+</genotype>
