@@ -6,8 +6,11 @@ Measured side by side, in this order, on the same machine:
    router, no target): simulations per second of the whole command, start-up included, and
    of its generations alone (the log's generation times);
 2. ``mujoco.rollout`` with 2 threads over a fixed sample of the genotypes run 1 simulated
-   (its fitness cache lists them; control tables computed beforehand, untimed): the
-   physical limit of these 2 cores on that work;
+   (its fitness cache lists them; control tables computed beforehand, untimed), all in one
+   call handing out one trial at a time and recording nothing: the physical limit of these
+   2 cores on that work (in calls of 25 recording states and sensors, as measured before
+   2026-12-14's second bench run, it came out 5% lower: a call's last trial runs alone,
+   and the recording costs);
 3. DEAP's ``eaSimple`` as a user would write it (tournament of 2, crossover 0.9, mutation
    0.01, the project's own crossover, mutation and evaluate, a spawn
    ``multiprocessing.Pool(2)``, Python's ``random`` seeded), population 200, 8 generations
@@ -49,7 +52,6 @@ from snakebot.worker.control import control_table
 from snakebot.worker.model import ModelCache
 
 POPULATION, GENERATIONS, WORKERS, SEED = 200, 8, 2, 1
-CHUNK = 25  # genotypes per rollout call (bounds the state arrays' memory)
 LIMIT_SAMPLE = 300  # simulated genotypes the limit is measured on, per loop
 
 
@@ -137,12 +139,18 @@ def rollout_limit(documents: list[str]) -> dict:
     datas = [mujoco.MjData(model) for _ in range(WORKERS)]
     state0 = np.empty(mujoco.mj_stateSize(model, spec))
     mujoco.mj_getState(model, datas[0], state0, spec)
-    rollout.rollout(model, datas, state0[None], controls[0][None])  # warm-up
-    started = time.perf_counter()
-    for start in range(0, len(controls), CHUNK):
-        batch = np.stack(controls[start:start + CHUNK])
-        rollout.rollout(model, datas, np.repeat(state0[None], len(batch), axis=0), batch)
-    wall = time.perf_counter() - started
+    batch = np.stack(controls)
+    with rollout.Rollout(nthread=WORKERS) as runner:
+        def run(count: int) -> None:  # all in one call, nothing recorded: the bare physics
+            runner.rollout([model] * count, datas, np.repeat(state0[None], count, axis=0),
+                           np.ascontiguousarray(batch[:count]), skip_checks=True,
+                           nstep=batch.shape[1], initial_warmstart=None, state=None,
+                           sensordata=None, chunk_size=1)
+
+        run(WORKERS)  # warm-up
+        started = time.perf_counter()
+        run(len(controls))
+        wall = time.perf_counter() - started
     return {"genotypes": len(controls), "threads": WORKERS, "wall_s": wall,
             "evaluations_per_s": len(controls) / wall}
 

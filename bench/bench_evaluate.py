@@ -4,7 +4,8 @@ For the same model, trial length and genotypes (the hand-written sidewinder plus
 random programs), it measures, in one process and interleaved over several rounds:
 
 1. bare physics: precomputed control tables stepped with a plain ``mj_step`` loop;
-2. ``mujoco.rollout`` of the same tables (MuJoCo's own C loop);
+2. ``mujoco.rollout`` of the same tables (MuJoCo's own C loop, recording nothing: the
+   states and sensors it can return cost it about 1.5% more);
 3. ``snakebot.worker.evaluate.evaluate_xml`` from XML text (parse, validate, compile,
    simulate, score).
 
@@ -63,10 +64,12 @@ def bare_loop(model: mujoco.MjModel, data: mujoco.MjData, table: np.ndarray,
         mujoco.mj_step(model, data, substeps)
 
 
-def bare_rollout(model: mujoco.MjModel, data: mujoco.MjData, state0: np.ndarray,
-                 control: np.ndarray) -> None:
-    """Run one precomputed (1, steps, nu) control array through mujoco.rollout."""
-    rollout.rollout(model, data, state0[None], control)
+def bare_rollout(runner: rollout.Rollout, model: mujoco.MjModel, data: mujoco.MjData,
+                 state0: np.ndarray, control: np.ndarray) -> None:
+    """Run one precomputed (1, steps, nu) control array through mujoco.rollout, recording
+    no state and no sensor (the bare physics)."""
+    runner.rollout([model], [data], state0[None], control, skip_checks=True,
+                   nstep=control.shape[1], initial_warmstart=None, state=None, sensordata=None)
 
 
 def _instructions_child(mode: str, index: int, repeats: int) -> None:
@@ -134,9 +137,10 @@ def _measure(count: int, rounds: int) -> dict:
     state0 = np.empty(mujoco.mj_stateSize(model, spec))
     mujoco.mj_getState(model, data, state0, spec)
     controls = [np.repeat(t, sim.substeps, axis=0)[None] for t in tables]
+    runner = rollout.Rollout(nthread=0)  # on this thread
     methods = {
         "mj_step loop": lambda i: bare_loop(model, data, tables[i], sim.substeps),
-        "mujoco.rollout": lambda i: bare_rollout(model, data, state0, controls[i]),
+        "mujoco.rollout": lambda i: bare_rollout(runner, model, data, state0, controls[i]),
         "evaluate (in process)": lambda i: evaluate_xml(texts[i], sim, models),
     }
     names = list(methods)
@@ -160,6 +164,7 @@ def _measure(count: int, rounds: int) -> dict:
               + ", ".join(f"{k} {v[-1]:.2f}s" for k, v in seconds.items()), file=sys.stderr)
 
     # Best round of each method: the least disturbed by the rest of a shared machine.
+    runner.close()
     rates = {k: n / min(v) for k, v in seconds.items()}
     bare = max(rates["mj_step loop"], rates["mujoco.rollout"])
     return {"genotypes": n, "rounds": rounds, "steps_per_trial": steps_per_trial,

@@ -33,6 +33,7 @@ _DIVERGENCE_WARNINGS = (mujoco.mjtWarning.mjWARN_BADQACC, mujoco.mjtWarning.mjWA
 _DEADLINE_CHECK_EVERY = 25  # control steps between wall-clock checks, stepping
 _ROLLOUT_CHUNK = 100  # control steps per rollout call (the deadline is checked between them)
 _FULL_PHYSICS = mujoco.mjtState.mjSTATE_FULLPHYSICS
+_ACCELERATION_STAGE = int(mujoco.mjtStage.mjSTAGE_ACC)
 
 
 class Controller(Protocol):
@@ -232,11 +233,12 @@ def roll_out(snake: SnakeModel, sim: SimConfig, table: np.ndarray,
 
 
 def _acceleration_columns(model: mujoco.MjModel) -> np.ndarray:
-    """The ``sensordata`` columns computed at the acceleration stage (after the controls)."""
-    columns = [np.arange(model.sensor_adr[i], model.sensor_adr[i] + model.sensor_dim[i])
-               for i in range(model.nsensor)
-               if model.sensor_needstage[i] == mujoco.mjtStage.mjSTAGE_ACC]
-    return np.concatenate(columns) if columns else np.zeros(0, dtype=int)
+    """The ``sensordata`` columns computed at the acceleration stage (after the controls).
+
+    ``sensordata`` holds the sensors one after the other, each ``sensor_dim`` wide.
+    """
+    return np.flatnonzero(np.repeat(model.sensor_needstage == _ACCELERATION_STAGE,
+                                    model.sensor_dim))
 
 
 def _check_stability(data: mujoco.MjData, path: np.ndarray,
