@@ -270,43 +270,44 @@ def dispatch_lines(dispatch: dict | None) -> list[str]:
 # Where the end-to-end gap comes from (measured once, by hand: a 3-generation run's process
 # times and a cProfile of its master).
 WHERE_THE_TIME_GOES = [
-    "Where the rest goes (2026-12-14, `snakebot evolve`, population 200, 3 generations, "
-    "2 workers, the processes' CPU times read while it ran): each worker spent 27 s of "
-    "CPU in 28.2 s of generations (96% busy); the master 1 s in all (0.45 s of it "
-    "importing), the router under 1 s. A simulation costs a worker 116 ms of CPU against "
-    "109 ms per thread for `mujoco.rollout` on 2 threads: 6% is the evaluation's own "
-    "work beyond bare physics (the per-control-step loop that reads the centre of mass "
-    "and sensors at the control instant, the stability checks, the gait measures, "
-    "parsing and compiling the program), the same 6% as in process. The 4% of idle "
-    "worker time is the generation barrier (the last job of a generation, then the "
-    "master's ask, checkpoint and log: about 0.1 s a generation) and the round trip "
-    "between one job's reply and the next query (about 1 ms a job). DEAP's loop pays the "
-    "same 6% (it runs the same evaluate) but starts its clock after the pool is up, where "
-    "ours includes 1.8 s of start-up (router, 2 workers, sessions) and 0.2 s of shutdown "
-    "in a run of about 70 s. The budget this leaves: with the evaluation's own 6% the "
-    "ceiling of evolve / rollout is about 0.94-0.95 with no idle worker at all and no "
-    "start-up (the generations alone come close: see the ratios above), so 0.95 start-up "
-    "included needs the evaluation itself made cheaper, and 1.0 x DEAP needs the whole 4% "
-    "of idle time and the start-up gone. Closing the barrier would take evaluating the next "
-    "generation's first children speculatively while the last jobs run (a copy of the "
-    "generator and the pending jobs scored worst: the children before the first tournament "
-    "that meets a pending job are the real ones), and the dispatcher carrying those jobs "
-    "into the next batch; about 1.5% at stake (half a job per worker and the master's "
-    "0.1 s, each generation of 7-12 s), and the one-result-per-job bookkeeping across "
-    "batches at risk: not done.", ""]
+    "Where the rest goes (2026-12-14, the second full run; by hand where no section says "
+    "so). **The limit** is MuJoCo's own loop on 2 threads over 300 of the genotypes each "
+    "loop simulated, all in one call, recording nothing. Until this run it was measured "
+    "on the final population in calls of 25 trials that recorded states and sensors: a "
+    "call's last trial ran alone on one thread and the recording cost 1.5%, which put the "
+    "limit 5% low, in our favour (evolve / rollout read 0.925 against it; the same code "
+    "would read about 0.88 against this one). **The evaluation**: in process, evaluate "
+    "costs 3% over the bare rollout (0.970 above): the sensors recorded at every physics "
+    "step (about 1.5%: a rollout records every step or none, the trial keeps one row in "
+    "five), the gait measures (1.8 ms, 1.7%), parsing, compiling and the control table "
+    "(under 1%). An open-loop trial runs in `mujoco.rollout` since this run, 100 control "
+    "steps a call, bit-identical to the step loop (tests/worker/test_trial.py): 2.7-3.1% "
+    "less CPU a trial (CPU time, 40 programs x 4 interleaved rounds; calls of 25 steps "
+    "recording the state too gained 1.4%, and an earlier try of that kind measured none), "
+    "which took evaluate / "
+    "bare from 0.937 to 0.970 and evolve from 16.9 to 17.7 simulations/s. **The "
+    "generations**: 0.935 of the limit, 3.5% below the evaluation's own ceiling. On 2 cores "
+    "with 2 busy workers, every CPU second the master and the router take is a worker's: "
+    "the master's 1.6% of a generation (GP 45 ms, Zenoh dispatch about 120 ms: 0.6 ms of "
+    "query CPU a job), the router's forwarding, and the round trip between a reply and "
+    "the next query (about 1 ms a job) put 2 Zenoh workers at 0.975 of our local pool's 2 "
+    "processes (the throughput table); the generation barrier (the last job, then the "
+    "master's ask, checkpoint and log: about 0.1 s a generation) is the rest. **The run**: "
+    "1.4 s of start-up and shutdown (router, 2 workers, sessions) in 67 s, 2%. DEAP's loop "
+    "runs the same evaluate and reaches 0.957 of its limit after its pool started: its "
+    "parent sleeps while the pool works, and its clock starts after the start-up. So 0.95 "
+    "of the limit end to end needs the evaluation's recording and gait measures nearly "
+    "free and no idle worker, and 1.0 x DEAP a master, a router and a start-up that cost "
+    "nothing. Not done: evaluating the next generation's first children speculatively "
+    "while the last jobs run (about 1% at stake, the one-result-per-job bookkeeping across "
+    "batches at risk), and gait measures on fewer rows (they would change every recorded "
+    "gait value).", ""]
 
 
 # Levers measured once and not adopted (by hand, not from results.json): kept so that
 # nobody measures them again without knowing.
 TRIED = [
     "## Levers tried and not adopted", "",
-    "- **The trial in `mujoco.rollout`** (open-loop programs; chunks of 25 control steps, "
-    "the warm start carried between chunks, the centre of mass from a `subtreecom` "
-    "sensor): the paths are bit-identical to the step loop's (84 trials on flat, terrain "
-    "and pile), but a 16 s flat evaluation took 103.3 ms against 101.5 ms for the step "
-    "loop (one core, best of 3 x 5 programs, both in one session, 2026-12-14). At 400 "
-    "control steps of 5 physics steps each, the Python loop costs under 2% of a trial; "
-    "MuJoCo's own stepping is the rest.",
     "- **Sleeping bodies in `pile`** (MuJoCo's island sleeping, the table of the pile's "
     "levers above, CPU time): at "
     "tolerance 1e-3 or 1e-4, 2.5 to 3x faster, but the rank correlation with the 2 ms "
@@ -328,15 +329,7 @@ TRIED = [
     "rounds beside a running campaign, 2026-12-14): MuJoCo's automatic choice is already "
     "the sparse Jacobian at 682 degrees of freedom (7.0 s for the three, sparse forced "
     "7.0-7.7 s); a dense Jacobian takes 49-51 s; elliptic cones 6.6-6.9 s, no faster, and "
-    "the sidewinder's fitness falls from 182 to 122.",
-    "- **Finer bookkeeping of a trial** (2026-12-14, cProfile of 30 evaluations): 74% of "
-    "the time is `mj_step` over the 4 later substeps of each control step, 20% the first "
-    "substep split into `mj_step1`/`mj_step2` (so that the centre of mass and the sensors "
-    "are read at the control instant), 2.6% the Python loop, 2% the gait measures. "
-    "Stepping all 5 substeps at once would save at most 1.4% (the split's own cost), but "
-    "the sensors and the centre of mass would then be those of one physics step (8 ms) "
-    "before the control instant, or cost a kinematics pass each to bring up to date, and "
-    "every recorded fitness would change: not done.", ""]
+    "the sidewinder's fitness falls from 182 to 122.", ""]
 
 
 def main() -> int:

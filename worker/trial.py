@@ -175,8 +175,16 @@ def roll_out(snake: SnakeModel, sim: SimConfig, table: np.ndarray,
     Returns:
         The outcome :func:`step_through` gives for the same table, or ``None`` where MuJoCo
         raised a warning (the rollout stopped integrating there: step the trial instead).
+
+    Raises:
+        ValueError: When the table is not one row of targets per control step (the rollout
+            reads its memory unchecked).
     """
     model, data = snake.model, snake.workspace
+    table = np.ascontiguousarray(table, dtype=np.float64)
+    if table.shape != (sim.control_steps, model.nu):
+        raise ValueError(f"a control table of shape {table.shape} for a trial of "
+                         f"{sim.control_steps} control steps and {model.nu} actuators")
     mujoco.mj_resetData(model, data)
     mujoco.mj_forward(model, data)
     steps, substeps, nq = sim.control_steps, sim.substeps, model.nq

@@ -110,3 +110,12 @@ def test_a_runge_kutta_trial_is_integrated_with_runge_kutta(models: ModelCache):
     paths = [step_through(models.get(sim), sim, RowByRow(table_of("sidewinder", sim))).com_path
              for sim in (runge_kutta, euler)]
     assert np.abs(paths[0] - paths[1]).max() > 1e-6  # mj_step2 alone would give Euler's
+
+
+def test_a_table_of_the_wrong_shape_is_refused(models: ModelCache):
+    sim = SimConfig(duration=1.0)
+    table = table_of("sidewinder", sim)
+    with pytest.raises(ValueError, match="control table of shape"):
+        roll_out(models.get(sim), sim, table[:, :-1])
+    with pytest.raises(ValueError, match="control table of shape"):
+        roll_out(models.get(sim), sim, table[:-1])
