@@ -29,6 +29,11 @@ if TYPE_CHECKING:  # the config validates names against this catalogue
 OBSTACLE_GROUP = 2
 PEN_HALF_SIZE = 1.2  # metres from the centre to each pen wall
 CORRIDOR_LENGTH = 3.0  # metres of corridor ahead of the start to clear
+# The corridor's walls and large blocks, in metres: walls to follow and blocks to go round
+# (the 2012 paper), so taller than the body can reach (it lifts a segment 0.3 m at most in
+# the stage-1 runs; one diameter, 0.1 m, let a sidewinder climb out and "clear" the
+# corridor beside it).
+CORRIDOR_WALL_HEIGHT = 0.5
 LOOSE_BOX_MASS = 0.05
 
 Builder = Callable[[etree._Element, "SimConfig", np.random.Generator], None]
@@ -180,14 +185,16 @@ def _high_pen(world: etree._Element, sim: SimConfig, rng: np.random.Generator) -
 
 
 def _corridor(world: etree._Element, sim: SimConfig, rng: np.random.Generator) -> None:
-    d, t = sim.diameter, 0.025
+    d, t, half_height = sim.diameter, 0.025, CORRIDOR_WALL_HEIGHT / 2
     half_width = 2.5 * d
     for side in (1, -1):
         _fixed_box(world, f"corridor{'l' if side > 0 else 'r'}",
-                   (1.5, side * (half_width + t), d / 2), (3.0, t, d / 2), rgba=".6 .6 .65 1")
+                   (1.5, side * (half_width + t), half_height), (3.0, t, half_height),
+                   rgba=".6 .6 .65 1")
     for index, x in enumerate((1.2, 2.0, 2.8)):  # large obstacles, alternating sides
         side = 1 if index % 2 == 0 else -1
-        _fixed_box(world, f"block{index}", (x, side * 1.25 * d, d / 2), (d, 1.25 * d, d / 2))
+        _fixed_box(world, f"block{index}", (x, side * 1.25 * d, half_height),
+                   (d, 1.25 * d, half_height))
     for index in range(20):
         x, y = rng.uniform(0.9, 4.0), rng.uniform(-half_width + 0.01, half_width - 0.01)
         _fixed_box(world, f"pebble{index}", (x, y, 0.1 * d), (0.15 * d, 0.15 * d, 0.1 * d))

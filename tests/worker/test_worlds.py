@@ -144,3 +144,11 @@ def test_evolve_works_in_every_environment(env, tmp_path):
     assert proc.returncode == 0, proc.stderr
     assert json.loads((tmp_path / env / "summary.json").read_text())["generations"] == 1
 
+
+
+def test_the_corridor_keeps_a_sidewinder_between_its_walls(models):
+    sim = SimConfig(env="corridor")
+    result = evaluate_xml(example("sidewinder"), sim, models)
+    assert result.status is Status.OK, result.error
+    assert np.abs(result.com_path[:, 1]).max() < 2.5 * sim.diameter  # the half width
+    assert result.fitness < 120.0  # going round the corridor is not clearing it
