@@ -23,6 +23,7 @@ from snakebot.common.cpg import parse as parse_cpg
 from snakebot.common.genotype import parse
 from snakebot.common.hexapod_config import HexapodConfig
 from snakebot.common.result import Status
+from snakebot.common.worlds import WORLDS
 from snakebot.worker.hexapod.model import HexapodModels
 from snakebot.worker.hexapod.trial import walk
 from snakebot.worker.model import ModelCache, build_model
@@ -37,19 +38,22 @@ class Motion:
         qpos_path: Joint state at every control step.
         focus_path: Where the camera looks at every control step (the body's centre).
         distance: Camera distance, metres.
+        elevation_deg: Camera elevation (negative: looking down).
     """
 
     model: mujoco.MjModel
     qpos_path: np.ndarray
     focus_path: np.ndarray
     distance: float
+    elevation_deg: float = -45.0
 
 
 def snakebot_motion(genotype_xml: str, sim: SimConfig) -> Motion:
     """The Snakebot's trial of a ``<genotype>`` document."""
     gait = record_gait(parse(genotype_xml), sim, ModelCache())
     snake = build_model(sim, markers=True)  # the same bodies and joints, with back stripes
-    return Motion(snake.model, gait.qpos_path, gait.com_path, 2.0)
+    return Motion(snake.model, gait.qpos_path, gait.com_path, 2.0,
+                  WORLDS[sim.env].camera_elevation_deg)
 
 
 def hexapod_motion(cpg_xml: str, config: HexapodConfig) -> Motion:
@@ -70,7 +74,8 @@ def frames(motion: Motion, indices: np.ndarray, width: int, height: int) -> list
     data = mujoco.MjData(motion.model)
     camera = mujoco.MjvCamera()
     camera.type = mujoco.mjtCamera.mjCAMERA_FREE
-    camera.distance, camera.elevation, camera.azimuth = motion.distance, -45.0, 90.0
+    camera.distance, camera.elevation, camera.azimuth = (motion.distance, motion.elevation_deg,
+                                                         90.0)
     renderer = mujoco.Renderer(motion.model, height, width)
     try:
         images = []

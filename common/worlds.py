@@ -53,6 +53,8 @@ class World:
         fitness: Fitness of a complete centre-of-mass path, shape (n, 3).
         facts: Named facts of a trial that the master may act on (empty for most worlds).
         fact_names: The names ``facts`` returns, for documentation and checks.
+        camera_elevation_deg: How steeply ``snakebot replay`` looks down on the robot
+            (walls much taller than the body need a view from above).
     """
 
     name: str
@@ -61,6 +63,7 @@ class World:
     fitness: FitnessRule
     facts: FactsRule = lambda path, sim: {}
     fact_names: tuple[str, ...] = ()
+    camera_elevation_deg: float = -45.0
 
 
 # ---------------------------------------------------------------------------------------
@@ -233,7 +236,8 @@ _CATALOGUE = (
                  "high; they rise as programs get out", _pen, displacement_fitness,
           pen_facts, ("left_pen", "wall_quarters")),
     World("corridor", "a corridor 5 D wide along +x with 3 large obstacles and 20 small "
-                      "boxes; fitness 120 = its 3 m cleared", _corridor, corridor_fitness),
+                      "boxes; fitness 120 = its 3 m cleared", _corridor, corridor_fitness,
+          camera_elevation_deg=-80.0),
     World("pile", "2 layers of loose boxes along both sides of the robot", _pile,
           displacement_fitness),
     World("burial", "the robot starts under a layer of loose boxes", _burial,

@@ -123,3 +123,19 @@ def test_commands_that_do_not_render_bind_no_opengl_backend():
                           env={**os.environ, "MUJOCO_GL": "egl"})
     assert proc.returncode == 0, proc.stderr
     assert proc.stdout.splitlines()[-1] == "disable False False"
+
+
+def head_pixels(strip) -> int:
+    """Pixels of the head's yellow (rgba .95 .75 .2) in an image."""
+    red, green, blue = (strip.convert("RGB").getchannel(c) for c in "RGB")
+    return sum(1 for r, g, b in zip(red.getdata(), green.getdata(), blue.getdata(),
+                                    strict=True) if r > 150 and 100 < g < 210 and b < 90)
+
+
+def test_the_robot_shows_between_the_corridor_walls(backend, tmp_path):
+    out = tmp_path / "corridor.png"
+    proc = replay("--out", str(out), "--frames", "1", "--width", "320", "--height", "240",
+                  "--set", "sim.duration=1.0", "--set", "sim.env='corridor'")
+    assert proc.returncode == 0, proc.stderr
+    with Image.open(out) as image:
+        assert head_pixels(image) > 20  # the walls, taller than the robot, hide it from 45°
