@@ -108,8 +108,8 @@ def render(results: dict) -> str:
         "",
     ]
     lines += endtoend_lines(results.get("endtoend"))
-    if results.get("endtoend"):
-        lines += WHERE_THE_TIME_GOES
+    if results.get("endtoend") and results["endtoend"].get("rollout_deap"):
+        lines += where_the_time_goes(results)
     lines += solver_lines(results.get("solver"))
     lines += pile_lever_lines(results.get("solver-pile"))
     lines += dispatch_lines(results.get("dispatch"))
@@ -269,39 +269,50 @@ def dispatch_lines(dispatch: dict | None) -> list[str]:
 
 # Where the end-to-end gap comes from (measured once, by hand: a 3-generation run's process
 # times and a cProfile of its master).
-WHERE_THE_TIME_GOES = [
-    "Where the rest goes (2026-12-14, the second full run; by hand where no section says "
-    "so). **The limit** is MuJoCo's own loop on 2 threads over 300 of the genotypes each "
-    "loop simulated, all in one call, recording nothing. Until this run it was measured "
-    "on the final population in calls of 25 trials that recorded states and sensors: a "
-    "call's last trial ran alone on one thread and the recording cost 1.5%, which put the "
-    "limit 5% low, in our favour (evolve / rollout read 0.925 against it; the same code "
-    "would read about 0.88 against this one). **The evaluation**: in process, evaluate "
-    "costs 3% over the bare rollout (0.970 above): the sensors recorded at every physics "
-    "step (about 1.5%: a rollout records every step or none, the trial keeps one row in "
-    "five), the gait measures (1.8 ms, 1.7%), parsing, compiling and the control table "
-    "(under 1%). An open-loop trial runs in `mujoco.rollout` since this run, 100 control "
-    "steps a call, bit-identical to the step loop (tests/worker/test_trial.py): 2.7-3.1% "
-    "less CPU a trial (CPU time, 40 programs x 4 interleaved rounds; calls of 25 steps "
-    "recording the state too gained 1.4%, and an earlier try of that kind measured none), "
-    "which took evaluate / "
-    "bare from 0.937 to 0.970 and evolve from 16.9 to 17.7 simulations/s. **The "
-    "generations**: 0.935 of the limit, 3.5% below the evaluation's own ceiling. On 2 cores "
-    "with 2 busy workers, every CPU second the master and the router take is a worker's: "
-    "the master's 1.6% of a generation (GP 45 ms, Zenoh dispatch about 120 ms: 0.6 ms of "
-    "query CPU a job), the router's forwarding, and the round trip between a reply and "
-    "the next query (about 1 ms a job) put 2 Zenoh workers at 0.975 of our local pool's 2 "
-    "processes (the throughput table); the generation barrier (the last job, then the "
-    "master's ask, checkpoint and log: about 0.1 s a generation) is the rest. **The run**: "
-    "1.4 s of start-up and shutdown (router, 2 workers, sessions) in 67 s, 2%. DEAP's loop "
-    "runs the same evaluate and reaches 0.957 of its limit after its pool started: its "
-    "parent sleeps while the pool works, and its clock starts after the start-up. So 0.95 "
-    "of the limit end to end needs the evaluation's recording and gait measures nearly "
-    "free and no idle worker, and 1.0 x DEAP a master, a router and a start-up that cost "
-    "nothing. Not done: evaluating the next generation's first children speculatively "
-    "while the last jobs run (about 1% at stake, the one-result-per-job bookkeeping across "
-    "batches at risk), and gait measures on fewer rows (they would change every recorded "
-    "gait value).", ""]
+def where_the_time_goes(results: dict) -> list[str]:
+    """Where evolve loses to the limit, from this run's figures (and the breakdowns by hand
+    of 2026-12-14 that no section measures)."""
+    end, physics, rates = results["endtoend"], results["physics"], \
+        results["evaluators"]["evaluations_per_s"]
+    ours = end["evolve"]
+    start_up = ours["wall_s"] - ours["simulations"] / ours["evaluations_per_s_generations_only"]
+    master = results["evaluators"]["master_cpu_s_per_generation_dispatch"] * 1000
+    zenoh_to_pool = rates["zenoh, 2 workers"] / rates["local pool, 2 workers"]
+    return [
+        f"Where the rest goes. **The limit** is MuJoCo's own loop on 2 threads over 300 of the "
+        f"genotypes each loop simulated, all in one call, recording nothing. Until the second "
+        f"run of 2026-12-14 it was measured on the final population in calls of 25 trials "
+        f"that recorded states and sensors: a call's last trial ran alone on one thread and "
+        f"the recording cost 1.5%, which put the limit 5% low, in our favour (evolve / "
+        f"rollout read 0.925 against it; the same code would read about 0.88 against this "
+        f"one). **The evaluation**: in process, evaluate costs "
+        f"{1 - physics['ratio_evaluate_to_bare']:.1%} over the bare rollout (the targets "
+        f"table): the sensors recorded at every physics step (about 1.5%: a rollout records "
+        f"every step or none, the trial keeps one row in five), the gait measures (1.8 ms, "
+        f"1.7%), parsing, compiling and the control table (under 1%), by hand. An open-loop "
+        f"trial runs in `mujoco.rollout` since 2026-12-14, 100 control steps a call, "
+        f"bit-identical to the step loop (tests/worker/test_trial.py): 2.7-3.1% less CPU a "
+        f"trial (CPU time, 40 programs x 4 interleaved rounds; calls of 25 steps recording "
+        f"the state too gained 1.4%, and an earlier try of that kind measured none), which "
+        f"took evaluate / bare from 0.937 to 0.970 and evolve from 16.9 to 17.7 "
+        f"simulations/s in the run that adopted it. **The generations**: "
+        f"{end['evolve_generations_to_rollout']:.3f} of "
+        f"the limit. On 2 cores with 2 busy workers, every CPU second the master and the "
+        f"router take is a worker's: the master's dispatch ({master:.0f} ms of query CPU a "
+        f"generation) and GP, the router's forwarding, and the round trip between a reply "
+        f"and the next query (about 1 ms a job) put 2 Zenoh workers at {zenoh_to_pool:.3f} "
+        f"of our local pool's 2 processes (the throughput table); the generation barrier "
+        f"(the last job, then the master's ask, checkpoint and log: about 0.1 s a "
+        f"generation) is the rest. **The run**: {start_up:.1f} s of start-up and shutdown "
+        f"(router, 2 workers, sessions) in {ours['wall_s']:.0f} s. DEAP's loop runs the same "
+        f"evaluate and reaches {end['deap_to_rollout']:.3f} of its limit after its pool "
+        f"started: its parent sleeps while the pool works, and its clock starts after the "
+        f"start-up. So 0.95 of the limit end to end needs the evaluation's recording and "
+        f"gait measures nearly free and no idle worker, and 1.0 x DEAP a master, a router "
+        f"and a start-up that cost nothing. Not done: evaluating the next generation's "
+        f"first children speculatively while the last jobs run (about 1% at stake, the "
+        f"one-result-per-job bookkeeping across batches at risk), and gait measures on "
+        f"fewer rows (they would change every recorded gait value).", ""]
 
 
 # Levers measured once and not adopted (by hand, not from results.json): kept so that
