@@ -163,8 +163,8 @@ def _measure(count: int, rounds: int) -> dict:
         print(f"round {round_index + 1}/{rounds}: "
               + ", ".join(f"{k} {v[-1]:.2f}s" for k, v in seconds.items()), file=sys.stderr)
 
-    # Best round of each method: the least disturbed by the rest of a shared machine.
     runner.close()
+    # Best round of each method: the least disturbed by the rest of a shared machine.
     rates = {k: n / min(v) for k, v in seconds.items()}
     bare = max(rates["mj_step loop"], rates["mujoco.rollout"])
     return {"genotypes": n, "rounds": rounds, "steps_per_trial": steps_per_trial,

@@ -6,6 +6,7 @@ import os
 import subprocess
 import sys
 
+import numpy as np
 import pytest
 from PIL import Image
 
@@ -125,11 +126,10 @@ def test_commands_that_do_not_render_bind_no_opengl_backend():
     assert proc.stdout.splitlines()[-1] == "disable False False"
 
 
-def head_pixels(strip) -> int:
+def head_pixels(strip: Image.Image) -> int:
     """Pixels of the head's yellow (rgba .95 .75 .2) in an image."""
-    red, green, blue = (strip.convert("RGB").getchannel(c) for c in "RGB")
-    return sum(1 for r, g, b in zip(red.getdata(), green.getdata(), blue.getdata(),
-                                    strict=True) if r > 150 and 100 < g < 210 and b < 90)
+    red, green, blue = np.moveaxis(np.asarray(strip.convert("RGB"), dtype=int), -1, 0)
+    return int(((red > 150) & (green > 100) & (green < 210) & (blue < 90)).sum())
 
 
 def test_the_robot_shows_between_the_corridor_walls(backend, tmp_path):

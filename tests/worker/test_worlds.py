@@ -145,7 +145,6 @@ def test_evolve_works_in_every_environment(env, tmp_path):
     assert json.loads((tmp_path / env / "summary.json").read_text())["generations"] == 1
 
 
-
 def test_the_corridor_keeps_a_sidewinder_between_its_walls(models):
     sim = SimConfig(env="corridor")
     result = evaluate_xml(example("sidewinder"), sim, models)
