@@ -2,7 +2,9 @@
 
 ``checkpoint.json`` holds the generation count, the random generator's state, the last
 evaluated population (as one XML document, with fitness and score), the best individual,
-the fitness cache's hit counts and how many lines of the cache's journal belong to it. It is
+the fitness cache's hit counts, how many lines of the cache's journal belong to it, and the
+summaries of the stages reached so far (a staged run's ``summary.json`` lists every stage,
+those before a resume too). It is
 written to a temporary file and renamed over the old one, so a kill at any moment leaves
 either the previous or the new checkpoint, never a torn one.
 
@@ -23,7 +25,7 @@ from __future__ import annotations
 import dataclasses
 import json
 import os
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -58,6 +60,8 @@ class Checkpoint:
         cache: The fitness cache, hit counts included.
         stage: Index of the stage that generation belonged to (0 for unstaged runs).
         stage_start: The generation at which that stage began.
+        stage_summaries: The ``summary.json`` line of each stage reached, by stage index
+            (empty for an unstaged run and in checkpoints written before they were kept).
     """
 
     state: GPState
@@ -65,6 +69,7 @@ class Checkpoint:
     cache: FitnessCache
     stage: int = 0
     stage_start: int = 0
+    stage_summaries: Mapping[int, Mapping[str, Any]] = dataclasses.field(default_factory=dict)
 
     def generator(self) -> np.random.Generator:
         """A generator continuing exactly where the run's left off."""
@@ -117,7 +122,8 @@ class CheckpointWriter:
         self._written: int | None = None  # journal lines this writer has put on disk
 
     def save(self, state: GPState, rng: np.random.Generator, cache: FitnessCache,
-             stage: int = 0, stage_start: int = 0, problem: str = DEFAULT_PROBLEM) -> None:
+             stage: int = 0, stage_start: int = 0, problem: str = DEFAULT_PROBLEM,
+             stage_summaries: Mapping[int, Mapping[str, Any]] | None = None) -> None:
         """Append the cache's new results to the journal (synced), then write the
         checkpoint atomically.
 
@@ -128,6 +134,7 @@ class CheckpointWriter:
             stage: Index of the stage that generation belonged to.
             stage_start: The generation at which that stage began.
             problem: The problem's name (its genotype codec).
+            stage_summaries: The summary of each stage reached, by stage index.
         """
         length = cache.journal_length
         if self._written is None:  # this process's first save: the journal anew
@@ -146,6 +153,7 @@ class CheckpointWriter:
             "phase": state.phase,
             "stage": stage,
             "stage_start": stage_start,
+            "stage_summaries": {str(i): dict(s) for i, s in (stage_summaries or {}).items()},
             "rng_state": rng.bit_generator.state,
             "parents": _individuals_xml(state.parents, codec),
             "best": _individuals_xml((state.best,), codec) if state.best else None,
@@ -211,4 +219,6 @@ def load(path: Path, limits: GenotypeLimits = GenotypeLimits()) -> Checkpoint:
         raise CheckpointError(f"{path}: a cache entry is damaged ({exc})") from None
     cache.hits, cache.misses = int(data["cache"]["hits"]), int(data["cache"]["misses"])
     return Checkpoint(state=state, rng_state=data["rng_state"], cache=cache,
-                      stage=int(data.get("stage", 0)), stage_start=int(data.get("stage_start", 0)))
+                      stage=int(data.get("stage", 0)), stage_start=int(data.get("stage_start", 0)),
+                      stage_summaries={int(i): s for i, s in
+                                       data.get("stage_summaries", {}).items()})

@@ -156,7 +156,7 @@ def evolve(config: Config, evaluator: Evaluator, run_dir: RunDirectory | None = 
     target = search.params(stage.config).target_fitness
     best_result = batch.recall(problem.serialise(state.best.genotype)) if state.best else None
     stop_reason, stop_message = "budget", ""
-    stage_bests: dict[int, dict[str, Any]] = {}
+    stage_bests: dict[int, Any] = {} if resume is None else dict(resume.stage_summaries)
     reached_at = next((r["generation"] for r in records if r.get("stage_index", 0) == index
                        and r["best"] is not None and r["best"] >= target), None)
     while True:
@@ -223,7 +223,7 @@ def evolve(config: Config, evaluator: Evaluator, run_dir: RunDirectory | None = 
             run_dir.append_log(record)
             if state.best is not None:
                 run_dir.write_best(state.best, best_result)
-            checkpoints.save(state, rng, cache, index, start, problem.name)
+            checkpoints.save(state, rng, cache, index, start, problem.name, stage_bests)
         if progress is not None:
             progress(record)
         if gp.stop_at_target and reached_at is not None and index + 1 == len(stages):

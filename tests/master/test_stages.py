@@ -91,6 +91,18 @@ def test_a_staged_run_stopped_at_the_boundary_resumes_to_the_same_log(tmp_path):
     summary = json.loads((tmp_path / "whole" / "summary.json").read_text())
     assert [s["name"] for s in summary["stages"]] == ["flat", "terrain"]
     assert summary["stages"][1]["first_generation"] == 2
+    # The resumed run's summary still has the stage it ran before the stop.
+    resumed = json.loads((tmp_path / "cut" / "summary.json").read_text())
+    assert untimed(resumed["stages"]) == untimed(summary["stages"])
+
+
+def untimed(value):
+    """``value`` without its wall-clock fields, at any depth."""
+    if isinstance(value, dict):
+        return {k: untimed(v) for k, v in value.items() if k not in (*TIMING, "wall_seconds")}
+    if isinstance(value, list):
+        return [untimed(v) for v in value]
+    return value
 
 
 def test_a_seeded_run_starts_from_its_pool_and_keeps_the_seeds_it_chose(tmp_path):
