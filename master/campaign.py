@@ -25,6 +25,11 @@ and up to ``parallel`` ``snakebot master`` processes at once, so that workers do
 at one run's generation barrier. A run whose summary is in the results folder is never run
 again; a broken one resumes from its checkpoint; so a killed campaign started again goes on
 where it stopped and gives the summaries an uninterrupted one would have given.
+
+Staged cases whose first stages differ only in length share them (:mod:`snakebot.master.
+prefixes`): a run waits for the run of the same seed with the longest first stage no
+longer than its own to pass its stage's end, and starts from there. The incremental splits
+run each seed's flat stage once, 70 generations instead of 10 + 40 + 70 in each world.
 """
 
 from __future__ import annotations
@@ -46,11 +51,14 @@ from lxml import etree
 from snakebot.common.config import (
     Config,
     ConfigError,
+    Override,
     config_from_mapping,
     config_to_toml,
+    load_config,
 )
 from snakebot.common.files import read_jsonl, write_atomic
 from snakebot.common.problems import PROBLEMS, Problem
+from snakebot.master import prefixes
 from snakebot.master.cluster import die_with_parent_abruptly, snakebot_command
 from snakebot.master.curriculum import CURRICULA
 from snakebot.master.pool import Seed, best_of, read_programs
@@ -345,6 +353,7 @@ class CampaignRunner:
         self._notify = notify
         self.on_progress = on_progress
         self._durations: list[float] = []
+        self._donors = prefixes.donors([(case.name, case.config) for case in campaign.cases])
 
     def progress(self) -> dict[str, Any]:
         """Runs done and successes by case, read from the results folder."""
@@ -404,8 +413,46 @@ class CampaignRunner:
         write_atomic(self.result_path(case, seed), json.dumps(record) + "\n")
         return record
 
-    def _start(self, case: Case, seed: int, endpoint: str, log_dir: Path) -> _Running:
-        run_dir = self.campaign.runs_dir / case.name / f"seed-{seed}"
+    def run_dir(self, case: Case, seed: int) -> Path:
+        """A run's directory."""
+        return self.campaign.runs_dir / case.name / f"seed-{seed}"
+
+    def _donor_run(self, case: Case, seed: int, waiting: Sequence[tuple[Case, int]]
+                   ) -> tuple[Path | None, bool]:
+        """The run directory a pending run starts from (``None``: from scratch), and
+        whether it can start now.
+
+        A run already begun resumes; one whose donor has kept its snapshot forks from it;
+        one whose donor is still to run or running waits for it; one whose donor will not
+        run (failed, or its directory gone) runs its first stage itself.
+        """
+        donor = self._donors.get(case.name)
+        if donor is None or (self.run_dir(case, seed) / "config.toml").exists():
+            return None, True
+        donor_case = next(c for c in self.campaign.cases if c.name == donor[0])
+        donor_run = self.run_dir(donor_case, seed)
+        if prefixes.has_snapshot(donor_run):
+            return donor_run, True
+        return None, (donor_case, seed) not in waiting
+
+    def _next_ready(self, queue: Sequence[tuple[Case, int]], running: Sequence[_Running]
+                    ) -> tuple[tuple[Case, int], Path | None] | None:
+        """The first pending run that can start now, with the run it starts from."""
+        waiting = [*queue, *((job.case, job.seed) for job in running)]
+        for case, seed in queue:
+            donor_run, now = self._donor_run(case, seed, waiting)
+            if now:
+                return (case, seed), donor_run
+        return None
+
+    def _start(self, case: Case, seed: int, endpoint: str, log_dir: Path,
+               donor_run: Path | None = None) -> _Running:
+        run_dir = self.run_dir(case, seed)
+        if donor_run is not None:
+            config = load_config(self.campaign.runs_dir / case.name / "config.toml", [
+                Override("run", "seed", seed), Override("run", "out", str(run_dir)),
+                Override("transport", "connect", [endpoint])])
+            prefixes.fork(donor_run, run_dir, config_to_toml(config))
         if (run_dir / "checkpoint.json").exists() or (run_dir / "config.toml").exists():
             options = ["--resume", str(run_dir)]
         else:
@@ -453,7 +500,7 @@ class CampaignRunner:
         done = total - len(queue)
         # Runs finished before a kill, but not yet recorded: record them now.
         for case, seed in list(queue):
-            run_dir = self.campaign.runs_dir / case.name / f"seed-{seed}"
+            run_dir = self.run_dir(case, seed)
             if _finished(run_dir):
                 self.record(case, seed, run_dir)
                 queue.remove((case, seed))
@@ -471,10 +518,17 @@ class CampaignRunner:
         self.on_progress(self.progress())
         while (queue and not stopping) or running:  # a stop starts no more runs
             while queue and len(running) < self.campaign.spec.parallel and not stopping:
-                case, seed = queue.pop(0)
+                ready = self._next_ready(queue, running)
+                if ready is None:  # each pending run waits for a donor still running
+                    break
+                (case, seed), donor_run = ready
+                queue.remove((case, seed))
                 running.append(self._start(case, seed, endpoint,
-                                           self.campaign.runs_dir / "logs"))
-                self._notify(f"started {case.name}/seed-{seed}")
+                                           self.campaign.runs_dir / "logs", donor_run))
+                self._notify(f"started {case.name}/seed-{seed}" + (
+                    "" if donor_run is None else
+                    f" from {donor_run.parent.name}/{donor_run.name} at the end of its "
+                    f"first stage"))
             if should_stop() and not stopping:
                 stopping = True
                 for job in running:

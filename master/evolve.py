@@ -25,6 +25,7 @@ from snakebot.master.curriculum import curriculum_for
 from snakebot.master.evaluators import EvaluationStopped, Evaluator
 from snakebot.master.islands.migration import IslandMigration
 from snakebot.master.pool import choose_seeds, read_pool
+from snakebot.master.prefixes import first_stage, save_snapshot
 from snakebot.master.problems import Search, search_of
 from snakebot.master.rundir import SEEDS_FILE, RunDirectory
 from snakebot.master.staging import (
@@ -164,6 +165,8 @@ def evolve(config: Config, evaluator: Evaluator, run_dir: RunDirectory | None = 
         if search.done(state, gp) and state.parents:
             if index + 1 == len(stages):
                 break
+            if run_dir is not None and index == 0 and first_stage(config) is not None:
+                save_snapshot(run_dir.path)  # what runs with a longer first stage go on from
             if should_stop():
                 stop_reason = "interrupted"
                 break
