@@ -13,7 +13,9 @@ oriented by the genotype's shared chromosome:
 
 Rays are cast with ``mujoco.mj_ray`` each control step. :class:`SensingController`
 implements the trial's ``Controller`` interface: it reads the finders and evaluates the
-compiled program on that step's readings, vectorised over the joints.
+program on that step's readings, vectorised over the joints, specialised to the trial's
+control instants (what does not read the finders is computed once for every step:
+:meth:`snakebot.common.compiler.CompiledGenotype.stepped`).
 """
 
 from __future__ import annotations
@@ -49,7 +51,7 @@ class RangeFinders:
                  firing_hinge: str = "pitch") -> None:
         model = snake.model
         self._model = model
-        self._bodies = list(snake.segment_bodies[:joints])
+        self._bodies = np.array(snake.segment_bodies[:joints])
         self._gate_qpos = np.array([
             model.jnt_qposadr[mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT,
                                                 f"{firing_hinge}{j}")]
@@ -63,22 +65,33 @@ class RangeFinders:
 
     def distances(self, data: mujoco.MjData) -> np.ndarray:
         """Distance to the first obstacle along each finder's ray (inf: none)."""
+        directions = data.xmat[self._bodies].reshape(-1, 3, 3) @ self._local
+        origins = data.xpos[self._bodies]
         out = np.full(len(self._bodies), np.inf)
-        for index, body in enumerate(self._bodies):
-            direction = data.xmat[body].reshape(3, 3) @ self._local
-            distance = mujoco.mj_ray(self._model, data, data.xpos[body], direction,
-                                     self._groups, 1, -1, self._hit)
+        model, groups, hit, ray = self._model, self._groups, self._hit, mujoco.mj_ray
+        for index in range(len(out)):
+            distance = ray(model, data, origins[index], directions[index], groups, 1, -1, hit)
             if distance >= 0:
                 out[index] = distance
         return out
 
     def readings(self, data: mujoco.MjData) -> np.ndarray:
-        """Each finder's reading now (see the module docstring)."""
-        distance = self.distances(data)
-        firing = data.qpos[self._gate_qpos] > self._threshold
-        within = distance <= self._range
-        return np.where(firing & within, (self._range - np.minimum(distance, self._range))
-                        / self._range, 0.0)
+        """Each finder's reading now (see the module docstring): rays are cast for the
+        firing finders only, the others read 0 whatever they would see."""
+        out = np.zeros(len(self._bodies))
+        firing = np.flatnonzero(data.qpos[self._gate_qpos] > self._threshold)
+        if not len(firing):
+            return out
+        bodies = self._bodies[firing]
+        directions = data.xmat[bodies].reshape(-1, 3, 3) @ self._local
+        origins = data.xpos[bodies]
+        model, groups, hit, ray, reach = (self._model, self._groups, self._hit, mujoco.mj_ray,
+                                          self._range)
+        for row, index in enumerate(firing.tolist()):
+            distance = ray(model, data, origins[row], directions[row], groups, 1, -1, hit)
+            if 0 <= distance <= reach:
+                out[index] = (reach - distance) / reach
+        return out
 
 
 class SensingController:
@@ -94,14 +107,13 @@ class SensingController:
 
     def __init__(self, compiled: CompiledGenotype, finders: RangeFinders, data: mujoco.MjData,
                  sim: SimConfig, reading: Reading) -> None:
-        self._compiled, self._finders, self._data = compiled, finders, data
+        self._program = compiled.stepped(reading.times, reading.segments)
+        self._finders, self._data = finders, data
         self._reading = reading
         self._targets = np.empty(2 * sim.joints)
 
     def targets(self, step: int, sim_time: float) -> np.ndarray:
         """Targets for this step from the current readings."""
         readings = self._finders.readings(self._data).reshape(1, -1)
-        reading = self._reading
-        h, v = self._compiled.angles(reading.times[step:step + 1], reading.segments,
-                                     lrf=readings)
-        return reading.targets(h[0], v[0], self._targets)
+        h, v = self._program.angles(step, lrf=readings)
+        return self._reading.targets(h[0], v[0], self._targets)

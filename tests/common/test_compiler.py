@@ -62,3 +62,40 @@ def test_non_finite_values_become_zero_at_the_node_where_they_appear():
     tree = call("sub", call("mul", huge, huge), call("mul", huge, huge))
     h, _ = compile_genotype(Genotype(tree, const(0.0))).angles(T, S)
     assert np.all(h == 0.0) and np.isfinite(h).all()
+
+
+def _same_bits(a: np.ndarray, b: np.ndarray) -> bool:
+    return a.shape == b.shape and np.array_equal(a.view(np.int64), b.view(np.int64))
+
+
+def test_a_program_run_step_by_step_gives_the_whole_trees_angles_bit_for_bit():
+    from snakebot.common.config import GPConfig
+    from snakebot.master.operators import ramped_half_and_half
+    rng = np.random.default_rng(7)
+    huge = const(1e200)
+    lrf = terminal("lrf")
+    # Errors at some steps only: overflow once time or the readings grow, division by a
+    # reading of 0, and both branches free of the readings.
+    crafted = [Genotype(call("add", call("mul", call("mul", terminal("time"), huge), const(
+                   1e108)), lrf), call("cos", terminal("adf"))),  # overflows from t = 1.8
+               Genotype(call("mul", call("mul", huge, lrf), huge), call("div", terminal(
+                   "time"), lrf)),
+               Genotype(call("sin", terminal("time")), call("mul", terminal("segment"), const(
+                   2.0)))]
+    programs = crafted + ramped_half_and_half(
+        rng, GPConfig(sensing=True, init_max_depth=6), 120)
+    times, segments = T, S
+    readings = [np.zeros((1, 14)), *(rng.uniform(0, 1, (1, 14)) * (rng.random((1, 14)) < 0.5)
+                                     for _ in range(len(times) - 1))]
+    for program in programs:
+        compiled = compile_genotype(program)
+        stepped = compiled.stepped(times, segments)
+        for step, reading in enumerate(readings):
+            expected = compiled.angles(times[step:step + 1], segments, lrf=reading)
+            got = stepped.angles(step, lrf=reading)
+            assert all(_same_bits(g, e) for g, e in zip(got, expected, strict=True)), (
+                program, step)
+    # The first crafted one took the sanitised path at the late steps only.
+    h = [compile_genotype(crafted[0]).angles(times[s:s + 1], segments, lrf=readings[s])[0]
+         for s in range(len(times))]
+    assert (h[1] != readings[1]).all() and (h[-1] == readings[-1]).all()

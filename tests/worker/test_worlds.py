@@ -10,13 +10,14 @@ import mujoco
 import numpy as np
 import pytest
 
+from snakebot.common.compiler import compile_genotype
 from snakebot.common.config import ConfigError, SimConfig
 from snakebot.common.damage import DamageError, parse_damage, spread
-from snakebot.common.genotype import Genotype, Sensor, call, const, serialise, terminal
+from snakebot.common.genotype import Genotype, Sensor, call, const, parse, serialise, terminal
 from snakebot.common.result import Status
 from snakebot.common.worlds import WORLDS
 from snakebot.master.cluster import snakebot_command
-from snakebot.worker.control import TableController
+from snakebot.worker.control import TableController, control_table
 from snakebot.worker.evaluate import evaluate_xml
 from snakebot.worker.model import ModelCache, build_model
 from snakebot.worker.sensing import RangeFinders
@@ -104,6 +105,33 @@ def test_range_finder_reads_higher_as_the_wall_gets_closer_and_zero_on_open_grou
             assert all(np.all(r == 0) for r in readings)
         silent = RangeFinders(snake, Sensor(0.0, 2.0, threshold=0.5), sim.joints)
         assert np.all(silent.readings(data) == 0)  # not firing: the joint is straight
+
+
+def test_range_finders_cast_rays_for_the_firing_ones_only_and_read_as_every_ray_would(models):
+    sim = SimConfig(env="corridor", duration=3.0)
+    snake = models.get(sim)
+    sensor = Sensor(orientation=0.3, range=1.5, threshold=0.05)
+    finders = RangeFinders(snake, sensor, sim.joints)
+    gates = [snake.model.jnt_qposadr[mujoco.mj_name2id(snake.model, mujoco.mjtObj.mjOBJ_JOINT,
+                                                       f"pitch{j}")] for j in range(sim.joints)]
+    drive = TableController(control_table(compile_genotype(parse(example("sidewinder"))), sim))
+    seen = []
+
+    class Checking:
+        def targets(self, step: int, sim_time: float) -> np.ndarray:
+            data = snake.workspace
+            distance = finders.distances(data)
+            firing = data.qpos[gates] > sensor.threshold
+            expected = np.where(firing & (distance <= sensor.range), (sensor.range - np.minimum(
+                distance, sensor.range)) / sensor.range, 0.0)
+            readings = finders.readings(data)
+            assert np.array_equal(readings, expected), step
+            seen.append((firing.sum(), (readings > 0).sum()))
+            return drive.targets(step, sim_time)
+
+    assert run_trial(snake, sim, Checking()).status is Status.OK
+    firing, hits = np.array(seen).T
+    assert (firing > 0).any() and (firing < sim.joints).any() and hits.sum() > 0
 
 
 def test_sensing_genotype_runs_closed_loop_and_reacts_to_what_it_sees(models):
