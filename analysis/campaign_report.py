@@ -288,7 +288,16 @@ def build_campaign_report(folder: Path, out: Path) -> Path:
     Raises:
         ValueError: When the folder holds no finished run.
     """
-    cases = load_results(folder)
+    return write_report(load_results(folder), out, str(folder))
+
+
+def write_report(cases: Sequence[CaseResults], out: Path, title: str) -> Path:
+    """Write the figures, ``summary.md`` and ``index.html`` of some cases side by side
+    (a campaign's, or cases gathered from several campaigns' results).
+
+    Returns:
+        The ``index.html`` written.
+    """
     out.mkdir(parents=True, exist_ok=True)
     made = figures(cases, out)
     table = markdown_table(case_table(cases))
@@ -296,7 +305,7 @@ def build_campaign_report(folder: Path, out: Path) -> Path:
     images = "".join(f'<figure><img src="{html.escape(n)}" alt="{html.escape(c)}">'
                      f"<figcaption>{html.escape(c)}</figcaption></figure>" for n, c in made)
     page = (f"<!DOCTYPE html><html lang=\"en\"><head><meta charset=\"utf-8\">"
-            f"<title>campaign report</title></head><body><h1>{html.escape(str(folder))}"
+            f"<title>campaign report</title></head><body><h1>{html.escape(title)}"
             f"</h1><pre>{html.escape(table)}</pre>{images}</body></html>\n")
     index = out / "index.html"
     index.write_text(page, encoding="utf-8")

@@ -1,8 +1,10 @@
 """The page of the range-finders experiment (Tanev, Kuyucu and Shimohara 2012, sec. 4), from
 the committed campaign summaries and best-of-run programs.
 
-``experiments/campaigns/range-finders.toml``: the corridor with range finders (``sensing``)
-and without (``blind``), 10 runs each, seeded from the same stage-1 pool. Per case: n, the
+``experiments/campaigns/range-finders.toml``: the corridor without range finders
+(``blind``), 10 runs, seeded from the stage-1 pool; the case with range finders
+(``sensing``) is the canonical-pbc cell of the bloat experiment's stage 2 (the same config
+and seeds: its runs are read from there, not run twice). Per case: n, the
 runs that cleared the corridor (fitness 120) with their 95% Clopper-Pearson interval,
 Fisher's exact test between the cases, the mean best-of-run fitness and the gait classes of
 the best-of-run programs; for the sensing runs, whether each clearing program reads its
@@ -13,16 +15,17 @@ finders open is sensor-driven. ``snakebot report``'s figures of the results are 
 Usage (from the repository's root)::
 
     python experiments/range_finders.py            # print the tables
-    python experiments/range_finders.py --page     # and write the page
+    python experiments/range_finders.py --page     # and write the page and its figures
 """
 
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import sys
 from pathlib import Path
 
-from snakebot.analysis.campaign_report import build_campaign_report, case_table, load_results
+from snakebot.analysis.campaign_report import CaseResults, case_table, load_results, write_report
 from snakebot.analysis.stats import fisher_exact
 from snakebot.common.config import load_config
 from snakebot.common.genotype import Genotype, Node, const, parse, serialise
@@ -35,6 +38,8 @@ from pages import CAMPAIGNS, EXPERIMENTS, ROOT, discussion, publish, success_int
 
 PAGE = EXPERIMENTS / "range-finders.md"
 CAMPAIGN = CAMPAIGNS / "range-finders.toml"
+# The sensing case: stage 2's canonical cell seeded with the parsimonious pool.
+SENSING = EXPERIMENTS / "bloat-transposition" / "stage2" / "canonical-pbc"
 CLEARED = 120.0
 
 
@@ -50,10 +55,9 @@ def blinded(genotype: Genotype) -> Genotype:
                     vertical=_blinded(genotype.vertical), sensor=genotype.sensor)
 
 
-def sensing_lines(folder: Path) -> list[str]:
-    """Per clearing sensing run: does its best program read its finders, and does it
-    still clear the corridor blinded (simulated again here)."""
-    case = folder / "sensing"
+def sensing_lines(case: Path) -> list[str]:
+    """Per clearing sensing run (of the case folder ``case``): does its best program read
+    its finders, and does it still clear the corridor blinded (simulated again here)."""
     config_path = case / "config.toml"
     if not config_path.exists():
         return []
@@ -82,12 +86,28 @@ def sensing_lines(folder: Path) -> list[str]:
     return lines
 
 
-def table_lines(folder: Path, report: Path) -> tuple[list[str], int]:
-    """The two cases side by side (their figures into ``report``), and the number of runs."""
-    if not any(folder.glob("*/seed-*.json")):
+def gathered_cases(folder: Path, sensing: Path) -> list[CaseResults]:
+    """The sensing case (the runs of the case folder ``sensing``, under that name) and the
+    cases of this campaign's results ``folder``."""
+    cases = []
+    if any(sensing.glob("seed-*.json")):
+        cell = next(c for c in load_results(sensing.parent) if c.name == sensing.name)
+        cases.append(dataclasses.replace(cell, name="sensing"))
+    if any(folder.glob("*/seed-*.json")):
+        cases += load_results(folder)
+    return cases
+
+
+def table_lines(folder: Path, sensing: Path, report: Path,
+                figures: bool = True) -> tuple[list[str], int]:
+    """The two cases side by side (their figures into ``report`` if ``figures``), and the
+    number of runs."""
+    cases = gathered_cases(folder, sensing)
+    if not cases:
         return ["No run has finished yet."], 0
-    cases = load_results(folder)
-    build_campaign_report(folder, report)
+    if figures:
+        write_report(cases, report, "range finders: sensing (bloat stage 2, canonical-pbc) "
+                     "and blind")
     rows = {row["case"]: row for row in case_table(cases)}
     lines = ["| case | n | cleared the corridor (95% CI) | mean best-of-run fitness (sd) | "
              "best-of-run gaits |", "|---|---|---|---|---|"]
@@ -111,19 +131,27 @@ def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--page", action="store_true", help=f"write {PAGE.relative_to(ROOT)}")
     parser.add_argument("--results", type=Path, help="the results (default: the campaign's)")
+    parser.add_argument("--sensing", type=Path, default=SENSING,
+                        help="the sensing case's results (default: bloat stage 2's "
+                        "canonical-pbc cell)")
     parser.add_argument("--report", type=Path, default=EXPERIMENTS / "range-finders" /
                         "report", help="where the figures go")
     args = parser.parse_args()
     folder = args.results or ROOT / load_campaign(CAMPAIGN).spec.results
-    table, runs = table_lines(folder, args.report)
-    sensing = sensing_lines(folder) if runs else []
+    table, runs = table_lines(folder, args.sensing, args.report, figures=args.page)
+    sensing = sensing_lines(args.sensing) if runs else []
     print("\n".join([*table, "", *sensing]))
     page = [
         "# Range finders: the corridor with and without sensing", "",
-        f"**n = {runs} runs** in all (10 planned per case; per case below). Command: "
-        "`snakebot campaign experiments/campaigns/range-finders.toml` (after "
-        "`bloat-transposition-stage1.toml`, whose parsimonious pool seeds both cases); "
-        "this page: `python experiments/range_finders.py --page`. The corridor is 5 D wide "
+        f"**n = {runs} runs** in all (per case below: blind, 10 planned; sensing, the "
+        "runs of the bloat experiment's stage-2 canonical-pbc cell, 20 planned). Commands: "
+        "`snakebot campaign experiments/campaigns/range-finders.toml` (the blind case) and "
+        "`snakebot campaign experiments/campaigns/bloat-transposition-stage2.toml --cases "
+        "canonical-pbc,transposition-nobc --runs 20` (the sensing case: that cell has the "
+        "same config and seeds, so its runs are not made twice; a test keeps the two files "
+        "in step), both after `bloat-transposition-stage1.toml`, whose parsimonious pool "
+        "seeds both cases; this page: `python experiments/range_finders.py --page`. The "
+        "corridor is 5 D wide "
         "and 3 m long, with 3 large obstacles on alternating sides and 20 small boxes; "
         "fitness 120 = the corridor cleared (docs/environments.md). Both cases: the 6 best "
         "programs of the stage-1 pool + 194 random, parsimony pressure on, until 120 or 80 "
