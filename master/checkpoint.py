@@ -3,10 +3,10 @@
 ``checkpoint.json`` holds the generation count, the random generator's state, the last
 evaluated population (as one XML document, with fitness and score), the best individual,
 the fitness cache's hit counts, how many lines of the cache's journal belong to it, and the
-summaries of the stages reached so far (a staged run's ``summary.json`` lists every stage,
-those before a resume too). It is
-written to a temporary file and renamed over the old one, so a kill at any moment leaves
-either the previous or the new checkpoint, never a torn one.
+summaries of the stages reached so far (so that a staged run's ``summary.json`` lists the
+stages before a resume too). It is written to a temporary file and renamed over the old
+one, so a kill at any moment leaves either the previous or the new checkpoint, never a
+torn one.
 
 The fitness cache itself is the journal ``cache.jsonl`` beside it, one result per line in
 the order the cache remembered them: a save appends only the results that are new since

@@ -63,32 +63,27 @@ class RangeFinders:
         self._groups[OBSTACLE_GROUP] = 1
         self._hit = np.zeros(1, dtype=np.int32)
 
+    def _cast(self, data: mujoco.MjData, finders: np.ndarray) -> list[float]:
+        """``mj_ray``'s distance along the rays of some finders (indices; -1: no hit)."""
+        bodies = self._bodies[finders]
+        directions = data.xmat[bodies].reshape(-1, 3, 3) @ self._local
+        origins = data.xpos[bodies]
+        model, groups, hit, ray = self._model, self._groups, self._hit, mujoco.mj_ray
+        return [ray(model, data, origins[row], directions[row], groups, 1, -1, hit)
+                for row in range(len(bodies))]
+
     def distances(self, data: mujoco.MjData) -> np.ndarray:
         """Distance to the first obstacle along each finder's ray (inf: none)."""
-        directions = data.xmat[self._bodies].reshape(-1, 3, 3) @ self._local
-        origins = data.xpos[self._bodies]
-        out = np.full(len(self._bodies), np.inf)
-        model, groups, hit, ray = self._model, self._groups, self._hit, mujoco.mj_ray
-        for index in range(len(out)):
-            distance = ray(model, data, origins[index], directions[index], groups, 1, -1, hit)
-            if distance >= 0:
-                out[index] = distance
-        return out
+        found = np.array(self._cast(data, np.arange(len(self._bodies))))
+        return np.where(found >= 0, found, np.inf)
 
     def readings(self, data: mujoco.MjData) -> np.ndarray:
         """Each finder's reading now (see the module docstring): rays are cast for the
         firing finders only, the others read 0 whatever they would see."""
         out = np.zeros(len(self._bodies))
         firing = np.flatnonzero(data.qpos[self._gate_qpos] > self._threshold)
-        if not len(firing):
-            return out
-        bodies = self._bodies[firing]
-        directions = data.xmat[bodies].reshape(-1, 3, 3) @ self._local
-        origins = data.xpos[bodies]
-        model, groups, hit, ray, reach = (self._model, self._groups, self._hit, mujoco.mj_ray,
-                                          self._range)
-        for row, index in enumerate(firing.tolist()):
-            distance = ray(model, data, origins[row], directions[row], groups, 1, -1, hit)
+        reach = self._range
+        for index, distance in zip(firing.tolist(), self._cast(data, firing), strict=True):
             if 0 <= distance <= reach:
                 out[index] = (reach - distance) / reach
         return out
