@@ -9,7 +9,7 @@ best programs of a pool, canonically or by genetic transposition: four cells.
 Usage (from the repository's root)::
 
     python experiments/bloat_transposition.py            # print the tables
-    python experiments/bloat_transposition.py --page     # and write the page
+    python experiments/bloat_transposition.py --page     # and write the page and figures
 
 The page (docs/experiments/bloat-transposition.md) gives per cell its n, successes with the
 95% Clopper-Pearson interval beside the paper's count of 40, Fisher's exact test between the
@@ -59,13 +59,14 @@ def _effort(row: dict) -> str:
 PAPER_STAGE1 = {"pbc": (100.5, 82.4), "nobc": (101.0, 105.3)}
 
 
-def stage1_lines(stage1: Path, report: Path) -> tuple[list[str], int]:
-    """The pools beside Table 2's stage-1 rows (their figures into ``report``), and the
-    number of stage-1 runs."""
+def stage1_lines(stage1: Path, report: Path, figures: bool = True) -> tuple[list[str], int]:
+    """The pools beside Table 2's stage-1 rows (their figures into ``report`` if
+    ``figures``), and the number of stage-1 runs."""
     if not any(stage1.glob("*/seed-*.json")):
         return ["No stage-1 run has finished yet."], 0
     cases = load_results(stage1)
-    build_campaign_report(stage1, report)
+    if figures:
+        build_campaign_report(stage1, report)
     lines = ["| pool | runs | reached 100 (95% CI) | mean best-of-run fitness (sd) | final "
              "generation's mean fitness | final mean size (Savr) | best-of-run gaits | paper: "
              "Favr, Savr |", "|---|---|---|---|---|---|---|---|"]
@@ -101,12 +102,15 @@ def seed_sizes(stage1: Path) -> dict[str, float | None]:
     return found
 
 
-def stage2_lines(stage2: Path, stage1: Path, report: Path) -> tuple[list[str], int]:
-    """Table 2 beside the paper's, the Fisher tests, and the number of runs."""
+def stage2_lines(stage2: Path, stage1: Path, report: Path,
+                 figures: bool = True) -> tuple[list[str], int]:
+    """Table 2 beside the paper's, the Fisher tests (the figures into ``report`` if
+    ``figures``), and the number of runs."""
     if not any(stage2.glob("*/seed-*.json")):
         return ["No stage-2 run has finished yet."], 0
     cases = load_results(stage2)
-    build_campaign_report(stage2, report)
+    if figures:
+        build_campaign_report(stage2, report)
     rows = {row["case"]: row for row in case_table(cases)}
     seeds = seed_sizes(stage1)
     lines = ["| cell | n | successes (95% CI) | paper, of 40 | mean best-of-run fitness | "
@@ -150,8 +154,8 @@ def main() -> int:
         CAMPAIGNS / "bloat-transposition-stage1.toml").spec.results
     stage2 = args.stage2 or ROOT / load_campaign(
         CAMPAIGNS / "bloat-transposition-stage2.toml").spec.results
-    table, runs = stage2_lines(stage2, stage1, args.report)
-    pools, pool_runs = stage1_lines(stage1, args.report_stage1)
+    table, runs = stage2_lines(stage2, stage1, args.report, figures=args.page)
+    pools, pool_runs = stage1_lines(stage1, args.report_stage1, figures=args.page)
     print("\n".join(["stage 1", *pools, "", "stage 2", *table]))
     page = [
         "# Bloat and genetic transposition", "",
