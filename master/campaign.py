@@ -512,7 +512,7 @@ class CampaignRunner:
         self._durations = [wall for wall in recorded if wall > 0]
         running: list[_Running] = []
         failed: list[str] = []
-        stopping = False
+        stopping = waiting_said = False
         last_status = time.monotonic()
         self._notify(self._status(done, total, running))
         self.on_progress(self.progress())
@@ -520,7 +520,13 @@ class CampaignRunner:
             while queue and len(running) < self.campaign.spec.parallel and not stopping:
                 ready = self._next_ready(queue, running)
                 if ready is None:  # each pending run waits for a donor still running
+                    if not waiting_said:
+                        self._notify(f"{len(queue)} run(s) wait for the first stage of a run "
+                                     f"still going: {len(running)} of "
+                                     f"{self.campaign.spec.parallel} at once until it ends")
+                        waiting_said = True
                     break
+                waiting_said = False
                 (case, seed), donor_run = ready
                 queue.remove((case, seed))
                 running.append(self._start(case, seed, endpoint,

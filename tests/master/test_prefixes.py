@@ -77,6 +77,7 @@ def test_a_run_started_from_another_runs_first_stage_equals_the_run_made_whole(t
     assert proc.returncode == 0, output
     assert "started pen-3/seed-1 from pen-2/seed-1 at the end of its first stage" in output
     assert "started tunnel-3/seed-1 from pen-3/seed-1" in output
+    assert "run(s) wait for the first stage of a run still going: 1 of 2 at once" in output
     runs = tmp_path / "shared" / "runs"
     assert json.loads((runs / "pen-3/seed-1" / FORKED_FROM).read_text())["generations"] == 2
     assert (runs / "pen-2/seed-1" / SNAPSHOT / "checkpoint.json").exists()
