@@ -71,7 +71,7 @@ def render(results: dict) -> str:
     for env, rate in worlds["evaluations_per_s"].items():
         lines.append(f"| {env} | {rate:.2f} | {worlds['cost_relative_to_flat'][env]:.2f} |")
     lines += ["", "A sensing genotype (range finders cast every control step, the program "
-              "evaluated in the loop) costs "
+              "evaluated in the loop from the reading's leaf to the root) costs "
               + ", ".join(f"{v:.2f} x its sensorless twin on {env}"
                           for env, v in worlds["sensing_cost_relative_to_sensorless"].items())
               + "."]
