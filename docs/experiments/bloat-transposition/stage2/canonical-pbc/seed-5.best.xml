@@ -1,0 +1,51 @@
+<genotype version="1" fitness="120.0" generation="10" gait="rolling" sidewinding_index="0.211">
+  <horizontal>
+    <cos>
+      <sub>
+        <time/>
+        <sub>
+          <sub>
+            <sub>
+              <sub>
+                <pi/>
+                <segment/>
+              </sub>
+              <sub>
+                <sub>
+                  <segment/>
+                  <mul>
+                    <sub>
+                      <segment/>
+                      <time/>
+                    </sub>
+                    <add>
+                      <pi/>
+                      <pi/>
+                    </add>
+                  </mul>
+                </sub>
+                <segment/>
+              </sub>
+            </sub>
+            <cos>
+              <time/>
+            </cos>
+          </sub>
+          <cos>
+            <time/>
+          </cos>
+        </sub>
+      </sub>
+    </cos>
+  </horizontal>
+  <vertical>
+    <div>
+      <mul>
+        <const value="1.4647689312030154"/>
+        <time/>
+      </mul>
+      <adf/>
+    </div>
+  </vertical>
+  <sensor orientation="-0.6729248107241668" range="0.15269211394644605" threshold="0.230014853879993"/>
+</genotype>
