@@ -1,0 +1,52 @@
+<genotype version="1" fitness="119.08794415412927" generation="20" gait="rolling" sidewinding_index="0.1468">
+  <horizontal>
+    <sin>
+      <mul>
+        <add>
+          <add>
+            <time/>
+            <time/>
+          </add>
+          <add>
+            <add>
+              <time/>
+              <time/>
+            </add>
+            <add>
+              <add>
+                <time/>
+                <segment/>
+              </add>
+              <add>
+                <mul>
+                  <time/>
+                  <pi/>
+                </mul>
+                <div>
+                  <pi/>
+                  <const value="1.2349853181169226"/>
+                </div>
+              </add>
+            </add>
+          </add>
+        </add>
+        <cos>
+          <div>
+            <pi/>
+            <const value="1.2349853181169226"/>
+          </div>
+        </cos>
+      </mul>
+    </sin>
+  </horizontal>
+  <vertical>
+    <mul>
+      <pi/>
+      <div>
+        <time/>
+        <adf/>
+      </div>
+    </mul>
+  </vertical>
+  <sensor orientation="-1.558576438753759" range="0.1220376570600787" threshold="0.6495266576024172"/>
+</genotype>
