@@ -91,4 +91,7 @@ def test_a_run_started_from_another_runs_first_stage_equals_the_run_made_whole(t
         alone.update(untimed(summaries(tmp_path / name)))  # the stages' bests hold times too
     together = untimed(summaries(tmp_path / "shared"))
     assert {key: together[key] for key in alone} == alone
+    for name in ("pen-3", "tunnel-3"):  # and the programs stage 2 began from, with scores
+        kept = f"results/{name}/seed-1.stage-1-seeds.xml"
+        assert (tmp_path / "shared" / kept).read_text() == (tmp_path / name / kept).read_text()
     assert [s["name"] for s in alone["tunnel-3/seed-1.json"]["stages"]] == ["flat", "tunnel"]
