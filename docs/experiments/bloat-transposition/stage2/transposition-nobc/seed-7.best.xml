@@ -1,0 +1,67 @@
+<genotype version="1" fitness="120.0" generation="46" gait="rolling" sidewinding_index="0.1653">
+  <horizontal>
+    <sin>
+      <add>
+        <add>
+          <add>
+            <time/>
+            <segment/>
+          </add>
+          <add>
+            <mul>
+              <time/>
+              <pi/>
+            </mul>
+            <div>
+              <segment/>
+              <add>
+                <add>
+                  <time/>
+                  <segment/>
+                </add>
+                <add>
+                  <mul>
+                    <pi/>
+                    <sin>
+                      <div>
+                        <sub>
+                          <const value="1.282681767916708"/>
+                          <const value="0.9788368932883822"/>
+                        </sub>
+                        <lrf/>
+                      </div>
+                    </sin>
+                  </mul>
+                  <div>
+                    <pi/>
+                    <time/>
+                  </div>
+                </add>
+              </add>
+            </div>
+          </add>
+        </add>
+        <add>
+          <mul>
+            <time/>
+            <pi/>
+          </mul>
+          <div>
+            <pi/>
+            <const value="1.2349853181169226"/>
+          </div>
+        </add>
+      </add>
+    </sin>
+  </horizontal>
+  <vertical>
+    <mul>
+      <pi/>
+      <div>
+        <time/>
+        <adf/>
+      </div>
+    </mul>
+  </vertical>
+  <sensor orientation="-1.3993775970895677" range="0.4390803071562054" threshold="0.6225552155455781"/>
+</genotype>
