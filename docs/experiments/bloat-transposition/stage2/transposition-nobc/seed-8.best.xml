@@ -1,0 +1,49 @@
+<genotype version="1" fitness="120.0" generation="27" gait="rolling" sidewinding_index="0.2098">
+  <horizontal>
+    <sin>
+      <mul>
+        <add>
+          <add>
+            <mul>
+              <time/>
+              <pi/>
+            </mul>
+            <div>
+              <pi/>
+              <const value="1.2349853181169226"/>
+            </div>
+          </add>
+          <add>
+            <add>
+              <time/>
+              <time/>
+            </add>
+            <add>
+              <add>
+                <lrf/>
+                <time/>
+              </add>
+              <add>
+                <time/>
+                <segment/>
+              </add>
+            </add>
+          </add>
+        </add>
+        <cos>
+          <div>
+            <pi/>
+            <const value="1.2349853181169226"/>
+          </div>
+        </cos>
+      </mul>
+    </sin>
+  </horizontal>
+  <vertical>
+    <mul>
+      <time/>
+      <adf/>
+    </mul>
+  </vertical>
+  <sensor orientation="-0.06608197467400623" range="0.8082229158697707" threshold="0.5810507809982253"/>
+</genotype>
