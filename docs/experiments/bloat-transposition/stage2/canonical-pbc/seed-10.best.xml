@@ -1,0 +1,51 @@
+<genotype version="1" fitness="120.0" generation="20" gait="rolling" sidewinding_index="0.1281">
+  <horizontal>
+    <cos>
+      <sub>
+        <time/>
+        <sub>
+          <sub>
+            <sub>
+              <sub>
+                <pi/>
+                <segment/>
+              </sub>
+              <sub>
+                <sub>
+                  <segment/>
+                  <mul>
+                    <sub>
+                      <segment/>
+                      <time/>
+                    </sub>
+                    <add>
+                      <pi/>
+                      <pi/>
+                    </add>
+                  </mul>
+                </sub>
+                <segment/>
+              </sub>
+            </sub>
+            <cos>
+              <mul>
+                <const value="1.4996938619265334"/>
+                <const value="1.9439121953533145"/>
+              </mul>
+            </cos>
+          </sub>
+          <cos>
+            <pi/>
+          </cos>
+        </sub>
+      </sub>
+    </cos>
+  </horizontal>
+  <vertical>
+    <div>
+      <time/>
+      <adf/>
+    </div>
+  </vertical>
+  <sensor orientation="1.5549741929086789" range="1.5312735429461062" threshold="0.6828048624089972"/>
+</genotype>
