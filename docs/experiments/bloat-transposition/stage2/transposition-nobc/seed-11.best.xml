@@ -1,0 +1,55 @@
+<genotype version="1" fitness="120.0" generation="16" gait="rolling" sidewinding_index="0.1656">
+  <horizontal>
+    <sin>
+      <mul>
+        <add>
+          <add>
+            <time/>
+            <time/>
+          </add>
+          <add>
+            <add>
+              <time/>
+              <time/>
+            </add>
+            <add>
+              <add>
+                <time/>
+                <segment/>
+              </add>
+              <add>
+                <mul>
+                  <time/>
+                  <pi/>
+                </mul>
+                <div>
+                  <pi/>
+                  <const value="1.2349853181169226"/>
+                </div>
+              </add>
+            </add>
+          </add>
+        </add>
+        <cos>
+          <div>
+            <pi/>
+            <div>
+              <const value="1.1049165805628232"/>
+              <pi/>
+            </div>
+          </div>
+        </cos>
+      </mul>
+    </sin>
+  </horizontal>
+  <vertical>
+    <mul>
+      <pi/>
+      <div>
+        <time/>
+        <adf/>
+      </div>
+    </mul>
+  </vertical>
+  <sensor orientation="0.44697697446543394" range="1.3736851097947191" threshold="0.7448154255129029"/>
+</genotype>

@@ -1,0 +1,44 @@
+<genotype version="1" fitness="120.0" generation="51" gait="rolling" sidewinding_index="0.2009">
+  <horizontal>
+    <sin>
+      <add>
+        <add>
+          <add>
+            <time/>
+            <segment/>
+          </add>
+          <add>
+            <mul>
+              <time/>
+              <pi/>
+            </mul>
+            <div>
+              <sub>
+                <time/>
+                <time/>
+              </sub>
+              <time/>
+            </div>
+          </add>
+        </add>
+        <add>
+          <mul>
+            <time/>
+            <pi/>
+          </mul>
+          <div>
+            <lrf/>
+            <time/>
+          </div>
+        </add>
+      </add>
+    </sin>
+  </horizontal>
+  <vertical>
+    <div>
+      <const value="0.5029098952119344"/>
+      <adf/>
+    </div>
+  </vertical>
+  <sensor orientation="-0.8522084769542013" range="0.2478611897714571" threshold="0.7711790725371434"/>
+</genotype>
