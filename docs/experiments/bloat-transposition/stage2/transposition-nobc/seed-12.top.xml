@@ -1,0 +1,266 @@
+<population size="6">
+  <genotype version="1" fitness="105.27246704086141">
+    <horizontal>
+      <mul>
+        <mul>
+          <const value="0.2890033372958074"/>
+          <pi/>
+        </mul>
+        <sin>
+          <add>
+            <add>
+              <add>
+                <time/>
+                <time/>
+              </add>
+              <add>
+                <time/>
+                <segment/>
+              </add>
+            </add>
+            <add>
+              <mul>
+                <time/>
+                <pi/>
+              </mul>
+              <div>
+                <pi/>
+                <const value="1.2349853181169226"/>
+              </div>
+            </add>
+          </add>
+        </sin>
+      </mul>
+    </horizontal>
+    <vertical>
+      <mul>
+        <pi/>
+        <div>
+          <time/>
+          <adf/>
+        </div>
+      </mul>
+    </vertical>
+    <sensor orientation="-0.14571925083075077" range="0.3186508260345502" threshold="0.7039597359435732"/>
+  </genotype>
+  <genotype version="1" fitness="105.27246704086141">
+    <horizontal>
+      <mul>
+        <mul>
+          <const value="0.2890033372958074"/>
+          <pi/>
+        </mul>
+        <sin>
+          <add>
+            <add>
+              <add>
+                <time/>
+                <time/>
+              </add>
+              <add>
+                <time/>
+                <segment/>
+              </add>
+            </add>
+            <add>
+              <mul>
+                <time/>
+                <pi/>
+              </mul>
+              <div>
+                <pi/>
+                <const value="1.2349853181169226"/>
+              </div>
+            </add>
+          </add>
+        </sin>
+      </mul>
+    </horizontal>
+    <vertical>
+      <mul>
+        <pi/>
+        <div>
+          <time/>
+          <adf/>
+        </div>
+      </mul>
+    </vertical>
+    <sensor orientation="-0.14571925083075077" range="0.3186508260345502" threshold="0.34910273386436896"/>
+  </genotype>
+  <genotype version="1" fitness="105.27246704086141">
+    <horizontal>
+      <mul>
+        <mul>
+          <const value="0.2890033372958074"/>
+          <pi/>
+        </mul>
+        <sin>
+          <add>
+            <add>
+              <add>
+                <time/>
+                <time/>
+              </add>
+              <add>
+                <time/>
+                <segment/>
+              </add>
+            </add>
+            <add>
+              <mul>
+                <time/>
+                <pi/>
+              </mul>
+              <div>
+                <pi/>
+                <const value="1.2349853181169226"/>
+              </div>
+            </add>
+          </add>
+        </sin>
+      </mul>
+    </horizontal>
+    <vertical>
+      <mul>
+        <pi/>
+        <div>
+          <time/>
+          <adf/>
+        </div>
+      </mul>
+    </vertical>
+    <sensor orientation="-0.14571925083075077" range="0.3186508260345502" threshold="0.7155161799846477"/>
+  </genotype>
+  <genotype version="1" fitness="105.27246704086141">
+    <horizontal>
+      <mul>
+        <mul>
+          <const value="0.2890033372958074"/>
+          <pi/>
+        </mul>
+        <sin>
+          <add>
+            <add>
+              <add>
+                <time/>
+                <time/>
+              </add>
+              <add>
+                <time/>
+                <segment/>
+              </add>
+            </add>
+            <add>
+              <mul>
+                <time/>
+                <pi/>
+              </mul>
+              <div>
+                <pi/>
+                <const value="1.2349853181169226"/>
+              </div>
+            </add>
+          </add>
+        </sin>
+      </mul>
+    </horizontal>
+    <vertical>
+      <mul>
+        <pi/>
+        <div>
+          <time/>
+          <adf/>
+        </div>
+      </mul>
+    </vertical>
+    <sensor orientation="-0.14571925083075077" range="0.3186508260345502" threshold="0.5241360254167833"/>
+  </genotype>
+  <genotype version="1" fitness="105.27246704086141">
+    <horizontal>
+      <mul>
+        <mul>
+          <const value="0.2890033372958074"/>
+          <pi/>
+        </mul>
+        <sin>
+          <add>
+            <add>
+              <add>
+                <time/>
+                <time/>
+              </add>
+              <add>
+                <time/>
+                <segment/>
+              </add>
+            </add>
+            <add>
+              <mul>
+                <time/>
+                <pi/>
+              </mul>
+              <div>
+                <pi/>
+                <const value="1.2349853181169226"/>
+              </div>
+            </add>
+          </add>
+        </sin>
+      </mul>
+    </horizontal>
+    <vertical>
+      <mul>
+        <pi/>
+        <div>
+          <time/>
+          <adf/>
+        </div>
+      </mul>
+    </vertical>
+    <sensor orientation="-1.336520125908267" range="0.5958392576046374" threshold="0.28034276441049955"/>
+  </genotype>
+  <genotype version="1" fitness="105.27246704086141">
+    <horizontal>
+      <mul>
+        <mul>
+          <const value="0.2890033372958074"/>
+          <pi/>
+        </mul>
+        <sin>
+          <add>
+            <add>
+              <add>
+                <time/>
+                <time/>
+              </add>
+              <add>
+                <time/>
+                <segment/>
+              </add>
+            </add>
+            <add>
+              <mul>
+                <time/>
+                <pi/>
+              </mul>
+              <div>
+                <pi/>
+                <const value="1.2349853181169226"/>
+              </div>
+            </add>
+          </add>
+        </sin>
+      </mul>
+    </horizontal>
+    <vertical>
+      <mul>
+        <pi/>
+        <div>
+          <time/>
+          <adf/>
+        </div>
+      </mul>
+    </vertical>
+    <sensor orientation="-0.14571925083075077" range="0.6854200379895322" threshold="0.34910273386436896"/>
+  </genotype>
+</population>
