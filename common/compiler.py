@@ -72,14 +72,15 @@ def _build(node: Node, sanitise: bool) -> Evaluator:
     return lambda inputs: function(left(inputs), right(inputs))
 
 
-def _evaluate(fast: Evaluator, safe: Evaluator, inputs: Inputs) -> Value:
-    """The fast path, or the sanitised one where a floating-point error occurs."""
+def _evaluate(fast: Callable[..., Value], safe: Callable[..., Value], *args: object,
+              finish: Callable[[Value], Value] = lambda value: value) -> Value:
+    """``fast(*args)``, or ``finish(safe(*args))`` where a floating-point error occurs."""
     try:
         with np.errstate(**_RAISE):
-            return fast(inputs)
+            return fast(*args)
     except FloatingPointError:
         with np.errstate(all="ignore"):
-            return safe(inputs)
+            return finish(safe(*args))
 
 
 class _StepBuilder:
@@ -158,12 +159,7 @@ class SteppedExpression:
         Returns:
             A float array of shape (1, J), every value finite.
         """
-        try:
-            with np.errstate(**_RAISE):
-                out = self.fast(step, adf, lrf)
-        except FloatingPointError:
-            with np.errstate(all="ignore"):
-                out = _finite(self.safe(step, adf, lrf))
+        out = _evaluate(self.fast, self.safe, step, adf, lrf, finish=_finite)
         return np.broadcast_to(np.asarray(out, dtype=np.float64), self.shape)
 
 
@@ -209,12 +205,7 @@ class CompiledExpression:
         inputs = (time, segment, adf, lrf)
         shape = np.broadcast_shapes(np.shape(time), np.shape(segment), np.shape(adf),
                                     np.shape(lrf))
-        try:
-            with np.errstate(**_RAISE):
-                out = self.fast(inputs)
-        except FloatingPointError:
-            with np.errstate(all="ignore"):
-                out = _finite(self.safe(inputs))
+        out = _evaluate(self.fast, self.safe, inputs, finish=_finite)
         return np.broadcast_to(np.asarray(out, dtype=np.float64), shape)
 
 
