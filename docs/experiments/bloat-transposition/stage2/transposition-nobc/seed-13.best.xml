@@ -1,0 +1,49 @@
+<genotype version="1" fitness="120.0" generation="67" gait="rolling" sidewinding_index="0.2092">
+  <horizontal>
+    <sin>
+      <mul>
+        <add>
+          <add>
+            <time/>
+            <time/>
+          </add>
+          <add>
+            <add>
+              <time/>
+              <time/>
+            </add>
+            <add>
+              <add>
+                <time/>
+                <segment/>
+              </add>
+              <add>
+                <mul>
+                  <time/>
+                  <pi/>
+                </mul>
+                <div>
+                  <pi/>
+                  <const value="1.2349853181169226"/>
+                </div>
+              </add>
+            </add>
+          </add>
+        </add>
+        <cos>
+          <const value="0.49725999777843"/>
+        </cos>
+      </mul>
+    </sin>
+  </horizontal>
+  <vertical>
+    <mul>
+      <pi/>
+      <div>
+        <time/>
+        <adf/>
+      </div>
+    </mul>
+  </vertical>
+  <sensor orientation="0.7698781898236007" range="0.4275431120676201" threshold="0.6016214798772682"/>
+</genotype>
