@@ -13,7 +13,8 @@ correlation match that row.
 
 The same measure in the pile (:func:`measure_pile`), the costliest world, where the
 candidates are the levers that matter there: the timestep either side of the default (the
-timestep noise a candidate must stay within) and MuJoCo's sleeping at several tolerances.
+timestep noise a candidate must stay within) and MuJoCo's sleeping at several tolerances,
+with every loose box awake at the start or asleep until something touches it.
 """
 
 from __future__ import annotations
@@ -55,6 +56,17 @@ def _sleeping(tolerance: float) -> Callable[[mujoco.MjModel], None]:
     return tweak
 
 
+def _asleep_until_touched(tolerance: float) -> Callable[[mujoco.MjModel], None]:
+    """The loose boxes start asleep (MuJoCo's ``init`` sleep policy): untouched, they cost
+    nothing until an awake body touches them."""
+    def tweak(model: mujoco.MjModel) -> None:
+        robot = set(model.body_treeid[model.jnt_bodyid[model.actuator_trnid[:, 0]]].tolist())
+        loose = sorted(set(range(model.ntree)) - robot)
+        model.tree_sleep_policy[loose] = int(mujoco.mjtSleepPolicy.mjSLEEP_INIT)
+        _sleeping(tolerance)(model)
+    return tweak
+
+
 def _margin(value: float) -> Callable[[mujoco.MjModel], None]:
     def tweak(model: mujoco.MjModel) -> None:
         model.geom_margin[:] = value
@@ -91,6 +103,8 @@ PILE_CANDIDATES: dict[str, Candidate] = {
     "sleeping on, tolerance 1e-3 (MuJoCo's default)": ({}, _sleeping(1e-3)),
     "sleeping on, tolerance 1e-4": ({}, _sleeping(1e-4)),
     "sleeping on, tolerance 1e-5": ({}, _sleeping(1e-5)),
+    "boxes asleep until touched, tolerance 1e-8": ({}, _asleep_until_touched(1e-8)),
+    "boxes asleep until touched, tolerance 1e-5": ({}, _asleep_until_touched(1e-5)),
 }
 
 
