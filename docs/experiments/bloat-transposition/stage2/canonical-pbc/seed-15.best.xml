@@ -1,0 +1,41 @@
+<genotype version="1" fitness="120.0" generation="32" gait="rolling" sidewinding_index="0.1442">
+  <horizontal>
+    <cos>
+      <sub>
+        <time/>
+        <sub>
+          <sub>
+            <pi/>
+            <segment/>
+          </sub>
+          <sub>
+            <sub>
+              <segment/>
+              <mul>
+                <sub>
+                  <segment/>
+                  <time/>
+                </sub>
+                <add>
+                  <pi/>
+                  <pi/>
+                </add>
+              </mul>
+            </sub>
+            <segment/>
+          </sub>
+        </sub>
+      </sub>
+    </cos>
+  </horizontal>
+  <vertical>
+    <div>
+      <mul>
+        <time/>
+        <const value="0.6594902165699492"/>
+      </mul>
+      <adf/>
+    </div>
+  </vertical>
+  <sensor orientation="0.30950697081218204" range="0.37972458168249756" threshold="0.20493375118425708"/>
+</genotype>
