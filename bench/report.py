@@ -108,6 +108,7 @@ def render(results: dict) -> str:
         "",
     ]
     lines += endtoend_lines(results.get("endtoend"))
+    lines += slowed_host_lines(results)
     if results.get("endtoend") and results["endtoend"].get("rollout_deap"):
         lines += where_the_time_goes(results)
     lines += solver_lines(results.get("solver"))
@@ -193,6 +194,27 @@ def endtoend_lines(end: dict | None) -> list[str]:
               f"{', and it is met' if end['evolve_to_deap'] >= 1.0 else ', and it is not met'}"
               f".", ""]
     return lines
+
+
+SLOWED_HOST = 0.85  # the 2-thread limit under this share of twice the one-core rollout
+
+
+def slowed_host_lines(results: dict) -> list[str]:
+    """A warning when the end-to-end section ran on a slowed host: its 2-thread rollout well
+    under twice the one-core rollout of the throughput section (the same kind of
+    genotypes, a few percent apart when the host is steady; a shared host can lose a core
+    to its neighbours for minutes)."""
+    end, physics = results.get("endtoend"), results.get("physics")
+    if not (end and physics):
+        return []
+    share = end["rollout"]["evaluations_per_s"] / (
+        2 * physics["evaluations_per_s"]["mujoco.rollout"])
+    if share >= SLOWED_HOST:
+        return []
+    return [f"**Measured on a slowed host, not to be trusted:** the 2-thread limit of this "
+            f"section ran at {share:.2f} of twice the one-core `mujoco.rollout` of the "
+            f"throughput table (about 0.96 on a steady host): rerun it alone, `make bench "
+            f"ONLY=endtoend`, then `make bench-docs`.", ""]
 
 
 def _lever_table(candidates: dict) -> list[str]:

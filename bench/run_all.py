@@ -160,6 +160,8 @@ def main() -> int:
     results_path.parent.mkdir(exist_ok=True)
     results_path.write_text(json.dumps(results, indent=2) + "\n")
     print(f"wrote {results_path}", file=sys.stderr)
+    for line in report.slowed_host_lines(results):
+        print(line, file=sys.stderr)
     optional = ("dispatch", "solver", "solver-pile", "endtoend")
     if all(k in results for k in SECTIONS if k not in optional):
         page = report.render(results)
