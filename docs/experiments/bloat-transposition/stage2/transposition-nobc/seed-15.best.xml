@@ -1,0 +1,58 @@
+<genotype version="1" fitness="120.0" generation="39" gait="rolling" sidewinding_index="0.2008">
+  <horizontal>
+    <sin>
+      <mul>
+        <add>
+          <add>
+            <time/>
+            <time/>
+          </add>
+          <add>
+            <add>
+              <add>
+                <time/>
+                <segment/>
+              </add>
+              <add>
+                <mul>
+                  <time/>
+                  <pi/>
+                </mul>
+                <div>
+                  <pi/>
+                  <const value="1.2349853181169226"/>
+                </div>
+              </add>
+            </add>
+            <add>
+              <mul>
+                <time/>
+                <pi/>
+              </mul>
+              <div>
+                <pi/>
+                <time/>
+              </div>
+            </add>
+          </add>
+        </add>
+        <cos>
+          <div>
+            <pi/>
+            <const value="1.2349853181169226"/>
+          </div>
+        </cos>
+      </mul>
+    </sin>
+  </horizontal>
+  <vertical>
+    <mul>
+      <time/>
+      <mul>
+        <time/>
+        <adf/>
+      </mul>
+    </mul>
+  </vertical>
+  <sensor orientation="1.1892668231382038" range="1.0972057330807963" threshold="0.022262580270233933"/>
+</genotype>
