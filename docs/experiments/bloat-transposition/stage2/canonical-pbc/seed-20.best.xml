@@ -1,0 +1,57 @@
+<genotype version="1" fitness="119.96794241523487" generation="10" gait="rolling" sidewinding_index="0.2147">
+  <horizontal>
+    <cos>
+      <sub>
+        <time/>
+        <sub>
+          <sub>
+            <sub>
+              <pi/>
+              <segment/>
+            </sub>
+            <sub>
+              <sub>
+                <segment/>
+                <mul>
+                  <sub>
+                    <segment/>
+                    <time/>
+                  </sub>
+                  <add>
+                    <pi/>
+                    <pi/>
+                  </add>
+                </mul>
+              </sub>
+              <segment/>
+            </sub>
+          </sub>
+          <cos>
+            <time/>
+          </cos>
+        </sub>
+      </sub>
+    </cos>
+  </horizontal>
+  <vertical>
+    <div>
+      <mul>
+        <sub>
+          <pi/>
+          <const value="0.514688913576739"/>
+        </sub>
+        <sin>
+          <div>
+            <pi/>
+            <mul>
+              <segment/>
+              <lrf/>
+            </mul>
+          </div>
+        </sin>
+      </mul>
+      <adf/>
+    </div>
+  </vertical>
+  <sensor orientation="0.07102623166997257" range="1.3702373895244335" threshold="0.7223652700748463"/>
+</genotype>
