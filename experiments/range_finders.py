@@ -27,9 +27,13 @@ from pathlib import Path
 
 from snakebot.analysis.campaign_report import CaseResults, case_table, load_results, write_report
 from snakebot.analysis.stats import fisher_exact
-from snakebot.common.config import load_config
+from snakebot.common.config import SimConfig, load_config
 from snakebot.common.genotype import Genotype, Node, const, parse, serialise
+from snakebot.common.problems import DEFAULT as DEFAULT_PROBLEM
+from snakebot.common.problems import PROBLEMS
+from snakebot.common.result import EvalResult
 from snakebot.master.campaign import load_campaign
+from snakebot.master.pool import read_programs
 from snakebot.worker.evaluate import evaluate_xml
 from snakebot.worker.model import ModelCache
 
@@ -68,22 +72,57 @@ def sensing_lines(case: Path) -> list[str]:
     clearing = 0
     for path in sorted(case.glob("seed-*.best.xml"),
                        key=lambda p: int(p.name.split(".")[0].split("-")[1])):
-        text = path.read_text(encoding="utf-8")
-        genotype = parse(text)
-        sighted = evaluate_xml(text, sim, models)
-        if not (sighted.ok and sighted.fitness >= CLEARED):
+        found = clearing_program(path, sim, models)
+        if found is None:
             continue
+        text, sighted, note = found
+        genotype = parse(text)
         clearing += 1
         reads = genotype.uses_sensor
         blind = evaluate_xml(serialise(blinded(genotype)), sim, models) if reads else sighted
         blind_fitness = blind.fitness if blind.ok else 0.0
         gait = sighted.gait.gait if sighted.gait else ""
-        lines.append(f"| {path.name.split('.')[0]} | {sighted.fitness:.1f} | {gait} | "
+        lines.append(f"| {path.name.split('.')[0]}{note} | {sighted.fitness:.1f} | {gait} | "
                      f"{'yes' if reads else 'no'} | {blind_fitness:.1f} | "
                      f"{'yes' if blind_fitness >= CLEARED else 'no'} |")
     if not clearing:
         return ["No sensing run's best program clears the corridor."]
+    if any(FROM_TOP in line for line in lines[2:]):
+        lines += ["", f"{FROM_TOP} The run cleared the corridor, but its best-of-run program "
+                  "(ranked with the parsimony pressure) stops just short of it: the row is "
+                  "the fittest clearing program among the run's final top programs "
+                  "(`seed-N.top.xml`)."]
     return lines
+
+
+FROM_TOP = "(*)"
+
+
+def clearing_program(best: Path, sim: SimConfig,
+                     models: ModelCache) -> tuple[str, EvalResult, str] | None:
+    """A run's program that clears the corridor, simulated again: its best-of-run program
+    (``seed-N.best.xml``) where that clears, else the fittest clearing one of its final top
+    programs (``seed-N.top.xml``: the best-of-run is ranked with the parsimony pressure, so a
+    slightly smaller program just short of the line can outrank the one that cleared).
+
+    Returns:
+        The document, its evaluation and the row's mark (``""``, or FROM_TOP for a program
+        of the top file); ``None`` where no program of the run clears.
+    """
+    text = best.read_text(encoding="utf-8")
+    result = evaluate_xml(text, sim, models)
+    if result.ok and result.fitness >= CLEARED:
+        return text, result, ""
+    top = best.with_name(best.name.replace(".best.xml", ".top.xml"))
+    if not top.exists():
+        return None
+    for seed in sorted(read_programs(top, PROBLEMS[DEFAULT_PROBLEM]),
+                       key=lambda seed: -(seed.fitness or 0.0)):
+        text = serialise(seed.genotype)
+        result = evaluate_xml(text, sim, models)
+        if result.ok and result.fitness >= CLEARED:
+            return text, result, f" {FROM_TOP}"
+    return None
 
 
 def gathered_cases(folder: Path, sensing: Path) -> list[CaseResults]:
