@@ -1,0 +1,52 @@
+<genotype version="1" fitness="120.0" generation="52" gait="rolling" sidewinding_index="0.1696">
+  <horizontal>
+    <sin>
+      <mul>
+        <add>
+          <add>
+            <time/>
+            <time/>
+          </add>
+          <add>
+            <add>
+              <add>
+                <time/>
+                <time/>
+              </add>
+              <add>
+                <time/>
+                <segment/>
+              </add>
+            </add>
+            <add>
+              <mul>
+                <time/>
+                <pi/>
+              </mul>
+              <div>
+                <lrf/>
+                <const value="1.2349853181169226"/>
+              </div>
+            </add>
+          </add>
+        </add>
+        <cos>
+          <div>
+            <pi/>
+            <const value="1.2349853181169226"/>
+          </div>
+        </cos>
+      </mul>
+    </sin>
+  </horizontal>
+  <vertical>
+    <mul>
+      <pi/>
+      <div>
+        <time/>
+        <adf/>
+      </div>
+    </mul>
+  </vertical>
+  <sensor orientation="-0.16119995628176698" range="0.7769163617170596" threshold="0.6363861314956013"/>
+</genotype>
