@@ -353,16 +353,17 @@ TRIED = [
     "asked: with the boxes the same, the levers MuJoCo offers do not reach it.",
     "- **Boxes asleep until touched in `pile`** (MuJoCo's `init` sleep policy on every "
     "loose box, so an untouched box costs nothing; the last two rows of the pile's table; "
-    "2026-12-14, CPU time beside a running campaign): 2.9x faster at tolerance 1e-8 (woken "
-    "boxes hardly sleep again), 3.0x at 1e-5; the sidewinder wakes about 40 of the 108 "
-    "boxes, a still robot none. Median fitness error 17-20%, inside the timestep noise "
+    "CPU time): 2.6x faster at tolerance 1e-8 (woken boxes hardly sleep again), 2.7x at "
+    "1e-5 (2.9-3.0x in a first measure beside a running campaign); the sidewinder has "
+    "about 40 of the 108 boxes awake at its most, a still robot none. Median fitness "
+    "error 17-20%, inside the timestep noise "
     "(20-24%), but rank correlation 0.68-0.70 against 0.77-0.83 for the 5 and 10 ms steps "
     "(14 moving programs: a 95% interval of about 0.2-0.9, so not shown worse, not shown "
     "equal), and the coil's fitness 5-9 against 10-13. The pile is chaotic: started from "
     "its settled boxes (their own 1 mm drop done beforehand, nothing asleep) the sidewinder "
     "scores 129 instead of 182 and the coil 3.9 instead of 12.6, so the hand-written gaits "
     "say little about a lever's fidelity there. Not adopted (equal fidelity not shown), "
-    "and even adopted the pile would cost about 6.7x flat, not 3x.",
+    "and even adopted the pile would cost about 7x flat, not 3x.",
     "- **The solver in `pile`** (the hand-written gaits, 16 s, one core beside a running "
     "campaign, so +-10%): Newton as it is 3.9 s per evaluation; iterations capped at 5, 10 "
     "or 20, or tolerance 1e-6: 3.6 to 3.7 s (no lever: the steps converge within a few "

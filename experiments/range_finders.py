@@ -69,7 +69,7 @@ def sensing_lines(case: Path) -> list[str]:
     models = ModelCache()
     lines = ["| run | best-of-run fitness | gait | reads its finders | fitness blinded "
              "(every lrf = 0) | clears blinded |", "|---|---|---|---|---|---|"]
-    clearing = 0
+    clearing, any_from_top = 0, False
     for path in sorted(case.glob("seed-*.best.xml"),
                        key=lambda p: int(p.name.split(".")[0].split("-")[1])):
         found = clearing_program(path, sim, models)
@@ -78,6 +78,7 @@ def sensing_lines(case: Path) -> list[str]:
         text, sighted, note = found
         genotype = parse(text)
         clearing += 1
+        any_from_top = any_from_top or bool(note)
         reads = genotype.uses_sensor
         blind = evaluate_xml(serialise(blinded(genotype)), sim, models) if reads else sighted
         blind_fitness = blind.fitness if blind.ok else 0.0
@@ -87,7 +88,7 @@ def sensing_lines(case: Path) -> list[str]:
                      f"{'yes' if blind_fitness >= CLEARED else 'no'} |")
     if not clearing:
         return ["No sensing run's best program clears the corridor."]
-    if any(FROM_TOP in line for line in lines[2:]):
+    if any_from_top:
         lines += ["", f"{FROM_TOP} The run cleared the corridor, but its best-of-run program "
                   "(ranked with the parsimony pressure) stops just short of it: the row is "
                   "the fittest clearing program among the run's final top programs "
