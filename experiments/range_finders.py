@@ -75,8 +75,7 @@ def sensing_lines(case: Path) -> list[str]:
         found = clearing_program(path, sim, models)
         if found is None:
             continue
-        text, sighted, note = found
-        genotype = parse(text)
+        genotype, sighted, note = found
         clearing += 1
         any_from_top = any_from_top or bool(note)
         reads = genotype.uses_sensor
@@ -100,29 +99,28 @@ FROM_TOP = "(*)"
 
 
 def clearing_program(best: Path, sim: SimConfig,
-                     models: ModelCache) -> tuple[str, EvalResult, str] | None:
+                     models: ModelCache) -> tuple[Genotype, EvalResult, str] | None:
     """A run's program that clears the corridor, simulated again: its best-of-run program
     (``seed-N.best.xml``) where that clears, else the fittest clearing one of its final top
     programs (``seed-N.top.xml``: the best-of-run is ranked with the parsimony pressure, so a
     slightly smaller program just short of the line can outrank the one that cleared).
 
     Returns:
-        The document, its evaluation and the row's mark (``""``, or FROM_TOP for a program
+        The program, its evaluation and the row's mark (``""``, or FROM_TOP for a program
         of the top file); ``None`` where no program of the run clears.
     """
     text = best.read_text(encoding="utf-8")
     result = evaluate_xml(text, sim, models)
     if result.ok and result.fitness >= CLEARED:
-        return text, result, ""
+        return parse(text), result, ""
     top = best.with_name(best.name.replace(".best.xml", ".top.xml"))
     if not top.exists():
         return None
     for seed in sorted(read_programs(top, PROBLEMS[DEFAULT_PROBLEM]),
                        key=lambda seed: -(seed.fitness or 0.0)):
-        text = serialise(seed.genotype)
-        result = evaluate_xml(text, sim, models)
+        result = evaluate_xml(serialise(seed.genotype), sim, models)
         if result.ok and result.fitness >= CLEARED:
-            return text, result, f" {FROM_TOP}"
+            return seed.genotype, result, f" {FROM_TOP}"
     return None
 
 
