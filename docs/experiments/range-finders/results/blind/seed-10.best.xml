@@ -1,0 +1,67 @@
+<genotype version="1" fitness="120.0" generation="52" gait="rolling" sidewinding_index="0.1488">
+  <horizontal>
+    <cos>
+      <sub>
+        <time/>
+        <sub>
+          <sub>
+            <sub>
+              <pi/>
+              <segment/>
+            </sub>
+            <sub>
+              <sub>
+                <segment/>
+                <mul>
+                  <sub>
+                    <segment/>
+                    <time/>
+                  </sub>
+                  <add>
+                    <pi/>
+                    <pi/>
+                  </add>
+                </mul>
+              </sub>
+              <segment/>
+            </sub>
+          </sub>
+          <cos>
+            <sub>
+              <sub>
+                <const value="1.5254286109111608"/>
+                <pi/>
+              </sub>
+              <sin>
+                <div>
+                  <const value="1.3006818375907634"/>
+                  <time/>
+                </div>
+              </sin>
+            </sub>
+          </cos>
+        </sub>
+      </sub>
+    </cos>
+  </horizontal>
+  <vertical>
+    <div>
+      <add>
+        <add>
+          <cos>
+            <segment/>
+          </cos>
+          <sub>
+            <sub>
+              <adf/>
+              <const value="0.12153963753361308"/>
+            </sub>
+            <const value="0.514688913576739"/>
+          </sub>
+        </add>
+        <pi/>
+      </add>
+      <adf/>
+    </div>
+  </vertical>
+</genotype>

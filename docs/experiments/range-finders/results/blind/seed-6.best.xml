@@ -1,0 +1,22 @@
+<genotype version="1" fitness="120.0" generation="28" gait="rolling" sidewinding_index="0.2523">
+  <horizontal>
+    <cos>
+      <sub>
+        <segment/>
+        <mul>
+          <sub>
+            <pi/>
+            <time/>
+          </sub>
+          <add>
+            <pi/>
+            <pi/>
+          </add>
+        </mul>
+      </sub>
+    </cos>
+  </horizontal>
+  <vertical>
+    <adf/>
+  </vertical>
+</genotype>

@@ -1,0 +1,405 @@
+<population size="6">
+  <genotype version="1" fitness="120.0">
+    <horizontal>
+      <cos>
+        <sub>
+          <segment/>
+          <mul>
+            <sub>
+              <pi/>
+              <time/>
+            </sub>
+            <add>
+              <pi/>
+              <pi/>
+            </add>
+          </mul>
+        </sub>
+      </cos>
+    </horizontal>
+    <vertical>
+      <adf/>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="117.82502854326393">
+    <horizontal>
+      <cos>
+        <sub>
+          <time/>
+          <sub>
+            <sub>
+              <sub>
+                <pi/>
+                <segment/>
+              </sub>
+              <sub>
+                <sub>
+                  <segment/>
+                  <mul>
+                    <sub>
+                      <pi/>
+                      <time/>
+                    </sub>
+                    <add>
+                      <pi/>
+                      <pi/>
+                    </add>
+                  </mul>
+                </sub>
+                <segment/>
+              </sub>
+            </sub>
+            <cos>
+              <mul>
+                <cos>
+                  <sub>
+                    <sub>
+                      <sub>
+                        <div>
+                          <const value="0.09634028404319417"/>
+                          <const value="0.5016283854145918"/>
+                        </div>
+                        <add>
+                          <pi/>
+                          <pi/>
+                        </add>
+                      </sub>
+                      <mul>
+                        <time/>
+                        <pi/>
+                      </mul>
+                    </sub>
+                    <mul>
+                      <const value="1.4996938619265334"/>
+                      <const value="1.9439121953533145"/>
+                    </mul>
+                  </sub>
+                </cos>
+                <const value="0.23956847428554706"/>
+              </mul>
+            </cos>
+          </sub>
+        </sub>
+      </cos>
+    </horizontal>
+    <vertical>
+      <div>
+        <pi/>
+        <adf/>
+      </div>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="117.82502854326393">
+    <horizontal>
+      <cos>
+        <sub>
+          <time/>
+          <sub>
+            <sub>
+              <sub>
+                <pi/>
+                <segment/>
+              </sub>
+              <sub>
+                <sub>
+                  <segment/>
+                  <mul>
+                    <sub>
+                      <pi/>
+                      <time/>
+                    </sub>
+                    <add>
+                      <pi/>
+                      <pi/>
+                    </add>
+                  </mul>
+                </sub>
+                <segment/>
+              </sub>
+            </sub>
+            <cos>
+              <mul>
+                <cos>
+                  <sub>
+                    <sub>
+                      <sub>
+                        <div>
+                          <const value="0.09634028404319417"/>
+                          <const value="0.5016283854145918"/>
+                        </div>
+                        <add>
+                          <pi/>
+                          <pi/>
+                        </add>
+                      </sub>
+                      <mul>
+                        <time/>
+                        <pi/>
+                      </mul>
+                    </sub>
+                    <mul>
+                      <const value="1.4996938619265334"/>
+                      <const value="1.9439121953533145"/>
+                    </mul>
+                  </sub>
+                </cos>
+                <const value="0.23956847428554706"/>
+              </mul>
+            </cos>
+          </sub>
+        </sub>
+      </cos>
+    </horizontal>
+    <vertical>
+      <div>
+        <mul>
+          <sub>
+            <pi/>
+            <const value="1.2805837461648382"/>
+          </sub>
+          <sin>
+            <const value="1.2584660479297036"/>
+          </sin>
+        </mul>
+        <adf/>
+      </div>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="117.82502854326393">
+    <horizontal>
+      <cos>
+        <sub>
+          <time/>
+          <sub>
+            <sub>
+              <sub>
+                <pi/>
+                <segment/>
+              </sub>
+              <sub>
+                <sub>
+                  <segment/>
+                  <mul>
+                    <sub>
+                      <pi/>
+                      <time/>
+                    </sub>
+                    <add>
+                      <pi/>
+                      <pi/>
+                    </add>
+                  </mul>
+                </sub>
+                <segment/>
+              </sub>
+            </sub>
+            <cos>
+              <mul>
+                <cos>
+                  <sub>
+                    <sub>
+                      <sub>
+                        <div>
+                          <const value="0.09634028404319417"/>
+                          <const value="0.5016283854145918"/>
+                        </div>
+                        <add>
+                          <pi/>
+                          <pi/>
+                        </add>
+                      </sub>
+                      <mul>
+                        <time/>
+                        <pi/>
+                      </mul>
+                    </sub>
+                    <mul>
+                      <const value="1.4996938619265334"/>
+                      <const value="1.9439121953533145"/>
+                    </mul>
+                  </sub>
+                </cos>
+                <const value="0.23956847428554706"/>
+              </mul>
+            </cos>
+          </sub>
+        </sub>
+      </cos>
+    </horizontal>
+    <vertical>
+      <div>
+        <mul>
+          <sub>
+            <pi/>
+            <const value="0.5194619713090063"/>
+          </sub>
+          <sin>
+            <cos>
+              <adf/>
+            </cos>
+          </sin>
+        </mul>
+        <adf/>
+      </div>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="117.82502854326393">
+    <horizontal>
+      <cos>
+        <sub>
+          <time/>
+          <sub>
+            <sub>
+              <sub>
+                <pi/>
+                <segment/>
+              </sub>
+              <sub>
+                <sub>
+                  <segment/>
+                  <mul>
+                    <sub>
+                      <pi/>
+                      <time/>
+                    </sub>
+                    <add>
+                      <pi/>
+                      <pi/>
+                    </add>
+                  </mul>
+                </sub>
+                <segment/>
+              </sub>
+            </sub>
+            <cos>
+              <mul>
+                <cos>
+                  <sub>
+                    <sub>
+                      <sub>
+                        <div>
+                          <const value="0.09634028404319417"/>
+                          <const value="0.5016283854145918"/>
+                        </div>
+                        <add>
+                          <pi/>
+                          <pi/>
+                        </add>
+                      </sub>
+                      <mul>
+                        <time/>
+                        <pi/>
+                      </mul>
+                    </sub>
+                    <mul>
+                      <const value="1.4996938619265334"/>
+                      <const value="1.9439121953533145"/>
+                    </mul>
+                  </sub>
+                </cos>
+                <const value="0.23956847428554706"/>
+              </mul>
+            </cos>
+          </sub>
+        </sub>
+      </cos>
+    </horizontal>
+    <vertical>
+      <div>
+        <mul>
+          <sub>
+            <pi/>
+            <const value="0.5194619713090063"/>
+          </sub>
+          <sin>
+            <div>
+              <pi/>
+              <const value="1.6034218508221405"/>
+            </div>
+          </sin>
+        </mul>
+        <adf/>
+      </div>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="117.82502854326393">
+    <horizontal>
+      <cos>
+        <sub>
+          <time/>
+          <sub>
+            <sub>
+              <sub>
+                <pi/>
+                <segment/>
+              </sub>
+              <sub>
+                <sub>
+                  <segment/>
+                  <mul>
+                    <sub>
+                      <pi/>
+                      <time/>
+                    </sub>
+                    <add>
+                      <pi/>
+                      <pi/>
+                    </add>
+                  </mul>
+                </sub>
+                <segment/>
+              </sub>
+            </sub>
+            <cos>
+              <mul>
+                <cos>
+                  <sub>
+                    <sub>
+                      <sub>
+                        <div>
+                          <const value="0.09634028404319417"/>
+                          <const value="0.5016283854145918"/>
+                        </div>
+                        <add>
+                          <pi/>
+                          <pi/>
+                        </add>
+                      </sub>
+                      <mul>
+                        <time/>
+                        <pi/>
+                      </mul>
+                    </sub>
+                    <mul>
+                      <const value="1.4996938619265334"/>
+                      <const value="1.9439121953533145"/>
+                    </mul>
+                  </sub>
+                </cos>
+                <const value="0.23956847428554706"/>
+              </mul>
+            </cos>
+          </sub>
+        </sub>
+      </cos>
+    </horizontal>
+    <vertical>
+      <div>
+        <mul>
+          <sub>
+            <pi/>
+            <const value="1.2805837461648382"/>
+          </sub>
+          <sin>
+            <cos>
+              <sin>
+                <const value="1.2584660479297036"/>
+              </sin>
+            </cos>
+          </sin>
+        </mul>
+        <adf/>
+      </div>
+    </vertical>
+  </genotype>
+</population>

@@ -1,0 +1,47 @@
+<genotype version="1" fitness="120.0" generation="33" gait="rolling" sidewinding_index="0.2024">
+  <horizontal>
+    <cos>
+      <sub>
+        <sub>
+          <sub>
+            <div>
+              <const value="0.09634028404319417"/>
+              <div>
+                <div>
+                  <sin>
+                    <pi/>
+                  </sin>
+                  <mul>
+                    <time/>
+                    <const value="1.2664591349724759"/>
+                  </mul>
+                </div>
+                <sin>
+                  <segment/>
+                </sin>
+              </div>
+            </div>
+            <add>
+              <segment/>
+              <time/>
+            </add>
+          </sub>
+          <mul>
+            <time/>
+            <pi/>
+          </mul>
+        </sub>
+        <mul>
+          <time/>
+          <pi/>
+        </mul>
+      </sub>
+    </cos>
+  </horizontal>
+  <vertical>
+    <mul>
+      <pi/>
+      <adf/>
+    </mul>
+  </vertical>
+</genotype>

@@ -1,0 +1,222 @@
+<population size="6">
+  <genotype version="1" fitness="120.0">
+    <horizontal>
+      <cos>
+        <sub>
+          <sub>
+            <sub>
+              <div>
+                <const value="0.09634028404319417"/>
+                <div>
+                  <div>
+                    <sin>
+                      <pi/>
+                    </sin>
+                    <mul>
+                      <time/>
+                      <const value="1.2664591349724759"/>
+                    </mul>
+                  </div>
+                  <sin>
+                    <segment/>
+                  </sin>
+                </div>
+              </div>
+              <add>
+                <segment/>
+                <time/>
+              </add>
+            </sub>
+            <mul>
+              <time/>
+              <pi/>
+            </mul>
+          </sub>
+          <mul>
+            <time/>
+            <pi/>
+          </mul>
+        </sub>
+      </cos>
+    </horizontal>
+    <vertical>
+      <mul>
+        <pi/>
+        <adf/>
+      </mul>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="118.3366492666577">
+    <horizontal>
+      <cos>
+        <sub>
+          <sub>
+            <sub>
+              <div>
+                <const value="0.09634028404319417"/>
+                <time/>
+              </div>
+              <segment/>
+            </sub>
+            <mul>
+              <time/>
+              <pi/>
+            </mul>
+          </sub>
+          <mul>
+            <time/>
+            <pi/>
+          </mul>
+        </sub>
+      </cos>
+    </horizontal>
+    <vertical>
+      <mul>
+        <pi/>
+        <adf/>
+      </mul>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="116.29561262945305">
+    <horizontal>
+      <cos>
+        <sub>
+          <sub>
+            <sub>
+              <div>
+                <const value="1.0234932825452003"/>
+                <pi/>
+              </div>
+              <segment/>
+            </sub>
+            <mul>
+              <time/>
+              <pi/>
+            </mul>
+          </sub>
+          <mul>
+            <time/>
+            <pi/>
+          </mul>
+        </sub>
+      </cos>
+    </horizontal>
+    <vertical>
+      <mul>
+        <const value="1.852802624478204"/>
+        <adf/>
+      </mul>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="115.86071460422139">
+    <horizontal>
+      <cos>
+        <sub>
+          <sub>
+            <sub>
+              <div>
+                <const value="0.09634028404319417"/>
+                <const value="0.062424520503718384"/>
+              </div>
+              <add>
+                <segment/>
+                <time/>
+              </add>
+            </sub>
+            <mul>
+              <time/>
+              <pi/>
+            </mul>
+          </sub>
+          <mul>
+            <time/>
+            <pi/>
+          </mul>
+        </sub>
+      </cos>
+    </horizontal>
+    <vertical>
+      <mul>
+        <pi/>
+        <div>
+          <mul>
+            <const value="0.6929735297614121"/>
+            <adf/>
+          </mul>
+          <const value="1.4257570403826154"/>
+        </div>
+      </mul>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="112.40447686058904">
+    <horizontal>
+      <cos>
+        <sub>
+          <sub>
+            <sub>
+              <div>
+                <const value="0.5016283854145918"/>
+                <segment/>
+              </div>
+              <add>
+                <segment/>
+                <time/>
+              </add>
+            </sub>
+            <mul>
+              <time/>
+              <pi/>
+            </mul>
+          </sub>
+          <mul>
+            <time/>
+            <pi/>
+          </mul>
+        </sub>
+      </cos>
+    </horizontal>
+    <vertical>
+      <mul>
+        <pi/>
+        <div>
+          <mul>
+            <const value="0.6929735297614121"/>
+            <adf/>
+          </mul>
+          <const value="1.4257570403826154"/>
+        </div>
+      </mul>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="110.683766243692">
+    <horizontal>
+      <cos>
+        <sub>
+          <sub>
+            <sub>
+              <div>
+                <const value="1.0234932825452003"/>
+                <pi/>
+              </div>
+              <segment/>
+            </sub>
+            <mul>
+              <time/>
+              <pi/>
+            </mul>
+          </sub>
+          <mul>
+            <time/>
+            <pi/>
+          </mul>
+        </sub>
+      </cos>
+    </horizontal>
+    <vertical>
+      <mul>
+        <const value="1.6034218508221405"/>
+        <adf/>
+      </mul>
+    </vertical>
+  </genotype>
+</population>
