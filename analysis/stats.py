@@ -7,7 +7,9 @@
 - :func:`fisher_exact`: the two-sided exact test of two success counts;
 - :func:`rank_correlation`: Spearman's rank correlation, ties given their average rank;
 - :func:`mann_whitney`: the two-sided Mann-Whitney test of two samples (exact for the
-  sizes of our experiments).
+  sizes of our experiments);
+- :func:`kruskal_wallis`: the Kruskal-Wallis test of three or more samples (the
+  chi-square law of its H).
 
 Pure Python (``math`` only): exact sums over the binomial and hypergeometric laws, which
 are small for the tens of runs an experiment has.
@@ -198,3 +200,54 @@ def _tie_sizes(ranks: Sequence[float]) -> list[int]:
     for rank in ranks:
         counts[rank] = counts.get(rank, 0) + 1
     return [c for c in counts.values() if c > 1]
+
+
+def chi_square_survival(statistic: float, degrees: int) -> float:
+    """P(X >= ``statistic``) for X chi-square with an integer number of degrees of freedom.
+
+    Exact, from the recurrence of the regularised upper incomplete gamma function
+    Q(a + 1, y) = Q(a, y) + y^a e^-y / Gamma(a + 1), started at Q(1, y) = e^-y (even
+    degrees) or Q(1/2, y) = erfc(sqrt y) (odd).
+
+    Raises:
+        ValueError: When ``degrees`` is below 1.
+    """
+    if degrees < 1:
+        raise ValueError(f"chi-square needs 1 or more degrees of freedom, got {degrees}")
+    if statistic <= 0:
+        return 1.0
+    y = statistic / 2
+    a, survival = (1.0, math.exp(-y)) if degrees % 2 == 0 else (0.5, math.erfc(math.sqrt(y)))
+    while a < degrees / 2:
+        survival += math.exp(a * math.log(y) - y - math.lgamma(a + 1))
+        a += 1
+    return min(1.0, survival)
+
+
+def kruskal_wallis(groups: Sequence[Sequence[float]]) -> tuple[float, float]:
+    """The Kruskal-Wallis H of independent samples, corrected for ties, and its p-value.
+
+    The p-value is the chi-square law's with (number of samples - 1) degrees of freedom,
+    the usual approximation (good from about 5 values per sample).
+
+    Returns:
+        H and p (p = 1 where every value is tied).
+
+    Raises:
+        ValueError: When there are fewer than 2 samples or any is empty.
+    """
+    if len(groups) < 2 or any(not group for group in groups):
+        raise ValueError("the Kruskal-Wallis test needs 2 or more non-empty samples")
+    pooled = [value for group in groups for value in group]
+    ranks = _average_ranks(pooled)
+    total = len(pooled)
+    h, start = 0.0, 0
+    for group in groups:
+        h += sum(ranks[start:start + len(group)]) ** 2 / len(group)
+        start += len(group)
+    h = 12 / (total * (total + 1)) * h - 3 * (total + 1)
+    correction = 1 - sum(c ** 3 - c for c in _tie_sizes(ranks)) / (total ** 3 - total)
+    if correction <= 0:
+        return 0.0, 1.0
+    h /= correction
+    return h, chi_square_survival(h, len(groups) - 1)

@@ -32,7 +32,7 @@ from collections import defaultdict
 from pathlib import Path
 from typing import Any
 
-from snakebot.analysis.stats import rank_correlation
+from snakebot.analysis.stats import kruskal_wallis, rank_correlation
 from snakebot.master.campaign import load_campaign
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
@@ -65,8 +65,12 @@ def runs_by_case(results: list[Path]) -> dict[tuple[str, int], list[dict[str, An
 
 
 def _mean(values: list[float | None]) -> str:
+    """``mean (sd)`` of the values present (the sd where there are two or more)."""
     present = [v for v in values if v is not None]
-    return f"{statistics.fmean(present):.1f}" if present else "-"
+    if not present:
+        return "-"
+    spread = f" ({statistics.stdev(present):.1f})" if len(present) > 1 else ""
+    return f"{statistics.fmean(present):.1f}{spread}"
 
 
 def _stage_one(run: dict[str, Any]) -> dict[str, Any]:
@@ -75,7 +79,8 @@ def _stage_one(run: dict[str, Any]) -> dict[str, Any]:
 
 def table_lines(runs: dict[tuple[str, int], list[dict[str, Any]]]) -> list[str]:
     """Table 2 beside the paper's."""
-    lines = ["| N (stage 1 / stage 2) | runs (pen, obstacles, damaged) | FN ours / paper | "
+    lines = ["Ours are mean (sd) over the runs; the paper's are means.", "",
+             "| N (stage 1 / stage 2) | runs (pen, obstacles, damaged) | FN ours / paper | "
              "FF ours / paper | HofW ours (quarter D) / paper | FMO ours / paper | "
              "D6F ours / paper |", "|---|---|---|---|---|---|---|"]
     for n, paper in PAPER.items():
@@ -84,14 +89,44 @@ def table_lines(runs: dict[tuple[str, int], list[dict[str, Any]]]) -> list[str]:
         everyone = pen + obstacles + damaged
         if not everyone:
             continue
-        fn = _mean([_stage_one(r).get("nodes") for r in everyone])
-        ff = _mean([_stage_one(r).get("fitness") for r in everyone])
+        # The three worlds of one seed share its stage 1: count it once.
+        stage_one = list({r["seed"]: _stage_one(r) for r in everyone}.values())
+        fn = _mean([best.get("nodes") for best in stage_one])
+        ff = _mean([best.get("fitness") for best in stage_one])
         hofw = _mean([r.get("highest_wall_cleared_quarters") or 0 for r in pen])
         fmo = _mean([(r.get("best") or {}).get("fitness") for r in obstacles])
         d6f = _mean([(r.get("best") or {}).get("fitness") for r in damaged])
         lines.append(f"| {n} / {80 - n} | {len(pen)}, {len(obstacles)}, {len(damaged)} | "
                      f"{fn} / {paper[0]} | {ff} / {paper[1]} | {hofw} / {paper[2]} | "
                      f"{fmo} / {paper[3]} | {d6f} / {paper[4]} |")
+    return lines
+
+
+# Each world's outcome: the highest wall cleared in the pen, the final best fitness elsewhere.
+OUTCOMES = {"pen": "highest wall cleared (quarter D)", "obstacles": "final best fitness",
+            "damaged": "final best fitness"}
+
+
+def _outcome(world: str, run: dict[str, Any]) -> float:
+    if world == "pen":
+        return run.get("highest_wall_cleared_quarters") or 0
+    return (run.get("best") or {}).get("fitness") or 0.0
+
+
+def split_test_lines(runs: dict[tuple[str, int], list[dict[str, Any]]]) -> list[str]:
+    """The paper's claim that the outcome depends little on N: per world, the Kruskal-Wallis
+    test of the outcome across the splits that have runs."""
+    lines = ["| world | outcome | splits (runs each) | Kruskal-Wallis H | p |",
+             "|---|---|---|---|---|"]
+    for world, outcome in OUTCOMES.items():
+        groups = {n: [_outcome(world, r) for r in group]
+                  for (w, n), group in sorted(runs.items()) if w == world and group}
+        splits = ", ".join(f"{n} ({len(values)})" for n, values in groups.items())
+        if len(groups) < 2:
+            lines.append(f"| {world} | {outcome} | {splits or '-'} | - | - |")
+            continue
+        h, p = kruskal_wallis(list(groups.values()))
+        lines.append(f"| {world} | {outcome} | {splits} | {h:.2f} | {p:.2f} |")
     return lines
 
 
@@ -128,7 +163,8 @@ def main() -> int:
     runs = runs_by_case(results)
     total = sum(len(group) for group in runs.values())
     table, sidewinders = table_lines(runs), sidewinder_lines(runs)
-    print("\n".join([f"{total} runs", *table, "", *sidewinders]))
+    splits = split_test_lines(runs)
+    print("\n".join([f"{total} runs", *table, "", *splits, "", *sidewinders]))
     page = [
         "# Incremental GP: how long the first stage", "",
         f"**n = {total} runs** in all (10 planned per case: 7 splits x 3 worlds). Commands: "
@@ -140,6 +176,10 @@ def main() -> int:
         "for 80 - N in the rising pen, among obstacles, or with the 6 tail-side joints "
         "frozen.", "",
         "## Table 2 beside the paper's", "", *table, "",
+        "## Does the split matter?", "",
+        "The paper finds that the outcome depends little on N. Per world, the test of "
+        "whether the splits' outcomes differ (the chi-square law of H, with one degree of "
+        "freedom fewer than splits; a small p says N matters):", "", *splits, "",
         "## The seeds' gaits and the wall (the paper's Fig. 4)", "", *sidewinders, "",
         *discussion("incremental-splits"),
     ]

@@ -137,6 +137,34 @@ def test_mann_whitney_is_exact_for_small_samples_and_symmetric_with_ties():
         mann_whitney([], [1.0])
 
 
+def test_chi_square_survival_matches_the_tables_for_odd_and_even_degrees():
+    from snakebot.analysis.stats import chi_square_survival
+
+    # The 5% critical values of the chi-square tables, for 1, 2, 5 and 6 degrees.
+    for statistic, degrees in ((3.841, 1), (5.991, 2), (11.070, 5), (12.592, 6)):
+        assert chi_square_survival(statistic, degrees) == pytest.approx(0.05, abs=2e-4)
+    assert chi_square_survival(0.0, 3) == 1.0
+    assert chi_square_survival(2.0, 2) == pytest.approx(math.exp(-1))
+    with pytest.raises(ValueError):
+        chi_square_survival(1.0, 0)
+
+
+def test_kruskal_wallis_corrects_for_ties_and_refuses_empty_samples():
+    from snakebot.analysis.stats import kruskal_wallis
+
+    # scipy.stats.kruskal's own examples: H = 0.2727, p = 0.6015 without ties, and
+    # H = 7.0, p = 0.0302 with them (the tie correction lifts H from 5 to 7).
+    h, p = kruskal_wallis([[1, 3, 5, 7, 9], [2, 4, 6, 8, 10]])
+    assert h == pytest.approx(0.2727, abs=1e-4) and p == pytest.approx(0.6015, abs=1e-4)
+    h, p = kruskal_wallis([[1, 1, 1], [2, 2, 2], [2, 2]])
+    assert h == pytest.approx(7.0) and p == pytest.approx(0.0301973834223185)
+    assert kruskal_wallis([[3, 3], [3, 3, 3]]) == (0.0, 1.0)
+    with pytest.raises(ValueError):
+        kruskal_wallis([[1.0, 2.0], []])
+    with pytest.raises(ValueError):
+        kruskal_wallis([[1.0, 2.0]])
+
+
 def test_mann_whitney_uses_the_normal_law_beyond_exact_sizes():
     from snakebot.analysis.stats import mann_whitney
 
