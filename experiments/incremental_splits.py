@@ -130,25 +130,37 @@ def split_test_lines(runs: dict[tuple[str, int], list[dict[str, Any]]]) -> list[
     return lines
 
 
+def _seed_sidewinders(world: str, runs: dict[tuple[str, int], list[dict[str, Any]]]
+                      ) -> list[tuple[int, float]]:
+    """(sidewinders among the run's 6 stage-2 seeds, its outcome) for each run in a world."""
+    return [(r["seed_gaits"].count("sidewinding"), _outcome(world, r))
+            for (w, _), group in runs.items() if w == world for r in group
+            if r.get("seed_gaits") is not None]
+
+
 def sidewinder_lines(runs: dict[tuple[str, int], list[dict[str, Any]]]) -> list[str]:
-    """Fig. 4: the wall cleared by the number of sidewinders among the 6 seeds."""
-    pairs = [(r["seed_gaits"].count("sidewinding"), r.get("highest_wall_cleared_quarters") or 0)
-             for (world, _), group in runs.items() if world == "pen" for r in group
-             if r.get("seed_gaits") is not None]
-    if not pairs:
+    """Fig. 4: the wall cleared by the number of sidewinders among the 6 seeds, and in each
+    world the rank correlation of that number with the outcome."""
+    pen = _seed_sidewinders("pen", runs)
+    if not pen:
         return ["No pen run with its stage-2 seeds recorded has finished yet."]
-    by_count: dict[int, list[int]] = defaultdict(list)
-    for count, wall in pairs:
+    by_count: dict[int, list[float]] = defaultdict(list)
+    for count, wall in pen:
         by_count[count].append(wall)
     lines = ["| sidewinders among the 6 seeds | pen runs | mean highest wall cleared "
              "(quarter D) |", "|---|---|---|"]
     lines += [f"| {count} | {len(walls)} | {statistics.fmean(walls):.1f} |"
               for count, walls in sorted(by_count.items())]
-    if len(pairs) >= 3:
-        rho = rank_correlation([p[0] for p in pairs], [p[1] for p in pairs])
-        lines += ["", f"Spearman's rank correlation over {len(pairs)} pen runs: {rho:.2f} "
-                      "(the paper's Fig. 4: the wall rises from 1 to 4 sidewinders, then "
-                      "falls for 5 and 6)."]
+    lines += ["", "The paper's Fig. 4: the wall rises from 1 to 4 sidewinders, then falls for 5 "
+              "and 6. Spearman's rank correlation of the number of sidewinders among the seeds "
+              "with the outcome, all splits together:", "",
+              "| world | outcome | runs | Spearman's rho |", "|---|---|---|---|"]
+    for world, outcome in OUTCOMES.items():
+        pairs = _seed_sidewinders(world, runs)
+        rho = (rank_correlation([p[0] for p in pairs], [p[1] for p in pairs])
+               if len(pairs) >= 3 else None)
+        lines.append(f"| {world} | {outcome} | {len(pairs)} | "
+                     f"{'-' if rho is None else f'{rho:.2f}'} |")
     return lines
 
 
