@@ -14,7 +14,7 @@ Usage (from the repository's root)::
 
 Per N: n, stage 1's mean best-of-stage size and fitness (the paper's FN and FF), the highest
 wall cleared in the pen (HofW, ours in quarters of a segment diameter, 0 where no wall was
-cleared; the paper does not state its unit), the final best fitness among
+cleared; the paper uses the same unit, its Fig. 1), the final best fitness among
 obstacles (FMO) and with 6 frozen joints (D6F), beside the paper's Table 2. Then Fig. 4's
 question: the number of sidewinders (our gait class, for the paper's visual judgement) among
 the 6 programs each pen run's stage 2 began from (``seed-N.stage-1-seeds.xml``) against the
@@ -81,7 +81,7 @@ def table_lines(runs: dict[tuple[str, int], list[dict[str, Any]]]) -> list[str]:
     """Table 2 beside the paper's."""
     lines = ["Ours are mean (sd) over the runs; the paper's are means.", "",
              "| N (stage 1 / stage 2) | runs (pen, obstacles, damaged) | FN ours / paper | "
-             "FF ours / paper | HofW ours (quarter D) / paper | FMO ours / paper | "
+             "FF ours / paper | HofW (quarter D) ours / paper | FMO ours / paper | "
              "D6F ours / paper |", "|---|---|---|---|---|---|---|"]
     for n, paper in PAPER.items():
         pen, obstacles, damaged = (runs.get((w, n), []) for w in ("pen", "obstacles",
