@@ -77,6 +77,18 @@ def _stage_one(run: dict[str, Any]) -> dict[str, Any]:
     return ((run.get("stages") or [{}])[0].get("best") or {})
 
 
+# Each world's outcome: the highest wall cleared in the pen, the final best fitness elsewhere.
+OUTCOMES = {"pen": "highest wall cleared (quarter D)", "obstacles": "final best fitness",
+            "damaged": "final best fitness"}
+
+
+def _outcome(world: str, run: dict[str, Any]) -> float:
+    """A run's outcome in its world (0 for a pen run that cleared no wall)."""
+    if world == "pen":
+        return run.get("highest_wall_cleared_quarters") or 0
+    return (run.get("best") or {}).get("fitness") or 0.0
+
+
 def table_lines(runs: dict[tuple[str, int], list[dict[str, Any]]]) -> list[str]:
     """Table 2 beside the paper's."""
     lines = ["Ours are mean (sd) over the runs; the paper's are means.", "",
@@ -93,24 +105,13 @@ def table_lines(runs: dict[tuple[str, int], list[dict[str, Any]]]) -> list[str]:
         stage_one = list({r["seed"]: _stage_one(r) for r in everyone}.values())
         fn = _mean([best.get("nodes") for best in stage_one])
         ff = _mean([best.get("fitness") for best in stage_one])
-        hofw = _mean([r.get("highest_wall_cleared_quarters") or 0 for r in pen])
+        hofw = _mean([_outcome("pen", r) for r in pen])
         fmo = _mean([(r.get("best") or {}).get("fitness") for r in obstacles])
         d6f = _mean([(r.get("best") or {}).get("fitness") for r in damaged])
         lines.append(f"| {n} / {80 - n} | {len(pen)}, {len(obstacles)}, {len(damaged)} | "
                      f"{fn} / {paper[0]} | {ff} / {paper[1]} | {hofw} / {paper[2]} | "
                      f"{fmo} / {paper[3]} | {d6f} / {paper[4]} |")
     return lines
-
-
-# Each world's outcome: the highest wall cleared in the pen, the final best fitness elsewhere.
-OUTCOMES = {"pen": "highest wall cleared (quarter D)", "obstacles": "final best fitness",
-            "damaged": "final best fitness"}
-
-
-def _outcome(world: str, run: dict[str, Any]) -> float:
-    if world == "pen":
-        return run.get("highest_wall_cleared_quarters") or 0
-    return (run.get("best") or {}).get("fitness") or 0.0
 
 
 def split_test_lines(runs: dict[tuple[str, int], list[dict[str, Any]]]) -> list[str]:
