@@ -80,12 +80,6 @@ def displacement_fitness(com_path: np.ndarray, sim: SimConfig) -> float:
     return 50.0 * counted / sim.body_length
 
 
-def path_length_fitness(com_path: np.ndarray, sim: SimConfig) -> float:
-    """50 x path length / body length: the average speed, however winding the path."""
-    steps = np.diff(com_path[:, :2], axis=0)
-    return 50.0 * float(np.hypot(steps[:, 0], steps[:, 1]).sum()) / sim.body_length
-
-
 def corridor_fitness(com_path: np.ndarray, sim: SimConfig) -> float:
     """120 x the share of the corridor's length travelled along +x (120 = cleared)."""
     dx = float(com_path[-1, 0] - com_path[0, 0])
@@ -230,8 +224,9 @@ _CATALOGUE = (
           _tunnel, displacement_fitness),
     World("terrain", "40 small fixed boxes in 6 x 6 m, a wall 0.5 D high, 3 stairs of 0.33 D",
           _terrain, displacement_fitness),
-    World("obstacles", "150 small fixed boxes in 8 x 8 m; fitness is the average speed",
-          _obstacles, path_length_fitness),
+    World("obstacles", "150 small fixed boxes in 8 x 8 m; fitness is the average speed "
+                       "(start to end, as on flat ground)",
+          _obstacles, displacement_fitness),
     World("pen", "four walls around the robot (a 2.4 m square), pen_height_quarters / 4 D "
                  "high; they rise as programs get out", _pen, displacement_fitness,
           pen_facts, ("left_pen", "wall_quarters")),

@@ -49,6 +49,26 @@ def test_sidewinder_is_slower_on_terrain_than_on_flat_ground(sim, models):
     assert terrain.fitness < 0.95 * flat.fitness
 
 
+def test_obstacle_speed_counts_the_distance_made_not_the_path_wandered(sim):
+    # Until 2026-12-14 it was the path length sampled at the control rate, and stage 2 of the
+    # incremental splits evolved a tumbler that thrashed in place: path 7.6 m, net 0.70 m,
+    # fitness 253 against the hand-written sidewinder's 212 (4.4 m made among the boxes).
+    obstacles = dataclasses.replace(sim, env="obstacles")
+    angle = np.linspace(0, 40 * np.pi, 401)
+    thrashing = np.stack([0.05 * np.sin(angle), 0.05 * np.cos(angle) - 0.05,
+                          np.full_like(angle, 0.05)], axis=1)  # 40 circles back to the start
+    straight = np.linspace([0, 0, 0.05], [sim.body_length, 0, 0.05], 401)
+    assert WORLDS["obstacles"].fitness(thrashing, obstacles) == pytest.approx(0, abs=1e-9)
+    assert WORLDS["obstacles"].fitness(straight, obstacles) == pytest.approx(50.0)
+
+
+def test_sidewinder_is_slower_among_obstacles_than_on_flat_ground(sim, models):
+    flat = evaluate_xml(example("sidewinder"), sim, models)
+    obstacles = evaluate_xml(example("sidewinder"), dataclasses.replace(sim, env="obstacles"),
+                             models)
+    assert obstacles.status is Status.OK and obstacles.fitness < 0.9 * flat.fitness
+
+
 def test_damaging_eight_segments_slows_it_and_one_slows_it_less(sim, models):
     intact = evaluate_xml(example("sidewinder"), sim, models).fitness
     one = evaluate_xml(example("sidewinder"), dataclasses.replace(sim, damage="spread:1"),

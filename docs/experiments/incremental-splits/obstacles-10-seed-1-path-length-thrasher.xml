@@ -1,0 +1,93 @@
+<genotype version="1" fitness="253.45425262140887" generation="56" gait="tumbling" sidewinding_index="0.804">
+  <horizontal>
+    <sin>
+      <add>
+        <div>
+          <cos>
+            <time/>
+          </cos>
+          <add>
+            <div>
+              <cos>
+                <sin>
+                  <time/>
+                </sin>
+              </cos>
+              <add>
+                <const value="0.21941702792551387"/>
+                <pi/>
+              </add>
+            </div>
+            <mul>
+              <mul>
+                <const value="0.8904800872671659"/>
+                <segment/>
+              </mul>
+              <cos>
+                <sin>
+                  <time/>
+                </sin>
+              </cos>
+            </mul>
+          </add>
+        </div>
+        <mul>
+          <mul>
+            <mul>
+              <const value="0.8904800872671659"/>
+              <segment/>
+            </mul>
+            <cos>
+              <time/>
+            </cos>
+          </mul>
+          <cos>
+            <sin>
+              <time/>
+            </sin>
+          </cos>
+        </mul>
+      </add>
+    </sin>
+  </horizontal>
+  <vertical>
+    <mul>
+      <add>
+        <sub>
+          <mul>
+            <adf/>
+            <const value="0.3120354348320755"/>
+          </mul>
+          <add>
+            <pi/>
+            <segment/>
+          </add>
+        </sub>
+        <add>
+          <add>
+            <segment/>
+            <pi/>
+          </add>
+          <sub>
+            <div>
+              <cos>
+                <const value="0.23210446735634727"/>
+              </cos>
+              <cos>
+                <pi/>
+              </cos>
+            </div>
+            <add>
+              <segment/>
+              <pi/>
+            </add>
+          </sub>
+        </add>
+      </add>
+      <mul>
+        <adf/>
+        <const value="0.3120354348320755"/>
+      </mul>
+    </mul>
+  </vertical>
+</genotype>
