@@ -27,7 +27,8 @@ if TYPE_CHECKING:  # the config validates names against this catalogue
     from snakebot.common.config import SimConfig
 
 OBSTACLE_GROUP = 2
-PEN_HALF_SIZE = 1.2  # metres from the centre to each pen wall
+PEN_HALF_SIZE = 1.2  # metres from the centre to each pen wall (its midline)
+PEN_WALL_HALF_THICKNESS = 0.025
 CORRIDOR_LENGTH = 3.0  # metres of corridor ahead of the start to clear
 # The corridor's walls and large blocks, in metres: walls to follow and blocks to go round
 # (the 2012 paper), so taller than the body can reach (it lifts a segment 0.3 m at most in
@@ -140,7 +141,7 @@ def _scatter(world: etree._Element, rng: np.random.Generator, count: int, extent
 
 
 def _walls(world: etree._Element, height: float, prefix: str) -> None:
-    h, t = PEN_HALF_SIZE, 0.025
+    h, t = PEN_HALF_SIZE, PEN_WALL_HALF_THICKNESS
     for name, center, half in (("n", (0, h, height / 2), (h + t, t, height / 2)),
                                ("s", (0, -h, height / 2), (h + t, t, height / 2)),
                                ("e", (h, 0, height / 2), (t, h + t, height / 2)),

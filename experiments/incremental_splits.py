@@ -32,6 +32,7 @@ from collections import defaultdict
 from pathlib import Path
 from typing import Any
 
+from snakebot.analysis.campaign_report import build_campaign_report
 from snakebot.analysis.stats import kruskal_wallis, rank_correlation
 from snakebot.master.campaign import load_campaign
 
@@ -39,6 +40,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from pages import CAMPAIGNS, EXPERIMENTS, ROOT, discussion, publish
 
 PAGE = EXPERIMENTS / "incremental-splits.md"
+FIGURES = EXPERIMENTS / "incremental-splits"
 FILES = ("incremental-splits.toml", "incremental-splits-rest.toml")
 # Table 2 of the paper: N -> (FN, FF, HofW, FMO, D6F).
 PAPER = {10: (54.67, 87.3, 8.067, 109, 95.17), 20: (74, 89.5, 6.7, 79.8, 72.6),
@@ -165,6 +167,71 @@ def sidewinder_lines(runs: dict[tuple[str, int], list[dict[str, Any]]]) -> list[
     return lines
 
 
+def _wall_cleared_so_far(run: dict[str, Any]) -> list[float]:
+    """The highest wall a pen run had cleared by each generation (0 before any)."""
+    heights = run["per_generation"].get("pen_height_quarters") or []
+    cleared = run["per_generation"].get("pen_cleared") or []
+    highest, curve = 0.0, []
+    for height, out in zip(heights, cleared, strict=False):
+        if out and height is not None:
+            highest = max(highest, height)
+        curve.append(highest)
+    return curve
+
+
+def _stage_two_best_so_far(run: dict[str, Any]) -> list[float | None]:
+    """A run's best fitness so far in its second stage, by generation (None before it)."""
+    per_generation = run["per_generation"]
+    return [best if stage != "flat" else None
+            for best, stage in zip(per_generation["best_so_far"], per_generation["stage"],
+                                   strict=True)]
+
+
+def draw_figures(runs: dict[tuple[str, int], list[dict[str, Any]]], out: Path
+                 ) -> list[str]:
+    """The paper's Figs. 1-3 from ours: per world and N, the mean over the runs by
+    generation of the wall cleared so far (the pen) or the best fitness so far in stage 2.
+
+    Returns:
+        The page's lines that show them.
+    """
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    lines = []
+    for world, (figure_no, label) in {
+            "pen": (1, "highest wall cleared so far (quarter D)"),
+            "obstacles": (2, "best fitness so far among obstacles"),
+            "damaged": (3, "best fitness so far, 6 tail-side joints frozen")}.items():
+        cases = sorted((n, group) for (w, n), group in runs.items() if w == world and group)
+        if not cases:
+            continue
+        figure, axis = plt.subplots(figsize=(7.5, 4.2))
+        for n, group in cases:
+            curves = [_wall_cleared_so_far(r) if world == "pen" else _stage_two_best_so_far(r)
+                      for r in group]
+            length = max(len(c) for c in curves)
+            means = []
+            for g in range(length):
+                column = [c[g] for c in curves if g < len(c) and c[g] is not None]
+                means.append(statistics.fmean(column) if column else float("nan"))
+            axis.plot(range(length), means, label=f"N = {n} (n = {len(group)})")
+        axis.set_xlabel("generation (of 80; stage 2 starts at N)")
+        axis.set_ylabel(label)
+        axis.set_title(f"Mean over the runs (the paper's Fig. {figure_no})", fontsize=10)
+        axis.grid(alpha=0.3)
+        axis.legend(fontsize=8)
+        figure.tight_layout()
+        name = f"fig{figure_no}-{world}.png"
+        out.mkdir(parents=True, exist_ok=True)
+        figure.savefig(out / name, dpi=100)
+        plt.close(figure)
+        lines.append(f"![Fig. {figure_no}: {label}]({out.name}/{name})")
+    return lines
+
+
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--page", action="store_true", help=f"write {PAGE.relative_to(ROOT)}")
@@ -177,6 +244,12 @@ def main() -> int:
     total = sum(len(group) for group in runs.values())
     table, sidewinders = table_lines(runs), sidewinder_lines(runs)
     splits = split_test_lines(runs)
+    figures = []
+    if args.page and total:
+        figures = draw_figures(runs, FIGURES)
+        for folder in results:
+            if any(folder.glob("*/seed-*.json")):
+                build_campaign_report(folder, FIGURES / f"report-{folder.name}")
     print("\n".join([f"{total} runs", *table, "", *splits, "", *sidewinders]))
     page = [
         "# Incremental GP: how long the first stage", "",
@@ -189,6 +262,9 @@ def main() -> int:
         "for 80 - N in the rising pen, among obstacles, or with the 6 tail-side joints "
         "frozen.", "",
         "## Table 2 beside the paper's", "", *table, "",
+        "## By generation (the paper's Figs. 1-3)", "", *figures, "",
+        "`snakebot report`'s figures of every case (fitness convergence across both stages, "
+        "program size): `incremental-splits/report-results/index.html`.", "",
         "## Does the split matter?", "",
         "The paper finds that the outcome depends little on N. Per world, the test of "
         "whether the splits' outcomes differ (the chi-square law of H, with one degree of "

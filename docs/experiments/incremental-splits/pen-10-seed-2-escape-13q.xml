@@ -1,0 +1,1 @@
+<genotype version="1"><horizontal><cos><sub><mul><div><const value="1.196785684183289"/><pi/></div><add><sub><time/><segment/></sub><sin><pi/></sin></add></mul><sub><mul><time/><const value="0.5687543394386756"/></mul><sub><segment/><time/></sub></sub></sub></cos></horizontal><vertical><adf/></vertical></genotype>
