@@ -8,7 +8,7 @@
 - :func:`rank_correlation`: Spearman's rank correlation, ties given their average rank;
 - :func:`mann_whitney`: the two-sided Mann-Whitney test of two samples (exact for the
   sizes of our experiments);
-- :func:`kruskal_wallis`: the Kruskal-Wallis test of three or more samples (the
+- :func:`kruskal_wallis`: the Kruskal-Wallis test of two or more samples (the
   chi-square law of its H).
 
 Pure Python (``math`` only): exact sums over the binomial and hypergeometric laws, which

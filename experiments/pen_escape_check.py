@@ -13,6 +13,7 @@ snake passed through a wall rather than over it.
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import sys
 from pathlib import Path
 
@@ -20,7 +21,7 @@ import numpy as np
 
 import snakebot
 from snakebot.common.config import load_config
-from snakebot.common.worlds import PEN_HALF_SIZE
+from snakebot.common.worlds import PEN_HALF_SIZE, WORLDS
 from snakebot.common.worlds import PEN_WALL_HALF_THICKNESS as WALL_HALF_THICKNESS
 
 
@@ -54,16 +55,17 @@ def main() -> int:
     parser.add_argument("--config", type=Path, required=True)
     parser.add_argument("--quarters", type=int, required=True, help="wall height, quarter D")
     args = parser.parse_args()
-    config = load_config(args.config)
-    gait = snakebot.gait(args.program.read_text(encoding="utf-8"), config, env="pen",
-                         pen_height_quarters=args.quarters)
-    height = args.quarters * config.sim.diameter / 4
-    sinking = deepest_sinking(gait.segment_paths, height, config.sim.diameter / 2)
+    sim = dataclasses.replace(load_config(args.config).sim, env="pen",
+                              pen_height_quarters=args.quarters)
+    gait = snakebot.gait(args.program.read_text(encoding="utf-8"), sim)
+    height = args.quarters * sim.diameter / 4
+    sinking = deepest_sinking(gait.segment_paths, height, sim.diameter / 2)
     end = gait.com_path[-1]
+    left = WORLDS["pen"].facts(gait.com_path, sim)["left_pen"]
     print(f"status {gait.status.value}; walls {height:.3f} m; deepest a segment sinks into a "
           f"wall {sinking * 1000:.1f} mm; highest segment {gait.segment_paths[..., 2].max():.3f}"
           f" m; centre of mass ends at ({end[0]:.3f}, {end[1]:.3f}, {end[2]:.3f}) m, "
-          f"{'outside' if max(abs(end[0]), abs(end[1])) > PEN_HALF_SIZE else 'inside'} the pen")
+          f"{'outside' if left else 'inside'} the pen")
     return 0
 
 

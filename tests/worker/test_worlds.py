@@ -56,7 +56,7 @@ def test_obstacle_speed_counts_the_distance_made_not_the_path_wandered(sim):
     obstacles = dataclasses.replace(sim, env="obstacles")
     angle = np.linspace(0, 40 * np.pi, 401)
     thrashing = np.stack([0.05 * np.sin(angle), 0.05 * np.cos(angle) - 0.05,
-                          np.full_like(angle, 0.05)], axis=1)  # 40 circles back to the start
+                          np.full_like(angle, 0.05)], axis=1)  # 20 circles back to the start
     straight = np.linspace([0, 0, 0.05], [sim.body_length, 0, 0.05], 401)
     assert WORLDS["obstacles"].fitness(thrashing, obstacles) == pytest.approx(0, abs=1e-9)
     assert WORLDS["obstacles"].fitness(straight, obstacles) == pytest.approx(50.0)
