@@ -116,6 +116,9 @@ def table_lines(runs: dict[tuple[str, int], list[dict[str, Any]]]) -> list[str]:
     return lines
 
 
+MIN_TESTED = 5  # runs per split before the chi-square law of H is a fair approximation
+
+
 def split_test_lines(runs: dict[tuple[str, int], list[dict[str, Any]]]) -> list[str]:
     """The paper's claim that the outcome depends little on N: per world, the Kruskal-Wallis
     test of the outcome across the splits that have runs."""
@@ -125,7 +128,7 @@ def split_test_lines(runs: dict[tuple[str, int], list[dict[str, Any]]]) -> list[
         groups = {n: [_outcome(world, r) for r in group]
                   for (w, n), group in sorted(runs.items()) if w == world and group}
         splits = ", ".join(f"{n} ({len(values)})" for n, values in groups.items())
-        if len(groups) < 2:
+        if len(groups) < 2 or min(len(values) for values in groups.values()) < MIN_TESTED:
             lines.append(f"| {world} | {outcome} | {splits or '-'} | - | - |")
             continue
         h, p = kruskal_wallis(list(groups.values()))
@@ -268,7 +271,8 @@ def main() -> int:
         "## Does the split matter?", "",
         "The paper finds that the outcome depends little on N. Per world, the test of "
         "whether the splits' outcomes differ (the chi-square law of H, with one degree of "
-        "freedom fewer than splits; a small p says N matters):", "", *splits, "",
+        "freedom fewer than splits; a small p says N matters; shown once every split has "
+        f"{MIN_TESTED} runs or more):", "", *splits, "",
         "## The seeds' gaits and the wall (the paper's Fig. 4)", "", *sidewinders, "",
         *discussion("incremental-splits"),
     ]
