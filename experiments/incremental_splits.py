@@ -247,12 +247,13 @@ def main() -> int:
     total = sum(len(group) for group in runs.values())
     table, sidewinders = table_lines(runs), sidewinder_lines(runs)
     splits = split_test_lines(runs)
-    figures = []
+    figures, reports = [], []
     if args.page and total:
         figures = draw_figures(runs, FIGURES)
         for folder in results:
             if any(folder.glob("*/seed-*.json")):
-                build_campaign_report(folder, FIGURES / f"report-{folder.name}")
+                report = build_campaign_report(folder, FIGURES / f"report-{folder.name}")
+                reports.append(f"`{report.relative_to(EXPERIMENTS).as_posix()}`")
     print("\n".join([f"{total} runs", *table, "", *splits, "", *sidewinders]))
     page = [
         "# Incremental GP: how long the first stage", "",
@@ -267,7 +268,7 @@ def main() -> int:
         "## Table 2 beside the paper's", "", *table, "",
         "## By generation (the paper's Figs. 1-3)", "", *figures, "",
         "`snakebot report`'s figures of every case (fitness convergence across both stages, "
-        "program size): `incremental-splits/report-results/index.html`.", "",
+        f"program size): {', '.join(reports)}.", "",
         "## Does the split matter?", "",
         "The paper finds that the outcome depends little on N. Per world, the test of "
         "whether the splits' outcomes differ (the chi-square law of H, with one degree of "
