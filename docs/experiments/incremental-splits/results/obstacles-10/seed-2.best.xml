@@ -1,0 +1,145 @@
+<genotype version="1" fitness="269.58133503388154" generation="73" gait="sidewinding" sidewinding_index="0.9895">
+  <horizontal>
+    <cos>
+      <sub>
+        <mul>
+          <cos>
+            <add>
+              <mul>
+                <cos>
+                  <sub>
+                    <mul>
+                      <time/>
+                      <const value="0.4354585226779719"/>
+                    </mul>
+                    <sub>
+                      <mul>
+                        <time/>
+                        <pi/>
+                      </mul>
+                      <sub>
+                        <pi/>
+                        <time/>
+                      </sub>
+                    </sub>
+                  </sub>
+                </cos>
+                <mul>
+                  <sin>
+                    <div>
+                      <const value="0.20527271689529014"/>
+                      <const value="0.8327109488159687"/>
+                    </div>
+                  </sin>
+                  <sin>
+                    <const value="1.5373624840416593"/>
+                  </sin>
+                </mul>
+              </mul>
+              <mul>
+                <time/>
+                <const value="1.3492713832550285"/>
+              </mul>
+            </add>
+          </cos>
+          <mul>
+            <cos>
+              <add>
+                <sub>
+                  <mul>
+                    <cos>
+                      <sub>
+                        <pi/>
+                        <sub>
+                          <mul>
+                            <time/>
+                            <pi/>
+                          </mul>
+                          <sub>
+                            <segment/>
+                            <time/>
+                          </sub>
+                        </sub>
+                      </sub>
+                    </cos>
+                    <mul>
+                      <sin>
+                        <div>
+                          <const value="0.20527271689529014"/>
+                          <const value="0.20527271689529014"/>
+                        </div>
+                      </sin>
+                      <sin>
+                        <div>
+                          <const value="1.7330520211257672"/>
+                          <const value="0.8327109488159687"/>
+                        </div>
+                      </sin>
+                    </mul>
+                  </mul>
+                  <cos>
+                    <add>
+                      <time/>
+                      <time/>
+                    </add>
+                  </cos>
+                </sub>
+                <time/>
+              </add>
+            </cos>
+            <mul>
+              <sin>
+                <cos>
+                  <sub>
+                    <time/>
+                    <sub>
+                      <mul>
+                        <time/>
+                        <pi/>
+                      </mul>
+                      <sub>
+                        <segment/>
+                        <time/>
+                      </sub>
+                    </sub>
+                  </sub>
+                </cos>
+              </sin>
+              <sin>
+                <div>
+                  <const value="0.20527271689529014"/>
+                  <const value="0.8327109488159687"/>
+                </div>
+              </sin>
+            </mul>
+          </mul>
+        </mul>
+        <sub>
+          <mul>
+            <time/>
+            <pi/>
+          </mul>
+          <sub>
+            <pi/>
+            <sub>
+              <mul>
+                <time/>
+                <pi/>
+              </mul>
+              <sub>
+                <segment/>
+                <time/>
+              </sub>
+            </sub>
+          </sub>
+        </sub>
+      </sub>
+    </cos>
+  </horizontal>
+  <vertical>
+    <div>
+      <adf/>
+      <const value="1.3413651344483963"/>
+    </div>
+  </vertical>
+</genotype>
