@@ -1,0 +1,42 @@
+<genotype version="1" fitness="364.5413867546706" generation="66" gait="tumbling" sidewinding_index="0.9881">
+  <horizontal>
+    <cos>
+      <sub>
+        <mul>
+          <pi/>
+          <time/>
+        </mul>
+        <sub>
+          <pi/>
+          <add>
+            <const value="1.0676202893700495"/>
+            <sub>
+              <mul>
+                <time/>
+                <pi/>
+              </mul>
+              <sub>
+                <segment/>
+                <div>
+                  <segment/>
+                  <add>
+                    <pi/>
+                    <div>
+                      <pi/>
+                      <time/>
+                    </div>
+                  </add>
+                </div>
+              </sub>
+            </sub>
+          </add>
+        </sub>
+      </sub>
+    </cos>
+  </horizontal>
+  <vertical>
+    <sin>
+      <adf/>
+    </sin>
+  </vertical>
+</genotype>
