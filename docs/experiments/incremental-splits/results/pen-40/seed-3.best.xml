@@ -1,0 +1,43 @@
+<genotype version="1" fitness="121.13029811711151" generation="40" gait="undulation" sidewinding_index="0.6668">
+  <horizontal>
+    <sin>
+      <mul>
+        <sub>
+          <sin>
+            <pi/>
+          </sin>
+          <add>
+            <time/>
+            <segment/>
+          </add>
+        </sub>
+        <sin>
+          <sub>
+            <const value="1.3377226456563622"/>
+            <time/>
+          </sub>
+        </sin>
+      </mul>
+    </sin>
+  </horizontal>
+  <vertical>
+    <sin>
+      <sin>
+        <div>
+          <mul>
+            <mul>
+              <adf/>
+              <const value="0.5374801409334642"/>
+            </mul>
+            <sin>
+              <time/>
+            </sin>
+          </mul>
+          <cos>
+            <time/>
+          </cos>
+        </div>
+      </sin>
+    </sin>
+  </vertical>
+</genotype>

@@ -1,0 +1,720 @@
+<population size="6">
+  <genotype version="1" fitness="42.72105786656815">
+    <horizontal>
+      <sub>
+        <sub>
+          <add>
+            <cos>
+              <time/>
+            </cos>
+            <mul>
+              <sub>
+                <sin>
+                  <pi/>
+                </sin>
+                <add>
+                  <div>
+                    <const value="0.8859049354762778"/>
+                    <segment/>
+                  </div>
+                  <add>
+                    <time/>
+                    <segment/>
+                  </add>
+                </add>
+              </sub>
+              <sin>
+                <sub>
+                  <const value="1.3377226456563622"/>
+                  <time/>
+                </sub>
+              </sin>
+            </mul>
+          </add>
+          <div>
+            <div>
+              <const value="1.8685747227913434"/>
+              <pi/>
+            </div>
+            <sin>
+              <sub>
+                <const value="1.3377226456563622"/>
+                <time/>
+              </sub>
+            </sin>
+          </div>
+        </sub>
+        <sub>
+          <sin>
+            <mul>
+              <sub>
+                <sin>
+                  <segment/>
+                </sin>
+                <add>
+                  <time/>
+                  <segment/>
+                </add>
+              </sub>
+              <sin>
+                <sub>
+                  <const value="1.3377226456563622"/>
+                  <time/>
+                </sub>
+              </sin>
+            </mul>
+          </sin>
+          <add>
+            <sin>
+              <time/>
+            </sin>
+            <sub>
+              <add>
+                <pi/>
+                <const value="0.7856739454846258"/>
+              </add>
+              <cos>
+                <const value="1.5950114965355693"/>
+              </cos>
+            </sub>
+          </add>
+        </sub>
+      </sub>
+    </horizontal>
+    <vertical>
+      <sub>
+        <sin>
+          <sin>
+            <time/>
+          </sin>
+        </sin>
+        <mul>
+          <add>
+            <add>
+              <cos>
+                <pi/>
+              </cos>
+              <cos>
+                <const value="1.7484779761527092"/>
+              </cos>
+            </add>
+            <add>
+              <cos>
+                <segment/>
+              </cos>
+              <sub>
+                <time/>
+                <segment/>
+              </sub>
+            </add>
+          </add>
+          <sin>
+            <div>
+              <pi/>
+              <adf/>
+            </div>
+          </sin>
+        </mul>
+      </sub>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="42.254749874023254">
+    <horizontal>
+      <sin>
+        <mul>
+          <sub>
+            <sin>
+              <mul>
+                <sub>
+                  <sin>
+                    <mul>
+                      <sub>
+                        <sin>
+                          <sub>
+                            <add>
+                              <time/>
+                              <sub>
+                                <const value="1.3377226456563622"/>
+                                <time/>
+                              </sub>
+                            </add>
+                            <add>
+                              <div>
+                                <const value="0.8859049354762778"/>
+                                <segment/>
+                              </div>
+                              <add>
+                                <time/>
+                                <segment/>
+                              </add>
+                            </add>
+                          </sub>
+                        </sin>
+                        <add>
+                          <time/>
+                          <sub>
+                            <const value="1.3377226456563622"/>
+                            <time/>
+                          </sub>
+                        </add>
+                      </sub>
+                      <sin>
+                        <sub>
+                          <const value="1.3377226456563622"/>
+                          <time/>
+                        </sub>
+                      </sin>
+                    </mul>
+                  </sin>
+                  <add>
+                    <sin>
+                      <pi/>
+                    </sin>
+                    <cos>
+                      <mul>
+                        <sub>
+                          <sin>
+                            <pi/>
+                          </sin>
+                          <add>
+                            <segment/>
+                            <pi/>
+                          </add>
+                        </sub>
+                        <sin>
+                          <sub>
+                            <const value="1.4761931490798479"/>
+                            <time/>
+                          </sub>
+                        </sin>
+                      </mul>
+                    </cos>
+                  </add>
+                </sub>
+                <sin>
+                  <sub>
+                    <const value="1.3377226456563622"/>
+                    <time/>
+                  </sub>
+                </sin>
+              </mul>
+            </sin>
+            <add>
+              <sin>
+                <mul>
+                  <sub>
+                    <sin>
+                      <sub>
+                        <const value="1.3377226456563622"/>
+                        <time/>
+                      </sub>
+                    </sin>
+                    <add>
+                      <const value="1.7150173992154405"/>
+                      <segment/>
+                    </add>
+                  </sub>
+                  <sin>
+                    <sub>
+                      <const value="1.3377226456563622"/>
+                      <time/>
+                    </sub>
+                  </sin>
+                </mul>
+              </sin>
+              <cos>
+                <mul>
+                  <sub>
+                    <sin>
+                      <sub>
+                        <const value="0.023420897077288227"/>
+                        <time/>
+                      </sub>
+                    </sin>
+                    <add>
+                      <const value="1.7150173992154405"/>
+                      <segment/>
+                    </add>
+                  </sub>
+                  <sin>
+                    <sub>
+                      <const value="1.3377226456563622"/>
+                      <time/>
+                    </sub>
+                  </sin>
+                </mul>
+              </cos>
+            </add>
+          </sub>
+          <sin>
+            <sub>
+              <const value="0.9324348890230656"/>
+              <time/>
+            </sub>
+          </sin>
+        </mul>
+      </sin>
+    </horizontal>
+    <vertical>
+      <sin>
+        <div>
+          <adf/>
+          <pi/>
+        </div>
+      </sin>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="41.87236442150051">
+    <horizontal>
+      <sin>
+        <mul>
+          <sub>
+            <sin>
+              <mul>
+                <sub>
+                  <const value="1.6001329468909553"/>
+                  <add>
+                    <div>
+                      <const value="1.7150173992154405"/>
+                      <segment/>
+                    </div>
+                    <add>
+                      <segment/>
+                      <pi/>
+                    </add>
+                  </add>
+                </sub>
+                <sin>
+                  <mul>
+                    <sub>
+                      <sin>
+                        <mul>
+                          <sub>
+                            <sin>
+                              <time/>
+                            </sin>
+                            <add>
+                              <const value="1.7150173992154405"/>
+                              <segment/>
+                            </add>
+                          </sub>
+                          <sin>
+                            <sub>
+                              <const value="1.3377226456563622"/>
+                              <pi/>
+                            </sub>
+                          </sin>
+                        </mul>
+                      </sin>
+                      <add>
+                        <segment/>
+                        <const value="1.0042396244016465"/>
+                      </add>
+                    </sub>
+                    <sin>
+                      <time/>
+                    </sin>
+                  </mul>
+                </sin>
+              </mul>
+            </sin>
+            <add>
+              <segment/>
+              <const value="1.0042396244016465"/>
+            </add>
+          </sub>
+          <sin>
+            <sub>
+              <const value="0.023420897077288227"/>
+              <time/>
+            </sub>
+          </sin>
+        </mul>
+      </sin>
+    </horizontal>
+    <vertical>
+      <sin>
+        <div>
+          <adf/>
+          <pi/>
+        </div>
+      </sin>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="41.738345166294465">
+    <horizontal>
+      <sin>
+        <sub>
+          <mul>
+            <sub>
+              <sin>
+                <sub>
+                  <const value="1.3377226456563622"/>
+                  <time/>
+                </sub>
+              </sin>
+              <add>
+                <div>
+                  <sin>
+                    <div>
+                      <const value="0.8859049354762778"/>
+                      <segment/>
+                    </div>
+                  </sin>
+                  <sin>
+                    <mul>
+                      <sub>
+                        <sin>
+                          <mul>
+                            <sub>
+                              <sin>
+                                <mul>
+                                  <sub>
+                                    <const value="1.6001329468909553"/>
+                                    <add>
+                                      <const value="1.7150173992154405"/>
+                                      <segment/>
+                                    </add>
+                                  </sub>
+                                  <sin>
+                                    <sub>
+                                      <const value="1.3377226456563622"/>
+                                      <time/>
+                                    </sub>
+                                  </sin>
+                                </mul>
+                              </sin>
+                              <add>
+                                <segment/>
+                                <const value="1.0042396244016465"/>
+                              </add>
+                            </sub>
+                            <sin>
+                              <time/>
+                            </sin>
+                          </mul>
+                        </sin>
+                        <add>
+                          <segment/>
+                          <pi/>
+                        </add>
+                      </sub>
+                      <sin>
+                        <sub>
+                          <const value="1.3377226456563622"/>
+                          <time/>
+                        </sub>
+                      </sin>
+                    </mul>
+                  </sin>
+                </div>
+                <add>
+                  <segment/>
+                  <pi/>
+                </add>
+              </add>
+            </sub>
+            <sin>
+              <sub>
+                <const value="0.023420897077288227"/>
+                <time/>
+              </sub>
+            </sin>
+          </mul>
+          <time/>
+        </sub>
+      </sin>
+    </horizontal>
+    <vertical>
+      <sin>
+        <div>
+          <mul>
+            <mul>
+              <adf/>
+              <const value="0.5374801409334642"/>
+            </mul>
+            <sin>
+              <time/>
+            </sin>
+          </mul>
+          <cos>
+            <time/>
+          </cos>
+        </div>
+      </sin>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="41.679419511728575">
+    <horizontal>
+      <sin>
+        <mul>
+          <sub>
+            <sin>
+              <mul>
+                <sub>
+                  <sin>
+                    <sub>
+                      <const value="0.9324348890230656"/>
+                      <time/>
+                    </sub>
+                  </sin>
+                  <add>
+                    <div>
+                      <const value="0.8859049354762778"/>
+                      <segment/>
+                    </div>
+                    <add>
+                      <segment/>
+                      <pi/>
+                    </add>
+                  </add>
+                </sub>
+                <sin>
+                  <sub>
+                    <const value="1.3377226456563622"/>
+                    <time/>
+                  </sub>
+                </sin>
+              </mul>
+            </sin>
+            <add>
+              <sin>
+                <mul>
+                  <sub>
+                    <sin>
+                      <mul>
+                        <sub>
+                          <sin>
+                            <sub>
+                              <const value="0.9324348890230656"/>
+                              <time/>
+                            </sub>
+                          </sin>
+                          <add>
+                            <div>
+                              <const value="0.8859049354762778"/>
+                              <segment/>
+                            </div>
+                            <add>
+                              <segment/>
+                              <pi/>
+                            </add>
+                          </add>
+                        </sub>
+                        <sin>
+                          <sub>
+                            <const value="1.3377226456563622"/>
+                            <time/>
+                          </sub>
+                        </sin>
+                      </mul>
+                    </sin>
+                    <add>
+                      <sin>
+                        <mul>
+                          <sub>
+                            <sin>
+                              <sub>
+                                <const value="0.023420897077288227"/>
+                                <time/>
+                              </sub>
+                            </sin>
+                            <add>
+                              <const value="1.7150173992154405"/>
+                              <segment/>
+                            </add>
+                          </sub>
+                          <sin>
+                            <sub>
+                              <const value="1.3377226456563622"/>
+                              <time/>
+                            </sub>
+                          </sin>
+                        </mul>
+                      </sin>
+                      <cos>
+                        <mul>
+                          <sub>
+                            <sin>
+                              <sub>
+                                <add>
+                                  <time/>
+                                  <sub>
+                                    <const value="1.3377226456563622"/>
+                                    <time/>
+                                  </sub>
+                                </add>
+                                <add>
+                                  <div>
+                                    <const value="0.8859049354762778"/>
+                                    <segment/>
+                                  </div>
+                                  <add>
+                                    <time/>
+                                    <segment/>
+                                  </add>
+                                </add>
+                              </sub>
+                            </sin>
+                            <add>
+                              <time/>
+                              <sub>
+                                <const value="1.3377226456563622"/>
+                                <time/>
+                              </sub>
+                            </add>
+                          </sub>
+                          <sin>
+                            <sub>
+                              <const value="1.3377226456563622"/>
+                              <time/>
+                            </sub>
+                          </sin>
+                        </mul>
+                      </cos>
+                    </add>
+                  </sub>
+                  <sin>
+                    <sub>
+                      <const value="1.3377226456563622"/>
+                      <time/>
+                    </sub>
+                  </sin>
+                </mul>
+              </sin>
+              <cos>
+                <mul>
+                  <sub>
+                    <sin>
+                      <sub>
+                        <const value="1.3377226456563622"/>
+                        <time/>
+                      </sub>
+                    </sin>
+                    <add>
+                      <const value="1.7150173992154405"/>
+                      <segment/>
+                    </add>
+                  </sub>
+                  <sin>
+                    <sub>
+                      <const value="1.3377226456563622"/>
+                      <time/>
+                    </sub>
+                  </sin>
+                </mul>
+              </cos>
+            </add>
+          </sub>
+          <sin>
+            <sub>
+              <const value="1.3377226456563622"/>
+              <time/>
+            </sub>
+          </sin>
+        </mul>
+      </sin>
+    </horizontal>
+    <vertical>
+      <sin>
+        <div>
+          <adf/>
+          <pi/>
+        </div>
+      </sin>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="41.32715571328979">
+    <horizontal>
+      <sin>
+        <mul>
+          <sub>
+            <sin>
+              <mul>
+                <sub>
+                  <sin>
+                    <sub>
+                      <const value="0.9324348890230656"/>
+                      <time/>
+                    </sub>
+                  </sin>
+                  <add>
+                    <div>
+                      <const value="0.8859049354762778"/>
+                      <segment/>
+                    </div>
+                    <add>
+                      <segment/>
+                      <pi/>
+                    </add>
+                  </add>
+                </sub>
+                <sin>
+                  <sub>
+                    <const value="1.3377226456563622"/>
+                    <time/>
+                  </sub>
+                </sin>
+              </mul>
+            </sin>
+            <add>
+              <sin>
+                <mul>
+                  <sub>
+                    <sin>
+                      <sub>
+                        <const value="0.023420897077288227"/>
+                        <time/>
+                      </sub>
+                    </sin>
+                    <add>
+                      <const value="1.7150173992154405"/>
+                      <segment/>
+                    </add>
+                  </sub>
+                  <time/>
+                </mul>
+              </sin>
+              <cos>
+                <mul>
+                  <sub>
+                    <sin>
+                      <sub>
+                        <const value="1.3377226456563622"/>
+                        <time/>
+                      </sub>
+                    </sin>
+                    <add>
+                      <const value="1.7150173992154405"/>
+                      <segment/>
+                    </add>
+                  </sub>
+                  <sin>
+                    <sub>
+                      <const value="1.3377226456563622"/>
+                      <time/>
+                    </sub>
+                  </sin>
+                </mul>
+              </cos>
+            </add>
+          </sub>
+          <sin>
+            <sub>
+              <const value="1.3377226456563622"/>
+              <time/>
+            </sub>
+          </sin>
+        </mul>
+      </sin>
+    </horizontal>
+    <vertical>
+      <sin>
+        <div>
+          <adf/>
+          <pi/>
+        </div>
+      </sin>
+    </vertical>
+  </genotype>
+</population>

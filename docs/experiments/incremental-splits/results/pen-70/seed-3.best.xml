@@ -1,0 +1,52 @@
+<genotype version="1" fitness="132.99484010642558" generation="70" gait="sidewinding" sidewinding_index="0.8611">
+  <horizontal>
+    <sin>
+      <mul>
+        <sub>
+          <sin>
+            <sub>
+              <const value="1.148809335445733"/>
+              <time/>
+            </sub>
+          </sin>
+          <add>
+            <time/>
+            <segment/>
+          </add>
+        </sub>
+        <sin>
+          <sub>
+            <const value="1.3377226456563622"/>
+            <time/>
+          </sub>
+        </sin>
+      </mul>
+    </sin>
+  </horizontal>
+  <vertical>
+    <sin>
+      <div>
+        <mul>
+          <mul>
+            <adf/>
+            <div>
+              <segment/>
+              <mul>
+                <time/>
+                <sin>
+                  <pi/>
+                </sin>
+              </mul>
+            </div>
+          </mul>
+          <sin>
+            <time/>
+          </sin>
+        </mul>
+        <cos>
+          <time/>
+        </cos>
+      </div>
+    </sin>
+  </vertical>
+</genotype>
