@@ -1,0 +1,52 @@
+<genotype version="1" fitness="114.64289238118353" generation="70" gait="rolling" sidewinding_index="0.9047">
+  <horizontal>
+    <sin>
+      <mul>
+        <sub>
+          <sin>
+            <sub>
+              <const value="1.148809335445733"/>
+              <time/>
+            </sub>
+          </sin>
+          <add>
+            <time/>
+            <segment/>
+          </add>
+        </sub>
+        <sin>
+          <sub>
+            <const value="1.3377226456563622"/>
+            <time/>
+          </sub>
+        </sin>
+      </mul>
+    </sin>
+  </horizontal>
+  <vertical>
+    <sin>
+      <div>
+        <mul>
+          <mul>
+            <adf/>
+            <div>
+              <segment/>
+              <mul>
+                <time/>
+                <sin>
+                  <pi/>
+                </sin>
+              </mul>
+            </div>
+          </mul>
+          <sin>
+            <time/>
+          </sin>
+        </mul>
+        <cos>
+          <time/>
+        </cos>
+      </div>
+    </sin>
+  </vertical>
+</genotype>
