@@ -1,0 +1,277 @@
+<population generation="69" size="6">
+  <genotype version="1" generation="69" fitness="145.47477315697714" gait="rolling" sidewinding_index="0.8643">
+    <horizontal>
+      <sin>
+        <mul>
+          <sub>
+            <sin>
+              <sub>
+                <pi/>
+                <cos>
+                  <time/>
+                </cos>
+              </sub>
+            </sin>
+            <add>
+              <time/>
+              <segment/>
+            </add>
+          </sub>
+          <sin>
+            <sub>
+              <const value="1.3377226456563622"/>
+              <time/>
+            </sub>
+          </sin>
+        </mul>
+      </sin>
+    </horizontal>
+    <vertical>
+      <sin>
+        <sin>
+          <div>
+            <mul>
+              <mul>
+                <adf/>
+                <const value="1.0368470410360124"/>
+              </mul>
+              <sin>
+                <time/>
+              </sin>
+            </mul>
+            <cos>
+              <time/>
+            </cos>
+          </div>
+        </sin>
+      </sin>
+    </vertical>
+  </genotype>
+  <genotype version="1" generation="69" fitness="140.38756600912936" gait="rolling" sidewinding_index="0.9435">
+    <horizontal>
+      <sin>
+        <mul>
+          <sub>
+            <sin>
+              <sub>
+                <const value="0.2593866772145934"/>
+                <sin>
+                  <const value="1.9211540988825846"/>
+                </sin>
+              </sub>
+            </sin>
+            <add>
+              <time/>
+              <segment/>
+            </add>
+          </sub>
+          <sin>
+            <sub>
+              <const value="1.3377226456563622"/>
+              <time/>
+            </sub>
+          </sin>
+        </mul>
+      </sin>
+    </horizontal>
+    <vertical>
+      <sin>
+        <sin>
+          <div>
+            <mul>
+              <mul>
+                <adf/>
+                <const value="1.0368470410360124"/>
+              </mul>
+              <sin>
+                <time/>
+              </sin>
+            </mul>
+            <cos>
+              <time/>
+            </cos>
+          </div>
+        </sin>
+      </sin>
+    </vertical>
+  </genotype>
+  <genotype version="1" generation="69" fitness="139.96431855874948" gait="rolling" sidewinding_index="0.9252">
+    <horizontal>
+      <sin>
+        <mul>
+          <sub>
+            <sin>
+              <sub>
+                <const value="1.148809335445733"/>
+                <time/>
+              </sub>
+            </sin>
+            <add>
+              <time/>
+              <segment/>
+            </add>
+          </sub>
+          <sin>
+            <sub>
+              <const value="1.3377226456563622"/>
+              <time/>
+            </sub>
+          </sin>
+        </mul>
+      </sin>
+    </horizontal>
+    <vertical>
+      <sin>
+        <div>
+          <mul>
+            <mul>
+              <adf/>
+              <div>
+                <segment/>
+                <mul>
+                  <time/>
+                  <sin>
+                    <pi/>
+                  </sin>
+                </mul>
+              </div>
+            </mul>
+            <sin>
+              <time/>
+            </sin>
+          </mul>
+          <cos>
+            <time/>
+          </cos>
+        </div>
+      </sin>
+    </vertical>
+  </genotype>
+  <genotype version="1" generation="69" fitness="139.2844352048772" gait="rolling" sidewinding_index="0.9238">
+    <horizontal>
+      <sin>
+        <mul>
+          <sub>
+            <sin>
+              <sub>
+                <const value="1.3377226456563622"/>
+                <time/>
+              </sub>
+            </sin>
+            <add>
+              <time/>
+              <segment/>
+            </add>
+          </sub>
+          <sin>
+            <sub>
+              <const value="1.3377226456563622"/>
+              <time/>
+            </sub>
+          </sin>
+        </mul>
+      </sin>
+    </horizontal>
+    <vertical>
+      <mul>
+        <segment/>
+        <adf/>
+      </mul>
+    </vertical>
+  </genotype>
+  <genotype version="1" generation="69" fitness="133.24878742173323" gait="rolling" sidewinding_index="0.9272">
+    <horizontal>
+      <sin>
+        <mul>
+          <sub>
+            <sin>
+              <div>
+                <sub>
+                  <const value="0.2593866772145934"/>
+                  <sin>
+                    <const value="1.9211540988825846"/>
+                  </sin>
+                </sub>
+                <div>
+                  <time/>
+                  <cos>
+                    <const value="1.8767823051777357"/>
+                  </cos>
+                </div>
+              </div>
+            </sin>
+            <add>
+              <segment/>
+              <time/>
+            </add>
+          </sub>
+          <sin>
+            <sub>
+              <pi/>
+              <time/>
+            </sub>
+          </sin>
+        </mul>
+      </sin>
+    </horizontal>
+    <vertical>
+      <sin>
+        <sin>
+          <div>
+            <mul>
+              <adf/>
+              <const value="0.5374801409334642"/>
+            </mul>
+            <cos>
+              <const value="0.37203218439472585"/>
+            </cos>
+          </div>
+        </sin>
+      </sin>
+    </vertical>
+  </genotype>
+  <genotype version="1" generation="69" fitness="133.23770985231795" gait="rolling" sidewinding_index="0.9352">
+    <horizontal>
+      <sin>
+        <mul>
+          <sub>
+            <sin>
+              <sub>
+                <const value="1.4761931490798479"/>
+                <time/>
+              </sub>
+            </sin>
+            <add>
+              <time/>
+              <segment/>
+            </add>
+          </sub>
+          <sin>
+            <sub>
+              <const value="1.3377226456563622"/>
+              <time/>
+            </sub>
+          </sin>
+        </mul>
+      </sin>
+    </horizontal>
+    <vertical>
+      <sin>
+        <div>
+          <mul>
+            <mul>
+              <adf/>
+              <const value="0.5374801409334642"/>
+            </mul>
+            <sin>
+              <time/>
+            </sin>
+          </mul>
+          <cos>
+            <time/>
+          </cos>
+        </div>
+      </sin>
+    </vertical>
+  </genotype>
+</population>
