@@ -1,0 +1,85 @@
+<genotype version="1" fitness="62.29581472726079" generation="15" gait="tumbling" sidewinding_index="0.8057">
+  <horizontal>
+    <mul>
+      <div>
+        <sin>
+          <sub>
+            <sub>
+              <time/>
+              <pi/>
+            </sub>
+            <div>
+              <segment/>
+              <time/>
+            </div>
+          </sub>
+        </sin>
+        <sin>
+          <sin>
+            <div>
+              <pi/>
+              <pi/>
+            </div>
+          </sin>
+        </sin>
+      </div>
+      <sin>
+        <cos>
+          <sin>
+            <sin>
+              <const value="0.8991809545850318"/>
+            </sin>
+          </sin>
+        </cos>
+      </sin>
+    </mul>
+  </horizontal>
+  <vertical>
+    <add>
+      <mul>
+        <sub>
+          <cos>
+            <mul>
+              <adf/>
+              <const value="0.6805918886467834"/>
+            </mul>
+          </cos>
+          <add>
+            <div>
+              <adf/>
+              <const value="0.03250962990437989"/>
+            </div>
+            <div>
+              <const value="0.5110268610821378"/>
+              <pi/>
+            </div>
+          </add>
+        </sub>
+        <sub>
+          <sin>
+            <mul>
+              <adf/>
+              <adf/>
+            </mul>
+          </sin>
+          <mul>
+            <cos>
+              <time/>
+            </cos>
+            <sin>
+              <const value="0.9629961744666857"/>
+            </sin>
+          </mul>
+        </sub>
+      </mul>
+      <add>
+        <sin>
+          <pi/>
+        </sin>
+        <cos>
+          <time/>
+        </cos>
+      </add>
+    </add>
+  </vertical>
+</genotype>

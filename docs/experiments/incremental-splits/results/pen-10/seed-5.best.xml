@@ -1,0 +1,39 @@
+<genotype version="1" fitness="125.73182672920287" generation="34" gait="tumbling" sidewinding_index="0.6174">
+  <horizontal>
+    <sin>
+      <sub>
+        <add>
+          <pi/>
+          <time/>
+        </add>
+        <sub>
+          <add>
+            <sin>
+              <const value="1.4866897196259385"/>
+            </sin>
+            <cos>
+              <time/>
+            </cos>
+          </add>
+          <sub>
+            <div>
+              <segment/>
+              <const value="1.4866897196259385"/>
+            </div>
+            <sub>
+              <pi/>
+              <time/>
+            </sub>
+          </sub>
+        </sub>
+      </sub>
+    </sin>
+  </horizontal>
+  <vertical>
+    <sin>
+      <sin>
+        <adf/>
+      </sin>
+    </sin>
+  </vertical>
+</genotype>
