@@ -1,0 +1,35 @@
+<genotype version="1" fitness="255.66591842040307" generation="66" gait="sidewinding" sidewinding_index="0.9984">
+  <horizontal>
+    <sin>
+      <sub>
+        <mul>
+          <time/>
+          <add>
+            <pi/>
+            <pi/>
+          </add>
+        </mul>
+        <segment/>
+      </sub>
+    </sin>
+  </horizontal>
+  <vertical>
+    <sin>
+      <mul>
+        <div>
+          <adf/>
+          <const value="1.4373427673400865"/>
+        </div>
+        <mul>
+          <cos>
+            <pi/>
+          </cos>
+          <div>
+            <pi/>
+            <pi/>
+          </div>
+        </mul>
+      </mul>
+    </sin>
+  </vertical>
+</genotype>

@@ -1,0 +1,159 @@
+<population generation="39" size="6">
+  <genotype version="1" generation="39" fitness="263.66568822014625" gait="sidewinding" sidewinding_index="0.9988">
+    <horizontal>
+      <sin>
+        <sub>
+          <mul>
+            <time/>
+            <add>
+              <pi/>
+              <pi/>
+            </add>
+          </mul>
+          <segment/>
+        </sub>
+      </sin>
+    </horizontal>
+    <vertical>
+      <div>
+        <adf/>
+        <const value="1.447206219665364"/>
+      </div>
+    </vertical>
+  </genotype>
+  <genotype version="1" generation="39" fitness="248.80379615363313" gait="sidewinding" sidewinding_index="0.9991">
+    <horizontal>
+      <sin>
+        <sub>
+          <mul>
+            <time/>
+            <add>
+              <pi/>
+              <pi/>
+            </add>
+          </mul>
+          <segment/>
+        </sub>
+      </sin>
+    </horizontal>
+    <vertical>
+      <sin>
+        <div>
+          <adf/>
+          <const value="1.7338097882691106"/>
+        </div>
+      </sin>
+    </vertical>
+  </genotype>
+  <genotype version="1" generation="39" fitness="246.3523945924093" gait="sidewinding" sidewinding_index="0.9994">
+    <horizontal>
+      <sin>
+        <sub>
+          <mul>
+            <time/>
+            <add>
+              <pi/>
+              <pi/>
+            </add>
+          </mul>
+          <segment/>
+        </sub>
+      </sin>
+    </horizontal>
+    <vertical>
+      <sin>
+        <div>
+          <adf/>
+          <div>
+            <mul>
+              <adf/>
+              <sub>
+                <sin>
+                  <pi/>
+                </sin>
+                <const value="0.8548783253133267"/>
+              </sub>
+            </mul>
+            <mul>
+              <adf/>
+              <const value="0.4621518775790763"/>
+            </mul>
+          </div>
+        </div>
+      </sin>
+    </vertical>
+  </genotype>
+  <genotype version="1" generation="39" fitness="244.8847185505939" gait="sidewinding" sidewinding_index="0.9982">
+    <horizontal>
+      <sin>
+        <sub>
+          <mul>
+            <time/>
+            <add>
+              <pi/>
+              <pi/>
+            </add>
+          </mul>
+          <segment/>
+        </sub>
+      </sin>
+    </horizontal>
+    <vertical>
+      <sin>
+        <div>
+          <adf/>
+          <const value="1.919464433643639"/>
+        </div>
+      </sin>
+    </vertical>
+  </genotype>
+  <genotype version="1" generation="39" fitness="241.09964116417552" gait="sidewinding" sidewinding_index="0.9989">
+    <horizontal>
+      <sin>
+        <sub>
+          <mul>
+            <time/>
+            <add>
+              <pi/>
+              <pi/>
+            </add>
+          </mul>
+          <segment/>
+        </sub>
+      </sin>
+    </horizontal>
+    <vertical>
+      <div>
+        <adf/>
+        <const value="1.7338097882691106"/>
+      </div>
+    </vertical>
+  </genotype>
+  <genotype version="1" generation="39" fitness="237.05699201941664" gait="sidewinding" sidewinding_index="0.9918">
+    <horizontal>
+      <sin>
+        <add>
+          <pi/>
+          <sin>
+            <sub>
+              <mul>
+                <time/>
+                <add>
+                  <pi/>
+                  <pi/>
+                </add>
+              </mul>
+              <segment/>
+            </sub>
+          </sin>
+        </add>
+      </sin>
+    </horizontal>
+    <vertical>
+      <div>
+        <adf/>
+        <const value="1.447206219665364"/>
+      </div>
+    </vertical>
+  </genotype>
+</population>
