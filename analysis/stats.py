@@ -6,13 +6,16 @@
   estimated from k successes in n runs;
 - :func:`fisher_exact`: the two-sided exact test of two success counts;
 - :func:`rank_correlation`: Spearman's rank correlation, ties given their average rank;
+- :func:`rank_correlation_test`: its two-sided permutation p-value (exact for up to 8
+  pairs, else from random permutations drawn from the caller's generator);
 - :func:`mann_whitney`: the two-sided Mann-Whitney test of two samples (exact for the
   sizes of our experiments);
 - :func:`kruskal_wallis`: the Kruskal-Wallis test of two or more samples (the
   chi-square law of its H).
 
-Pure Python (``math`` only): exact sums over the binomial and hypergeometric laws, which
-are small for the tens of runs an experiment has.
+Pure Python (``math`` only; a caller's ``numpy.random.Generator`` draws the permutations
+of :func:`rank_correlation_test`): exact sums over the binomial and hypergeometric laws,
+which are small for the tens of runs an experiment has.
 """
 
 from __future__ import annotations
@@ -20,6 +23,10 @@ from __future__ import annotations
 import itertools
 import math
 from collections.abc import Sequence
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    import numpy as np
 
 
 def success_probability(curves: Sequence[Sequence[float]], target: float) -> list[float]:
@@ -141,6 +148,14 @@ def _average_ranks(values: Sequence[float]) -> list[float]:
     return ranks
 
 
+def _pearson(a: Sequence[float], b: Sequence[float]) -> float:
+    mean_a, mean_b = sum(a) / len(a), sum(b) / len(b)
+    cov = sum((x - mean_a) * (y - mean_b) for x, y in zip(a, b, strict=True))
+    var_a = sum((x - mean_a) ** 2 for x in a)
+    var_b = sum((y - mean_b) ** 2 for y in b)
+    return cov / math.sqrt(var_a * var_b) if var_a > 0 and var_b > 0 else math.nan
+
+
 def rank_correlation(first: Sequence[float], second: Sequence[float]) -> float:
     """Spearman's rank correlation of two paired samples (the Pearson correlation of their
     average ranks); NaN where either sample is constant.
@@ -150,12 +165,54 @@ def rank_correlation(first: Sequence[float], second: Sequence[float]) -> float:
     """
     if len(first) != len(second) or len(first) < 2:
         raise ValueError("rank correlation needs two paired samples of 2 or more")
+    return _pearson(_average_ranks(first), _average_ranks(second))
+
+
+EXACT_RANK_PAIRS = 8  # up to this many pairs (8! = 40,320 orders) the test enumerates them
+
+
+def rank_correlation_test(first: Sequence[float], second: Sequence[float],
+                          rng: np.random.Generator, draws: int = 20_000,
+                          exact_up_to: int = EXACT_RANK_PAIRS) -> tuple[float, float]:
+    """Spearman's rho of two paired samples and its two-sided permutation p-value.
+
+    Under the null hypothesis every pairing of ``second``'s ranks with ``first``'s is
+    equally likely; p is the share of pairings whose |rho| reaches the observed one. With
+    up to ``exact_up_to`` pairs every pairing is enumerated (exact); beyond, ``draws``
+    random pairings from ``rng`` estimate it as (1 + extreme) / (1 + draws), which never
+    claims p = 0 (its standard error is at most 0.5 / sqrt(draws)). Ties keep their
+    average ranks, so they are handled.
+
+    Args:
+        first: One sample (e.g. the sidewinders among each run's seeds).
+        second: The paired sample (e.g. each run's outcome).
+        rng: The generator the random pairings are drawn from (unused when exact).
+        draws: How many random pairings beyond ``exact_up_to`` pairs.
+        exact_up_to: The largest number of pairs that is enumerated.
+
+    Returns:
+        rho and p; (NaN, 1.0) where either sample is constant.
+
+    Raises:
+        ValueError: When the samples differ in length, hold fewer than 3 pairs, or
+            ``draws`` is below 1.
+    """
+    if len(first) != len(second) or len(first) < 3:
+        raise ValueError("the rank correlation test needs two paired samples of 3 or more")
+    if draws < 1:
+        raise ValueError(f"draws must be 1 or more, got {draws}")
     a, b = _average_ranks(first), _average_ranks(second)
-    mean_a, mean_b = sum(a) / len(a), sum(b) / len(b)
-    cov = sum((x - mean_a) * (y - mean_b) for x, y in zip(a, b, strict=True))
-    var_a = sum((x - mean_a) ** 2 for x in a)
-    var_b = sum((y - mean_b) ** 2 for y in b)
-    return cov / math.sqrt(var_a * var_b) if var_a > 0 and var_b > 0 else math.nan
+    rho = _pearson(a, b)
+    if math.isnan(rho):
+        return rho, 1.0
+    threshold = abs(rho) - 1e-9
+    if len(a) <= exact_up_to:
+        orders = itertools.permutations(b)
+        extreme = sum(1 for order in orders if abs(_pearson(a, order)) >= threshold)
+        return rho, min(1.0, extreme / math.factorial(len(a)))
+    extreme = sum(1 for _ in range(draws)
+                  if abs(_pearson(a, [b[i] for i in rng.permutation(len(b))])) >= threshold)
+    return rho, min(1.0, (1 + extreme) / (1 + draws))
 
 
 MAX_EXACT_SPLITS = 200_000  # beyond this many ways to split the pooled samples: normal law

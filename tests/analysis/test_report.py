@@ -121,6 +121,34 @@ def test_rank_correlation_gives_ties_their_average_rank():
         rank_correlation([1], [1])
 
 
+def test_rank_correlation_test_is_exact_for_few_pairs_and_its_draws_agree_beyond():
+    import numpy as np
+
+    from snakebot.analysis.stats import rank_correlation_test
+
+    rng = np.random.default_rng(0)
+    # 5 pairs in order: 2 of the 5! pairings reach |rho| = 1, so p = 1/60 (the tables)
+    assert rank_correlation_test([1, 2, 3, 4, 5], [2, 4, 6, 8, 10], rng) == pytest.approx(
+        (1.0, 1 / 60))
+    # rho = 0.8 from 4 pairs: the identity and the 3 adjacent swaps, each way: 8 of 24
+    assert rank_correlation_test([1, 2, 3, 4], [1, 3, 2, 4], rng)[1] == pytest.approx(1 / 3)
+    first, second = [0, 1, 1, 2, 3, 3, 5, 6], [8.0, 9.0, 7.5, 11.0, 9.5, 12.0, 10.0, 13.0]
+    rho, exact = rank_correlation_test(first, second, rng)
+    drawn_rho, drawn = rank_correlation_test(first, second, np.random.default_rng(1),
+                                             exact_up_to=7)
+    assert drawn_rho == rho
+    assert 0.01 < exact < 0.2
+    assert drawn == pytest.approx(exact, abs=4 * math.sqrt(exact * (1 - exact) / 20_000))
+    again = rank_correlation_test(first, second, np.random.default_rng(1), exact_up_to=7)
+    assert again[1] == drawn  # one seed, one p
+    assert rank_correlation_test([2, 2, 2], [1, 2, 3], rng) == (pytest.approx(math.nan,
+                                                                               nan_ok=True), 1.0)
+    with pytest.raises(ValueError):
+        rank_correlation_test([1, 2], [1, 2], rng)
+    with pytest.raises(ValueError):
+        rank_correlation_test([1, 2, 3], [1, 2, 3], rng, draws=0)
+
+
 def test_mann_whitney_is_exact_for_small_samples_and_symmetric_with_ties():
     from snakebot.analysis.stats import mann_whitney
 
