@@ -29,6 +29,7 @@ if TYPE_CHECKING:  # the config validates names against this catalogue
 OBSTACLE_GROUP = 2
 PEN_HALF_SIZE = 1.2  # metres from the centre to each pen wall (its midline)
 PEN_WALL_HALF_THICKNESS = 0.025
+OBSTACLE_FIELD_HALF_SIZE = 4.0  # metres from the start to each edge of the field of boxes
 CORRIDOR_LENGTH = 3.0  # metres of corridor ahead of the start to clear
 # The corridor's walls and large blocks, in metres: walls to follow and blocks to go round
 # (the 2012 paper), so taller than the body can reach (it lifts a segment 0.3 m at most in
@@ -171,7 +172,7 @@ def _terrain(world: etree._Element, sim: SimConfig, rng: np.random.Generator) ->
 
 
 def _obstacles(world: etree._Element, sim: SimConfig, rng: np.random.Generator) -> None:
-    _scatter(world, rng, 150, 4.0, sim.diameter, "obstacle")
+    _scatter(world, rng, 150, OBSTACLE_FIELD_HALF_SIZE, sim.diameter, "obstacle")
 
 
 def _pen(world: etree._Element, sim: SimConfig, rng: np.random.Generator) -> None:
