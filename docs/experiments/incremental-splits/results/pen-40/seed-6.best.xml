@@ -1,0 +1,34 @@
+<genotype version="1" fitness="98.9374273161565" generation="40" gait="tumbling" sidewinding_index="0.7782">
+  <horizontal>
+    <sin>
+      <sub>
+        <sin>
+          <segment/>
+        </sin>
+        <mul>
+          <pi/>
+          <time/>
+        </mul>
+      </sub>
+    </sin>
+  </horizontal>
+  <vertical>
+    <sub>
+      <mul>
+        <segment/>
+        <mul>
+          <mul>
+            <adf/>
+            <pi/>
+          </mul>
+          <sin>
+            <segment/>
+          </sin>
+        </mul>
+      </mul>
+      <sin>
+        <adf/>
+      </sin>
+    </sub>
+  </vertical>
+</genotype>
