@@ -1,0 +1,65 @@
+<genotype version="1" fitness="187.77766801469045" generation="69" gait="tumbling" sidewinding_index="0.9901">
+  <horizontal>
+    <div>
+      <add>
+        <time/>
+        <add>
+          <time/>
+          <add>
+            <time/>
+            <add>
+              <const value="0.18598826219710274"/>
+              <const value="0.03630587885123471"/>
+            </add>
+          </add>
+        </add>
+      </add>
+      <cos>
+        <sub>
+          <sin>
+            <segment/>
+          </sin>
+          <mul>
+            <sub>
+              <add>
+                <pi/>
+                <pi/>
+              </add>
+              <const value="1.4796768462054146"/>
+            </sub>
+            <time/>
+          </mul>
+        </sub>
+      </cos>
+    </div>
+  </horizontal>
+  <vertical>
+    <mul>
+      <sub>
+        <div>
+          <segment/>
+          <adf/>
+        </div>
+        <add>
+          <segment/>
+          <pi/>
+        </add>
+      </sub>
+      <mul>
+        <add>
+          <sub>
+            <sub>
+              <const value="1.3323913256147422"/>
+              <pi/>
+            </sub>
+            <time/>
+          </sub>
+          <adf/>
+        </add>
+        <sin>
+          <segment/>
+        </sin>
+      </mul>
+    </mul>
+  </vertical>
+</genotype>
