@@ -1,0 +1,81 @@
+<genotype version="1" fitness="264.5487329292182" generation="72" gait="sidewinding" sidewinding_index="0.9953">
+  <horizontal>
+    <cos>
+      <sub>
+        <mul>
+          <sub>
+            <const value="1.16148399932022"/>
+            <time/>
+          </sub>
+          <mul>
+            <const value="1.16148399932022"/>
+            <pi/>
+          </mul>
+        </mul>
+        <sub>
+          <div>
+            <segment/>
+            <const value="1.8200932615536736"/>
+          </div>
+          <cos>
+            <div>
+              <time/>
+              <add>
+                <pi/>
+                <const value="1.1187606307048539"/>
+              </add>
+            </div>
+          </cos>
+        </sub>
+      </sub>
+    </cos>
+  </horizontal>
+  <vertical>
+    <sub>
+      <mul>
+        <mul>
+          <add>
+            <pi/>
+            <add>
+              <pi/>
+              <add>
+                <segment/>
+                <pi/>
+              </add>
+            </add>
+          </add>
+          <sin>
+            <adf/>
+          </sin>
+        </mul>
+        <pi/>
+      </mul>
+      <sub>
+        <mul>
+          <add>
+            <pi/>
+            <adf/>
+          </add>
+          <sin>
+            <const value="1.7156392301244205"/>
+          </sin>
+        </mul>
+        <sin>
+          <div>
+            <mul>
+              <mul>
+                <add>
+                  <segment/>
+                  <pi/>
+                </add>
+                <adf/>
+              </mul>
+              <pi/>
+            </mul>
+            <segment/>
+          </div>
+        </sin>
+      </sub>
+    </sub>
+  </vertical>
+</genotype>
