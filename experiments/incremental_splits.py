@@ -50,6 +50,7 @@ PAPER = {10: (54.67, 87.3, 8.067, 109, 95.17), 20: (74, 89.5, 6.7, 79.8, 72.6),
          50: (93.17, 107, 8.233, 106, 88.63), 60: (68, 112, 9.133, 110, 100.1),
          70: (77.67, 100, 6.667, 91.4, 79.07)}
 PERMUTATION_SEED = 18  # the draws of the rank-correlation p-values: one page, one p
+PERMUTATION_DRAWS = 20_000
 CASE = re.compile(r"^(pen|obstacles|damaged)-(\d+)$")
 
 
@@ -163,15 +164,16 @@ def sidewinder_lines(runs: dict[tuple[str, int], list[dict[str, Any]]]) -> list[
     lines += ["", "The paper's Fig. 4: the wall rises from 1 to 4 sidewinders, then falls for 5 "
               "and 6. Spearman's rank correlation of the number of sidewinders among the seeds "
               "with the outcome, all splits together, and its two-sided permutation p "
-              "(20,000 random pairings; a small p says the seeds' sidewinders predict the "
-              "outcome):", "",
+              f"({PERMUTATION_DRAWS:,} random pairings; a small p says the seeds' sidewinders "
+              "predict the outcome):", "",
               "| world | outcome | runs | Spearman's rho | p |", "|---|---|---|---|---|"]
     for index, (world, outcome) in enumerate(OUTCOMES.items()):
         pairs = _seed_sidewinders(world, runs)
         rho = p = None
         if len(pairs) >= 3:
             rng = np.random.default_rng([PERMUTATION_SEED, index])
-            rho, p = rank_correlation_test([c for c, _ in pairs], [o for _, o in pairs], rng)
+            rho, p = rank_correlation_test([c for c, _ in pairs], [o for _, o in pairs], rng,
+                                           PERMUTATION_DRAWS)
         lines.append(f"| {world} | {outcome} | {len(pairs)} | "
                      f"{'-' if rho is None else f'{rho:.2f}'} | "
                      f"{'-' if p is None else f'{p:.3f}'} |")
