@@ -7,7 +7,8 @@
 - :func:`fisher_exact`: the two-sided exact test of two success counts;
 - :func:`rank_correlation`: Spearman's rank correlation, ties given their average rank;
 - :func:`rank_correlation_test`: its two-sided permutation p-value (exact for up to 8
-  pairs, else from random permutations drawn from the caller's generator);
+  pairs, else from random permutations drawn from the caller's generator), and
+  :func:`block_rank_correlation_test` for pairs in dependent blocks (whole blocks permuted);
 - :func:`mann_whitney`: the two-sided Mann-Whitney test of two samples (exact for the
   sizes of our experiments);
 - :func:`kruskal_wallis`: the Kruskal-Wallis test of two or more samples (the
@@ -199,19 +200,61 @@ def rank_correlation_test(first: Sequence[float], second: Sequence[float],
     """
     if len(first) != len(second) or len(first) < 3:
         raise ValueError("the rank correlation test needs two paired samples of 3 or more")
+    return block_rank_correlation_test([[x] for x in first], [[y] for y in second], rng,
+                                       draws, exact_up_to)
+
+
+def block_rank_correlation_test(first_blocks: Sequence[Sequence[float]],
+                                second_blocks: Sequence[Sequence[float]],
+                                rng: np.random.Generator, draws: int = 20_000,
+                                exact_up_to: int = EXACT_RANK_PAIRS) -> tuple[float, float]:
+    """Spearman's rho of paired samples that come in dependent blocks, and its two-sided
+    permutation p-value that moves whole blocks.
+
+    The pairs of one block are not independent of each other (e.g. the three splits of one
+    seed share their first stage), while blocks are. So under the null hypothesis every
+    pairing of ``second``'s blocks with ``first``'s is equally likely, each block keeping
+    the order of its pairs (e.g. by split); rho is over all pairs pooled, ranked together.
+    Enumerated up to ``exact_up_to`` blocks, else estimated from ``draws`` random pairings
+    as (1 + extreme) / (1 + draws). Blocks of one pair each give the ordinary test.
+
+    Args:
+        first_blocks: One sample, in blocks of equal length.
+        second_blocks: The paired sample, in the same blocks.
+        rng: The generator the random pairings are drawn from (unused when exact).
+        draws: How many random pairings beyond ``exact_up_to`` blocks.
+        exact_up_to: The largest number of blocks whose pairings are enumerated.
+
+    Returns:
+        rho and p; (NaN, 1.0) where either sample is constant.
+
+    Raises:
+        ValueError: When there are fewer than 3 blocks, the two differ in their blocks,
+            the blocks differ in length or are empty, or ``draws`` is below 1.
+    """
+    if len(first_blocks) != len(second_blocks) or len(first_blocks) < 3:
+        raise ValueError("the rank correlation test needs 3 or more paired blocks")
+    size = len(first_blocks[0])
+    if size < 1 or any(len(block) != size for block in [*first_blocks, *second_blocks]):
+        raise ValueError("the blocks of a rank correlation test must be non-empty and of "
+                         "one length")
     if draws < 1:
         raise ValueError(f"draws must be 1 or more, got {draws}")
-    a, b = _average_ranks(first), _average_ranks(second)
-    rho = _pearson(a, b)
+    a = _average_ranks([x for block in first_blocks for x in block])
+    b_flat = _average_ranks([y for block in second_blocks for y in block])
+    b = [b_flat[i * size:(i + 1) * size] for i in range(len(second_blocks))]
+    rho = _pearson(a, b_flat)
     if math.isnan(rho):
         return rho, 1.0
     threshold = abs(rho) - 1e-9
-    if len(a) <= exact_up_to:
-        orders = itertools.permutations(b)
-        extreme = sum(1 for order in orders if abs(_pearson(a, order)) >= threshold)
-        return rho, min(1.0, extreme / math.factorial(len(a)))
-    extreme = sum(1 for _ in range(draws)
-                  if abs(_pearson(a, [b[i] for i in rng.permutation(len(b))])) >= threshold)
+
+    def reaches(order: Sequence[int]) -> bool:
+        return abs(_pearson(a, [y for i in order for y in b[i]])) >= threshold
+
+    if len(b) <= exact_up_to:
+        extreme = sum(1 for order in itertools.permutations(range(len(b))) if reaches(order))
+        return rho, min(1.0, extreme / math.factorial(len(b)))
+    extreme = sum(1 for _ in range(draws) if reaches(rng.permutation(len(b))))
     return rho, min(1.0, (1 + extreme) / (1 + draws))
 
 

@@ -35,7 +35,11 @@ from typing import Any
 import numpy as np
 
 from snakebot.analysis.campaign_report import build_campaign_report
-from snakebot.analysis.stats import kruskal_wallis, rank_correlation_test
+from snakebot.analysis.stats import (
+    block_rank_correlation_test,
+    kruskal_wallis,
+    rank_correlation_test,
+)
 from snakebot.master.campaign import load_campaign
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
@@ -148,6 +152,22 @@ def _seed_sidewinders(world: str, runs: dict[tuple[str, int], list[dict[str, Any
             if r.get("seed_gaits") is not None]
 
 
+def _seed_blocks(world: str, runs: dict[tuple[str, int], list[dict[str, Any]]]
+                 ) -> tuple[list[list[int]], list[list[float]]]:
+    """The same pairs in blocks, one per seed that has finished every split run in the
+    world (its splits in order of N), for the test that counts a seed's shared prefix once."""
+    by_seed: dict[int, dict[int, tuple[int, float]]] = defaultdict(dict)
+    for (w, n), group in runs.items():
+        for r in group:
+            if w == world and r.get("seed_gaits") is not None:
+                by_seed[r["seed"]][n] = (r["seed_gaits"].count("sidewinding"),
+                                         _outcome(world, r))
+    splits_run = {n for (w, n), group in runs.items() if w == world and group}
+    complete = [by_seed[seed] for seed in sorted(by_seed) if set(by_seed[seed]) == splits_run]
+    return ([[splits[n][0] for n in sorted(splits)] for splits in complete],
+            [[splits[n][1] for n in sorted(splits)] for splits in complete])
+
+
 def sidewinder_lines(runs: dict[tuple[str, int], list[dict[str, Any]]]) -> list[str]:
     """Fig. 4: the wall cleared by the number of sidewinders among the 6 seeds, and in each
     world the rank correlation of that number with the outcome."""
@@ -165,19 +185,33 @@ def sidewinder_lines(runs: dict[tuple[str, int], list[dict[str, Any]]]) -> list[
               "and 6. Spearman's rank correlation of the number of sidewinders among the seeds "
               "with the outcome, all splits together, and its two-sided permutation p "
               f"({PERMUTATION_DRAWS:,} random pairings; a small p says the seeds' sidewinders "
-              "predict the outcome):", "",
-              "| world | outcome | runs | Spearman's rho | p |", "|---|---|---|---|---|"]
+              "predict the outcome). The first p pairs the runs as if independent; the "
+              "three splits of one seed share their flat prefix, so the second p permutes "
+              "whole seeds (their splits kept together, in order of N), over the seeds that "
+              "have finished all three:", "",
+              "| world | outcome | runs | Spearman's rho | p (runs independent) | seeds | "
+              "rho over them | p (seeds as blocks) |", "|---|---|---|---|---|---|---|---|"]
     for index, (world, outcome) in enumerate(OUTCOMES.items()):
         pairs = _seed_sidewinders(world, runs)
-        rho = p = None
+        counts, outcomes = _seed_blocks(world, runs)
+        rho = p = block_rho = block_p = None
         if len(pairs) >= 3:
             rng = np.random.default_rng([PERMUTATION_SEED, index])
             rho, p = rank_correlation_test([c for c, _ in pairs], [o for _, o in pairs], rng,
                                            PERMUTATION_DRAWS)
-        lines.append(f"| {world} | {outcome} | {len(pairs)} | "
-                     f"{'-' if rho is None else f'{rho:.2f}'} | "
-                     f"{'-' if p is None else f'{p:.3f}'} |")
+        if len(counts) >= 3:
+            rng = np.random.default_rng([PERMUTATION_SEED, index, len(PAPER)])
+            block_rho, block_p = block_rank_correlation_test(counts, outcomes, rng,
+                                                             PERMUTATION_DRAWS)
+        lines.append(f"| {world} | {outcome} | {len(pairs)} | {_number(rho, '.2f')} | "
+                     f"{_number(p, '.3f')} | {len(counts)} | {_number(block_rho, '.2f')} | "
+                     f"{_number(block_p, '.3f')} |")
     return lines
+
+
+def _number(value: float | None, style: str) -> str:
+    """A table cell: the value in ``style``, or a dash where there is none."""
+    return "-" if value is None else format(value, style)
 
 
 def _wall_cleared_so_far(run: dict[str, Any]) -> list[float]:

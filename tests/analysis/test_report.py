@@ -149,6 +149,43 @@ def test_rank_correlation_test_is_exact_for_few_pairs_and_its_draws_agree_beyond
         rank_correlation_test([1, 2, 3], [1, 2, 3], rng, draws=0)
 
 
+def test_block_rank_correlation_test_moves_whole_blocks_so_dependent_pairs_count_once():
+    import numpy as np
+
+    from snakebot.analysis.stats import block_rank_correlation_test, rank_correlation_test
+
+    rng = np.random.default_rng(0)
+    first, second = [[1, 2], [3, 4], [5, 6]], [[1, 2], [3, 4], [5, 6]]
+    # Only the identity of the 3! block orders reaches |rho| = 1 (reversed blocks keep
+    # each block's order), so p = 1/6, where 6 independent pairs would give 2/720.
+    assert block_rank_correlation_test(first, second, rng) == pytest.approx((1.0, 1 / 6))
+    assert rank_correlation_test([1, 2, 3, 4, 5, 6], [1, 2, 3, 4, 5, 6], rng)[1] == (
+        pytest.approx(2 / 720))
+    singles = [0, 1, 1, 2, 3, 3, 5, 6], [8.0, 9.0, 7.5, 11.0, 9.5, 12.0, 10.0, 13.0]
+    assert block_rank_correlation_test([[x] for x in singles[0]], [[y] for y in singles[1]],
+                                       rng) == rank_correlation_test(*singles, rng)
+    counts = [[0, 1, 1], [2, 2, 3], [1, 0, 0], [4, 3, 5], [2, 3, 2], [6, 5, 4], [3, 3, 1],
+              [5, 6, 6]]
+    outcomes = [[8.0, 7.0, 9.5], [11.5, 13.0, 9.0], [7.5, 8.0, 6.0], [12.0, 9.0, 10.5],
+                [10.0, 8.0, 9.0], [9.0, 11.0, 8.5], [8.0, 10.0, 7.0], [12.5, 11.0, 14.0]]
+    rho, exact = block_rank_correlation_test(counts, outcomes, rng)
+    drawn_rho, drawn = block_rank_correlation_test(counts, outcomes,
+                                                   np.random.default_rng(1), exact_up_to=7)
+    assert drawn_rho == rho > 0.5
+    assert 0.005 < exact < 0.1
+    pooled = [x for block in counts for x in block], [y for block in outcomes for y in block]
+    assert rank_correlation_test(*pooled, rng)[1] < exact / 4  # independent pairs: too small
+    assert drawn == pytest.approx(exact, abs=4 * math.sqrt(exact * (1 - exact) / 20_000))
+    for bad_first, bad_second in [([[1, 2], [3, 4]], [[1, 2], [3, 4]]),
+                                  ([[1, 2], [3, 4], [5]], [[1, 2], [3, 4], [5, 6]]),
+                                  ([[], [], []], [[], [], []]),
+                                  ([[1], [2], [3]], [[1], [2], [3], [4]])]:
+        with pytest.raises(ValueError):
+            block_rank_correlation_test(bad_first, bad_second, rng)
+    with pytest.raises(ValueError):
+        block_rank_correlation_test(first, second, rng, draws=0)
+
+
 def test_mann_whitney_is_exact_for_small_samples_and_symmetric_with_ties():
     from snakebot.analysis.stats import mann_whitney
 
