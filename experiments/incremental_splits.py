@@ -279,6 +279,52 @@ def draw_figures(runs: dict[tuple[str, int], list[dict[str, Any]]], out: Path
     return lines
 
 
+def draw_sidewinder_figure(runs: dict[tuple[str, int], list[dict[str, Any]]], out: Path
+                           ) -> list[str]:
+    """The paper's Fig. 4 from ours: each pen run's highest wall cleared against the number
+    of sidewinders among its 6 stage-2 seeds (one marker per split), and their mean per
+    number.
+
+    Returns:
+        The page's lines that show it (none before a pen run with its seeds has finished).
+    """
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    cases = sorted((n, [r for r in group if r.get("seed_gaits") is not None])
+                   for (w, n), group in runs.items() if w == "pen")
+    pairs = _seed_sidewinders("pen", runs)
+    if not pairs:
+        return []
+    figure, axis = plt.subplots(figsize=(7.5, 4.2))
+    offsets = np.linspace(-0.15, 0.15, len(cases)) if len(cases) > 1 else [0.0]
+    for (n, group), offset, marker in zip(cases, offsets, "os^Dv<>", strict=False):
+        axis.scatter([r["seed_gaits"].count("sidewinding") + offset for r in group],
+                     [_outcome("pen", r) for r in group], marker=marker, alpha=0.7,
+                     label=f"N = {n} (n = {len(group)})")
+    by_count: dict[int, list[float]] = defaultdict(list)
+    for count, wall in pairs:
+        by_count[count].append(wall)
+    counts = sorted(by_count)
+    axis.plot(counts, [statistics.fmean(by_count[c]) for c in counts], color="black",
+              label="mean per number")
+    axis.set_xticks(range(7))
+    axis.set_xlabel("sidewinders among the 6 stage-2 seeds (our gait class)")
+    axis.set_ylabel("highest wall cleared (quarter D)")
+    axis.set_title("The pen, every run (the paper's Fig. 4: rises from 1 to 4, falls at 5-6)",
+                   fontsize=10)
+    axis.grid(alpha=0.3)
+    axis.legend(fontsize=8, loc="best", framealpha=0.6)
+    figure.tight_layout()
+    out.mkdir(parents=True, exist_ok=True)
+    figure.savefig(out / "fig4-sidewinders.png", dpi=100)
+    plt.close(figure)
+    return [f"![Fig. 4: the wall cleared by the sidewinders among the seeds]"
+            f"({out.name}/fig4-sidewinders.png)"]
+
+
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--page", action="store_true", help=f"write {PAGE.relative_to(ROOT)}")
@@ -291,9 +337,10 @@ def main() -> int:
     total = sum(len(group) for group in runs.values())
     table, sidewinders = table_lines(runs), sidewinder_lines(runs)
     splits = split_test_lines(runs)
-    figures, reports = [], []
+    figures, reports, fig4 = [], [], []
     if args.page and total:
         figures = draw_figures(runs, FIGURES)
+        fig4 = draw_sidewinder_figure(runs, FIGURES)
         for folder in results:
             if any(folder.glob("*/seed-*.json")):
                 report = build_campaign_report(folder, FIGURES / f"report-{folder.name}")
@@ -318,7 +365,8 @@ def main() -> int:
         "whether the splits' outcomes differ (the chi-square law of H, with one degree of "
         "freedom fewer than splits; a small p says N matters; shown once every split has "
         f"{MIN_TESTED} runs or more):", "", *splits, "",
-        "## The seeds' gaits and the wall (the paper's Fig. 4)", "", *sidewinders, "",
+        "## The seeds' gaits and the wall (the paper's Fig. 4)", "", *fig4, "", *sidewinders,
+        "",
         *discussion("incremental-splits"),
     ]
     return publish(PAGE, page, total, args.page)
