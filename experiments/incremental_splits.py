@@ -168,6 +168,25 @@ def _seed_blocks(world: str, runs: dict[tuple[str, int], list[dict[str, Any]]]
             [[splits[n][1] for n in sorted(splits)] for splits in complete])
 
 
+def seed_pool_lines(runs: dict[tuple[str, int], list[dict[str, Any]]]) -> list[str]:
+    """Per N, how alike a run's 6 stage-2 seeds are: the mean number of gait classes among
+    them, how many pools hold a single class, and the share of the seeds that sidewind
+    (each seed's pool counted once: its worlds share stage 1)."""
+    lines = ["| N | pools (seeds) | gait classes per pool, mean | pools of one class | "
+             "seeds that sidewind |", "|---|---|---|---|---|"]
+    for n in PAPER:
+        pools = {r["seed"]: r["seed_gaits"] for (w, m), group in runs.items() if m == n
+                 for r in group if r.get("seed_gaits")}
+        if not pools:
+            continue
+        classes = [len(set(gaits)) for gaits in pools.values()]
+        seeds = [gait for gaits in pools.values() for gait in gaits]
+        lines.append(f"| {n} | {len(pools)} | {statistics.fmean(classes):.1f} | "
+                     f"{sum(1 for c in classes if c == 1)} of {len(pools)} | "
+                     f"{seeds.count('sidewinding')} of {len(seeds)} |")
+    return lines
+
+
 def sidewinder_lines(runs: dict[tuple[str, int], list[dict[str, Any]]]) -> list[str]:
     """Fig. 4: the wall cleared by the number of sidewinders among the 6 seeds, and in each
     world the rank correlation of that number with the outcome."""
@@ -365,8 +384,10 @@ def main() -> int:
         "whether the splits' outcomes differ (the chi-square law of H, with one degree of "
         "freedom fewer than splits; a small p says N matters; shown once every split has "
         f"{MIN_TESTED} runs or more):", "", *splits, "",
-        "## The seeds' gaits and the wall (the paper's Fig. 4)", "", *fig4, "", *sidewinders,
-        "",
+        "## The seeds' gaits and the wall (the paper's Fig. 4)", "",
+        "How alike the 6 seeds of a run are, by the length of its first stage (our gait "
+        "classes of the 6 best programs of the run's last flat generation):", "",
+        *seed_pool_lines(runs), "", *fig4, "", *sidewinders, "",
         *discussion("incremental-splits"),
     ]
     return publish(PAGE, page, total, args.page)
