@@ -1,0 +1,54 @@
+<genotype version="1" fitness="172.4075853182906" generation="61" gait="sidewinding" sidewinding_index="0.9878">
+  <horizontal>
+    <div>
+      <mul>
+        <cos>
+          <mul>
+            <cos>
+              <time/>
+            </cos>
+            <add>
+              <const value="1.2406225900287546"/>
+              <add>
+                <const value="1.13207681396931"/>
+                <segment/>
+              </add>
+            </add>
+          </mul>
+        </cos>
+        <div>
+          <div>
+            <pi/>
+            <pi/>
+          </div>
+          <cos>
+            <time/>
+          </cos>
+        </div>
+      </mul>
+      <sub>
+        <sin>
+          <sub>
+            <time/>
+            <const value="1.0061817295391493"/>
+          </sub>
+        </sin>
+        <div>
+          <div>
+            <pi/>
+            <pi/>
+          </div>
+          <cos>
+            <time/>
+          </cos>
+        </div>
+      </sub>
+    </div>
+  </horizontal>
+  <vertical>
+    <div>
+      <adf/>
+      <pi/>
+    </div>
+  </vertical>
+</genotype>

@@ -1,0 +1,43 @@
+<genotype version="1" fitness="75.69010158595357" generation="77" gait="rolling" sidewinding_index="0.7678">
+  <horizontal>
+    <cos>
+      <sub>
+        <sub>
+          <time/>
+          <segment/>
+        </sub>
+        <mul>
+          <cos>
+            <time/>
+          </cos>
+          <add>
+            <mul>
+              <pi/>
+              <pi/>
+            </mul>
+            <cos>
+              <const value="0.07447826377357059"/>
+            </cos>
+          </add>
+        </mul>
+      </sub>
+    </cos>
+  </horizontal>
+  <vertical>
+    <sin>
+      <sin>
+        <div>
+          <cos>
+            <time/>
+          </cos>
+          <sin>
+            <div>
+              <adf/>
+              <const value="1.8746285588800322"/>
+            </div>
+          </sin>
+        </div>
+      </sin>
+    </sin>
+  </vertical>
+</genotype>
