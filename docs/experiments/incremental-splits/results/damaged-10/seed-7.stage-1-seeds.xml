@@ -1,0 +1,218 @@
+<population generation="9" size="6">
+  <genotype version="1" generation="9" fitness="97.32818843717989" gait="tumbling" sidewinding_index="0.8663">
+    <horizontal>
+      <mul>
+        <sin>
+          <const value="0.9137149553239907"/>
+        </sin>
+        <cos>
+          <mul>
+            <cos>
+              <sub>
+                <pi/>
+                <time/>
+              </sub>
+            </cos>
+            <add>
+              <add>
+                <const value="0.20618832110446927"/>
+                <pi/>
+              </add>
+              <add>
+                <const value="1.8759183204020633"/>
+                <segment/>
+              </add>
+            </add>
+          </mul>
+        </cos>
+      </mul>
+    </horizontal>
+    <vertical>
+      <mul>
+        <sub>
+          <add>
+            <cos>
+              <const value="1.1971393534910775"/>
+            </cos>
+            <time/>
+          </add>
+          <pi/>
+        </sub>
+        <sin>
+          <adf/>
+        </sin>
+      </mul>
+    </vertical>
+  </genotype>
+  <genotype version="1" generation="9" fitness="76.34380141269509" gait="sidewinding" sidewinding_index="0.9546">
+    <horizontal>
+      <sin>
+        <div>
+          <div>
+            <segment/>
+            <time/>
+          </div>
+          <cos>
+            <mul>
+              <cos>
+                <sub>
+                  <pi/>
+                  <time/>
+                </sub>
+              </cos>
+              <add>
+                <const value="1.2406225900287546"/>
+                <add>
+                  <const value="1.127969097736028"/>
+                  <segment/>
+                </add>
+              </add>
+            </mul>
+          </cos>
+        </div>
+      </sin>
+    </horizontal>
+    <vertical>
+      <div>
+        <adf/>
+        <segment/>
+      </div>
+    </vertical>
+  </genotype>
+  <genotype version="1" generation="9" fitness="71.67506069403642" gait="sidewinding" sidewinding_index="0.8159">
+    <horizontal>
+      <mul>
+        <sin>
+          <time/>
+        </sin>
+        <cos>
+          <mul>
+            <cos>
+              <sub>
+                <pi/>
+                <time/>
+              </sub>
+            </cos>
+            <add>
+              <add>
+                <const value="1.127969097736028"/>
+                <segment/>
+              </add>
+              <add>
+                <const value="1.8759183204020633"/>
+                <segment/>
+              </add>
+            </add>
+          </mul>
+        </cos>
+      </mul>
+    </horizontal>
+    <vertical>
+      <mul>
+        <const value="1.7259908577516998"/>
+        <adf/>
+      </mul>
+    </vertical>
+  </genotype>
+  <genotype version="1" generation="9" fitness="68.26550002963417" gait="rolling" sidewinding_index="0.7692">
+    <horizontal>
+      <mul>
+        <sin>
+          <time/>
+        </sin>
+        <cos>
+          <mul>
+            <cos>
+              <sub>
+                <pi/>
+                <time/>
+              </sub>
+            </cos>
+            <add>
+              <add>
+                <const value="0.20618832110446927"/>
+                <pi/>
+              </add>
+              <add>
+                <const value="1.8759183204020633"/>
+                <segment/>
+              </add>
+            </add>
+          </mul>
+        </cos>
+      </mul>
+    </horizontal>
+    <vertical>
+      <mul>
+        <sub>
+          <adf/>
+          <pi/>
+        </sub>
+        <sin>
+          <adf/>
+        </sin>
+      </mul>
+    </vertical>
+  </genotype>
+  <genotype version="1" generation="9" fitness="67.46152105938374" gait="sidewinding" sidewinding_index="0.7844">
+    <horizontal>
+      <mul>
+        <sin>
+          <time/>
+        </sin>
+        <cos>
+          <mul>
+            <cos>
+              <sub>
+                <pi/>
+                <time/>
+              </sub>
+            </cos>
+            <add>
+              <add>
+                <const value="1.127969097736028"/>
+                <segment/>
+              </add>
+              <add>
+                <const value="1.8759183204020633"/>
+                <segment/>
+              </add>
+            </add>
+          </mul>
+        </cos>
+      </mul>
+    </horizontal>
+    <vertical>
+      <mul>
+        <sub>
+          <adf/>
+          <pi/>
+        </sub>
+        <sin>
+          <adf/>
+        </sin>
+      </mul>
+    </vertical>
+  </genotype>
+  <genotype version="1" generation="9" fitness="65.89552972375661" gait="sidewinding" sidewinding_index="0.869">
+    <horizontal>
+      <sin>
+        <add>
+          <mul>
+            <time/>
+            <segment/>
+          </mul>
+          <cos>
+            <segment/>
+          </cos>
+        </add>
+      </sin>
+    </horizontal>
+    <vertical>
+      <div>
+        <adf/>
+        <segment/>
+      </div>
+    </vertical>
+  </genotype>
+</population>

@@ -1,0 +1,90 @@
+<genotype version="1" fitness="153.70911139212112" generation="75" gait="rolling" sidewinding_index="0.9828">
+  <horizontal>
+    <div>
+      <cos>
+        <mul>
+          <cos>
+            <sub>
+              <time/>
+              <pi/>
+            </sub>
+          </cos>
+          <add>
+            <segment/>
+            <const value="1.8759183204020633"/>
+          </add>
+        </mul>
+      </cos>
+      <div>
+        <div>
+          <sin>
+            <time/>
+          </sin>
+          <cos>
+            <div>
+              <const value="1.5899710475798172"/>
+              <const value="0.4261445453292527"/>
+            </div>
+          </cos>
+        </div>
+        <cos>
+          <div>
+            <const value="1.8759183204020633"/>
+            <const value="0.4261445453292527"/>
+          </div>
+        </cos>
+      </div>
+    </div>
+  </horizontal>
+  <vertical>
+    <div>
+      <sub>
+        <add>
+          <sin>
+            <sin>
+              <sin>
+                <div>
+                  <adf/>
+                  <const value="1.7576471759512482"/>
+                </div>
+              </sin>
+            </sin>
+          </sin>
+          <div>
+            <time/>
+            <adf/>
+          </div>
+        </add>
+        <mul>
+          <sub>
+            <pi/>
+            <pi/>
+          </sub>
+          <adf/>
+        </mul>
+      </sub>
+      <div>
+        <mul>
+          <mul>
+            <time/>
+            <pi/>
+          </mul>
+          <div>
+            <time/>
+            <time/>
+          </div>
+        </mul>
+        <div>
+          <sub>
+            <pi/>
+            <const value="1.2848123963738614"/>
+          </sub>
+          <div>
+            <segment/>
+            <pi/>
+          </div>
+        </div>
+      </div>
+    </div>
+  </vertical>
+</genotype>
