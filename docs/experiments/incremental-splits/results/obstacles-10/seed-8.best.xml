@@ -1,0 +1,73 @@
+<genotype version="1" fitness="271.8581404186068" generation="79" gait="sidewinding" sidewinding_index="0.9954">
+  <horizontal>
+    <sin>
+      <cos>
+        <sub>
+          <sub>
+            <sub>
+              <sub>
+                <time/>
+                <sub>
+                  <const value="0.7221208628330722"/>
+                  <pi/>
+                </sub>
+              </sub>
+              <mul>
+                <pi/>
+                <time/>
+              </mul>
+            </sub>
+            <sub>
+              <div>
+                <div>
+                  <time/>
+                  <pi/>
+                </div>
+                <cos>
+                  <pi/>
+                </cos>
+              </div>
+              <sub>
+                <sub>
+                  <sub>
+                    <time/>
+                    <sub>
+                      <const value="0.7221208628330722"/>
+                      <sub>
+                        <sub>
+                          <pi/>
+                          <pi/>
+                        </sub>
+                        <pi/>
+                      </sub>
+                    </sub>
+                  </sub>
+                  <mul>
+                    <pi/>
+                    <time/>
+                  </mul>
+                </sub>
+                <sub>
+                  <segment/>
+                  <const value="0.541552531576194"/>
+                </sub>
+              </sub>
+            </sub>
+          </sub>
+          <mul>
+            <pi/>
+            <time/>
+          </mul>
+        </sub>
+      </cos>
+    </sin>
+  </horizontal>
+  <vertical>
+    <mul>
+      <sin>
+        <adf/>
+      </sin>
+      <const value="1.7871809186688647"/>
+    </mul>
+  </vertical>
+</genotype>
