@@ -1,0 +1,87 @@
+<genotype version="1" fitness="295.3083311515995" generation="70" gait="sidewinding" sidewinding_index="0.9933">
+  <horizontal>
+    <cos>
+      <mul>
+        <div>
+          <sub>
+            <segment/>
+            <time/>
+          </sub>
+          <sub>
+            <div>
+              <segment/>
+              <segment/>
+            </div>
+            <cos>
+              <pi/>
+            </cos>
+          </sub>
+        </div>
+        <add>
+          <sin>
+            <const value="0.3694196320832652"/>
+          </sin>
+          <sub>
+            <sin>
+              <pi/>
+            </sin>
+            <add>
+              <sin>
+                <sub>
+                  <const value="1.9417996332457164"/>
+                  <const value="1.2907598328481473"/>
+                </sub>
+              </sin>
+              <sub>
+                <cos>
+                  <pi/>
+                </cos>
+                <add>
+                  <pi/>
+                  <add>
+                    <add>
+                      <pi/>
+                      <pi/>
+                    </add>
+                    <sin>
+                      <sub>
+                        <const value="1.9417996332457164"/>
+                        <const value="1.2907598328481473"/>
+                      </sub>
+                    </sin>
+                  </add>
+                </add>
+              </sub>
+            </add>
+          </sub>
+        </add>
+      </mul>
+    </cos>
+  </horizontal>
+  <vertical>
+    <mul>
+      <adf/>
+      <sub>
+        <add>
+          <sin>
+            <cos>
+              <pi/>
+            </cos>
+          </sin>
+          <sin>
+            <const value="0.846300158050006"/>
+          </sin>
+        </add>
+        <div>
+          <const value="1.6495921749018392"/>
+          <sin>
+            <add>
+              <const value="1.453349931464879"/>
+              <const value="0.6430264602324474"/>
+            </add>
+          </sin>
+        </div>
+      </sub>
+    </mul>
+  </vertical>
+</genotype>
