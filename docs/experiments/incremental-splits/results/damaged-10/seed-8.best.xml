@@ -1,0 +1,75 @@
+<genotype version="1" fitness="250.67604125093757" generation="78" gait="sidewinding" sidewinding_index="0.9833">
+  <horizontal>
+    <sin>
+      <sin>
+        <add>
+          <mul>
+            <const value="0.43565119625381166"/>
+            <segment/>
+          </mul>
+          <sub>
+            <mul>
+              <time/>
+              <pi/>
+            </mul>
+            <div>
+              <const value="1.1796710563661807"/>
+              <pi/>
+            </div>
+          </sub>
+        </add>
+      </sin>
+    </sin>
+  </horizontal>
+  <vertical>
+    <sub>
+      <mul>
+        <add>
+          <sin>
+            <segment/>
+          </sin>
+          <cos>
+            <mul>
+              <add>
+                <adf/>
+                <const value="0.14797587582215121"/>
+              </add>
+              <div>
+                <const value="0.5585554332931892"/>
+                <segment/>
+              </div>
+            </mul>
+          </cos>
+        </add>
+        <div>
+          <div>
+            <div>
+              <div>
+                <div>
+                  <div>
+                    <adf/>
+                    <time/>
+                  </div>
+                  <segment/>
+                </div>
+                <segment/>
+              </div>
+              <segment/>
+            </div>
+            <segment/>
+          </div>
+          <segment/>
+        </div>
+      </mul>
+      <add>
+        <mul>
+          <pi/>
+          <adf/>
+        </mul>
+        <sin>
+          <segment/>
+        </sin>
+      </add>
+    </sub>
+  </vertical>
+</genotype>

@@ -1,0 +1,577 @@
+<population generation="69" size="6">
+  <genotype version="1" generation="69" fitness="293.72791936524885" gait="sidewinding" sidewinding_index="0.9936">
+    <horizontal>
+      <cos>
+        <mul>
+          <div>
+            <sub>
+              <segment/>
+              <time/>
+            </sub>
+            <sub>
+              <div>
+                <segment/>
+                <segment/>
+              </div>
+              <cos>
+                <pi/>
+              </cos>
+            </sub>
+          </div>
+          <add>
+            <sin>
+              <const value="0.3694196320832652"/>
+            </sin>
+            <sub>
+              <sin>
+                <pi/>
+              </sin>
+              <add>
+                <sin>
+                  <sub>
+                    <const value="1.9417996332457164"/>
+                    <const value="1.2907598328481473"/>
+                  </sub>
+                </sin>
+                <sub>
+                  <cos>
+                    <pi/>
+                  </cos>
+                  <add>
+                    <pi/>
+                    <add>
+                      <add>
+                        <pi/>
+                        <pi/>
+                      </add>
+                      <sin>
+                        <sub>
+                          <const value="1.9417996332457164"/>
+                          <const value="1.2907598328481473"/>
+                        </sub>
+                      </sin>
+                    </add>
+                  </add>
+                </sub>
+              </add>
+            </sub>
+          </add>
+        </mul>
+      </cos>
+    </horizontal>
+    <vertical>
+      <mul>
+        <adf/>
+        <sub>
+          <add>
+            <sin>
+              <cos>
+                <pi/>
+              </cos>
+            </sin>
+            <sin>
+              <const value="0.846300158050006"/>
+            </sin>
+          </add>
+          <div>
+            <const value="1.6495921749018392"/>
+            <sin>
+              <add>
+                <const value="1.453349931464879"/>
+                <const value="0.6430264602324474"/>
+              </add>
+            </sin>
+          </div>
+        </sub>
+      </mul>
+    </vertical>
+  </genotype>
+  <genotype version="1" generation="69" fitness="282.23323775392186" gait="sidewinding" sidewinding_index="0.9958">
+    <horizontal>
+      <cos>
+        <mul>
+          <div>
+            <sub>
+              <segment/>
+              <time/>
+            </sub>
+            <sub>
+              <div>
+                <segment/>
+                <segment/>
+              </div>
+              <cos>
+                <pi/>
+              </cos>
+            </sub>
+          </div>
+          <add>
+            <sin>
+              <const value="0.3694196320832652"/>
+            </sin>
+            <sub>
+              <sin>
+                <pi/>
+              </sin>
+              <add>
+                <sin>
+                  <sub>
+                    <const value="1.9417996332457164"/>
+                    <const value="1.2907598328481473"/>
+                  </sub>
+                </sin>
+                <sub>
+                  <cos>
+                    <pi/>
+                  </cos>
+                  <add>
+                    <pi/>
+                    <add>
+                      <add>
+                        <pi/>
+                        <pi/>
+                      </add>
+                      <sin>
+                        <sub>
+                          <const value="1.9417996332457164"/>
+                          <const value="1.2907598328481473"/>
+                        </sub>
+                      </sin>
+                    </add>
+                  </add>
+                </sub>
+              </add>
+            </sub>
+          </add>
+        </mul>
+      </cos>
+    </horizontal>
+    <vertical>
+      <mul>
+        <adf/>
+        <sub>
+          <add>
+            <sin>
+              <cos>
+                <pi/>
+              </cos>
+            </sin>
+            <sin>
+              <sin>
+                <cos>
+                  <add>
+                    <div>
+                      <time/>
+                      <adf/>
+                    </div>
+                    <mul>
+                      <div>
+                        <const value="1.8142603400492336"/>
+                        <time/>
+                      </div>
+                      <sub>
+                        <cos>
+                          <adf/>
+                        </cos>
+                        <mul>
+                          <const value="1.8344153160008327"/>
+                          <const value="0.3757793490579535"/>
+                        </mul>
+                      </sub>
+                    </mul>
+                  </add>
+                </cos>
+              </sin>
+            </sin>
+          </add>
+          <div>
+            <const value="1.0801691996621365"/>
+            <sin>
+              <add>
+                <adf/>
+                <const value="1.8344153160008327"/>
+              </add>
+            </sin>
+          </div>
+        </sub>
+      </mul>
+    </vertical>
+  </genotype>
+  <genotype version="1" generation="69" fitness="279.9083730130999" gait="sidewinding" sidewinding_index="0.9969">
+    <horizontal>
+      <cos>
+        <mul>
+          <div>
+            <sub>
+              <segment/>
+              <time/>
+            </sub>
+            <sub>
+              <div>
+                <segment/>
+                <segment/>
+              </div>
+              <cos>
+                <pi/>
+              </cos>
+            </sub>
+          </div>
+          <add>
+            <sin>
+              <const value="0.3694196320832652"/>
+            </sin>
+            <sub>
+              <sin>
+                <pi/>
+              </sin>
+              <add>
+                <sin>
+                  <sub>
+                    <const value="1.9417996332457164"/>
+                    <const value="1.2907598328481473"/>
+                  </sub>
+                </sin>
+                <sub>
+                  <cos>
+                    <pi/>
+                  </cos>
+                  <add>
+                    <pi/>
+                    <add>
+                      <add>
+                        <pi/>
+                        <pi/>
+                      </add>
+                      <sin>
+                        <sub>
+                          <const value="1.9417996332457164"/>
+                          <const value="1.2907598328481473"/>
+                        </sub>
+                      </sin>
+                    </add>
+                  </add>
+                </sub>
+              </add>
+            </sub>
+          </add>
+        </mul>
+      </cos>
+    </horizontal>
+    <vertical>
+      <mul>
+        <adf/>
+        <sub>
+          <add>
+            <sin>
+              <cos>
+                <mul>
+                  <time/>
+                  <segment/>
+                </mul>
+              </cos>
+            </sin>
+            <sin>
+              <cos>
+                <pi/>
+              </cos>
+            </sin>
+          </add>
+          <div>
+            <const value="1.0801691996621365"/>
+            <sin>
+              <add>
+                <adf/>
+                <const value="1.8344153160008327"/>
+              </add>
+            </sin>
+          </div>
+        </sub>
+      </mul>
+    </vertical>
+  </genotype>
+  <genotype version="1" generation="69" fitness="275.2299697768173" gait="sidewinding" sidewinding_index="0.9958">
+    <horizontal>
+      <cos>
+        <mul>
+          <div>
+            <sub>
+              <segment/>
+              <time/>
+            </sub>
+            <sub>
+              <div>
+                <segment/>
+                <segment/>
+              </div>
+              <cos>
+                <pi/>
+              </cos>
+            </sub>
+          </div>
+          <add>
+            <sin>
+              <const value="0.3694196320832652"/>
+            </sin>
+            <sub>
+              <sin>
+                <pi/>
+              </sin>
+              <add>
+                <sin>
+                  <sub>
+                    <const value="1.9417996332457164"/>
+                    <const value="1.2907598328481473"/>
+                  </sub>
+                </sin>
+                <sub>
+                  <cos>
+                    <pi/>
+                  </cos>
+                  <add>
+                    <pi/>
+                    <add>
+                      <add>
+                        <pi/>
+                        <pi/>
+                      </add>
+                      <sin>
+                        <sub>
+                          <const value="1.9417996332457164"/>
+                          <const value="1.2907598328481473"/>
+                        </sub>
+                      </sin>
+                    </add>
+                  </add>
+                </sub>
+              </add>
+            </sub>
+          </add>
+        </mul>
+      </cos>
+    </horizontal>
+    <vertical>
+      <mul>
+        <adf/>
+        <sub>
+          <add>
+            <sin>
+              <cos>
+                <pi/>
+              </cos>
+            </sin>
+            <sin>
+              <cos>
+                <pi/>
+              </cos>
+            </sin>
+          </add>
+          <div>
+            <const value="1.0801691996621365"/>
+            <sin>
+              <add>
+                <adf/>
+                <const value="1.8344153160008327"/>
+              </add>
+            </sin>
+          </div>
+        </sub>
+      </mul>
+    </vertical>
+  </genotype>
+  <genotype version="1" generation="69" fitness="273.04580371955973" gait="sidewinding" sidewinding_index="0.9972">
+    <horizontal>
+      <cos>
+        <mul>
+          <div>
+            <sub>
+              <segment/>
+              <time/>
+            </sub>
+            <sub>
+              <div>
+                <segment/>
+                <segment/>
+              </div>
+              <cos>
+                <pi/>
+              </cos>
+            </sub>
+          </div>
+          <add>
+            <sin>
+              <const value="0.3694196320832652"/>
+            </sin>
+            <sub>
+              <sin>
+                <pi/>
+              </sin>
+              <add>
+                <sin>
+                  <sub>
+                    <const value="1.9417996332457164"/>
+                    <const value="1.2907598328481473"/>
+                  </sub>
+                </sin>
+                <sub>
+                  <cos>
+                    <pi/>
+                  </cos>
+                  <add>
+                    <pi/>
+                    <add>
+                      <add>
+                        <pi/>
+                        <pi/>
+                      </add>
+                      <sin>
+                        <sub>
+                          <const value="1.9417996332457164"/>
+                          <const value="1.2907598328481473"/>
+                        </sub>
+                      </sin>
+                    </add>
+                  </add>
+                </sub>
+              </add>
+            </sub>
+          </add>
+        </mul>
+      </cos>
+    </horizontal>
+    <vertical>
+      <mul>
+        <adf/>
+        <sub>
+          <add>
+            <sin>
+              <cos>
+                <add>
+                  <sin>
+                    <cos>
+                      <pi/>
+                    </cos>
+                  </sin>
+                  <segment/>
+                </add>
+              </cos>
+            </sin>
+            <sin>
+              <cos>
+                <add>
+                  <div>
+                    <time/>
+                    <adf/>
+                  </div>
+                  <mul>
+                    <adf/>
+                    <cos>
+                      <pi/>
+                    </cos>
+                  </mul>
+                </add>
+              </cos>
+            </sin>
+          </add>
+          <div>
+            <const value="1.6495921749018392"/>
+            <sin>
+              <add>
+                <adf/>
+                <const value="1.8344153160008327"/>
+              </add>
+            </sin>
+          </div>
+        </sub>
+      </mul>
+    </vertical>
+  </genotype>
+  <genotype version="1" generation="69" fitness="269.19482639626864" gait="sidewinding" sidewinding_index="0.9952">
+    <horizontal>
+      <cos>
+        <mul>
+          <div>
+            <sub>
+              <segment/>
+              <time/>
+            </sub>
+            <sub>
+              <div>
+                <segment/>
+                <segment/>
+              </div>
+              <cos>
+                <pi/>
+              </cos>
+            </sub>
+          </div>
+          <add>
+            <sin>
+              <const value="0.3694196320832652"/>
+            </sin>
+            <sub>
+              <sin>
+                <pi/>
+              </sin>
+              <add>
+                <sin>
+                  <sub>
+                    <const value="1.9417996332457164"/>
+                    <const value="1.2907598328481473"/>
+                  </sub>
+                </sin>
+                <sub>
+                  <cos>
+                    <pi/>
+                  </cos>
+                  <add>
+                    <pi/>
+                    <add>
+                      <add>
+                        <pi/>
+                        <pi/>
+                      </add>
+                      <sin>
+                        <sub>
+                          <const value="1.9417996332457164"/>
+                          <const value="1.2907598328481473"/>
+                        </sub>
+                      </sin>
+                    </add>
+                  </add>
+                </sub>
+              </add>
+            </sub>
+          </add>
+        </mul>
+      </cos>
+    </horizontal>
+    <vertical>
+      <mul>
+        <adf/>
+        <sub>
+          <add>
+            <sin>
+              <cos>
+                <pi/>
+              </cos>
+            </sin>
+            <sin>
+              <cos>
+                <pi/>
+              </cos>
+            </sin>
+          </add>
+          <div>
+            <const value="1.6495921749018392"/>
+            <sin>
+              <add>
+                <const value="1.453349931464879"/>
+                <const value="0.6430264602324474"/>
+              </add>
+            </sin>
+          </div>
+        </sub>
+      </mul>
+    </vertical>
+  </genotype>
+</population>
