@@ -1,0 +1,19 @@
+<genotype version="1" fitness="151.69113071751556" generation="10" gait="rolling" sidewinding_index="0.7553">
+  <horizontal>
+    <cos>
+      <sub>
+        <sub>
+          <segment/>
+          <time/>
+        </sub>
+        <mul>
+          <pi/>
+          <time/>
+        </mul>
+      </sub>
+    </cos>
+  </horizontal>
+  <vertical>
+    <adf/>
+  </vertical>
+</genotype>

@@ -1,0 +1,30 @@
+<genotype version="1" fitness="265.25627922275885" generation="40" gait="rolling" sidewinding_index="0.7216">
+  <horizontal>
+    <cos>
+      <sub>
+        <sub>
+          <sub>
+            <segment/>
+            <time/>
+          </sub>
+          <mul>
+            <pi/>
+            <time/>
+          </mul>
+        </sub>
+        <mul>
+          <pi/>
+          <time/>
+        </mul>
+      </sub>
+    </cos>
+  </horizontal>
+  <vertical>
+    <div>
+      <sin>
+        <adf/>
+      </sin>
+      <const value="1.2845179982833694"/>
+    </div>
+  </vertical>
+</genotype>

@@ -1,0 +1,39 @@
+<genotype version="1" fitness="311.59885939925846" generation="70" gait="rolling" sidewinding_index="0.4327">
+  <horizontal>
+    <cos>
+      <sub>
+        <sub>
+          <sub>
+            <add>
+              <sub>
+                <pi/>
+                <cos>
+                  <pi/>
+                </cos>
+              </sub>
+              <mul>
+                <const value="0.8822433806337524"/>
+                <segment/>
+              </mul>
+            </add>
+            <time/>
+          </sub>
+          <mul>
+            <pi/>
+            <time/>
+          </mul>
+        </sub>
+        <mul>
+          <pi/>
+          <time/>
+        </mul>
+      </sub>
+    </cos>
+  </horizontal>
+  <vertical>
+    <div>
+      <adf/>
+      <const value="1.2845179982833694"/>
+    </div>
+  </vertical>
+</genotype>
