@@ -55,6 +55,7 @@ PAPER = {10: (54.67, 87.3, 8.067, 109, 95.17), 20: (74, 89.5, 6.7, 79.8, 72.6),
          70: (77.67, 100, 6.667, 91.4, 79.07)}
 PERMUTATION_SEED = 18  # the draws of the rank-correlation p-values: one page, one p
 PERMUTATION_DRAWS = 20_000
+BLOCK_STREAM = 1  # the seed-block test's draws: a stream apart from the pairs' test
 CASE = re.compile(r"^(pen|obstacles|damaged)-(\d+)$")
 
 
@@ -144,12 +145,27 @@ def split_test_lines(runs: dict[tuple[str, int], list[dict[str, Any]]]) -> list[
     return lines
 
 
+def _sidewinders_and_outcome(world: str, run: dict[str, Any]) -> tuple[int, float]:
+    """(sidewinders among the run's 6 stage-2 seeds, its outcome in its world)."""
+    return run["seed_gaits"].count("sidewinding"), _outcome(world, run)
+
+
 def _seed_sidewinders(world: str, runs: dict[tuple[str, int], list[dict[str, Any]]]
                       ) -> list[tuple[int, float]]:
     """(sidewinders among the run's 6 stage-2 seeds, its outcome) for each run in a world."""
-    return [(r["seed_gaits"].count("sidewinding"), _outcome(world, r))
+    return [_sidewinders_and_outcome(world, r)
             for (w, _), group in runs.items() if w == world for r in group
             if r.get("seed_gaits") is not None]
+
+
+def _mean_by_count(pairs: list[tuple[int, float]]) -> dict[int, tuple[int, float]]:
+    """Per number of sidewinders among the seeds (ascending): how many runs, their mean
+    outcome."""
+    by_count: dict[int, list[float]] = defaultdict(list)
+    for count, outcome in pairs:
+        by_count[count].append(outcome)
+    return {count: (len(values), statistics.fmean(values))
+            for count, values in sorted(by_count.items())}
 
 
 def _seed_blocks(world: str, runs: dict[tuple[str, int], list[dict[str, Any]]]
@@ -160,8 +176,7 @@ def _seed_blocks(world: str, runs: dict[tuple[str, int], list[dict[str, Any]]]
     for (w, n), group in runs.items():
         for r in group:
             if w == world and r.get("seed_gaits") is not None:
-                by_seed[r["seed"]][n] = (r["seed_gaits"].count("sidewinding"),
-                                         _outcome(world, r))
+                by_seed[r["seed"]][n] = _sidewinders_and_outcome(world, r)
     splits_run = {n for (w, n), group in runs.items() if w == world and group}
     complete = [by_seed[seed] for seed in sorted(by_seed) if set(by_seed[seed]) == splits_run]
     return ([[splits[n][0] for n in sorted(splits)] for splits in complete],
@@ -193,13 +208,10 @@ def sidewinder_lines(runs: dict[tuple[str, int], list[dict[str, Any]]]) -> list[
     pen = _seed_sidewinders("pen", runs)
     if not pen:
         return ["No pen run with its stage-2 seeds recorded has finished yet."]
-    by_count: dict[int, list[float]] = defaultdict(list)
-    for count, wall in pen:
-        by_count[count].append(wall)
     lines = ["| sidewinders among the 6 seeds | pen runs | mean highest wall cleared "
              "(quarter D) |", "|---|---|---|"]
-    lines += [f"| {count} | {len(walls)} | {statistics.fmean(walls):.1f} |"
-              for count, walls in sorted(by_count.items())]
+    lines += [f"| {count} | {runs_with} | {mean:.1f} |"
+              for count, (runs_with, mean) in _mean_by_count(pen).items()]
     lines += ["", "The paper's Fig. 4: the wall rises from 1 to 4 sidewinders, then falls for 5 "
               "and 6. Spearman's rank correlation of the number of sidewinders among the seeds "
               "with the outcome, all splits together, and its two-sided permutation p "
@@ -219,7 +231,7 @@ def sidewinder_lines(runs: dict[tuple[str, int], list[dict[str, Any]]]) -> list[
             rho, p = rank_correlation_test([c for c, _ in pairs], [o for _, o in pairs], rng,
                                            PERMUTATION_DRAWS)
         if len(counts) >= 3:
-            rng = np.random.default_rng([PERMUTATION_SEED, index, len(PAPER)])
+            rng = np.random.default_rng([PERMUTATION_SEED, index, BLOCK_STREAM])
             block_rho, block_p = block_rank_correlation_test(counts, outcomes, rng,
                                                              PERMUTATION_DRAWS)
         lines.append(f"| {world} | {outcome} | {len(pairs)} | {_number(rho, '.2f')} | "
@@ -323,11 +335,8 @@ def draw_sidewinder_figure(runs: dict[tuple[str, int], list[dict[str, Any]]], ou
         axis.scatter([r["seed_gaits"].count("sidewinding") + offset for r in group],
                      [_outcome("pen", r) for r in group], marker=marker, alpha=0.7,
                      label=f"N = {n} (n = {len(group)})")
-    by_count: dict[int, list[float]] = defaultdict(list)
-    for count, wall in pairs:
-        by_count[count].append(wall)
-    counts = sorted(by_count)
-    axis.plot(counts, [statistics.fmean(by_count[c]) for c in counts], color="black",
+    means = _mean_by_count(pairs)
+    axis.plot(list(means), [mean for _, mean in means.values()], color="black",
               label="mean per number")
     axis.set_xticks(range(7))
     axis.set_xlabel("sidewinders among the 6 stage-2 seeds (our gait class)")
