@@ -1,0 +1,31 @@
+<genotype version="1" fitness="351.76678845250217" generation="48" gait="tumbling" sidewinding_index="0.9698">
+  <horizontal>
+    <cos>
+      <sub>
+        <sub>
+          <sub>
+            <div>
+              <segment/>
+              <pi/>
+            </div>
+            <add>
+              <segment/>
+              <const value="0.34835974845591045"/>
+            </add>
+          </sub>
+          <mul>
+            <time/>
+            <pi/>
+          </mul>
+        </sub>
+        <mul>
+          <pi/>
+          <time/>
+        </mul>
+      </sub>
+    </cos>
+  </horizontal>
+  <vertical>
+    <adf/>
+  </vertical>
+</genotype>

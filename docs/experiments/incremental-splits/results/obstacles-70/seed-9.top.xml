@@ -1,0 +1,237 @@
+<population size="6">
+  <genotype version="1" fitness="311.22914171198005">
+    <horizontal>
+      <cos>
+        <sub>
+          <sub>
+            <sub>
+              <add>
+                <sub>
+                  <const value="1.891337477514089"/>
+                  <add>
+                    <sin>
+                      <pi/>
+                    </sin>
+                    <sub>
+                      <pi/>
+                      <const value="0.6807672588710929"/>
+                    </sub>
+                  </add>
+                </sub>
+                <mul>
+                  <const value="0.8822433806337524"/>
+                  <segment/>
+                </mul>
+              </add>
+              <time/>
+            </sub>
+            <mul>
+              <pi/>
+              <time/>
+            </mul>
+          </sub>
+          <mul>
+            <pi/>
+            <time/>
+          </mul>
+        </sub>
+      </cos>
+    </horizontal>
+    <vertical>
+      <div>
+        <adf/>
+        <const value="1.2845179982833694"/>
+      </div>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="291.7383448935415">
+    <horizontal>
+      <cos>
+        <sub>
+          <sub>
+            <sub>
+              <add>
+                <sub>
+                  <time/>
+                  <time/>
+                </sub>
+                <mul>
+                  <const value="0.8822433806337524"/>
+                  <segment/>
+                </mul>
+              </add>
+              <time/>
+            </sub>
+            <mul>
+              <pi/>
+              <time/>
+            </mul>
+          </sub>
+          <mul>
+            <pi/>
+            <time/>
+          </mul>
+        </sub>
+      </cos>
+    </horizontal>
+    <vertical>
+      <div>
+        <adf/>
+        <const value="1.2845179982833694"/>
+      </div>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="291.7383448935415">
+    <horizontal>
+      <cos>
+        <sub>
+          <sub>
+            <sub>
+              <add>
+                <sub>
+                  <time/>
+                  <time/>
+                </sub>
+                <mul>
+                  <const value="0.8822433806337524"/>
+                  <segment/>
+                </mul>
+              </add>
+              <time/>
+            </sub>
+            <mul>
+              <pi/>
+              <time/>
+            </mul>
+          </sub>
+          <mul>
+            <time/>
+            <pi/>
+          </mul>
+        </sub>
+      </cos>
+    </horizontal>
+    <vertical>
+      <div>
+        <adf/>
+        <const value="1.2845179982833694"/>
+      </div>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="291.06025981066347">
+    <horizontal>
+      <cos>
+        <sub>
+          <sub>
+            <sub>
+              <add>
+                <const value="1.0182724255530513"/>
+                <mul>
+                  <const value="0.8822433806337524"/>
+                  <segment/>
+                </mul>
+              </add>
+              <time/>
+            </sub>
+            <mul>
+              <pi/>
+              <time/>
+            </mul>
+          </sub>
+          <mul>
+            <pi/>
+            <time/>
+          </mul>
+        </sub>
+      </cos>
+    </horizontal>
+    <vertical>
+      <div>
+        <sin>
+          <adf/>
+        </sin>
+        <const value="1.2845179982833694"/>
+      </div>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="287.4190163967575">
+    <horizontal>
+      <cos>
+        <sub>
+          <sub>
+            <sub>
+              <add>
+                <sub>
+                  <time/>
+                  <cos>
+                    <pi/>
+                  </cos>
+                </sub>
+                <mul>
+                  <const value="0.8822433806337524"/>
+                  <segment/>
+                </mul>
+              </add>
+              <time/>
+            </sub>
+            <mul>
+              <pi/>
+              <time/>
+            </mul>
+          </sub>
+          <mul>
+            <pi/>
+            <time/>
+          </mul>
+        </sub>
+      </cos>
+    </horizontal>
+    <vertical>
+      <div>
+        <sin>
+          <adf/>
+        </sin>
+        <const value="1.2845179982833694"/>
+      </div>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="276.3263470526353">
+    <horizontal>
+      <cos>
+        <sub>
+          <sub>
+            <sub>
+              <add>
+                <sub>
+                  <time/>
+                  <cos>
+                    <pi/>
+                  </cos>
+                </sub>
+                <mul>
+                  <const value="0.8822433806337524"/>
+                  <segment/>
+                </mul>
+              </add>
+              <time/>
+            </sub>
+            <mul>
+              <pi/>
+              <time/>
+            </mul>
+          </sub>
+          <mul>
+            <pi/>
+            <time/>
+          </mul>
+        </sub>
+      </cos>
+    </horizontal>
+    <vertical>
+      <div>
+        <adf/>
+        <const value="1.2845179982833694"/>
+      </div>
+    </vertical>
+  </genotype>
+</population>
