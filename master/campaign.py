@@ -294,7 +294,7 @@ def run_record(campaign: Campaign, case: Case, seed: int, run_dir: Path) -> dict
         **{k: summary.get(k) for k in ("generations", "stop_reason", "evaluations",
                                        "cache_hits", "failures", "wall_s", "target_fitness",
                                        "target_reached_generation", "best", "stages")},
-        **{k: summary[k] for k in CURRICULUM_SUMMARY if k in summary},
+        **{k: summary[k] for k in (*CURRICULUM_SUMMARY, "versions") if k in summary},
         "success": {"fitness": line, "gait": gait},
         "per_generation": per_generation,
     }

@@ -36,6 +36,7 @@ from snakebot.common.files import write_atomic
 from snakebot.common.genotype import GenotypeLimits, parse_untrusted_xml
 from snakebot.common.problems import DEFAULT as DEFAULT_PROBLEM
 from snakebot.common.problems import PROBLEMS, Problem
+from snakebot.common.provenance import software_versions
 from snakebot.common.result import EvalResult
 from snakebot.master.cache import FitnessCache
 from snakebot.master.engine import GPState, Individual
@@ -62,6 +63,8 @@ class Checkpoint:
         stage_start: The generation at which that stage began.
         stage_summaries: The ``summary.json`` line of each stage reached, by stage index
             (empty for an unstaged run and in checkpoints written before they were kept).
+        versions: The software versions that wrote it (empty in checkpoints written
+            before they were kept).
     """
 
     state: GPState
@@ -70,6 +73,7 @@ class Checkpoint:
     stage: int = 0
     stage_start: int = 0
     stage_summaries: Mapping[int, Mapping[str, Any]] = dataclasses.field(default_factory=dict)
+    versions: Mapping[str, str] = dataclasses.field(default_factory=dict)
 
     def generator(self) -> np.random.Generator:
         """A generator continuing exactly where the run's left off."""
@@ -120,6 +124,7 @@ class CheckpointWriter:
         self.path = Path(directory) / NAME
         self._journal = Path(directory) / JOURNAL
         self._written: int | None = None  # journal lines this writer has put on disk
+        self._versions = software_versions()
 
     def save(self, state: GPState, rng: np.random.Generator, cache: FitnessCache,
              stage: int = 0, stage_start: int = 0, problem: str = DEFAULT_PROBLEM,
@@ -154,6 +159,7 @@ class CheckpointWriter:
             "stage": stage,
             "stage_start": stage_start,
             "stage_summaries": {str(i): dict(s) for i, s in (stage_summaries or {}).items()},
+            "versions": self._versions,
             "rng_state": rng.bit_generator.state,
             "parents": _individuals_xml(state.parents, codec),
             "best": _individuals_xml((state.best,), codec) if state.best else None,
@@ -218,7 +224,11 @@ def load(path: Path, limits: GenotypeLimits = GenotypeLimits()) -> Checkpoint:
     except (TypeError, ValueError) as exc:
         raise CheckpointError(f"{path}: a cache entry is damaged ({exc})") from None
     cache.hits, cache.misses = int(data["cache"]["hits"]), int(data["cache"]["misses"])
+    versions = data.get("versions", {})
+    if not isinstance(versions, dict):
+        raise CheckpointError(f"{path}: its versions are not a table ({versions!r})")
     return Checkpoint(state=state, rng_state=data["rng_state"], cache=cache,
                       stage=int(data.get("stage", 0)), stage_start=int(data.get("stage_start", 0)),
                       stage_summaries={int(i): s for i, s in
-                                       data.get("stage_summaries", {}).items()})
+                                       data.get("stage_summaries", {}).items()},
+                      versions={str(k): str(v) for k, v in versions.items()})

@@ -18,6 +18,7 @@ import numpy as np
 
 from snakebot.common.config import Config
 from snakebot.common.genotype import Genotype, size
+from snakebot.common.provenance import software_versions
 from snakebot.common.result import EvalResult
 from snakebot.master import checkpoint, engine
 from snakebot.master.cache import BatchEvaluation, FitnessCache
@@ -249,6 +250,7 @@ def evolve(config: Config, evaluator: Evaluator, run_dir: RunDirectory | None = 
             "cache_hits": sum(r["cache_hits"] for r in records),
             "failures": sum(r["failures"] for r in records),
             "wall_s": round(sum(r["wall_s"] for r in records), 3),
+            "versions": software_versions(),
             **({"stages": [stage_bests[i] for i in sorted(stage_bests)]} if stage_bests
                else {}),
             **(curriculum.summarise([r for r in records if r.get("stage_index", 0) == index])

@@ -20,6 +20,7 @@ from snakebot.common.config import (
 )
 from snakebot.common.live import run_label
 from snakebot.common.proctitle import set_process_name
+from snakebot.common.provenance import deciding_changes, software_versions
 from snakebot.common.shutdown import GracefulStop
 from snakebot.common.transport import TransportError, client_config, open_session
 from snakebot.dashboard_command import (
@@ -206,6 +207,14 @@ def _resume(args: argparse.Namespace) -> int:
         print(f"snakebot {args.role}: {exc}; starting the run again from generation 0",
               file=sys.stderr)
         saved = None
+    changed = deciding_changes(saved.versions, software_versions()) if saved else []
+    if changed:
+        run_dir.close()
+        print(f"snakebot {args.role}: {run_dir.path} was computed with other software "
+              f"({'; '.join(changed)}), and resuming would mix two simulators' trials in "
+              f"one run; install the versions its checkpoint.json records under "
+              f"'versions', or start the run again in a new directory", file=sys.stderr)
+        return EXIT_BAD_INPUT
     done = saved.state.generation if saved else 0
     print(f"snakebot {args.role}: resuming {run_dir.path} at generation {done} ({done} of "
           f"{search_of(config).params(config).generations} done)", flush=True)

@@ -9,6 +9,7 @@ import signal
 import subprocess
 import sys
 
+import mujoco
 import pytest
 
 from snakebot.analysis.campaign_report import CaseResults, build_campaign_report, load_results
@@ -318,6 +319,7 @@ def test_a_staged_campaign_keeps_its_stage_seeds_and_the_pens_walls(tmp_path):
     assert record["per_generation"]["pen_height_quarters"][:2] == [None, None]
     assert all(isinstance(h, int) for h in record["per_generation"]["pen_height_quarters"][2:])
     assert "highest_wall_cleared_quarters" in record
+    assert record["versions"]["mujoco"] == mujoco.__version__  # what computed the run
     seeds = (root / "results/pen/seed-1.stage-1-seeds.xml").read_text()
     assert seeds.count("<genotype") == 3
 

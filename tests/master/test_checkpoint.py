@@ -175,3 +175,25 @@ def test_a_format_1_checkpoint_with_its_cache_inline_still_loads(tmp_path):
     assert _cache_content(loaded.cache) == _cache_content(cache)
     assert (loaded.cache.hits, loaded.cache.misses) == (3, 5)
     assert loaded.state.parents == state.parents
+
+
+def test_a_run_records_its_software_and_a_resume_under_another_mujoco_is_refused(tmp_path):
+    from snakebot.common.provenance import software_versions
+
+    run = tmp_path / "run"
+    assert snakebot("evolve", *RUN, "--out", str(run)).returncode == 0
+    summary = json.loads((run / "summary.json").read_text())
+    assert summary["versions"] == software_versions()
+    saved = json.loads((run / checkpoint.NAME).read_text())
+    assert checkpoint.load(run / checkpoint.NAME).versions == saved["versions"]
+    saved["versions"]["mujoco"] = "3.3.0"
+    (run / checkpoint.NAME).write_text(json.dumps(saved))
+    log = (run / "log.jsonl").read_text()
+    proc = snakebot("evolve", "--resume", str(run), "--generations", "10")
+    assert proc.returncode == 2
+    assert f"mujoco 3.3.0 -> {software_versions()['mujoco']}" in proc.stderr
+    assert (run / "log.jsonl").read_text() == log  # the run is untouched
+    saved["versions"] = ["not", "a", "table"]
+    (run / checkpoint.NAME).write_text(json.dumps(saved))
+    with pytest.raises(checkpoint.CheckpointError, match="versions"):
+        checkpoint.load(run / checkpoint.NAME)
