@@ -1,0 +1,49 @@
+<genotype version="1" fitness="296.06217558076946" generation="72" gait="sidewinding" sidewinding_index="0.9977">
+  <horizontal>
+    <cos>
+      <sub>
+        <sub>
+          <add>
+            <sub>
+              <time/>
+              <time/>
+            </sub>
+            <add>
+              <sub>
+                <sub>
+                  <segment/>
+                  <time/>
+                </sub>
+                <mul>
+                  <sub>
+                    <add>
+                      <const value="1.8749304205028512"/>
+                      <const value="1.782611130897251"/>
+                    </add>
+                    <pi/>
+                  </sub>
+                  <segment/>
+                </mul>
+              </sub>
+              <time/>
+            </add>
+          </add>
+          <mul>
+            <pi/>
+            <time/>
+          </mul>
+        </sub>
+        <mul>
+          <pi/>
+          <time/>
+        </mul>
+      </sub>
+    </cos>
+  </horizontal>
+  <vertical>
+    <div>
+      <adf/>
+      <pi/>
+    </div>
+  </vertical>
+</genotype>
