@@ -1,0 +1,42 @@
+<genotype version="1" fitness="212.58538867991933" generation="78" gait="sidewinding" sidewinding_index="0.9912">
+  <horizontal>
+    <cos>
+      <sub>
+        <sub>
+          <sub>
+            <add>
+              <sin>
+                <add>
+                  <div>
+                    <segment/>
+                    <pi/>
+                  </div>
+                  <const value="0.830433043675378"/>
+                </add>
+              </sin>
+              <mul>
+                <const value="0.8822433806337524"/>
+                <segment/>
+              </mul>
+            </add>
+            <time/>
+          </sub>
+          <mul>
+            <pi/>
+            <time/>
+          </mul>
+        </sub>
+        <mul>
+          <pi/>
+          <time/>
+        </mul>
+      </sub>
+    </cos>
+  </horizontal>
+  <vertical>
+    <div>
+      <adf/>
+      <pi/>
+    </div>
+  </vertical>
+</genotype>
