@@ -1,0 +1,103 @@
+<genotype version="1" fitness="112.91319942327969" generation="68" gait="tumbling" sidewinding_index="0.9449">
+  <horizontal>
+    <cos>
+      <sub>
+        <mul>
+          <cos>
+            <pi/>
+          </cos>
+          <sub>
+            <div>
+              <sub>
+                <div>
+                  <cos>
+                    <pi/>
+                  </cos>
+                  <mul>
+                    <const value="0.21280900696760674"/>
+                    <time/>
+                  </mul>
+                </div>
+                <pi/>
+              </sub>
+              <pi/>
+            </div>
+            <sub>
+              <mul>
+                <segment/>
+                <const value="0.4737214319672671"/>
+              </mul>
+              <add>
+                <time/>
+                <div>
+                  <sub>
+                    <div>
+                      <sub>
+                        <div>
+                          <sub>
+                            <div>
+                              <segment/>
+                              <const value="0.9323096673515565"/>
+                            </div>
+                            <pi/>
+                          </sub>
+                          <pi/>
+                        </div>
+                        <mul>
+                          <const value="0.21280900696760674"/>
+                          <time/>
+                        </mul>
+                      </sub>
+                      <pi/>
+                    </div>
+                    <pi/>
+                  </sub>
+                  <pi/>
+                </div>
+              </add>
+            </sub>
+          </sub>
+        </mul>
+        <add>
+          <time/>
+          <div>
+            <sub>
+              <div>
+                <cos>
+                  <pi/>
+                </cos>
+                <mul>
+                  <const value="0.21280900696760674"/>
+                  <time/>
+                </mul>
+              </div>
+              <pi/>
+            </sub>
+            <pi/>
+          </div>
+        </add>
+      </sub>
+    </cos>
+  </horizontal>
+  <vertical>
+    <mul>
+      <mul>
+        <pi/>
+        <adf/>
+      </mul>
+      <sub>
+        <sub>
+          <adf/>
+          <adf/>
+        </sub>
+        <div>
+          <const value="1.6356461266098221"/>
+          <add>
+            <const value="1.1904092017051695"/>
+            <segment/>
+          </add>
+        </div>
+      </sub>
+    </mul>
+  </vertical>
+</genotype>
