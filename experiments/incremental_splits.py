@@ -141,7 +141,38 @@ def split_test_lines(runs: dict[tuple[str, int], list[dict[str, Any]]]) -> list[
             lines.append(f"| {world} | {outcome} | {splits or '-'} | - | - |")
             continue
         h, p = kruskal_wallis(list(groups.values()))
-        lines.append(f"| {world} | {outcome} | {splits} | {h:.2f} | {p:.2f} |")
+        lines.append(f"| {world} | {outcome} | {splits} | {h:.2f} | {p:.3f} |")
+    return lines
+
+
+EQUAL_PEN_TIME = 10  # pen generations every split has: N = 70's whole second stage
+
+
+def _wall_after_pen_generations(run: dict[str, Any], generations: int) -> float | None:
+    """The highest wall a pen run had cleared within its first ``generations`` in the pen
+    (``None`` for a run with fewer)."""
+    stages = run["per_generation"]["stage"]
+    first = next((i for i, stage in enumerate(stages) if stage != "flat"), None)
+    curve = _wall_cleared_so_far(run)
+    last = None if first is None else first + generations - 1
+    return None if last is None or last >= len(curve) else curve[last]
+
+
+def equal_pen_time_lines(runs: dict[tuple[str, int], list[dict[str, Any]]]) -> list[str]:
+    """The pen's outcome with every split given the same pen generations: the highest wall
+    cleared within the first :data:`EQUAL_PEN_TIME`, by split, and its Kruskal-Wallis test."""
+    groups = {n: [wall for r in group
+                  if (wall := _wall_after_pen_generations(r, EQUAL_PEN_TIME)) is not None]
+              for (world, n), group in sorted(runs.items()) if world == "pen" and group}
+    lines = [f"| N | pen runs | highest wall cleared within {EQUAL_PEN_TIME} pen generations "
+             "(quarter D), mean (sd) | after the whole stage, mean (sd) |", "|---|---|---|---|"]
+    for n, walls in groups.items():
+        final = _mean([_outcome("pen", r) for r in runs[("pen", n)]])
+        lines.append(f"| {n} | {len(walls)} | {_mean(list(walls))} | {final} |")
+    if len(groups) > 1 and min(len(walls) for walls in groups.values()) >= MIN_TESTED:
+        h, p = kruskal_wallis(list(groups.values()))
+        lines += ["", f"Kruskal-Wallis across the splits within {EQUAL_PEN_TIME} pen "
+                  f"generations: H = {h:.2f}, p = {p:.3f}."]
     return lines
 
 
@@ -393,6 +424,10 @@ def main() -> int:
         "whether the splits' outcomes differ (the chi-square law of H, with one degree of "
         "freedom fewer than splits; a small p says N matters; shown once every split has "
         f"{MIN_TESTED} runs or more):", "", *splits, "",
+        "The rising pen gives the splits unequal time in it (70, 40 and 10 generations) "
+        "and its walls rise at most a quarter a generation, from 1 quarter. With every "
+        f"split given the same {EQUAL_PEN_TIME} generations in the pen:", "",
+        *equal_pen_time_lines(runs), "",
         "## The seeds' gaits and the wall (the paper's Fig. 4)", "",
         "How alike the 6 seeds of a run are, by the length of its first stage (our gait "
         "classes of the 6 best programs of the run's last flat generation):", "",
