@@ -288,7 +288,16 @@ def build_campaign_report(folder: Path, out: Path) -> Path:
     Raises:
         ValueError: When the folder holds no finished run.
     """
-    return write_report(load_results(folder), out, str(folder))
+    return write_report(load_results(folder), out, _shown(folder))
+
+
+def _shown(folder: Path) -> str:
+    """The folder as the report names it: relative to the current directory where it lies
+    inside it, so that a committed report does not name the machine it was made on."""
+    try:
+        return Path(folder).resolve().relative_to(Path.cwd().resolve()).as_posix()
+    except ValueError:
+        return str(folder)
 
 
 def write_report(cases: Sequence[CaseResults], out: Path, title: str) -> Path:

@@ -100,7 +100,7 @@ def test_a_campaign_killed_and_resumed_gives_the_summaries_of_an_uninterrupted_o
     assert again.returncode == 0 and "0 to run" in output
 
 
-def test_the_report_of_a_campaign_puts_its_cases_side_by_side(tmp_path):
+def test_the_report_of_a_campaign_puts_its_cases_side_by_side(tmp_path, monkeypatch):
     results = tmp_path / "results"
     for case, fitness in (("a", [1.0, 5.0, 6.0]), ("b", [1.0, 2.0, 2.5])):
         (results / case).mkdir(parents=True)
@@ -118,6 +118,11 @@ def test_the_report_of_a_campaign_puts_its_cases_side_by_side(tmp_path):
     assert index.exists() and (tmp_path / "report" / "success.png").exists()
     assert "| a | 2 | 2/2 [0.16, 1.00]" in table and "| b | 2 | 0/2 [0.00, 0.84]" in table
     assert [c.name for c in load_results(results)] == ["a", "b"]
+    # An absolute folder under the current directory is named relative to it.
+    monkeypatch.chdir(tmp_path)
+    build_campaign_report(results.resolve(), tmp_path / "again")
+    heading = (tmp_path / "again" / "index.html").read_text().split("<h1>")[1].split("</h1>")[0]
+    assert heading == "results"
 
 
 def _stopping_runs() -> CaseResults:
