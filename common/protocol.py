@@ -15,10 +15,13 @@ job (a version-2 batch gets one reply per job, each sent as its job finishes, on
 query), its ``v`` the request's; a version-3 batch gets grouped replies ``{"v": 3,
 "worker", "versions", "replies": [{"id", "status", ...}, ...]}``, each carrying the jobs
 done since the previous one (at most :data:`GROUP_FLUSH_S` of work apart, and the last job).
-``versions`` lists the request versions the worker serves: a master sends batches only to
-a worker whose reply said it serves version 2 or 3 (negotiation), so workers and masters of
-any age work together. A worker answers every query (status
-``bad_request`` for a request it cannot read); only a dead or hung worker is silent.
+``engine`` (optional; absent from older workers) names the simulator the worker runs its
+trials on (``"mujoco 4.0.1"``): a master refuses a worker whose simulator differs from its
+own, since their trials differ. ``versions`` lists the request versions the worker serves:
+a master sends batches only to a worker whose reply said it serves version 2 or 3
+(negotiation), so workers and masters of any age work together. A worker answers every
+query (status ``bad_request`` for a request it cannot read); only a dead or hung worker is
+silent.
 """
 
 from __future__ import annotations
@@ -232,30 +235,45 @@ def request_id_of(payload: bytes) -> str:
 
 
 def encode_reply(request_id: str, result: EvalResult, worker: str,
-                 version: int = VERSION, versions: Sequence[int] = VERSIONS) -> bytes:
+                 version: int = VERSION, versions: Sequence[int] = VERSIONS,
+                 engine: str = "") -> bytes:
     """The msgpack payload of a reply (to a request of ``version``), with the request
-    versions this worker serves (all of this module's unless it says fewer)."""
+    versions this worker serves (all of this module's unless it says fewer) and its
+    simulator (``engine``; left out when empty)."""
     return msgpack.packb({"v": version, "id": request_id, "worker": worker,
-                          **result.summary(), "versions": list(versions)}, use_bin_type=True)
+                          **result.summary(), "versions": list(versions),
+                          **({"engine": engine} if engine else {})}, use_bin_type=True)
 
 
-def encode_grouped_reply(results: Sequence[tuple[str, EvalResult]], worker: str) -> bytes:
+def encode_grouped_reply(results: Sequence[tuple[str, EvalResult]], worker: str,
+                         engine: str = "") -> bytes:
     """The msgpack payload of a grouped reply (to a version-3 batch): the results of
-    ``results``' (job id, result) pairs, in order, under one envelope."""
+    ``results``' (job id, result) pairs, in order, under one envelope (with the worker's
+    simulator, ``engine``, where given)."""
     return msgpack.packb({"v": GROUP_VERSION, "worker": worker, "versions": list(VERSIONS),
+                          **({"engine": engine} if engine else {}),
                           "replies": [{"id": job_id, **result.summary()}
                                       for job_id, result in results]}, use_bin_type=True)
 
 
 @dataclasses.dataclass(frozen=True)
 class Reply:
-    """A decoded reply: the request id, the worker that answered, the result, and the
-    request versions the worker serves (``(1,)`` for workers that do not say)."""
+    """A decoded reply: the request id, the worker that answered, the result, the
+    request versions the worker serves (``(1,)`` for workers that do not say), and its
+    simulator (``""`` for workers that do not say)."""
 
     id: str
     worker: str
     result: EvalResult
     versions: tuple[int, ...] = (VERSION,)
+    engine: str = ""
+
+
+def _engine_of(data: Mapping[str, Any]) -> str:
+    engine = data.get("engine", "")
+    if not isinstance(engine, str) or len(engine) > MAX_ID_LENGTH:
+        raise ProtocolError(f"a reply's engine is text of at most {MAX_ID_LENGTH} characters")
+    return engine
 
 
 def _versions_of(served: Any) -> tuple[int, ...]:
@@ -267,7 +285,8 @@ def _versions_of(served: Any) -> tuple[int, ...]:
     return (VERSION,)
 
 
-def _reply_of(fields: Mapping[str, Any], worker: Any, versions: tuple[int, ...]) -> Reply:
+def _reply_of(fields: Mapping[str, Any], worker: Any, versions: tuple[int, ...],
+              engine: str) -> Reply:
     """One job's reply from its fields (a map already known to hold the reply keys)."""
     try:
         result = EvalResult.from_summary(fields)
@@ -276,7 +295,8 @@ def _reply_of(fields: Mapping[str, Any], worker: Any, versions: tuple[int, ...])
     if not (math.isfinite(result.fitness) and math.isfinite(result.displacement_m)
             and math.isfinite(result.heading_deg)):
         raise ProtocolError("reply carries non-finite numbers")
-    return Reply(id=str(fields["id"]), worker=str(worker), result=result, versions=versions)
+    return Reply(id=str(fields["id"]), worker=str(worker), result=result, versions=versions,
+                 engine=engine)
 
 
 def decode_reply(payload: bytes) -> Reply:
@@ -293,7 +313,8 @@ def _single_reply(data: dict[str, Any]) -> Reply:
     if not data.keys() >= _REPLY_KEYS:
         missing = [f for f in REPLY_FIELDS if f not in data]
         raise ProtocolError(f"reply lacks {', '.join(missing)}")
-    return _reply_of(data, data["worker"], _versions_of(data.get("versions", _OLDEST)))
+    return _reply_of(data, data["worker"], _versions_of(data.get("versions", _OLDEST)),
+                     _engine_of(data))
 
 
 def decode_replies(payload: bytes) -> list[Reply]:
@@ -312,13 +333,13 @@ def decode_replies(payload: bytes) -> list[Reply]:
         raise ProtocolError(f"a grouped reply holds 1 to {MAX_BATCH_JOBS} replies")
     if not isinstance(worker, str):
         raise ProtocolError("a grouped reply names its worker")
-    versions = _versions_of(data.get("versions", _OLDEST))
+    versions, engine = _versions_of(data.get("versions", _OLDEST)), _engine_of(data)
     replies = []
     for entry in entries:
         if not isinstance(entry, dict) or not entry.keys() >= _GROUPED_KEYS:
             raise ProtocolError(f"each entry of a grouped reply is a map of "
                                 f"{', '.join(f for f in REPLY_FIELDS if f != 'worker')}")
-        replies.append(_reply_of(entry, worker, versions))
+        replies.append(_reply_of(entry, worker, versions, engine))
     return replies
 
 

@@ -53,3 +53,9 @@ def deciding_changes(recorded: Mapping[str, str], current: Mapping[str, str]) ->
     return [f"{package} {recorded[package]} -> {current.get(package, 'not installed')}"
             for package in DECIDING
             if package in recorded and recorded[package] != current.get(package, "not installed")]
+
+
+def simulator() -> str:
+    """The simulator this process runs trials on, as a worker announces it in its replies
+    (``"mujoco 4.0.1"``): a master refuses a worker whose simulator differs from its own."""
+    return f"mujoco {_version('mujoco')}"

@@ -36,6 +36,7 @@ from snakebot.common.protocol import (
     worker_id_from_token,
     worker_tokens_selector,
 )
+from snakebot.common.provenance import simulator
 from snakebot.common.result import EvalResult
 from snakebot.common.transport import direct_callback
 from snakebot.master.dispatch_core import (
@@ -109,6 +110,7 @@ class ZenohEvaluator:
         self._no_worker_timeout_s = no_worker_timeout_s
         self._sim = sim
         self._prefix = prefix
+        self._engine = simulator()  # a worker simulating otherwise is refused
         self._notify = notify or (lambda line: print(line, file=sys.stderr, flush=True))
         self._core = DispatchCore(policy, name or uuid.uuid4().hex[:8],
                                   notify=lambda line: self._notify(line), batches=batches)
@@ -189,6 +191,11 @@ class ZenohEvaluator:
             replies = decode_replies(event.payload)
         except ProtocolError as exc:
             core.bad_reply(event.tag, str(exc), refuse_worker=True)
+            return []
+        engine = replies[0].engine
+        if engine and engine != self._engine:  # a worker that does not say is not known
+            core.bad_reply(event.tag, f"it simulates with {engine} and this master with "
+                           f"{self._engine}, so their trials differ", refuse_worker=True)
             return []
         versions = replies[0].versions
         if BATCH_VERSION in versions:

@@ -42,12 +42,14 @@ from snakebot.common.protocol import (
     worker_eval_key,
     worker_token_key,
 )
+from snakebot.common.provenance import simulator
 from snakebot.common.result import EvalResult, Status
 from snakebot.common.settings import Settings
 from snakebot.common.transport import direct_callback
 from snakebot.worker.problems import WorkerModels, evaluate_document
 
 REQUEST_OVERHEAD_BYTES = 65_536  # a request's bytes beyond its genotype document
+ENGINE = simulator()  # what every reply says this worker simulates with
 
 
 def sim_from_request(sim_map: Mapping[str, Any], problem: str = DEFAULT_PROBLEM) -> Settings:
@@ -118,7 +120,7 @@ def reply_payloads(payload: bytes, worker_id: str, models: WorkerModels,
     """
     def refused(error: str) -> Iterator[bytes]:
         for job_id in job_ids_of(payload) or [""]:
-            yield encode_reply(job_id, bad_request(error), worker_id)
+            yield encode_reply(job_id, bad_request(error), worker_id, engine=ENGINE)
 
     if len(payload) > limits.max_bytes + REQUEST_OVERHEAD_BYTES:
         yield from refused(f"a request of {len(payload):,} bytes is over this worker's bound "
@@ -147,14 +149,14 @@ def reply_payloads(payload: bytes, worker_id: str, models: WorkerModels,
             result = EvalResult.failure(Status.ERROR, f"{type(exc).__name__}: {exc}",
                                         wall_seconds=time.monotonic() - started)
         if version != GROUP_VERSION:
-            yield encode_reply(request.id, result, worker_id, version)
+            yield encode_reply(request.id, result, worker_id, version, engine=ENGINE)
             continue
         held.append((request.id, result))
         if time.monotonic() - flushed >= flush_s:
-            yield encode_grouped_reply(held, worker_id)
+            yield encode_grouped_reply(held, worker_id, ENGINE)
             held, flushed = [], time.monotonic()
     if held:
-        yield encode_grouped_reply(held, worker_id)
+        yield encode_grouped_reply(held, worker_id, ENGINE)
 
 
 def handle_payload(payload: bytes, worker_id: str, models: WorkerModels,

@@ -156,3 +156,17 @@ def test_a_one_job_reader_refuses_a_grouped_reply():
     good = encode_grouped_reply([("a", EvalResult(Status.OK))], "w")
     with pytest.raises(ProtocolError, match="version 1 or 2"):
         decode_reply(good)
+
+
+def test_the_workers_simulator_travels_in_both_reply_kinds_and_older_replies_lack_it():
+    single = decode_reply(encode_reply("x", EvalResult(Status.OK), "w", engine="mujoco 4.0.1"))
+    assert single.engine == "mujoco 4.0.1"
+    grouped = decode_replies(encode_grouped_reply([("a", EvalResult(Status.OK)),
+                                                   ("b", EvalResult(Status.OK))], "w",
+                                                  "mujoco 4.0.1"))
+    assert [r.engine for r in grouped] == ["mujoco 4.0.1"] * 2
+    assert decode_reply(encode_reply("x", EvalResult(Status.OK), "w")).engine == ""
+    for bad in (7, "m" * 1000):
+        with pytest.raises(ProtocolError, match="engine"):
+            decode_reply(msgpack.packb({**msgpack.unpackb(
+                encode_reply("x", EvalResult(Status.OK), "w")), "engine": bad}))

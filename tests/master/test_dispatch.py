@@ -168,12 +168,12 @@ def hand_made_worker(session, prefix: str, name: str, answer):
         yield
 
 
-def hand_made_reply(version: int, reply_id: str, worker: str) -> bytes:
+def hand_made_reply(version: int, reply_id: str, worker: str, **more) -> bytes:
     """An ok reply written by hand (as another version's worker would send it), without
-    the ``versions`` field."""
+    the ``versions`` field (unless ``more`` gives it)."""
     return msgpack.packb({"v": version, "id": reply_id, "status": "ok", "fitness": 1.0,
                           "displacement_m": 0.0, "heading_deg": 0.0, "sim_seconds": 0.0,
-                          "wall_seconds": 0.0001, "worker": worker, "error": ""})
+                          "wall_seconds": 0.0001, "worker": worker, "error": "", **more})
 
 
 def test_a_worker_speaking_another_protocol_version_is_refused_and_its_jobs_redone(
@@ -195,6 +195,28 @@ def test_a_worker_speaking_another_protocol_version_is_refused_and_its_jobs_redo
             assert "future" not in evaluator.stats.per_worker
     assert [(r.status, r.fitness) for r in results] == reference(docs)
     assert any("refusing worker future" in n and "version 9" in n for n in notices)
+
+
+def test_a_worker_on_another_simulator_is_refused_and_its_jobs_redone(deployment):
+    deployment.start_worker("good")
+    notices: list[str] = []
+    docs = documents(6)
+    with deployment.session() as session:
+        # A worker of our protocol on another MuJoCo release: its trials would differ.
+        def answer(query):
+            with query:
+                request = decode_requests(query.payload.to_bytes())[1][0]
+                query.reply(query.key_expr, hand_made_reply(1, request.id, "elsewhere",
+                                                            engine="mujoco 0.0.1"))
+
+        with hand_made_worker(session, deployment.prefix, "elsewhere", answer), \
+                deployment.evaluator(session, SIM) as evaluator:
+            evaluator._notify = notices.append
+            assert evaluator.wait_for_workers(2, WAIT_S)
+            results = evaluator.evaluate(docs)
+            assert "elsewhere" not in evaluator.stats.per_worker
+    assert [(r.status, r.fitness) for r in results] == reference(docs)
+    assert any("refusing worker elsewhere" in n and "mujoco 0.0.1" in n for n in notices)
 
 
 TINY = SimConfig(duration=0.04)  # evaluations of a few milliseconds: batches pay

@@ -7,6 +7,7 @@ import signal
 import subprocess
 
 import msgpack
+import mujoco
 import pytest
 
 from snakebot.common.config import SimConfig
@@ -103,6 +104,7 @@ def test_a_batch_gets_one_reply_per_job_in_order_with_the_same_results_as_single
     singles = [handle(encode_request(Request(i, g, SHORT))) for i, g in jobs]
     assert [r.result.fitness for r in replies] == [r.result.fitness for r in singles]
     assert all(r.versions == (1, 2, 3) for r in replies)
+    assert {r.engine for r in replies} == {f"mujoco {mujoco.__version__}"}  # its simulator
 
 
 def test_a_version_3_batch_of_fast_jobs_gets_one_grouped_reply_with_the_same_results():
@@ -113,6 +115,7 @@ def test_a_version_3_batch_of_fast_jobs_gets_one_grouped_reply_with_the_same_res
                                      WorkerModels(), GenotypeLimits(), 10.0, flush_s=60.0))
     replies = decode_replies(grouped)
     assert [r.id for r in replies] == ["j0", "j1", "j2"] and {r.worker for r in replies} == {"w"}
+    assert {r.engine for r in replies} == {f"mujoco {mujoco.__version__}"}
     assert [r.result for r in replies] == [
         dataclasses.replace(r.result, wall_seconds=g.result.wall_seconds)
         for r, g in zip(single_replies, replies, strict=True)]
