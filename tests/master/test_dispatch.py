@@ -176,46 +176,42 @@ def hand_made_reply(version: int, reply_id: str, worker: str, **more) -> bytes:
                           "wall_seconds": 0.0001, "worker": worker, "error": "", **more})
 
 
-def test_a_worker_speaking_another_protocol_version_is_refused_and_its_jobs_redone(
-        deployment):
+def refused_beside_a_good_worker(deployment, name: str, answer) -> list[str]:
+    """Evaluate 6 documents on a real worker and the hand-made worker ``name`` (answering
+    with ``answer``); check that ``name`` did none of them and that all came out as on one
+    worker alone, and return the evaluator's notices."""
     deployment.start_worker("good")
     notices: list[str] = []
     docs = documents(6)
-    with deployment.session() as session:
-        # A worker of a future version: it answers every query with v = 9.
-        def answer(query):
-            with query:
-                query.reply(query.key_expr, hand_made_reply(9, "?", "future"))
-
-        with hand_made_worker(session, deployment.prefix, "future", answer), \
-                deployment.evaluator(session, SIM) as evaluator:
-            evaluator._notify = notices.append
-            assert evaluator.wait_for_workers(2, WAIT_S)
-            results = evaluator.evaluate(docs)
-            assert "future" not in evaluator.stats.per_worker
+    with deployment.session() as session, \
+            hand_made_worker(session, deployment.prefix, name, answer), \
+            deployment.evaluator(session, SIM) as evaluator:
+        evaluator._notify = notices.append
+        assert evaluator.wait_for_workers(2, WAIT_S)
+        results = evaluator.evaluate(docs)
+        assert name not in evaluator.stats.per_worker
     assert [(r.status, r.fitness) for r in results] == reference(docs)
+    return notices
+
+
+def test_a_worker_speaking_another_protocol_version_is_refused_and_its_jobs_redone(
+        deployment):
+    def answer(query):  # a worker of a future version: it answers every query with v = 9
+        with query:
+            query.reply(query.key_expr, hand_made_reply(9, "?", "future"))
+
+    notices = refused_beside_a_good_worker(deployment, "future", answer)
     assert any("refusing worker future" in n and "version 9" in n for n in notices)
 
 
 def test_a_worker_on_another_simulator_is_refused_and_its_jobs_redone(deployment):
-    deployment.start_worker("good")
-    notices: list[str] = []
-    docs = documents(6)
-    with deployment.session() as session:
-        # A worker of our protocol on another MuJoCo release: its trials would differ.
-        def answer(query):
-            with query:
-                request = decode_requests(query.payload.to_bytes())[1][0]
-                query.reply(query.key_expr, hand_made_reply(1, request.id, "elsewhere",
-                                                            engine="mujoco 0.0.1"))
+    def answer(query):  # our protocol on another MuJoCo release: its trials would differ
+        with query:
+            request = decode_requests(query.payload.to_bytes())[1][0]
+            query.reply(query.key_expr, hand_made_reply(1, request.id, "elsewhere",
+                                                        engine="mujoco 0.0.1"))
 
-        with hand_made_worker(session, deployment.prefix, "elsewhere", answer), \
-                deployment.evaluator(session, SIM) as evaluator:
-            evaluator._notify = notices.append
-            assert evaluator.wait_for_workers(2, WAIT_S)
-            results = evaluator.evaluate(docs)
-            assert "elsewhere" not in evaluator.stats.per_worker
-    assert [(r.status, r.fitness) for r in results] == reference(docs)
+    notices = refused_beside_a_good_worker(deployment, "elsewhere", answer)
     assert any("refusing worker elsewhere" in n and "mujoco 0.0.1" in n for n in notices)
 
 
