@@ -15,8 +15,8 @@ job (a version-2 batch gets one reply per job, each sent as its job finishes, on
 query), its ``v`` the request's; a version-3 batch gets grouped replies ``{"v": 3,
 "worker", "versions", "replies": [{"id", "status", ...}, ...]}``, each carrying the jobs
 done since the previous one (at most :data:`GROUP_FLUSH_S` of work apart, and the last job).
-``engine`` (optional; absent from older workers) names the simulator the worker runs its
-trials on (``"mujoco 4.0.1"``): a master refuses a worker whose simulator differs from its
+``engine`` (optional; absent from older workers) names what decides the worker's trials
+(``"mujoco 4.0.1, numpy 2.4.6"``): a master refuses a worker whose engine differs from its
 own, since their trials differ. ``versions`` lists the request versions the worker serves:
 a master sends batches only to a worker whose reply said it serves version 2 or 3
 (negotiation), so workers and masters of any age work together. A worker answers every

@@ -56,6 +56,7 @@ def deciding_changes(recorded: Mapping[str, str], current: Mapping[str, str]) ->
 
 
 def simulator() -> str:
-    """The simulator this process runs trials on, as a worker announces it in its replies
-    (``"mujoco 4.0.1"``): a master refuses a worker whose simulator differs from its own."""
-    return f"mujoco {_version('mujoco')}"
+    """What decides this process's trials, as a worker announces it in its replies
+    (``"mujoco 4.0.1, numpy 2.4.6"``: the physics, and the generator that lays out the
+    worlds' terrain and obstacles): a master refuses a worker whose differs from its own."""
+    return ", ".join(f"{package} {_version(package)}" for package in DECIDING)

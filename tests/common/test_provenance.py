@@ -8,7 +8,7 @@ from pathlib import Path
 import mujoco
 import numpy as np
 
-from snakebot.common.provenance import deciding_changes, software_versions
+from snakebot.common.provenance import deciding_changes, simulator, software_versions
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -19,6 +19,8 @@ def test_the_versions_name_the_simulator_actually_imported():
     assert versions["numpy"] == np.__version__
     assert versions["python"].count(".") == 2
     assert set(versions) >= {"eclipse-zenoh", "lxml", "snakebot"}
+    # What a worker names in its replies: the packages that decide a trial.
+    assert simulator() == f"mujoco {mujoco.__version__}, numpy {np.__version__}"
 
 
 def test_only_a_deciding_package_that_changed_is_reported():

@@ -8,6 +8,7 @@ import subprocess
 
 import msgpack
 import mujoco
+import numpy as np
 import pytest
 
 from snakebot.common.config import SimConfig
@@ -28,6 +29,7 @@ from tests.common.test_genotype import BILLION_LAUGHS, XXE
 from tests.conftest import EXAMPLES, example
 
 SHORT = {"duration": 1.0}
+SIMULATOR = f"mujoco {mujoco.__version__}, numpy {np.__version__}"  # what replies name
 TRIPOD = (EXAMPLES / "hexapod" / "tripod.xml").read_text(encoding="utf-8")
 HEXAPOD_SHORT = {"duration": 4.0}
 
@@ -104,7 +106,7 @@ def test_a_batch_gets_one_reply_per_job_in_order_with_the_same_results_as_single
     singles = [handle(encode_request(Request(i, g, SHORT))) for i, g in jobs]
     assert [r.result.fitness for r in replies] == [r.result.fitness for r in singles]
     assert all(r.versions == (1, 2, 3) for r in replies)
-    assert {r.engine for r in replies} == {f"mujoco {mujoco.__version__}"}  # its simulator
+    assert {r.engine for r in replies} == {SIMULATOR}
 
 
 def test_a_version_3_batch_of_fast_jobs_gets_one_grouped_reply_with_the_same_results():
@@ -115,7 +117,7 @@ def test_a_version_3_batch_of_fast_jobs_gets_one_grouped_reply_with_the_same_res
                                      WorkerModels(), GenotypeLimits(), 10.0, flush_s=60.0))
     replies = decode_replies(grouped)
     assert [r.id for r in replies] == ["j0", "j1", "j2"] and {r.worker for r in replies} == {"w"}
-    assert {r.engine for r in replies} == {f"mujoco {mujoco.__version__}"}
+    assert {r.engine for r in replies} == {SIMULATOR}
     assert [r.result for r in replies] == [
         dataclasses.replace(r.result, wall_seconds=g.result.wall_seconds)
         for r, g in zip(single_replies, replies, strict=True)]
