@@ -16,13 +16,14 @@ from importlib import metadata
 DECIDING = ("mujoco", "numpy")
 #: Recorded for the reader, not compared.
 RECORDED = ("eclipse-zenoh", "lxml", "snakebot")
+NOT_INSTALLED = "not installed"
 
 
 def _version(package: str) -> str:
     try:
         return metadata.version(package)
     except metadata.PackageNotFoundError:
-        return "not installed"
+        return NOT_INSTALLED
 
 
 def software_versions() -> dict[str, str]:
@@ -50,13 +51,14 @@ def deciding_changes(recorded: Mapping[str, str], current: Mapping[str, str]) ->
         One ``"mujoco 4.0.1 -> 4.1.0"`` line per changed package, in :data:`DECIDING`'s
         order; empty when the run would compute the same.
     """
-    return [f"{package} {recorded[package]} -> {current.get(package, 'not installed')}"
-            for package in DECIDING
-            if package in recorded and recorded[package] != current.get(package, "not installed")]
+    now = {package: current.get(package, NOT_INSTALLED) for package in DECIDING}
+    return [f"{package} {recorded[package]} -> {now[package]}" for package in DECIDING
+            if package in recorded and recorded[package] != now[package]]
 
 
 def simulator() -> str:
     """What decides this process's trials, as a worker announces it in its replies
     (``"mujoco 4.0.1, numpy 2.4.6"``: the physics, and the generator that lays out the
-    worlds' terrain and obstacles): a master refuses a worker whose differs from its own."""
+    worlds' terrain and obstacles): a master refuses a worker whose engine differs from its
+    own."""
     return ", ".join(f"{package} {_version(package)}" for package in DECIDING)

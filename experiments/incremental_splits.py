@@ -168,7 +168,7 @@ def equal_pen_time_lines(runs: dict[tuple[str, int], list[dict[str, Any]]]) -> l
              "(quarter D), mean (sd) | after the whole stage, mean (sd) |", "|---|---|---|---|"]
     for n, walls in groups.items():
         final = _mean([_outcome("pen", r) for r in runs[("pen", n)]])
-        lines.append(f"| {n} | {len(walls)} | {_mean(list(walls))} | {final} |")
+        lines.append(f"| {n} | {len(walls)} | {_mean(walls)} | {final} |")
     if len(groups) > 1 and min(len(walls) for walls in groups.values()) >= MIN_TESTED:
         h, p = kruskal_wallis(list(groups.values()))
         lines += ["", f"Kruskal-Wallis across the splits within {EQUAL_PEN_TIME} pen "

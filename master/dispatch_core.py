@@ -527,7 +527,8 @@ class DispatchCore:
         Args:
             tag: The query it answered.
             error: What was wrong (kept as the reason should the job fail for good).
-            refuse_worker: The worker speaks another protocol: give it no more work.
+            refuse_worker: The worker cannot serve this master (it speaks another protocol,
+                or simulates on another MuJoCo or numpy): give it no more work.
         """
         flight = self._flights.get(tag)
         if flight is None:
