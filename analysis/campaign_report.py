@@ -215,15 +215,7 @@ def _stage_starts(case: CaseResults) -> list[int]:
     return [g for g in range(1, len(stages)) if stages[g] != stages[g - 1]]
 
 
-def figures(cases: Sequence[CaseResults], out: Path) -> list[tuple[str, str]]:
-    """The three figures; returns (file name, caption) pairs."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    made = []
-    figure, axis = plt.subplots(figsize=(7.5, 4.5))
+def _plot_convergence(axis: Any, cases: Sequence[CaseResults]) -> None:
     for index, case in enumerate(cases):
         values = case.best_so_far_by_generation()
         color = f"C{index % 10}"
@@ -232,17 +224,12 @@ def figures(cases: Sequence[CaseResults], out: Path) -> list[tuple[str, str]]:
                           color=color, alpha=0.15)
         for start in _stage_starts(case):
             axis.axvline(start, color=color, ls="--", lw=1)
-    generation_axis(axis)
     axis.set_ylabel("best fitness so far")
     axis.set_title("Mean over runs, band from the worst run to the best\n"
                    "(a run stopped at its target keeps its last best)", fontsize=10)
-    axis.grid(alpha=0.3)
-    axis.legend(fontsize=8)
-    figure.tight_layout()
-    figure.savefig(out / "convergence.png", dpi=100)
-    plt.close(figure)
-    made.append(("convergence.png", "Fitness convergence"))
-    figure, axis = plt.subplots(figsize=(7.5, 4.5))
+
+
+def _plot_success(axis: Any, cases: Sequence[CaseResults]) -> None:
     for index, case in enumerate(cases):
         rows = case.successes_by_generation()
         n = len(rows)
@@ -254,16 +241,11 @@ def figures(cases: Sequence[CaseResults], out: Path) -> list[tuple[str, str]]:
         axis.fill_between(range(len(counts)), [b[0] for b in bands], [b[1] for b in bands],
                           step="post", color=color, alpha=0.15)
     axis.set_ylim(-0.02, 1.02)
-    generation_axis(axis)
     axis.set_ylabel("P(success)")
     axis.set_title("Probability of success, 95% Clopper-Pearson band")
-    axis.grid(alpha=0.3)
-    axis.legend(fontsize=8)
-    figure.tight_layout()
-    figure.savefig(out / "success.png", dpi=100)
-    plt.close(figure)
-    made.append(("success.png", "Probability of success by generation"))
-    figure, axis = plt.subplots(figsize=(7.5, 4.0))
+
+
+def _plot_size(axis: Any, cases: Sequence[CaseResults]) -> None:
     for index, case in enumerate(cases):
         sizes, running = case.mean_size_by_generation()
         color = f"C{index % 10}"
@@ -272,16 +254,36 @@ def figures(cases: Sequence[CaseResults], out: Path) -> list[tuple[str, str]]:
         axis.plot(range(last + 1), sizes[:last + 1], color=color, label=case.name)
         if last + 1 < len(sizes):
             axis.plot(range(last, len(sizes)), sizes[last:], color=color, ls=":")
-    generation_axis(axis)
     axis.set_ylabel("mean program size (nodes)")
     axis.set_title("Mean over the runs still going (dotted: fewer than half of them)",
                    fontsize=10)
-    axis.grid(alpha=0.3)
-    axis.legend(fontsize=8)
-    figure.tight_layout()
-    figure.savefig(out / "size.png", dpi=100)
-    plt.close(figure)
-    made.append(("size.png", "Mean program size"))
+
+
+_FIGURES = (
+    ("convergence.png", "Fitness convergence", (7.5, 4.5), _plot_convergence),
+    ("success.png", "Probability of success by generation", (7.5, 4.5), _plot_success),
+    ("size.png", "Mean program size", (7.5, 4.0), _plot_size),
+)
+
+
+def figures(cases: Sequence[CaseResults], out: Path) -> list[tuple[str, str]]:
+    """The three figures; returns (file name, caption) pairs."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    made = []
+    for name, caption, size, plot in _FIGURES:
+        figure, axis = plt.subplots(figsize=size)
+        plot(axis, cases)
+        generation_axis(axis)
+        axis.grid(alpha=0.3)
+        axis.legend(fontsize=8)
+        figure.tight_layout()
+        figure.savefig(out / name, dpi=100)
+        plt.close(figure)
+        made.append((name, caption))
     return made
 
 
