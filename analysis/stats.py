@@ -258,6 +258,67 @@ def block_rank_correlation_test(first_blocks: Sequence[Sequence[float]],
     return rho, min(1.0, (1 + extreme) / (1 + draws))
 
 
+EXACT_STRATIFIED_ORDERS = 40_320  # up to this many within-stratum orders: enumerated
+
+
+def stratified_rank_correlation_test(first: Sequence[float], second: Sequence[float],
+                                     strata: Sequence[object], rng: np.random.Generator,
+                                     draws: int = 20_000) -> tuple[float, float]:
+    """Spearman's rho of paired samples and its two-sided permutation p-value, the pairs'
+    ``second`` values permuted only within their stratum.
+
+    For pairs that share something within a stratum but not across strata (e.g. runs of one
+    seed at several levels of a setting, which start from one generation 0): under the null
+    hypothesis each stratum's ``second`` values are exchangeable among its pairs. rho is over
+    all pairs pooled. Every within-stratum order is enumerated while there are at most
+    :data:`EXACT_STRATIFIED_ORDERS` of them (exact), else ``draws`` random ones from ``rng``
+    estimate p as (1 + extreme) / (1 + draws).
+
+    Args:
+        first: One sample (e.g. each run's level).
+        second: The paired sample (e.g. 1 where the run succeeded).
+        strata: Each pair's stratum (e.g. its seed).
+        rng: The generator the random orders are drawn from (unused when exact).
+        draws: How many random orders when they are too many to enumerate.
+
+    Returns:
+        rho and p; (NaN, 1.0) where either sample is constant.
+
+    Raises:
+        ValueError: When the three differ in length, hold fewer than 3 pairs, or ``draws``
+            is below 1.
+    """
+    if not len(first) == len(second) == len(strata) or len(first) < 3:
+        raise ValueError("the stratified rank correlation test needs three sequences of one "
+                         "length, 3 or more")
+    if draws < 1:
+        raise ValueError(f"draws must be 1 or more, got {draws}")
+    a, b = _average_ranks(first), _average_ranks(second)
+    rho = _pearson(a, b)
+    if math.isnan(rho):
+        return rho, 1.0
+    threshold = abs(rho) - 1e-9
+    groups: dict[object, list[int]] = {}
+    for position, stratum in enumerate(strata):
+        groups.setdefault(stratum, []).append(position)
+    members = list(groups.values())
+
+    def reaches(orders: Sequence[Sequence[int]]) -> bool:
+        shuffled = list(b)
+        for positions, order in zip(members, orders, strict=True):
+            for target, source in zip(positions, order, strict=True):
+                shuffled[target] = b[source]
+        return abs(_pearson(a, shuffled)) >= threshold
+
+    total = math.prod(math.factorial(len(positions)) for positions in members)
+    if total <= EXACT_STRATIFIED_ORDERS:
+        every = itertools.product(*(itertools.permutations(m) for m in members))
+        return rho, min(1.0, sum(1 for orders in every if reaches(orders)) / total)
+    extreme = sum(1 for _ in range(draws)
+                  if reaches([rng.permutation(m).tolist() for m in members]))
+    return rho, min(1.0, (1 + extreme) / (1 + draws))
+
+
 MAX_EXACT_SPLITS = 200_000  # beyond this many ways to split the pooled samples: normal law
 
 

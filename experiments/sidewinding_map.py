@@ -25,8 +25,10 @@ import statistics
 from pathlib import Path
 from typing import NamedTuple
 
-from snakebot.analysis.readings import READINGS, ReadingSummary, RunHistory, summarise
-from snakebot.analysis.stats import fisher_exact
+import numpy as np
+
+from snakebot.analysis.readings import READINGS, ReadingSummary, RunHistory, read, summarise
+from snakebot.analysis.stats import fisher_exact, stratified_rank_correlation_test
 from snakebot.common.config import SimConfig, load_config
 from snakebot.worker.evaluate import evaluate_xml
 from snakebot.worker.model import ModelCache
@@ -123,6 +125,46 @@ def table(summaries: list[dict[str, ReadingSummary | None]], references: list[st
     return lines
 
 
+def per_run(histories: list[RunHistory]) -> list[str]:
+    """One row per run of a level: both readings' generation, fitness, class and index."""
+    lines = ["| seed | the paper's: generation | fitness | class | index | ours (gen. 79): "
+             "fitness | class | index |", "| --- | --- | --- | --- | --- | --- | --- | --- |"]
+    for history in histories:
+        paper, ours = (read(history, r, LINE) for r in READINGS)
+        stop = str(paper.generation) if paper.reached else f"none ({paper.generation})"
+        lines.append(f"| {history.seed} | {stop} | {paper.fitness:.1f} | {paper.gait} | "
+                     f"{paper.index:.2f} | {ours.fitness:.1f} | {ours.gait} | "
+                     f"{ours.index:.2f} |")
+    return lines
+
+
+def trend(levels_runs: list[tuple[Level, list[RunHistory]]]) -> list[str]:
+    """Does sidewinding fall or rise with the servos' speed? Spearman's rho between each
+    run's level and whether its read best sidewinds, with a permutation p (seeded)."""
+    speeds = [level.rpm for level, histories in levels_runs for _ in histories]
+    seeds = [history.seed for _, histories in levels_runs for history in histories]
+    if len(speeds) < 3 or len({*speeds}) < 2:
+        return []
+    lines = ["## A trend with the speed? (Spearman's rho, permutation p, two-sided)", "",
+             "Each run is one pair: its level's no-load speed, and 1 where its read best "
+             "sidewinds, 0 where not. Runs of one seed at different levels start from the "
+             "same generation 0, so the outcomes are permuted only among the runs of one "
+             "seed: p is the share of 20,000 such permutations "
+             "(`numpy.random.default_rng(0)`) whose |rho| reaches the observed one.", "",
+             "| reading | judged by | runs | rho | p |", "| --- | --- | --- | --- | --- |"]
+    names = {"paper": "the paper's (first best over 100)", "extension": "ours (generation 79)"}
+    for reading in READINGS:
+        for judge in ("by_class", "by_index"):
+            hits = [float(getattr(read(history, reading, LINE), judge))
+                    for _, histories in levels_runs for history in histories]
+            rho, p = stratified_rank_correlation_test(speeds, hits, seeds,
+                                                      np.random.default_rng(0))
+            shown = "constant" if math.isnan(rho) else f"{rho:+.2f}"
+            judged = "gait class" if judge == "by_class" else "the index"
+            lines.append(f"| {names[reading]} | {judged} | {len(hits)} | {shown} | {p:.3f} |")
+    return [*lines, "", "With 4 tests, Bonferroni's line is 0.0125.", ""]
+
+
 def _figure(summaries: list[dict[str, ReadingSummary | None]], out: Path) -> None:
     import matplotlib
 
@@ -203,6 +245,9 @@ def main() -> int:
         *(f"| {level.label} | {len(finished[level.label])} of {RUNS} | `{level.command}` |"
           for level in LEVELS), "",
     ]
+    for level in LEVELS:
+        if finished[level.label]:
+            lines += [f"## Per run: {level.label}", "", *per_run(finished[level.label]), ""]
     tested = [(level, s["paper"]) for level, s in zip(LEVELS, summaries, strict=True)
               if s["paper"] is not None]
     if len(tested) >= 2:
@@ -217,6 +262,7 @@ def main() -> int:
                 f"{fisher_exact(summary.by_index, summary.runs, 10, 10):.3f} |")
         lines += ["", f"With {len(tested)} cells tested, Bonferroni's line is "
                       f"{0.05 / len(tested):.4f}.", ""]
+    lines += trend([(level, finished[level.label]) for level in LEVELS])
     if DISCUSSION.exists():
         lines.append(DISCUSSION.read_text(encoding="utf-8"))
     text = "\n".join(lines) + "\n"

@@ -121,6 +121,42 @@ def test_rank_correlation_gives_ties_their_average_rank():
         rank_correlation([1], [1])
 
 
+def test_stratified_rank_correlation_test_permutes_only_within_strata():
+    import numpy as np
+
+    from snakebot.analysis.stats import rank_correlation_test, stratified_rank_correlation_test
+
+    rng = np.random.default_rng(0)
+    # 3 strata of a low and a high level, the high one succeeding in each: of the 2^3
+    # within-stratum orders only the observed one and the full swap reach |rho| = 1
+    levels, hits, seeds = [1, 2] * 3, [0, 1] * 3, [1, 1, 2, 2, 3, 3]
+    assert stratified_rank_correlation_test(levels, hits, seeds, rng) == pytest.approx(
+        (1.0, 2 / 8))
+    # one stratum holding every pair is the ordinary test
+    first, second = [1, 2, 3, 4], [1, 3, 2, 4]
+    assert stratified_rank_correlation_test(first, second, [0] * 4, rng) == pytest.approx(
+        rank_correlation_test(first, second, rng))
+    # strata that differ only between themselves: within them nothing is correlated
+    level = [1, 1, 2, 2, 3, 3, 4, 4]
+    outcome = [0, 0, 0, 0, 1, 1, 1, 1]
+    assert rank_correlation_test(level, outcome, rng)[1] < 0.05
+    assert stratified_rank_correlation_test(level, outcome, level, rng)[1] == 1.0
+    # too many orders to enumerate: random ones, one seed one p, near the exact value
+    many = list(range(24))
+    outcome = [x % 3 for x in many]
+    seeds_of = [x // 8 for x in many]  # 3 strata of 8: (8!)^3 orders
+    drawn = stratified_rank_correlation_test(many, outcome, seeds_of,
+                                             np.random.default_rng(1), draws=2000)
+    assert drawn == stratified_rank_correlation_test(many, outcome, seeds_of,
+                                                     np.random.default_rng(1), draws=2000)
+    assert 0.0 < drawn[1] <= 1.0
+    assert stratified_rank_correlation_test([2, 2, 2], [1, 2, 3], [0, 0, 1], rng)[1] == 1.0
+    with pytest.raises(ValueError):
+        stratified_rank_correlation_test([1, 2, 3], [1, 2, 3], [0, 0], rng)
+    with pytest.raises(ValueError):
+        stratified_rank_correlation_test([1, 2, 3], [1, 2, 3], [0, 0, 0], rng, draws=0)
+
+
 def test_rank_correlation_test_is_exact_for_few_pairs_and_its_draws_agree_beyond():
     import numpy as np
 
