@@ -1,0 +1,156 @@
+<genotype version="1" fitness="116.55862168700979" generation="23" gait="sidewinding" sidewinding_index="0.9273">
+  <horizontal>
+    <add>
+      <sin>
+        <mul>
+          <sin>
+            <pi/>
+          </sin>
+          <cos>
+            <segment/>
+          </cos>
+        </mul>
+      </sin>
+      <cos>
+        <add>
+          <add>
+            <add>
+              <sub>
+                <segment/>
+                <pi/>
+              </sub>
+              <sub>
+                <time/>
+                <const value="0.5104248765532089"/>
+              </sub>
+            </add>
+            <sub>
+              <sin>
+                <div>
+                  <div>
+                    <const value="1.3506053201083612"/>
+                    <const value="1.3889516321367905"/>
+                  </div>
+                  <add>
+                    <sub>
+                      <pi/>
+                      <div>
+                        <segment/>
+                        <pi/>
+                      </div>
+                    </sub>
+                    <sub>
+                      <time/>
+                      <const value="0.5104248765532089"/>
+                    </sub>
+                  </add>
+                </div>
+              </sin>
+              <div>
+                <segment/>
+                <pi/>
+              </div>
+            </sub>
+          </add>
+          <sub>
+            <time/>
+            <const value="0.27604597321374347"/>
+          </sub>
+        </add>
+      </cos>
+    </add>
+  </horizontal>
+  <vertical>
+    <add>
+      <mul>
+        <mul>
+          <cos>
+            <sub>
+              <time/>
+              <const value="0.6402444403973759"/>
+            </sub>
+          </cos>
+          <cos>
+            <sin>
+              <segment/>
+            </sin>
+          </cos>
+        </mul>
+        <div>
+          <sub>
+            <div>
+              <const value="0.14474057838652454"/>
+              <segment/>
+            </div>
+            <sub>
+              <adf/>
+              <const value="1.3926374681453866"/>
+            </sub>
+          </sub>
+          <sub>
+            <sin>
+              <add>
+                <sub>
+                  <pi/>
+                  <adf/>
+                </sub>
+                <sin>
+                  <time/>
+                </sin>
+              </add>
+            </sin>
+            <pi/>
+          </sub>
+        </div>
+      </mul>
+      <mul>
+        <mul>
+          <adf/>
+          <segment/>
+        </mul>
+        <mul>
+          <cos>
+            <sin>
+              <time/>
+            </sin>
+          </cos>
+          <sub>
+            <div>
+              <segment/>
+              <add>
+                <const value="0.42134386348785213"/>
+                <mul>
+                  <mul>
+                    <adf/>
+                    <segment/>
+                  </mul>
+                  <mul>
+                    <cos>
+                      <sin>
+                        <time/>
+                      </sin>
+                    </cos>
+                    <sub>
+                      <div>
+                        <const value="1.627795650199023"/>
+                        <time/>
+                      </div>
+                      <add>
+                        <const value="1.8894091111972104"/>
+                        <segment/>
+                      </add>
+                    </sub>
+                  </mul>
+                </mul>
+              </add>
+            </div>
+            <add>
+              <const value="1.8894091111972104"/>
+              <segment/>
+            </add>
+          </sub>
+        </mul>
+      </mul>
+    </add>
+  </vertical>
+</genotype>

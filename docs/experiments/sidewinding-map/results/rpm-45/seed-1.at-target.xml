@@ -1,0 +1,43 @@
+<genotype version="1" fitness="100.64294517372751" generation="14" gait="rolling" sidewinding_index="0.9274">
+  <horizontal>
+    <cos>
+      <add>
+        <div>
+          <cos>
+            <time/>
+          </cos>
+          <cos>
+            <time/>
+          </cos>
+        </div>
+        <mul>
+          <mul>
+            <const value="1.4242338177212404"/>
+            <segment/>
+          </mul>
+          <cos>
+            <time/>
+          </cos>
+        </mul>
+      </add>
+    </cos>
+  </horizontal>
+  <vertical>
+    <mul>
+      <div>
+        <adf/>
+        <adf/>
+      </div>
+      <div>
+        <mul>
+          <adf/>
+          <pi/>
+        </mul>
+        <div>
+          <time/>
+          <segment/>
+        </div>
+      </div>
+    </mul>
+  </vertical>
+</genotype>
