@@ -1,0 +1,158 @@
+<genotype version="1" fitness="259.6883486754206" generation="72" gait="sidewinding" sidewinding_index="0.9923">
+  <horizontal>
+    <mul>
+      <add>
+        <sub>
+          <sub>
+            <sub>
+              <segment/>
+              <pi/>
+            </sub>
+            <div>
+              <pi/>
+              <const value="1.551127884945379"/>
+            </div>
+          </sub>
+          <div>
+            <pi/>
+            <const value="1.551127884945379"/>
+          </div>
+        </sub>
+        <cos>
+          <sub>
+            <sin>
+              <pi/>
+            </sin>
+            <cos>
+              <sub>
+                <mul>
+                  <add>
+                    <sub>
+                      <sub>
+                        <segment/>
+                        <pi/>
+                      </sub>
+                      <div>
+                        <pi/>
+                        <const value="1.551127884945379"/>
+                      </div>
+                    </sub>
+                    <cos>
+                      <sub>
+                        <sin>
+                          <add>
+                            <mul>
+                              <div>
+                                <pi/>
+                                <const value="1.551127884945379"/>
+                              </div>
+                              <add>
+                                <time/>
+                                <time/>
+                              </add>
+                            </mul>
+                            <sub>
+                              <time/>
+                              <add>
+                                <segment/>
+                                <const value="0.17437743925630644"/>
+                              </add>
+                            </sub>
+                          </add>
+                        </sin>
+                        <cos>
+                          <sub>
+                            <mul>
+                              <div>
+                                <pi/>
+                                <const value="1.551127884945379"/>
+                              </div>
+                              <add>
+                                <time/>
+                                <time/>
+                              </add>
+                            </mul>
+                            <sub>
+                              <mul>
+                                <div>
+                                  <pi/>
+                                  <const value="1.551127884945379"/>
+                                </div>
+                                <add>
+                                  <time/>
+                                  <time/>
+                                </add>
+                              </mul>
+                              <sub>
+                                <sub>
+                                  <const value="0.46664556207385877"/>
+                                  <add>
+                                    <segment/>
+                                    <const value="1.5357457105165162"/>
+                                  </add>
+                                </sub>
+                                <sin>
+                                  <pi/>
+                                </sin>
+                              </sub>
+                            </sub>
+                          </sub>
+                        </cos>
+                      </sub>
+                    </cos>
+                  </add>
+                  <sin>
+                    <add>
+                      <mul>
+                        <div>
+                          <pi/>
+                          <const value="1.551127884945379"/>
+                        </div>
+                        <add>
+                          <time/>
+                          <time/>
+                        </add>
+                      </mul>
+                      <sub>
+                        <time/>
+                        <add>
+                          <segment/>
+                          <const value="0.17437743925630644"/>
+                        </add>
+                      </sub>
+                    </add>
+                  </sin>
+                </mul>
+                <segment/>
+              </sub>
+            </cos>
+          </sub>
+        </cos>
+      </add>
+      <sin>
+        <add>
+          <mul>
+            <div>
+              <pi/>
+              <const value="1.551127884945379"/>
+            </div>
+            <add>
+              <time/>
+              <time/>
+            </add>
+          </mul>
+          <sub>
+            <time/>
+            <add>
+              <segment/>
+              <const value="0.17437743925630644"/>
+            </add>
+          </sub>
+        </add>
+      </sin>
+    </mul>
+  </horizontal>
+  <vertical>
+    <adf/>
+  </vertical>
+</genotype>
