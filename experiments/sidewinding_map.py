@@ -30,8 +30,11 @@ import numpy as np
 from snakebot.analysis.readings import READINGS, ReadingSummary, RunHistory, read, summarise
 from snakebot.analysis.stats import fisher_exact, stratified_rank_correlation_test
 from snakebot.common.config import SimConfig, load_config
+from snakebot.common.genotype import parse
+from snakebot.worker.control import controller_for
 from snakebot.worker.evaluate import evaluate_xml
 from snakebot.worker.model import ModelCache
+from snakebot.worker.trial import run_trial
 
 ROOT = Path(__file__).resolve().parent.parent
 EXPERIMENTS = ROOT / "docs" / "experiments"
@@ -68,6 +71,11 @@ class Level(NamedTuple):
             return SimConfig()
         paper = load_config(PAPER_ROBOT).sim
         return dataclasses.replace(paper, no_load_speed=self.rpm * 2 * math.pi / 60)
+
+    def best_program(self, seed: int) -> str:
+        """The XML of one run's best-of-run program."""
+        name = f"seed-{seed}.xml" if self.emergence_records else f"seed-{seed}.best.xml"
+        return (self.folder / name).read_text(encoding="utf-8")
 
     def histories(self) -> list[RunHistory]:
         """The finished runs of this level, by seed."""
@@ -125,16 +133,30 @@ def table(summaries: list[dict[str, ReadingSummary | None]], references: list[st
     return lines
 
 
-def per_run(histories: list[RunHistory]) -> list[str]:
-    """One row per run of a level: both readings' generation, fitness, class and index."""
+def joint_speed(text: str, sim: SimConfig, models: ModelCache) -> float:
+    """The 99th percentile of a program's joint speeds over its trial, over the no-load
+    speed (above 1: its joints are carried past what their own servos can do)."""
+    snake = models.get(sim)
+    genotype = parse(text)
+    outcome = run_trial(snake, sim, controller_for(genotype, snake, sim))
+    speeds = np.abs(outcome.sensor_path[:, snake.sensor_slices()["velocity"]])
+    return float(np.percentile(speeds, 99)) / (sim.torque_limit / sim.servo_damping)
+
+
+def per_run(level: Level, histories: list[RunHistory], models: ModelCache) -> list[str]:
+    """One row per run of a level: both readings' generation, fitness, class and index, and
+    how fast the joints of the run's best turn."""
     lines = ["| seed | the paper's: generation | fitness | class | index | ours (gen. 79): "
-             "fitness | class | index |", "| --- | --- | --- | --- | --- | --- | --- | --- |"]
+             "fitness | class | index | best of run: joint speed, 99th percentile / no-load "
+             "speed |", "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+    sim = level.sim()
     for history in histories:
+        ratio = joint_speed(level.best_program(history.seed), sim, models)
         paper, ours = (read(history, r, LINE) for r in READINGS)
         stop = str(paper.generation) if paper.reached else f"none ({paper.generation})"
         lines.append(f"| {history.seed} | {stop} | {paper.fitness:.1f} | {paper.gait} | "
                      f"{paper.index:.2f} | {ours.fitness:.1f} | {ours.gait} | "
-                     f"{ours.index:.2f} |")
+                     f"{ours.index:.2f} | {ratio:.2f} |")
     return lines
 
 
@@ -247,7 +269,8 @@ def main() -> int:
     ]
     for level in LEVELS:
         if finished[level.label]:
-            lines += [f"## Per run: {level.label}", "", *per_run(finished[level.label]), ""]
+            rows = per_run(level, finished[level.label], models)
+            lines += [f"## Per run: {level.label}", "", *rows, ""]
     tested = [(level, s["paper"]) for level, s in zip(LEVELS, summaries, strict=True)
               if s["paper"] is not None]
     if len(tested) >= 2:
