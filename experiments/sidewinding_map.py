@@ -57,6 +57,7 @@ class Level(NamedTuple):
         emergence_records: Whether they are ``experiments/emergence.py`` records (the 3 N m
             robot's) rather than campaign summaries.
         command: How its runs are made.
+        torque: The servos' stall torque in N m (the map's second axis; 3 on the first).
     """
 
     label: str
@@ -64,13 +65,15 @@ class Level(NamedTuple):
     folder: Path
     emergence_records: bool
     command: str
+    torque: float = 3.0
 
     def sim(self) -> SimConfig:
         """The robot of this level."""
         if self.emergence_records:
             return SimConfig()
         paper = load_config(PAPER_ROBOT).sim
-        return dataclasses.replace(paper, no_load_speed=self.rpm * 2 * math.pi / 60)
+        return dataclasses.replace(paper, no_load_speed=self.rpm * 2 * math.pi / 60,
+                                   torque_limit=self.torque)
 
     def best_program(self, seed: int) -> str:
         """The XML of one run's best-of-run program."""
@@ -97,7 +100,12 @@ LEVELS = (
           CAMPAIGN + "sidewinding-map.toml --cases rpm-45"),
     Level("57 rev/min, the 3 N m robot (torque / damping = 6 rad/s)", 6 * 60 / (2 * math.pi),
           EXPERIMENTS / "emergence", True, "python experiments/emergence.py run --runs 10"),
+    Level("30 rev/min, 2 N m", 30.0, EXPERIMENTS / "sidewinding-map" / "torque" / "nm-2", False,
+          CAMPAIGN + "sidewinding-map-torque.toml --cases nm-2", torque=2.0),
+    Level("30 rev/min, 4 N m", 30.0, EXPERIMENTS / "sidewinding-map" / "torque" / "nm-4", False,
+          CAMPAIGN + "sidewinding-map-torque.toml --cases nm-4", torque=4.0),
 )
+TORQUE_MARKERS = {2.0: "v", 4.0: "^"}  # the second axis, drawn at 30 rev/min
 
 
 def _share(k: int, n: int, summary: ReadingSummary) -> str:
@@ -108,7 +116,7 @@ def _share(k: int, n: int, summary: ReadingSummary) -> str:
 def table(summaries: list[dict[str, ReadingSummary | None]], references: list[str]
           ) -> list[str]:
     """One row per level: both readings, both judgements, the effort, the references."""
-    lines = ["| no-load speed | runs | Fig. 4 / hand-written sidewinder here | the paper's "
+    lines = ["| servos | runs | Fig. 4 / hand-written sidewinder here | the paper's "
              "reading: classed sidewinding | by the index | ours (gen. 79): classed "
              "sidewinding | by the index | first best over 100 (median generation) | "
              "effort, a sidewinder over 100: the paper's / ours |",
@@ -201,7 +209,7 @@ def _figure(summaries: list[dict[str, ReadingSummary | None]], out: Path) -> Non
             xs, ys, low, high = [], [], [], []
             for level, by_reading in zip(LEVELS, summaries, strict=True):
                 summary = by_reading[reading]
-                if summary is None:
+                if summary is None or level.torque != 3.0:
                     continue
                 k = getattr(summary, judge)
                 p = k / summary.runs
@@ -214,6 +222,19 @@ def _figure(summaries: list[dict[str, ReadingSummary | None]], out: Path) -> Non
             style, label = styles[reading]
             axis.errorbar([x + offset for x in xs], ys, yerr=[low, high], fmt=style,
                           capsize=4, label=label)
+            color = axis.lines[-1].get_color()
+            for level, by_reading in zip(LEVELS, summaries, strict=True):
+                summary = by_reading[reading]
+                if summary is None or level.torque == 3.0:
+                    continue
+                k = getattr(summary, judge)
+                lo, hi = summary.interval(k)
+                side = -3.5 if level.torque < 3.0 else 3.5
+                axis.errorbar([level.rpm + side + offset], [k / summary.runs],
+                              yerr=[[k / summary.runs - lo], [hi - k / summary.runs]],
+                              fmt=TORQUE_MARKERS[level.torque], color=color, capsize=3,
+                              mfc="none", label=f"{'the paper' if reading == 'paper' else 'ours'}: "
+                                    f"{level.torque:g} N m, 30 rev/min")
         axis.axvline(30.0, color="tab:purple", lw=1, ls=":", label="the calibrated robot")
         axis.axhline(1.0, color="k", lw=0.8, ls=":", label="the paper: 10 of 10")
         axis.set_xlabel("servo no-load speed (rev/min), 3 N m")
@@ -223,7 +244,7 @@ def _figure(summaries: list[dict[str, ReadingSummary | None]], out: Path) -> Non
         axis.set_xlim(15, 62)
         axis.grid(alpha=0.3)
     axes[0].set_ylabel("P(the read best sidewinds), 95% Clopper-Pearson")
-    axes[0].legend(fontsize=8, loc="lower left")
+    axes[1].legend(fontsize=8, loc="lower left")
     figure.tight_layout()
     figure.savefig(out, dpi=100)
     plt.close(figure)
@@ -251,7 +272,9 @@ def main() -> int:
         "The emergence experiment of docs/experiments/emergence.md (population 200, 80 "
         "generations, flat ground, fitness in any direction, no early stop, seeds 1 to 10) at "
         "four levels of the setting the calibration chose, the servos' no-load speed "
-        "(docs/simulation.md; every other setting is the 3 N m robot's). Each run is read "
+        "(docs/simulation.md; every other setting is the 3 N m robot's), and on a second "
+        "axis, the servos' stall torque at the calibrated speed (2 and 4 N m about its 3; "
+        "the calibration found the torque the other setting that changes gaits). Each run is read "
         "twice (analysis/readings.py): the paper's protocol, the best of the first generation "
         "whose best reached 100; ours, the best of generation 79; each read best judged "
         "sidewinding by its gait class and by its sidewinding index (0.7 or more, measured "
@@ -285,7 +308,8 @@ def main() -> int:
                 f"{fisher_exact(summary.by_index, summary.runs, 10, 10):.3f} |")
         lines += ["", f"With {len(tested)} cells tested, Bonferroni's line is "
                       f"{0.05 / len(tested):.4f}.", ""]
-    lines += trend([(level, finished[level.label]) for level in LEVELS])
+    lines += trend([(level, finished[level.label]) for level in LEVELS
+                    if level.torque == 3.0])
     if DISCUSSION.exists():
         lines.append(DISCUSSION.read_text(encoding="utf-8"))
     text = "\n".join(lines) + "\n"
