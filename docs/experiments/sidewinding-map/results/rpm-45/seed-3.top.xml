@@ -1,0 +1,430 @@
+<population size="6">
+  <genotype version="1" fitness="249.86867698306284" gait="sidewinding">
+    <horizontal>
+      <cos>
+        <add>
+          <add>
+            <sub>
+              <sub>
+                <add>
+                  <mul>
+                    <pi/>
+                    <time/>
+                  </mul>
+                  <div>
+                    <const value="1.3031697438922742"/>
+                    <segment/>
+                  </div>
+                </add>
+                <sin>
+                  <const value="1.8100362101043284"/>
+                </sin>
+              </sub>
+              <sub>
+                <div>
+                  <mul>
+                    <sub>
+                      <time/>
+                      <pi/>
+                    </sub>
+                    <cos>
+                      <pi/>
+                    </cos>
+                  </mul>
+                  <sin>
+                    <const value="1.8100362101043284"/>
+                  </sin>
+                </div>
+                <time/>
+              </sub>
+            </sub>
+            <sub>
+              <time/>
+              <mul>
+                <pi/>
+                <sub>
+                  <segment/>
+                  <segment/>
+                </sub>
+              </mul>
+            </sub>
+          </add>
+          <segment/>
+        </add>
+      </cos>
+    </horizontal>
+    <vertical>
+      <mul>
+        <add>
+          <pi/>
+          <sin>
+            <pi/>
+          </sin>
+        </add>
+        <mul>
+          <cos>
+            <pi/>
+          </cos>
+          <adf/>
+        </mul>
+      </mul>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="249.58561525950543" gait="sidewinding">
+    <horizontal>
+      <cos>
+        <add>
+          <add>
+            <sub>
+              <sub>
+                <add>
+                  <mul>
+                    <pi/>
+                    <time/>
+                  </mul>
+                  <mul>
+                    <div>
+                      <const value="1.3031697438922742"/>
+                      <segment/>
+                    </div>
+                    <mul>
+                      <const value="0.09261272417829192"/>
+                      <pi/>
+                    </mul>
+                  </mul>
+                </add>
+                <sin>
+                  <const value="1.8100362101043284"/>
+                </sin>
+              </sub>
+              <sub>
+                <div>
+                  <mul>
+                    <sub>
+                      <time/>
+                      <mul>
+                        <const value="0.19610760076293454"/>
+                        <pi/>
+                      </mul>
+                    </sub>
+                    <cos>
+                      <pi/>
+                    </cos>
+                  </mul>
+                  <sin>
+                    <const value="1.8100362101043284"/>
+                  </sin>
+                </div>
+                <time/>
+              </sub>
+            </sub>
+            <sub>
+              <time/>
+              <mul>
+                <const value="0.19610760076293454"/>
+                <pi/>
+              </mul>
+            </sub>
+          </add>
+          <segment/>
+        </add>
+      </cos>
+    </horizontal>
+    <vertical>
+      <mul>
+        <pi/>
+        <adf/>
+      </mul>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="249.43850854592054" gait="sidewinding">
+    <horizontal>
+      <cos>
+        <add>
+          <add>
+            <sub>
+              <sub>
+                <add>
+                  <mul>
+                    <pi/>
+                    <time/>
+                  </mul>
+                  <mul>
+                    <div>
+                      <const value="1.3031697438922742"/>
+                      <segment/>
+                    </div>
+                    <mul>
+                      <const value="0.09261272417829192"/>
+                      <pi/>
+                    </mul>
+                  </mul>
+                </add>
+                <sin>
+                  <const value="1.8100362101043284"/>
+                </sin>
+              </sub>
+              <sub>
+                <div>
+                  <mul>
+                    <sub>
+                      <time/>
+                      <mul>
+                        <const value="0.19610760076293454"/>
+                        <pi/>
+                      </mul>
+                    </sub>
+                    <cos>
+                      <pi/>
+                    </cos>
+                  </mul>
+                  <sin>
+                    <const value="1.8100362101043284"/>
+                  </sin>
+                </div>
+                <time/>
+              </sub>
+            </sub>
+            <sub>
+              <time/>
+              <mul>
+                <const value="0.09261272417829192"/>
+                <pi/>
+              </mul>
+            </sub>
+          </add>
+          <segment/>
+        </add>
+      </cos>
+    </horizontal>
+    <vertical>
+      <mul>
+        <add>
+          <pi/>
+          <pi/>
+        </add>
+        <mul>
+          <div>
+            <const value="1.4159596372639005"/>
+            <pi/>
+          </div>
+          <adf/>
+        </mul>
+      </mul>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="249.24819648045388" gait="sidewinding">
+    <horizontal>
+      <cos>
+        <add>
+          <add>
+            <sub>
+              <sub>
+                <add>
+                  <mul>
+                    <pi/>
+                    <time/>
+                  </mul>
+                  <mul>
+                    <div>
+                      <const value="1.3031697438922742"/>
+                      <segment/>
+                    </div>
+                    <mul>
+                      <const value="0.09261272417829192"/>
+                      <pi/>
+                    </mul>
+                  </mul>
+                </add>
+                <sin>
+                  <const value="1.8100362101043284"/>
+                </sin>
+              </sub>
+              <sub>
+                <div>
+                  <mul>
+                    <sub>
+                      <time/>
+                      <mul>
+                        <const value="0.19610760076293454"/>
+                        <pi/>
+                      </mul>
+                    </sub>
+                    <cos>
+                      <pi/>
+                    </cos>
+                  </mul>
+                  <sin>
+                    <const value="1.600731039674888"/>
+                  </sin>
+                </div>
+                <time/>
+              </sub>
+            </sub>
+            <sub>
+              <time/>
+              <mul>
+                <const value="0.19610760076293454"/>
+                <pi/>
+              </mul>
+            </sub>
+          </add>
+          <segment/>
+        </add>
+      </cos>
+    </horizontal>
+    <vertical>
+      <mul>
+        <pi/>
+        <adf/>
+      </mul>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="248.68205955112674" gait="sidewinding">
+    <horizontal>
+      <cos>
+        <add>
+          <add>
+            <sub>
+              <sub>
+                <add>
+                  <mul>
+                    <pi/>
+                    <time/>
+                  </mul>
+                  <mul>
+                    <div>
+                      <const value="1.3031697438922742"/>
+                      <segment/>
+                    </div>
+                    <mul>
+                      <const value="0.09261272417829192"/>
+                      <pi/>
+                    </mul>
+                  </mul>
+                </add>
+                <sin>
+                  <const value="1.26072878712771"/>
+                </sin>
+              </sub>
+              <sub>
+                <div>
+                  <mul>
+                    <sub>
+                      <time/>
+                      <const value="0.21342649133043667"/>
+                    </sub>
+                    <cos>
+                      <pi/>
+                    </cos>
+                  </mul>
+                  <sin>
+                    <const value="1.8100362101043284"/>
+                  </sin>
+                </div>
+                <time/>
+              </sub>
+            </sub>
+            <sub>
+              <time/>
+              <mul>
+                <const value="0.19610760076293454"/>
+                <pi/>
+              </mul>
+            </sub>
+          </add>
+          <segment/>
+        </add>
+      </cos>
+    </horizontal>
+    <vertical>
+      <mul>
+        <add>
+          <pi/>
+          <pi/>
+        </add>
+        <mul>
+          <div>
+            <const value="1.4159596372639005"/>
+            <pi/>
+          </div>
+          <adf/>
+        </mul>
+      </mul>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="248.65940552925102" gait="sidewinding">
+    <horizontal>
+      <cos>
+        <add>
+          <add>
+            <sub>
+              <sub>
+                <add>
+                  <mul>
+                    <pi/>
+                    <time/>
+                  </mul>
+                  <mul>
+                    <div>
+                      <const value="1.3031697438922742"/>
+                      <segment/>
+                    </div>
+                    <mul>
+                      <const value="0.09261272417829192"/>
+                      <pi/>
+                    </mul>
+                  </mul>
+                </add>
+                <sin>
+                  <const value="1.26072878712771"/>
+                </sin>
+              </sub>
+              <sub>
+                <div>
+                  <mul>
+                    <sub>
+                      <time/>
+                      <const value="0.21342649133043667"/>
+                    </sub>
+                    <cos>
+                      <pi/>
+                    </cos>
+                  </mul>
+                  <sin>
+                    <const value="1.8100362101043284"/>
+                  </sin>
+                </div>
+                <time/>
+              </sub>
+            </sub>
+            <sub>
+              <time/>
+              <mul>
+                <const value="0.19610760076293454"/>
+                <pi/>
+              </mul>
+            </sub>
+          </add>
+          <segment/>
+        </add>
+      </cos>
+    </horizontal>
+    <vertical>
+      <mul>
+        <add>
+          <pi/>
+          <sin>
+            <segment/>
+          </sin>
+        </add>
+        <mul>
+          <cos>
+            <pi/>
+          </cos>
+          <adf/>
+        </mul>
+      </mul>
+    </vertical>
+  </genotype>
+</population>
