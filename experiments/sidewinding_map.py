@@ -141,6 +141,25 @@ def table(summaries: list[dict[str, ReadingSummary | None]], references: list[st
     return lines
 
 
+def winners(summaries: list[dict[str, ReadingSummary | None]]) -> list[str]:
+    """Per level and reading: how many read bests fell in each gait class, and their mean
+    fitness."""
+    lines = ["| servos | the paper's reading (first best over 100) | ours (generation 79) |",
+             "| --- | --- | --- |"]
+    for level, by_reading in zip(LEVELS, summaries, strict=True):
+        cells = []
+        for reading in READINGS:
+            summary = by_reading[reading]
+            if summary is None:
+                cells.append("")
+                continue
+            classes = sorted(summary.fitness_by_class.items(), key=lambda item: -len(item[1]))
+            cells.append("; ".join(f"{name} {len(values)} ({statistics.mean(values):.0f})"
+                                   for name, values in classes))
+        lines.append(f"| {level.label} | {cells[0]} | {cells[1]} |")
+    return lines
+
+
 def joint_speed(text: str, sim: SimConfig, models: ModelCache) -> float:
     """The 99th percentile of a program's joint speeds over its trial, over the no-load
     speed (above 1: its joints are carried past what their own servos can do)."""
@@ -285,6 +304,8 @@ def main() -> int:
         "The paper (Tanev, Ray and Shimohara 2006): sidewinding \"emerged in all 10 "
         "independent runs\" (10 of 10). Intervals: 95% Clopper-Pearson.", "",
         "![P(sidewinding) against the servos' speed](sidewinding-map.png)", "",
+        "## What won: the read bests by gait class (runs, and their mean fitness)", "",
+        *winners(summaries), "",
         "## The cells and their commands", "",
         "| level | runs finished | command |", "| --- | --- | --- |",
         *(f"| {level.label} | {len(finished[level.label])} of {RUNS} | `{level.command}` |"
