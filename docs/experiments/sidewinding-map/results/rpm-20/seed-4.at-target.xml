@@ -1,0 +1,76 @@
+<genotype version="1" fitness="117.5301794271029" generation="18" gait="sidewinding" sidewinding_index="0.9825">
+  <horizontal>
+    <sin>
+      <add>
+        <sub>
+          <add>
+            <mul>
+              <sub>
+                <pi/>
+                <const value="0.08618448971675363"/>
+              </sub>
+              <sub>
+                <const value="0.2871345528405955"/>
+                <time/>
+              </sub>
+            </mul>
+            <mul>
+              <const value="0.5852426829227912"/>
+              <pi/>
+            </mul>
+          </add>
+          <mul>
+            <mul>
+              <const value="1.1181108400453081"/>
+              <segment/>
+            </mul>
+            <cos>
+              <cos>
+                <cos>
+                  <pi/>
+                </cos>
+              </cos>
+            </cos>
+          </mul>
+        </sub>
+        <sub>
+          <segment/>
+          <segment/>
+        </sub>
+      </add>
+    </sin>
+  </horizontal>
+  <vertical>
+    <sub>
+      <sub>
+        <div>
+          <add>
+            <cos>
+              <time/>
+            </cos>
+            <cos>
+              <time/>
+            </cos>
+          </add>
+          <sub>
+            <add>
+              <segment/>
+              <time/>
+            </add>
+            <div>
+              <adf/>
+              <time/>
+            </div>
+          </sub>
+        </div>
+        <mul>
+          <adf/>
+          <time/>
+        </mul>
+      </sub>
+      <cos>
+        <time/>
+      </cos>
+    </sub>
+  </vertical>
+</genotype>

@@ -1,0 +1,35 @@
+<genotype version="1" fitness="111.54818884911612" generation="11" gait="rolling" sidewinding_index="0.781">
+  <horizontal>
+    <sin>
+      <mul>
+        <cos>
+          <time/>
+        </cos>
+        <add>
+          <segment/>
+          <time/>
+        </add>
+      </mul>
+    </sin>
+  </horizontal>
+  <vertical>
+    <sub>
+      <sub>
+        <div>
+          <adf/>
+          <time/>
+        </div>
+        <mul>
+          <adf/>
+          <segment/>
+        </mul>
+      </sub>
+      <cos>
+        <div>
+          <time/>
+          <segment/>
+        </div>
+      </cos>
+    </sub>
+  </vertical>
+</genotype>
