@@ -1,0 +1,52 @@
+<genotype version="1" fitness="127.90288690218006" generation="21" gait="sidewinding" sidewinding_index="0.9282">
+  <horizontal>
+    <sin>
+      <sub>
+        <div>
+          <segment/>
+          <const value="1.5676373563350032"/>
+        </div>
+        <sub>
+          <const value="1.3964157096148817"/>
+          <mul>
+            <time/>
+            <pi/>
+          </mul>
+        </sub>
+      </sub>
+    </sin>
+  </horizontal>
+  <vertical>
+    <sub>
+      <add>
+        <sin>
+          <sin>
+            <sub>
+              <pi/>
+              <const value="0.35743693609218896"/>
+            </sub>
+          </sin>
+        </sin>
+        <mul>
+          <mul>
+            <time/>
+            <adf/>
+          </mul>
+          <mul>
+            <segment/>
+            <time/>
+          </mul>
+        </mul>
+      </add>
+      <add>
+        <sub>
+          <pi/>
+          <adf/>
+        </sub>
+        <cos>
+          <pi/>
+        </cos>
+      </add>
+    </sub>
+  </vertical>
+</genotype>

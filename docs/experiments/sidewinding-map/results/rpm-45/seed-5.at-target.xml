@@ -1,0 +1,34 @@
+<genotype version="1" fitness="109.18717183843347" generation="7" gait="tumbling" sidewinding_index="0.9783">
+  <horizontal>
+    <sin>
+      <sub>
+        <div>
+          <segment/>
+          <const value="1.5676373563350032"/>
+        </div>
+        <sub>
+          <sub>
+            <time/>
+            <pi/>
+          </sub>
+          <add>
+            <cos>
+              <time/>
+            </cos>
+            <mul>
+              <time/>
+              <pi/>
+            </mul>
+          </add>
+        </sub>
+      </sub>
+    </sin>
+  </horizontal>
+  <vertical>
+    <sin>
+      <sin>
+        <adf/>
+      </sin>
+    </sin>
+  </vertical>
+</genotype>
