@@ -319,6 +319,50 @@ def stratified_rank_correlation_test(first: Sequence[float], second: Sequence[fl
     return rho, min(1.0, (1 + extreme) / (1 + draws))
 
 
+def block_agreement_test(blocks: Sequence[Sequence[object]], rng: np.random.Generator,
+                         draws: int = 20_000) -> tuple[int, float, float]:
+    """Do the outcomes of one block agree across conditions more than chance allows?
+
+    ``blocks[i][j]`` is block i's outcome (a category) under condition j: e.g. the gait a
+    seed's run evolved at each level of a setting. The statistic is the number of pairs of
+    conditions within a block that share an outcome, summed over the blocks. Under the null
+    hypothesis a block carries nothing from one condition to another, so each condition's
+    outcomes are exchangeable among the blocks: p is the share of ``draws`` random
+    permutations of each condition's column, independently, whose statistic reaches the
+    observed one, as (1 + extreme) / (1 + draws).
+
+    Args:
+        blocks: One row per block, one outcome per condition (rows of one length, 2 or more).
+        rng: The generator the permutations are drawn from.
+        draws: How many random permutations.
+
+    Returns:
+        The observed statistic, its mean under the permutations, and p (one-sided).
+
+    Raises:
+        ValueError: With fewer than 2 blocks or 2 conditions, rows of different lengths, or
+            ``draws`` below 1.
+    """
+    if len(blocks) < 2 or len(blocks[0]) < 2 or any(len(r) != len(blocks[0]) for r in blocks):
+        raise ValueError("the agreement test needs 2 or more blocks of one length, 2 or more")
+    if draws < 1:
+        raise ValueError(f"draws must be 1 or more, got {draws}")
+    columns = [[row[j] for row in blocks] for j in range(len(blocks[0]))]
+
+    def agreement(cols: Sequence[Sequence[object]]) -> int:
+        return sum(cols[a][i] == cols[b][i] for i in range(len(blocks))
+                   for a, b in itertools.combinations(range(len(cols)), 2))
+
+    observed = agreement(columns)
+    total, extreme = 0, 0
+    for _ in range(draws):
+        value = agreement([[column[k] for k in rng.permutation(len(column))]
+                           for column in columns])
+        total += value
+        extreme += value >= observed
+    return observed, total / draws, (1 + extreme) / (1 + draws)
+
+
 MAX_EXACT_SPLITS = 200_000  # beyond this many ways to split the pooled samples: normal law
 
 

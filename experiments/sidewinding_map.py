@@ -28,7 +28,11 @@ from typing import NamedTuple
 import numpy as np
 
 from snakebot.analysis.readings import READINGS, ReadingSummary, RunHistory, read, summarise
-from snakebot.analysis.stats import fisher_exact, stratified_rank_correlation_test
+from snakebot.analysis.stats import (
+    block_agreement_test,
+    fisher_exact,
+    stratified_rank_correlation_test,
+)
 from snakebot.common.config import SimConfig, load_config
 from snakebot.common.genotype import parse
 from snakebot.worker.control import controller_for
@@ -214,6 +218,39 @@ def trend(levels_runs: list[tuple[Level, list[RunHistory]]]) -> list[str]:
     return [*lines, "", "With 4 tests, Bonferroni's line is 0.0125.", ""]
 
 
+def seed_effect(levels_runs: list[tuple[Level, list[RunHistory]]]) -> list[str]:
+    """Does a seed carry its gait from level to level? The read bests' classes of the seeds
+    run at every level, and the agreement test (:func:`block_agreement_test`)."""
+    by_level = [{h.seed: h for h in histories} for _, histories in levels_runs]
+    seeds = sorted(set.intersection(*(set(runs) for runs in by_level))) if by_level else []
+    if len(seeds) < 2 or len(levels_runs) < 2:
+        return []
+    names = {"paper": "the paper's reading", "extension": "ours (generation 79)"}
+    lines = ["## Does a seed carry its gait from level to level?", "",
+             "A seed fixes a run's generation 0, the same at every level. Below, the class "
+             "of each seed's read best at each level; then, per reading, the pairs of levels "
+             "at which a seed's bests share a class, summed over the seeds, against the same "
+             "count with each level's classes shuffled among the seeds (20,000 shuffles, "
+             "`numpy.random.default_rng(0)`; one-sided p).", "",
+             "| seed | " + " | ".join(f"{level.label.split(',')[0]}: the paper's / ours"
+                                      for level, _ in levels_runs) + " |",
+             "| --- |" + " --- |" * len(levels_runs)]
+    for seed in seeds:
+        cells = [" / ".join(read(runs[seed], r, LINE).gait for r in READINGS)
+                 for runs in by_level]
+        lines.append(f"| {seed} | " + " | ".join(cells) + " |")
+    lines += ["", "| reading | seeds | pairs sharing a class | expected by chance | p |",
+              "| --- | --- | --- | --- | --- |"]
+    for reading in READINGS:
+        blocks = [[read(runs[seed], reading, LINE).gait for runs in by_level]
+                  for seed in seeds]
+        observed, expected, p = block_agreement_test(blocks, np.random.default_rng(0))
+        pairs = len(seeds) * len(by_level) * (len(by_level) - 1) // 2
+        lines.append(f"| {names[reading]} | {len(seeds)} | {observed} of {pairs} | "
+                     f"{expected:.1f} | {p:.4f} |")
+    return [*lines, ""]
+
+
 def _figure(summaries: list[dict[str, ReadingSummary | None]], out: Path) -> None:
     import matplotlib
 
@@ -329,8 +366,10 @@ def main() -> int:
                 f"{fisher_exact(summary.by_index, summary.runs, 10, 10):.3f} |")
         lines += ["", f"With {len(tested)} cells tested, Bonferroni's line is "
                       f"{0.05 / len(tested):.4f}.", ""]
-    lines += trend([(level, finished[level.label]) for level in LEVELS
-                    if level.torque == 3.0])
+    speed_axis = [(level, finished[level.label]) for level in LEVELS
+                  if level.torque == 3.0 and finished[level.label]]
+    lines += trend(speed_axis)
+    lines += seed_effect(speed_axis)
     if DISCUSSION.exists():
         lines.append(DISCUSSION.read_text(encoding="utf-8"))
     text = "\n".join(lines) + "\n"

@@ -121,6 +121,32 @@ def test_rank_correlation_gives_ties_their_average_rank():
         rank_correlation([1], [1])
 
 
+def test_block_agreement_test_finds_blocks_that_carry_their_outcome():
+    import numpy as np
+
+    from snakebot.analysis.stats import block_agreement_test
+
+    # 8 seeds, each evolving one gait at all 3 levels: every pair agrees, far above chance
+    kept = [["a", "a", "a"], ["b", "b", "b"]] * 4
+    observed, expected, p = block_agreement_test(kept, np.random.default_rng(0), draws=2000)
+    assert observed == 8 * 3
+    assert expected < observed
+    assert p < 0.01
+    # each level the same mix of gaits, shuffled among the seeds: no more agreement than chance
+    rng = np.random.default_rng(5)
+    mixed = list(zip(*(rng.permutation(["a", "b"] * 4).tolist() for _ in range(3)),
+                     strict=True))
+    assert block_agreement_test(mixed, np.random.default_rng(0), draws=2000)[2] > 0.05
+    again = block_agreement_test(mixed, np.random.default_rng(1), draws=500)
+    assert again == block_agreement_test(mixed, np.random.default_rng(1), draws=500)
+    with pytest.raises(ValueError):
+        block_agreement_test([["a", "b"]], np.random.default_rng(0))
+    with pytest.raises(ValueError):
+        block_agreement_test([["a", "b"], ["a"]], np.random.default_rng(0))
+    with pytest.raises(ValueError):
+        block_agreement_test([["a", "b"], ["a", "b"]], np.random.default_rng(0), draws=0)
+
+
 def test_stratified_rank_correlation_test_permutes_only_within_strata():
     import numpy as np
 
