@@ -1,0 +1,71 @@
+<genotype version="1" fitness="109.68226402518684" generation="15" gait="sidewinding" sidewinding_index="0.9932">
+  <horizontal>
+    <sin>
+      <sub>
+        <div>
+          <add>
+            <segment/>
+            <time/>
+          </add>
+          <cos>
+            <cos>
+              <sub>
+                <time/>
+                <time/>
+              </sub>
+            </cos>
+          </cos>
+        </div>
+        <add>
+          <cos>
+            <const value="0.4205756521877193"/>
+          </cos>
+          <add>
+            <pi/>
+            <segment/>
+          </add>
+        </add>
+      </sub>
+    </sin>
+  </horizontal>
+  <vertical>
+    <sub>
+      <mul>
+        <mul>
+          <sin>
+            <adf/>
+          </sin>
+          <sub>
+            <pi/>
+            <const value="1.940978304281621"/>
+          </sub>
+        </mul>
+        <div>
+          <sub>
+            <segment/>
+            <const value="0.7237110428575295"/>
+          </sub>
+          <cos>
+            <const value="1.762578388897878"/>
+          </cos>
+        </div>
+      </mul>
+      <sub>
+        <mul>
+          <add>
+            <pi/>
+            <adf/>
+          </add>
+          <sin>
+            <adf/>
+          </sin>
+        </mul>
+        <sin>
+          <cos>
+            <segment/>
+          </cos>
+        </sin>
+      </sub>
+    </sub>
+  </vertical>
+</genotype>
