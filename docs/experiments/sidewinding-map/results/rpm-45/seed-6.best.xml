@@ -1,0 +1,72 @@
+<genotype version="1" fitness="155.64635679498733" generation="44" gait="rolling" sidewinding_index="0.9068">
+  <horizontal>
+    <div>
+      <sin>
+        <add>
+          <mul>
+            <pi/>
+            <time/>
+          </mul>
+          <div>
+            <add>
+              <segment/>
+              <pi/>
+            </add>
+            <mul>
+              <pi/>
+              <const value="1.9124614730594933"/>
+            </mul>
+          </div>
+        </add>
+      </sin>
+      <mul>
+        <sin>
+          <segment/>
+        </sin>
+        <const value="1.037193953698454"/>
+      </mul>
+    </div>
+  </horizontal>
+  <vertical>
+    <add>
+      <sin>
+        <sub>
+          <mul>
+            <mul>
+              <add>
+                <sin>
+                  <time/>
+                </sin>
+                <div>
+                  <cos>
+                    <sub>
+                      <time/>
+                      <pi/>
+                    </sub>
+                  </cos>
+                  <mul>
+                    <const value="0.3782224137433092"/>
+                    <const value="0.5918926163185911"/>
+                  </mul>
+                </div>
+              </add>
+              <add>
+                <time/>
+                <time/>
+              </add>
+            </mul>
+            <div>
+              <segment/>
+              <adf/>
+            </div>
+          </mul>
+          <time/>
+        </sub>
+      </sin>
+      <mul>
+        <adf/>
+        <pi/>
+      </mul>
+    </add>
+  </vertical>
+</genotype>
