@@ -1,0 +1,61 @@
+<genotype version="1" fitness="102.64717492872761" generation="21" gait="sidewinding" sidewinding_index="0.878">
+  <horizontal>
+    <cos>
+      <mul>
+        <sub>
+          <add>
+            <div>
+              <cos>
+                <pi/>
+              </cos>
+              <sub>
+                <pi/>
+                <cos>
+                  <segment/>
+                </cos>
+              </sub>
+            </div>
+            <mul>
+              <div>
+                <pi/>
+                <pi/>
+              </div>
+              <sub>
+                <const value="0.5801995145906576"/>
+                <sub>
+                  <segment/>
+                  <pi/>
+                </sub>
+              </sub>
+            </mul>
+          </add>
+          <sub>
+            <mul>
+              <add>
+                <pi/>
+                <time/>
+              </add>
+              <add>
+                <pi/>
+                <const value="0.392912597394137"/>
+              </add>
+            </mul>
+            <sin>
+              <sin>
+                <const value="1.7634503308119671"/>
+              </sin>
+            </sin>
+          </sub>
+        </sub>
+        <cos>
+          <const value="0.04709395163541363"/>
+        </cos>
+      </mul>
+    </cos>
+  </horizontal>
+  <vertical>
+    <sin>
+      <adf/>
+    </sin>
+  </vertical>
+</genotype>
