@@ -1,0 +1,73 @@
+<genotype version="1" fitness="350.9054139433642" generation="32" gait="tumbling" sidewinding_index="0.9315">
+  <horizontal>
+    <sub>
+      <div>
+        <mul>
+          <sub>
+            <segment/>
+            <segment/>
+          </sub>
+          <sin>
+            <time/>
+          </sin>
+        </mul>
+        <div>
+          <div>
+            <mul>
+              <const value="0.6215179677424119"/>
+              <time/>
+            </mul>
+            <sub>
+              <div>
+                <const value="0.5450336713886974"/>
+                <pi/>
+              </div>
+              <cos>
+                <div>
+                  <add>
+                    <segment/>
+                    <time/>
+                  </add>
+                  <div>
+                    <const value="0.5450336713886974"/>
+                    <pi/>
+                  </div>
+                </div>
+              </cos>
+            </sub>
+          </div>
+          <sub>
+            <cos>
+              <sub>
+                <const value="1.6733436776051378"/>
+                <segment/>
+              </sub>
+            </cos>
+            <time/>
+          </sub>
+        </div>
+      </div>
+      <cos>
+        <div>
+          <add>
+            <segment/>
+            <time/>
+          </add>
+          <div>
+            <const value="0.5450336713886974"/>
+            <pi/>
+          </div>
+        </div>
+      </cos>
+    </sub>
+  </horizontal>
+  <vertical>
+    <sin>
+      <sin>
+        <sin>
+          <adf/>
+        </sin>
+      </sin>
+    </sin>
+  </vertical>
+</genotype>
