@@ -1,0 +1,41 @@
+<genotype version="1" fitness="102.36550655598393" generation="21" gait="rolling" sidewinding_index="0.9975">
+  <horizontal>
+    <cos>
+      <mul>
+        <mul>
+          <cos>
+            <time/>
+          </cos>
+          <sin>
+            <time/>
+          </sin>
+        </mul>
+        <mul>
+          <pi/>
+          <const value="1.4969683466717159"/>
+        </mul>
+      </mul>
+    </cos>
+  </horizontal>
+  <vertical>
+    <mul>
+      <const value="1.3837223205054092"/>
+      <div>
+        <add>
+          <sin>
+            <cos>
+              <segment/>
+            </cos>
+          </sin>
+          <cos>
+            <sub>
+              <segment/>
+              <pi/>
+            </sub>
+          </cos>
+        </add>
+        <adf/>
+      </div>
+    </mul>
+  </vertical>
+</genotype>

@@ -1,0 +1,269 @@
+<genotype version="1" fitness="187.13149621261417" generation="77" gait="rolling" sidewinding_index="0.9992">
+  <horizontal>
+    <mul>
+      <mul>
+        <cos>
+          <mul>
+            <mul>
+              <time/>
+              <const value="0.8340806721952145"/>
+            </mul>
+            <mul>
+              <pi/>
+              <const value="1.9582051815939188"/>
+            </mul>
+          </mul>
+        </cos>
+        <add>
+          <mul>
+            <cos>
+              <mul>
+                <mul>
+                  <time/>
+                  <const value="0.8340806721952145"/>
+                </mul>
+                <mul>
+                  <cos>
+                    <mul>
+                      <mul>
+                        <mul>
+                          <cos>
+                            <sin>
+                              <sin>
+                                <const value="1.5433907696787947"/>
+                              </sin>
+                            </sin>
+                          </cos>
+                          <const value="1.8417347813358667"/>
+                        </mul>
+                        <add>
+                          <mul>
+                            <cos>
+                              <mul>
+                                <mul>
+                                  <time/>
+                                  <const value="0.8340806721952145"/>
+                                </mul>
+                                <mul>
+                                  <time/>
+                                  <const value="0.8340806721952145"/>
+                                </mul>
+                              </mul>
+                            </cos>
+                            <div>
+                              <sin>
+                                <pi/>
+                              </sin>
+                              <const value="1.4969683466717159"/>
+                            </div>
+                          </mul>
+                          <sin>
+                            <const value="1.5433907696787947"/>
+                          </sin>
+                        </add>
+                      </mul>
+                      <mul>
+                        <pi/>
+                        <const value="1.9582051815939188"/>
+                      </mul>
+                    </mul>
+                  </cos>
+                  <add>
+                    <mul>
+                      <cos>
+                        <sin>
+                          <segment/>
+                        </sin>
+                      </cos>
+                      <div>
+                        <sin>
+                          <segment/>
+                        </sin>
+                        <const value="1.9582051815939188"/>
+                      </div>
+                    </mul>
+                    <sin>
+                      <sin>
+                        <const value="1.5433907696787947"/>
+                      </sin>
+                    </sin>
+                  </add>
+                </mul>
+              </mul>
+            </cos>
+            <div>
+              <sin>
+                <segment/>
+              </sin>
+              <const value="1.9582051815939188"/>
+            </div>
+          </mul>
+          <sin>
+            <sin>
+              <const value="0.8340806721952145"/>
+            </sin>
+          </sin>
+        </add>
+      </mul>
+      <add>
+        <mul>
+          <cos>
+            <sin>
+              <const value="1.5433907696787947"/>
+            </sin>
+          </cos>
+          <div>
+            <sin>
+              <pi/>
+            </sin>
+            <const value="1.4969683466717159"/>
+          </div>
+        </mul>
+        <const value="0.3632324615397837"/>
+      </add>
+    </mul>
+  </horizontal>
+  <vertical>
+    <div>
+      <add>
+        <add>
+          <mul>
+            <add>
+              <adf/>
+              <adf/>
+            </add>
+            <pi/>
+          </mul>
+          <sub>
+            <div>
+              <add>
+                <add>
+                  <mul>
+                    <add>
+                      <adf/>
+                      <adf/>
+                    </add>
+                    <pi/>
+                  </mul>
+                  <sub>
+                    <div>
+                      <add>
+                        <add>
+                          <mul>
+                            <add>
+                              <adf/>
+                              <adf/>
+                            </add>
+                            <pi/>
+                          </mul>
+                          <sub>
+                            <div>
+                              <add>
+                                <pi/>
+                                <adf/>
+                              </add>
+                              <pi/>
+                            </div>
+                            <sin>
+                              <cos>
+                                <sin>
+                                  <segment/>
+                                </sin>
+                              </cos>
+                            </sin>
+                          </sub>
+                        </add>
+                        <cos>
+                          <add>
+                            <sin>
+                              <segment/>
+                            </sin>
+                            <add>
+                              <sin>
+                                <const value="0.3415779401049799"/>
+                              </sin>
+                              <cos>
+                                <sub>
+                                  <segment/>
+                                  <pi/>
+                                </sub>
+                              </cos>
+                            </add>
+                          </add>
+                        </cos>
+                      </add>
+                      <sin>
+                        <add>
+                          <sin>
+                            <const value="1.6889219430900595"/>
+                          </sin>
+                          <cos>
+                            <add>
+                              <adf/>
+                              <adf/>
+                            </add>
+                          </cos>
+                        </add>
+                      </sin>
+                    </div>
+                    <sin>
+                      <segment/>
+                    </sin>
+                  </sub>
+                </add>
+                <cos>
+                  <add>
+                    <sin>
+                      <segment/>
+                    </sin>
+                    <add>
+                      <mul>
+                        <pi/>
+                        <pi/>
+                      </mul>
+                      <cos>
+                        <const value="1.1044198806237566"/>
+                      </cos>
+                    </add>
+                  </add>
+                </cos>
+              </add>
+              <sin>
+                <const value="1.6889219430900595"/>
+              </sin>
+            </div>
+            <sin>
+              <cos>
+                <const value="1.1044198806237566"/>
+              </cos>
+            </sin>
+          </sub>
+        </add>
+        <cos>
+          <add>
+            <mul>
+              <pi/>
+              <pi/>
+            </mul>
+            <cos>
+              <const value="0.5802391402488285"/>
+            </cos>
+          </add>
+        </cos>
+      </add>
+      <sin>
+        <add>
+          <sin>
+            <const value="0.3415779401049799"/>
+          </sin>
+          <cos>
+            <sub>
+              <segment/>
+              <pi/>
+            </sub>
+          </cos>
+        </add>
+      </sin>
+    </div>
+  </vertical>
+</genotype>
