@@ -244,6 +244,12 @@ class SimConfig(Settings):
             return self.torque_limit / self.no_load_speed
         return self.damping
 
+    @property
+    def servo_top_speed(self) -> float:
+        """The fastest a saturated servo turns its joint, in rad/s: ``torque_limit /
+        servo_damping`` (``no_load_speed`` where that is set)."""
+        return self.torque_limit / self.servo_damping
+
 
 
 BLOAT_CONTROLS = ("none", "parsimony")

@@ -36,7 +36,7 @@ from snakebot.common.result import EvalResult
 from snakebot.worker.control import controller_for
 from snakebot.worker.evaluate import evaluate_xml
 from snakebot.worker.model import ModelCache
-from snakebot.worker.trial import run_trial
+from snakebot.worker.trial import joint_motion, run_trial
 
 ROOT = Path(__file__).resolve().parent.parent
 PAGE = ROOT / "docs" / "experiments" / "calibration.md"
@@ -210,13 +210,11 @@ def servo_check(texts: dict[str, str], robots: Sequence[tuple[str, SimConfig]],
              "| --- | --- | --- | --- | --- | --- | --- | --- |"]
     for label, sim in robots:
         snake = models.get(sim)
-        slices = snake.sensor_slices()
-        limit = sim.torque_limit / sim.servo_damping
+        limit = sim.servo_top_speed
         for name in ("paper-fig4", "sidewinder"):
             genotype = parse(texts[name])
-            outcome = run_trial(snake, sim, controller_for(genotype, snake, sim))
-            speeds = np.abs(outcome.sensor_path[:, slices["velocity"]])
-            forces = np.abs(outcome.sensor_path[:, slices["force"]])
+            speeds, forces = joint_motion(
+                run_trial(snake, sim, controller_for(genotype, snake, sim)), snake)
             result = evaluate_xml(texts[name], sim, models)
             lines.append(f"| {label} | {name} | {limit:.2f} | {np.percentile(speeds, 99):.2f} "
                          f"| {speeds.max():.2f} | {(speeds > limit).mean():.1%} | "

@@ -38,7 +38,7 @@ from snakebot.common.genotype import parse
 from snakebot.worker.control import controller_for
 from snakebot.worker.evaluate import evaluate_xml
 from snakebot.worker.model import ModelCache
-from snakebot.worker.trial import run_trial
+from snakebot.worker.trial import joint_motion, run_trial
 
 ROOT = Path(__file__).resolve().parent.parent
 EXPERIMENTS = ROOT / "docs" / "experiments"
@@ -169,9 +169,9 @@ def joint_speed(text: str, sim: SimConfig, models: ModelCache) -> float:
     speed (above 1: its joints are carried past what their own servos can do)."""
     snake = models.get(sim)
     genotype = parse(text)
-    outcome = run_trial(snake, sim, controller_for(genotype, snake, sim))
-    speeds = np.abs(outcome.sensor_path[:, snake.sensor_slices()["velocity"]])
-    return float(np.percentile(speeds, 99)) / (sim.torque_limit / sim.servo_damping)
+    speeds, _ = joint_motion(run_trial(snake, sim, controller_for(genotype, snake, sim)),
+                             snake)
+    return float(np.percentile(speeds, 99)) / sim.servo_top_speed
 
 
 def per_run(level: Level, histories: list[RunHistory], models: ModelCache) -> list[str]:

@@ -84,6 +84,22 @@ class TrialOutcome:
     qpos_path: np.ndarray | None = None
 
 
+def joint_motion(outcome: TrialOutcome, snake: SnakeModel) -> tuple[np.ndarray, np.ndarray]:
+    """How fast the driven joints turned and how hard their servos pushed over a trial.
+
+    Args:
+        outcome: A trial of ``snake`` (:func:`run_trial`).
+        snake: The model the trial ran on (its sensor layout).
+
+    Returns:
+        The absolute joint speeds (rad/s) and actuator forces (N m), each of shape
+        (steps + 1, actuators).
+    """
+    slices = snake.sensor_slices()
+    return (np.abs(outcome.sensor_path[:, slices["velocity"]]),
+            np.abs(outcome.sensor_path[:, slices["force"]]))
+
+
 def run_trial(snake: SnakeModel, sim: SimConfig, controller: Controller,
               deadline: float | None = None, record_qpos: bool = False) -> TrialOutcome:
     """Simulate one trial from the resting straight pose.

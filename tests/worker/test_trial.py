@@ -14,7 +14,14 @@ from snakebot.common.genotype import parse
 from snakebot.common.result import Status
 from snakebot.worker.control import control_table
 from snakebot.worker.model import ModelCache, SnakeModel
-from snakebot.worker.trial import TableController, TrialOutcome, roll_out, run_trial, step_through
+from snakebot.worker.trial import (
+    TableController,
+    TrialOutcome,
+    joint_motion,
+    roll_out,
+    run_trial,
+    step_through,
+)
 from tests.conftest import example
 
 
@@ -119,3 +126,20 @@ def test_a_table_of_the_wrong_shape_is_refused(models: ModelCache):
         roll_out(models.get(sim), sim, table[:, :-1])
     with pytest.raises(ValueError, match="control table of shape"):
         roll_out(models.get(sim), sim, table[:-1])
+
+
+@pytest.mark.parametrize("sim", [SimConfig(duration=2.0),
+                                 SimConfig(duration=2.0, torque_limit=2.0, no_load_speed=3.1)])
+def test_joint_motion_reads_each_servo_within_its_torque(sim: SimConfig, models: ModelCache):
+    snake = models.get(sim)
+    outcome = run_trial(snake, sim, TableController(table_of("sidewinder", sim)))
+    speeds, forces = joint_motion(outcome, snake)
+    actuators = snake.model.nu
+    assert speeds.shape == forces.shape == (outcome.com_path.shape[0], actuators)
+    assert speeds.min() >= 0 and forces.min() >= 0
+    assert speeds.max() > 0.1  # the joints turned
+    assert forces.max() <= sim.torque_limit + 1e-9  # a servo never pushes past its stall torque
+    if sim.no_load_speed:
+        assert sim.servo_top_speed == pytest.approx(sim.no_load_speed)
+    else:
+        assert sim.servo_top_speed == pytest.approx(sim.torque_limit / sim.damping)
