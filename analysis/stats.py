@@ -11,6 +11,8 @@
   :func:`block_rank_correlation_test` for pairs in dependent blocks (whole blocks permuted);
 - :func:`mann_whitney`: the two-sided Mann-Whitney test of two samples (exact for the
   sizes of our experiments);
+- :func:`wilcoxon_signed_rank`: the two-sided Wilcoxon signed-rank test of paired samples
+  (exact for up to ``MAX_EXACT_PAIRS`` pairs);
 - :func:`kruskal_wallis`: the Kruskal-Wallis test of two or more samples (the
   chi-square law of its H).
 
@@ -398,6 +400,49 @@ def mann_whitney(first: Sequence[float], second: Sequence[float]) -> tuple[float
         return u, 1.0
     z = observed / math.sqrt(variance)
     return u, min(1.0, math.erfc(z / math.sqrt(2)))
+
+
+MAX_EXACT_PAIRS = 16  # beyond this many non-zero differences: the normal law
+
+
+def wilcoxon_signed_rank(first: Sequence[float], second: Sequence[float]
+                         ) -> tuple[float, float, int]:
+    """Wilcoxon's signed-rank test of paired samples, two-sided.
+
+    The differences ``first[i] - second[i]`` that are zero are dropped (Wilcoxon's own
+    convention); the others are ranked by size, ties given their average rank. The
+    p-value is exact (every assignment of signs to the ranks) for up to
+    ``MAX_EXACT_PAIRS`` non-zero differences, else from the normal approximation with the
+    tie correction.
+
+    Returns:
+        The statistic (the smaller of the positive and the negative rank sums), p and the
+        number of non-zero differences it used (p is 1 where there is none).
+
+    Raises:
+        ValueError: When the samples are empty or of different lengths.
+    """
+    if not first or len(first) != len(second):
+        raise ValueError("the signed-rank test needs two non-empty samples of one length")
+    differences = [a - b for a, b in zip(first, second, strict=True) if a != b]
+    n = len(differences)
+    if n == 0:
+        return 0.0, 1.0, 0
+    ranks = _average_ranks([abs(d) for d in differences])
+    positive = sum(r for r, d in zip(ranks, differences, strict=True) if d > 0)
+    statistic = min(positive, sum(ranks) - positive)
+    expected = sum(ranks) / 2
+    observed = abs(positive - expected)
+    if n <= MAX_EXACT_PAIRS:
+        extreme = sum(1 for signs in itertools.product((0, 1), repeat=n)
+                      if abs(sum(r for r, s in zip(ranks, signs, strict=True) if s)
+                             - expected) >= observed - 1e-9)
+        return statistic, min(1.0, extreme / 2 ** n), n
+    ties = sum(c ** 3 - c for c in _tie_sizes(ranks))
+    variance = n * (n + 1) * (2 * n + 1) / 24 - ties / 48
+    if variance <= 0:
+        return statistic, 1.0, n
+    return statistic, min(1.0, math.erfc(observed / math.sqrt(variance) / math.sqrt(2))), n
 
 
 def _tie_sizes(ranks: Sequence[float]) -> list[int]:

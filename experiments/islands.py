@@ -33,7 +33,7 @@ from typing import Any
 import numpy as np
 
 from snakebot.analysis.readings import READINGS, ReadingSummary, RunHistory, read, summarise
-from snakebot.analysis.stats import mann_whitney
+from snakebot.analysis.stats import mann_whitney, wilcoxon_signed_rank
 from snakebot.common import runfolder
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -42,6 +42,13 @@ RESULTS = EXPERIMENTS / "islands" / "results"
 PAGE = EXPERIMENTS / "islands.md"
 FIGURE = EXPERIMENTS / "islands.png"
 REPEAT = EXPERIMENTS / "islands" / "repeat.json"
+# The single arm's configuration is the emergence campaign's (the same two files, seeds 1
+# to 10), so its runs are those runs again: where the islands campaign has not run a seed
+# of the single arm, its record is taken from there (marked borrowed; its wall time, at 2
+# runs at once, is left out), once the seeds it did run are shown to repeat them.
+EMERGENCE = EXPERIMENTS / "emergence-paper" / "results" / "paper"
+BORROWED = "_borrowed"
+NOT_COMPARED = {"wall_s", "wall_seconds", "campaign", "command", "case", "versions"}
 CAMPAIGN_FILE = "experiments/campaigns/islands-paper.toml"
 RUNS_DIR = ROOT / "runs" / "campaigns" / "islands-paper"
 ARMS = {"single": "1 x 200", "ring": "4 x 50, ring, 4 migrants / 5 generations",
@@ -56,6 +63,96 @@ def records(case: str, results: Path = RESULTS) -> list[dict[str, Any]]:
     paths = sorted((results / case).glob("seed-*.json"),
                    key=lambda p: int(p.name.split(".")[0].split("-")[1]))
     return [json.loads(p.read_text()) for p in paths]
+
+
+def first_difference(first: dict[str, Any], second: dict[str, Any]) -> str | None:
+    """Where two records of one configuration and seed first differ, wall times and
+    provenance aside (``None``: nowhere)."""
+    for column, values in first["per_generation"].items():
+        if column in NOT_COMPARED:
+            continue
+        other = second["per_generation"].get(column)
+        if other != values:
+            at = next((g for g, (a, b) in enumerate(zip(values, other or [], strict=False))
+                       if a != b), min(len(values), len(other or [])))
+            return f"{column} at generation {at}"
+    for key in sorted(set(first) | set(second)):
+        if key in NOT_COMPARED or key == "per_generation":
+            continue
+        a, b = first.get(key), second.get(key)
+        if isinstance(a, dict) and isinstance(b, dict):
+            a = {k: v for k, v in a.items() if k not in NOT_COMPARED}
+            b = {k: v for k, v in b.items() if k not in NOT_COMPARED}
+        if a != b:
+            return key
+    return None
+
+
+def single_arm(results: Path = RESULTS, emergence: Path = EMERGENCE
+               ) -> tuple[list[dict[str, Any]], list[str]]:
+    """The single arm's records, seeds 1 to 10 (the campaign's own, else the emergence
+    campaign's, marked borrowed), and the lines that show whether the ones run here repeat
+    the emergence campaign's exactly."""
+    own = {r["seed"]: r for r in records("single", results)}
+    earlier = {r["seed"]: r for r in records(emergence.name, emergence.parent)}
+    lines = ["| seed | run here (1 at a time) | the emergence campaign's (2 at a time) | "
+             "first difference |", "| --- | --- | --- | --- |"]
+    runs = []
+    for seed in range(1, RUNS + 1):
+        if seed in own:
+            runs.append(own[seed])
+            if seed in earlier:
+                where = first_difference(own[seed], earlier[seed])
+                lines.append(f"| {seed} | {_final(own[seed]):.1f}, {own[seed]['wall_s'] / 60:.1f}"
+                             f" min | {_final(earlier[seed]):.1f}, "
+                             f"{earlier[seed]['wall_s'] / 60:.1f} min | "
+                             f"{where or 'none: the same run'} |")
+        elif seed in earlier:
+            runs.append({**earlier[seed], BORROWED: True})
+    return runs, lines
+
+
+def _final(record: dict[str, Any]) -> float:
+    return float(record["per_generation"]["best_so_far"][-1])
+
+
+def paired_table(arms: dict[str, list[dict[str, Any]]]) -> list[str]:
+    """Ring against isolated, seed by seed: their islands start from the same seeds, so
+    they are one run until migration changes one; where they part, and the signed-rank
+    test of the final bests."""
+    ring = {r["seed"]: r for r in arms.get("ring", [])}
+    isolated = {r["seed"]: r for r in arms.get("isolated", [])}
+    seeds = sorted(set(ring) & set(isolated))
+    if not seeds:
+        return ["No seed has run in both arms yet."]
+    lines = ["| seed | ring: first generation with immigrants | first generation an island "
+             "of the two runs differs (best) | ring: best at gen. 79 | isolated | "
+             "ring - isolated |", "| --- | --- | --- | --- | --- | --- |"]
+    for seed in seeds:
+        first_in = _earliest(ring[seed], lambda column: [g for g, k in enumerate(column)
+                                                         if k])
+        parted = min((g for name, island in ring[seed]["islands"].items()
+                      for g in _differs(island["per_generation"]["best"],
+                                        isolated[seed]["islands"][name]["per_generation"]
+                                        ["best"])), default=None)
+        a, b = _final(ring[seed]), _final(isolated[seed])
+        lines.append(f"| {seed} | {first_in} | {'never' if parted is None else parted} | "
+                     f"{a:.1f} | {b:.1f} | {a - b:+.1f} |")
+    w, p, used = wilcoxon_signed_rank([_final(ring[s]) for s in seeds],
+                                      [_final(isolated[s]) for s in seeds])
+    lines += ["", f"Wilcoxon signed-rank, two-sided, exact, over the {used} seeds whose bests "
+              f"differ: W = {w:g}, p = {p:.4f}."]
+    return lines
+
+
+def _earliest(record: dict[str, Any], hits: Any) -> int | None:
+    found = [g for island in record["islands"].values()
+             for g in hits(island["per_generation"]["immigrants"])]
+    return min(found, default=None)
+
+
+def _differs(first: Sequence[Any], second: Sequence[Any]) -> list[int]:
+    return [g for g, (a, b) in enumerate(zip(first, second, strict=False)) if a != b]
 
 
 def best_after(record: dict[str, Any], simulations: float) -> float | None:
@@ -107,10 +204,13 @@ def fitness_table(arms: dict[str, list[dict[str, Any]]]) -> list[str]:
         final = _cell([r["per_generation"]["best_so_far"][-1] for r in runs], rng)
         sims = statistics.median(sum(e or 0 for e in r["per_generation"]["evaluations"])
                                  for r in runs)
-        walls = [r["wall_s"] / 60 for r in runs]
-        lines.append(f"| {ARMS[case]} | {len(runs)} of {RUNS} | {' | '.join(cells)} | {final} "
-                     f"| {sims:,.0f} | {statistics.median(walls):.1f} "
-                     f"({min(walls):.1f}-{max(walls):.1f}) |")
+        walls = [r["wall_s"] / 60 for r in runs if not r.get(BORROWED)]
+        wall = (f"{statistics.median(walls):.1f} ({min(walls):.1f}-{max(walls):.1f}; "
+                f"n = {len(walls)})" if walls else "-")
+        borrowed = sum(1 for r in runs if r.get(BORROWED))
+        count = f"{len(runs)} of {RUNS}" + (f" ({borrowed} borrowed)" if borrowed else "")
+        lines.append(f"| {ARMS[case]} | {count} | {' | '.join(cells)} | {final} "
+                     f"| {sims:,.0f} | {wall} |")
     return lines
 
 
@@ -149,7 +249,7 @@ def tests_table(arms: dict[str, list[dict[str, Any]]]) -> list[str]:
                 ("best after 5,000 sims", lambda r: best_after(r, 5_000)))
     tests = len(pairs) * len(outcomes)
     line = ALPHA / max(1, tests)
-    lines = [f"Mann-Whitney U, two-sided, exact p (10 against 10 runs); {tests} tests, "
+    lines = [f"Mann-Whitney U, two-sided, exact p (every split of the pooled runs); {tests} tests, "
              f"Bonferroni line p < {line:.4f} for a family-wise {ALPHA}.", "",
              "| outcome | arms | U | p | under the line |", "| --- | --- | --- | --- | --- |"]
     for outcome, value in outcomes:
@@ -295,11 +395,12 @@ def main(argv: Sequence[str] | None = None) -> int:
     if args.action == "repeat":
         return repeat(args.case, args.seed)
     arms = {case: records(case, args.results) for case in ARMS}
+    arms["single"], reproduced = single_arm(args.results)
     arms = {case: runs for case, runs in arms.items() if runs}
     if not arms:
         print(f"no finished run under {args.results}", file=sys.stderr)
         return 1
-    lines = page(arms)
+    lines = page(arms, reproduced)
     if not args.page:
         print("\n".join(lines))
         return 0
@@ -309,9 +410,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     return 0
 
 
-def page(arms: dict[str, list[dict[str, Any]]]) -> list[str]:
+def page(arms: dict[str, list[dict[str, Any]]], reproduced: list[str]) -> list[str]:
     """The page's lines."""
-    finished = ", ".join(f"{case} {len(runs)}" for case, runs in arms.items())
+    finished = ", ".join(f"{case} {sum(1 for r in runs if not r.get(BORROWED))}"
+                         for case, runs in arms.items())
+    borrowed = [r["seed"] for r in arms.get("single", []) if r.get(BORROWED)]
     repeat_lines = _repeat_lines()
     discussion = EXPERIMENTS / "islands" / "discussion.md"
     return [
@@ -330,6 +433,16 @@ def page(arms: dict[str, list[dict[str, Any]]]) -> list[str]:
         "island i of seed N seeded 1000 N + i); the page: `python experiments/islands.py "
         f"--page`. Runs finished: {finished} (of {RUNS} each). Machine: "
         f"{platform.machine()}, 2 cores.", "",
+        "## The single arm is the emergence campaign", "",
+        "The single arm's configuration is the emergence campaign's "
+        "(`configs/emergence.toml` + `configs/paper.toml`, seeds 1 to 10), and a run depends "
+        "only on its configuration and seed, not on how many runs share the workers. So the "
+        "single arm's seeds run here are compared with that campaign's records, every "
+        "column but the wall times:", "", *reproduced, "",
+        (f"Seeds {', '.join(map(str, borrowed))} of the single arm are taken from the "
+         "emergence campaign (docs/experiments/emergence-paper/results/paper/), their wall "
+         "times left out (that campaign ran 2 runs at once)." if borrowed
+         else "Every seed of the single arm was run here."), "",
         "## Best fitness at equal numbers of simulations", "",
         "Median over runs and a 95% percentile-bootstrap interval of the median; an island "
         "run's best is its best island's, its simulations the islands' sum, its wall time "
@@ -345,6 +458,11 @@ def page(arms: dict[str, list[dict[str, Any]]]) -> list[str]:
         *gait_table(arms), "",
         "## Between arms", "",
         *tests_table(arms), "",
+        "## Ring against isolated, seed by seed", "",
+        "Island i of seed N is seeded 1000 N + i in both arms, so a ring run and the "
+        "isolated run of its seed are the same run until a migrant changes one of its "
+        "islands.", "",
+        *paired_table(arms), "",
         "## Migrants", "",
         *migration_table(arms), "",
         "## What asynchrony does to reproducibility", "",

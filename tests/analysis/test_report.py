@@ -299,3 +299,22 @@ def test_mann_whitney_uses_the_normal_law_beyond_exact_sizes():
     u, p = mann_whitney(list(range(12)), list(range(12, 24)))
     assert u == 0.0 and p == pytest.approx(math.erfc(72 / math.sqrt(300) / math.sqrt(2)))
     assert p < 1e-4
+
+
+def test_wilcoxon_signed_rank_is_exact_for_paired_runs_and_drops_zero_differences():
+    from snakebot.analysis.stats import wilcoxon_signed_rank
+
+    # Darwin's 15 paired differences (scipy.stats.wilcoxon's own example): W = 24,
+    # exact two-sided p = 0.041259765625.
+    d = [6, 8, 14, 16, 23, 24, 28, 29, 41, -48, 49, 56, 60, -67, 75]
+    assert wilcoxon_signed_rank(d, [0] * 15) == (24.0, pytest.approx(0.041259765625), 15)
+    # ten pairs all one way: 2 of the 1,024 sign assignments are as extreme
+    assert wilcoxon_signed_rank(list(range(2, 12)), list(range(1, 11)))[1:] == (
+        pytest.approx(2 / 1024), 10)
+    # the two equal pairs are dropped; swapping the samples keeps p
+    first, second = [1.0, 5.0, 3.0, 9.0, 4.0], [1.0, 2.0, 3.0, 2.0, 7.0]
+    w, p, used = wilcoxon_signed_rank(first, second)
+    assert used == 3 and wilcoxon_signed_rank(second, first) == (w, p, 3)
+    assert wilcoxon_signed_rank([2.0, 2.0], [2.0, 2.0]) == (0.0, 1.0, 0)
+    with pytest.raises(ValueError):
+        wilcoxon_signed_rank([1.0], [1.0, 2.0])
