@@ -377,6 +377,8 @@ def compare_islands(first: Path, second: Path) -> dict[str, Any]:
         islands[island.name] = {
             "first_difference": differs,
             "first_immigrants": immigrants[0] if immigrants else None,
+            "immigrant_generations": [immigrants,
+                                      [g for g, r in enumerate(b) if r.get("immigrants")]],
             "best_xml_equal": (island / runfolder.BEST).read_text()
             == (second / island.name / runfolder.BEST).read_text(),
         }
@@ -478,15 +480,23 @@ def _repeat_lines() -> list[str]:
     data = json.loads(REPEAT.read_text())
     lines = [f"`{data['command']}` run a second time after the campaign's; per island, the "
              "first generation at which a column of its log differs between the two runs "
-             "(- : never), and the first generation it took immigrants in.", "",
-             "| island | " + " | ".join(COMPARED) + " | first immigrants | best.xml equal |",
-             "| --- | " + "--- | " * len(COMPARED) + "--- | --- |"]
+             "(- : never), and the generations at which it took immigrants in, in each run "
+             "(the first six).", "",
+             "| island | " + " | ".join(COMPARED) + " | took immigrants at (first run) | "
+             "(second run) | best.xml equal |",
+             "| --- | " + "--- | " * len(COMPARED) + "--- | --- | --- |"]
     for name, island in data["islands"].items():
         cells = " | ".join("-" if island["first_difference"][c] is None
                            else str(island["first_difference"][c]) for c in COMPARED)
-        lines.append(f"| {name} | {cells} | {island['first_immigrants']} | "
+        first, second = island.get("immigrant_generations",
+                                   [[island["first_immigrants"]], []])
+        lines.append(f"| {name} | {cells} | {_generations(first)} | {_generations(second)} | "
                      f"{'yes' if island['best_xml_equal'] else 'no'} |")
     return lines
+
+
+def _generations(values: Sequence[int | None]) -> str:
+    return ", ".join(str(g) for g in values[:6] if g is not None) or "-"
 
 
 if __name__ == "__main__":
