@@ -197,20 +197,24 @@ def fitness_table(arms: dict[str, list[dict[str, Any]]]) -> list[str]:
     """Best so far at equal numbers of simulations and at the end, per arm."""
     rng = np.random.default_rng(38)
     head = " | ".join(f"best after {c:,} sims" for c in CHECKPOINTS)
-    lines = [f"| arm | runs | {head} | best at generation 79 | simulations | wall (min) |",
-             "| --- | --- | " + "--- | " * len(CHECKPOINTS) + "--- | --- | --- |"]
+    lines = [f"| arm | runs | {head} | best at generation 79 | simulations | wall (min) | "
+             "simulations a second |",
+             "| --- | --- | " + "--- | " * len(CHECKPOINTS) + "--- | --- | --- | --- |"]
     for case, runs in arms.items():
         cells = [_cell([best_after(r, c) for r in runs], rng) for c in CHECKPOINTS]
         final = _cell([r["per_generation"]["best_so_far"][-1] for r in runs], rng)
         sims = statistics.median(sum(e or 0 for e in r["per_generation"]["evaluations"])
                                  for r in runs)
-        walls = [r["wall_s"] / 60 for r in runs if not r.get(BORROWED)]
+        timed = [r for r in runs if not r.get(BORROWED)]
+        walls = [r["wall_s"] / 60 for r in timed]
         wall = (f"{statistics.median(walls):.1f} ({min(walls):.1f}-{max(walls):.1f}; "
                 f"n = {len(walls)})" if walls else "-")
+        rate = (f"{statistics.median(r['evaluations'] / r['wall_s'] for r in timed):.1f}"
+                if timed else "-")
         borrowed = sum(1 for r in runs if r.get(BORROWED))
         count = f"{len(runs)} of {RUNS}" + (f" ({borrowed} borrowed)" if borrowed else "")
         lines.append(f"| {ARMS[case]} | {count} | {' | '.join(cells)} | {final} "
-                     f"| {sims:,.0f} | {wall} |")
+                     f"| {sims:,.0f} | {wall} | {rate} |")
     return lines
 
 
@@ -448,7 +452,8 @@ def page(arms: dict[str, list[dict[str, Any]]], reproduced: list[str]) -> list[s
         "## Best fitness at equal numbers of simulations", "",
         "Median over runs and a 95% percentile-bootstrap interval of the median; an island "
         "run's best is its best island's, its simulations the islands' sum, its wall time "
-        "the run's (the islands run at once).", "",
+        "the run's (the islands run at once); wall times and simulations a second (median) "
+        "of the runs made here, one at a time on the 2 workers.", "",
         *fitness_table(arms), "",
         "![best so far against simulations](islands.png)", "",
         "## The best's gait, both readings", "",
