@@ -315,7 +315,7 @@ def figure(arms: dict[str, list[dict[str, Any]]], out: Path) -> None:
         middle, low, high = [], [], []
         for column in stacked.T:
             known = column[~np.isnan(column)]
-            if len(known) < max(3, len(runs) // 2):
+            if len(known) < len(runs):  # up to the arm's shortest run: no survivor bias
                 middle.append(np.nan)
                 low.append(np.nan)
                 high.append(np.nan)
@@ -456,6 +456,8 @@ def page(arms: dict[str, list[dict[str, Any]]], reproduced: list[str]) -> list[s
         "of the runs made here, one at a time on the 2 workers.", "",
         *fitness_table(arms), "",
         "![best so far against simulations](islands.png)", "",
+        "Each arm's curve ends at its shortest run's simulations (beyond it, a median of the "
+        "runs still going would not be of all runs).", "",
         "## The best's gait, both readings", "",
         "The paper's reading takes the best of the first generation whose best reached 100 "
         "(the last generation's where none did); ours, generation 79's. Sidewinding by gait "
