@@ -47,6 +47,10 @@ REPEAT = EXPERIMENTS / "islands" / "repeat.json"
 # of the single arm, its record is taken from there (marked borrowed; its wall time, at 2
 # runs at once, is left out), once the seeds it did run are shown to repeat them.
 EMERGENCE = EXPERIMENTS / "emergence-paper" / "results" / "paper"
+# Runs whose wall time was measured beside other work on the same 2 cores (the test suite,
+# say): their fitness is the same as alone (a run depends only on its config and seed),
+# their wall time is not, so it is left out of the wall-time columns.
+CONTENDED = EXPERIMENTS / "islands" / "contended.json"
 BORROWED = "_borrowed"
 NOT_COMPARED = {"wall_s", "wall_seconds", "campaign", "command", "case", "versions"}
 CAMPAIGN_FILE = "experiments/campaigns/islands-paper.toml"
@@ -63,6 +67,11 @@ def records(case: str, results: Path = RESULTS) -> list[dict[str, Any]]:
     paths = sorted((results / case).glob("seed-*.json"),
                    key=lambda p: int(p.name.split(".")[0].split("-")[1]))
     return [json.loads(p.read_text()) for p in paths]
+
+
+def contended() -> list[dict[str, Any]]:
+    """The runs timed beside other work (``case``, ``seed``, ``why``)."""
+    return json.loads(CONTENDED.read_text())["runs"] if CONTENDED.exists() else []
 
 
 def first_difference(first: dict[str, Any], second: dict[str, Any]) -> str | None:
@@ -196,6 +205,7 @@ def _cell(values: Sequence[float | None], rng: np.random.Generator) -> str:
 def fitness_table(arms: dict[str, list[dict[str, Any]]]) -> list[str]:
     """Best so far at equal numbers of simulations and at the end, per arm."""
     rng = np.random.default_rng(38)
+    shared = {(run["case"], run["seed"]) for run in contended()}
     head = " | ".join(f"best after {c:,} sims" for c in CHECKPOINTS)
     lines = [f"| arm | runs | {head} | best at generation 79 | simulations | wall (min) | "
              "simulations a second |",
@@ -205,7 +215,7 @@ def fitness_table(arms: dict[str, list[dict[str, Any]]]) -> list[str]:
         final = _cell([r["per_generation"]["best_so_far"][-1] for r in runs], rng)
         sims = statistics.median(sum(e or 0 for e in r["per_generation"]["evaluations"])
                                  for r in runs)
-        timed = [r for r in runs if not r.get(BORROWED)]
+        timed = [r for r in runs if not r.get(BORROWED) and (case, r["seed"]) not in shared]
         walls = [r["wall_s"] / 60 for r in timed]
         wall = (f"{statistics.median(walls):.1f} ({min(walls):.1f}-{max(walls):.1f}; "
                 f"n = {len(walls)})" if walls else "-")
@@ -456,6 +466,9 @@ def page(arms: dict[str, list[dict[str, Any]]], reproduced: list[str]) -> list[s
         "of the runs made here, one at a time on the 2 workers.", "",
         *fitness_table(arms), "",
         "![best so far against simulations](islands.png)", "",
+        *(["Wall time left out (timed beside other work on the 2 cores): "
+           + "; ".join(f"{r['case']} seed {r['seed']} ({r['why']})" for r in contended())
+           + ".", ""] if contended() else []),
         "Each arm's curve ends at its shortest run's simulations (beyond it, a median of the "
         "runs still going would not be of all runs).", "",
         "## The best's gait, both readings", "",

@@ -1,0 +1,145 @@
+<genotype version="1" fitness="139.3282700644588" generation="74" gait="sidewinding" sidewinding_index="0.9973">
+  <horizontal>
+    <div>
+      <add>
+        <sub>
+          <pi/>
+          <const value="0.08249424536360506"/>
+        </sub>
+        <mul>
+          <cos>
+            <const value="1.0931794169172568"/>
+          </cos>
+          <sub>
+            <pi/>
+            <add>
+              <sin>
+                <add>
+                  <sub>
+                    <pi/>
+                    <const value="0.08249424536360506"/>
+                  </sub>
+                  <segment/>
+                </add>
+              </sin>
+              <const value="1.522236848223128"/>
+            </add>
+          </sub>
+        </mul>
+      </add>
+      <sin>
+        <add>
+          <segment/>
+          <mul>
+            <pi/>
+            <time/>
+          </mul>
+        </add>
+      </sin>
+    </div>
+  </horizontal>
+  <vertical>
+    <add>
+      <mul>
+        <add>
+          <div>
+            <time/>
+            <adf/>
+          </div>
+          <sin>
+            <adf/>
+          </sin>
+        </add>
+        <sub>
+          <add>
+            <mul>
+              <const value="0.8151034506784458"/>
+              <adf/>
+            </mul>
+            <div>
+              <add>
+                <mul>
+                  <add>
+                    <div>
+                      <segment/>
+                      <adf/>
+                    </div>
+                    <sin>
+                      <adf/>
+                    </sin>
+                  </add>
+                  <sub>
+                    <add>
+                      <mul>
+                        <const value="0.8151034506784458"/>
+                        <adf/>
+                      </mul>
+                      <div>
+                        <add>
+                          <const value="0.30911110301350364"/>
+                          <pi/>
+                        </add>
+                        <time/>
+                      </div>
+                    </add>
+                    <div>
+                      <pi/>
+                      <adf/>
+                    </div>
+                  </sub>
+                </mul>
+                <div>
+                  <sub>
+                    <add>
+                      <mul>
+                        <const value="0.8151034506784458"/>
+                        <adf/>
+                      </mul>
+                      <div>
+                        <add>
+                          <const value="0.30911110301350364"/>
+                          <pi/>
+                        </add>
+                        <time/>
+                      </div>
+                    </add>
+                    <div>
+                      <time/>
+                      <adf/>
+                    </div>
+                  </sub>
+                  <sin>
+                    <cos>
+                      <const value="0.5882742035682496"/>
+                    </cos>
+                  </sin>
+                </div>
+              </add>
+              <time/>
+            </div>
+          </add>
+          <div>
+            <time/>
+            <adf/>
+          </div>
+        </sub>
+      </mul>
+      <div>
+        <sub>
+          <sin>
+            <adf/>
+          </sin>
+          <mul>
+            <const value="0.8151034506784458"/>
+            <adf/>
+          </mul>
+        </sub>
+        <sin>
+          <cos>
+            <const value="0.5882742035682496"/>
+          </cos>
+        </sin>
+      </div>
+    </add>
+  </vertical>
+</genotype>
