@@ -280,8 +280,10 @@ def tests_table(arms: dict[str, list[dict[str, Any]]]) -> list[str]:
 
 def migration_table(arms: dict[str, list[dict[str, Any]]]) -> list[str]:
     """Migrants per island run: sent, taken in, refused (and why)."""
-    lines = ["| arm | runs | sent (per run) | taken in | refused | refused, why |",
-             "| --- | --- | --- | --- | --- | --- |"]
+    lines = ["| arm | runs | sent (per run) | taken in | refused | refused, why (all runs) | "
+             "the islands' final bests: spread (max - min), median [range] | "
+             "distinct (of 4), median |",
+             "| --- | --- | --- | --- | --- | --- | --- | --- |"]
     for case, runs in arms.items():
         if not runs or "islands" not in runs[0]:
             continue
@@ -295,9 +297,13 @@ def migration_table(arms: dict[str, list[dict[str, Any]]]) -> list[str]:
                 for why, k in m["refused_by_reason"].items():
                     reasons[why] = reasons.get(why, 0) + k
         why = "; ".join(f"{k} x {w}" for w, k in sorted(reasons.items())) or "-"
+        bests = [[i["best_fitness"] for i in r["islands"].values()] for r in runs]
+        spreads = [max(b) - min(b) for b in bests]
+        distinct = [len({round(v, 6) for v in b}) for b in bests]
         lines.append(f"| {ARMS[case]} | {len(runs)} | {statistics.median(sent):g} | "
                      f"{statistics.median(taken):g} | {statistics.median(refused):g} | "
-                     f"{why} |")
+                     f"{why} | {statistics.median(spreads):.1f} [{min(spreads):.1f}, "
+                     f"{max(spreads):.1f}] | {statistics.median(distinct):g} |")
     return lines
 
 
@@ -485,7 +491,8 @@ def page(arms: dict[str, list[dict[str, Any]]], reproduced: list[str]) -> list[s
         "isolated run of its seed are the same run until a migrant changes one of its "
         "islands.", "",
         *paired_table(arms), "",
-        "## Migrants", "",
+        "## Migrants, and how alike the islands end", "",
+        "Sent, taken in and refused: medians per run; the reasons: summed over the runs.", "",
         *migration_table(arms), "",
         "## What asynchrony does to reproducibility", "",
         *repeat_lines, "",
