@@ -1,0 +1,202 @@
+<genotype version="1" fitness="204.22269323850935" generation="79" gait="sidewinding" sidewinding_index="0.9974">
+  <horizontal>
+    <cos>
+      <add>
+        <sub>
+          <pi/>
+          <time/>
+        </sub>
+        <add>
+          <sub>
+            <pi/>
+            <time/>
+          </sub>
+          <add>
+            <sub>
+              <const value="1.8196739574399055"/>
+              <div>
+                <mul>
+                  <mul>
+                    <const value="0.8437784336904446"/>
+                    <const value="0.11573815937746779"/>
+                  </mul>
+                  <cos>
+                    <segment/>
+                  </cos>
+                </mul>
+                <add>
+                  <sub>
+                    <const value="1.8196739574399055"/>
+                    <div>
+                      <mul>
+                        <mul>
+                          <const value="0.8437784336904446"/>
+                          <const value="0.11573815937746779"/>
+                        </mul>
+                        <sub>
+                          <cos>
+                            <div>
+                              <pi/>
+                              <time/>
+                            </div>
+                          </cos>
+                          <pi/>
+                        </sub>
+                      </mul>
+                      <add>
+                        <sub>
+                          <pi/>
+                          <const value="1.4013506728989802"/>
+                        </sub>
+                        <mul>
+                          <segment/>
+                          <segment/>
+                        </mul>
+                      </add>
+                    </div>
+                  </sub>
+                  <add>
+                    <sub>
+                      <pi/>
+                      <time/>
+                    </sub>
+                    <add>
+                      <sub>
+                        <pi/>
+                        <time/>
+                      </sub>
+                      <add>
+                        <sub>
+                          <cos>
+                            <div>
+                              <pi/>
+                              <div>
+                                <const value="1.0973765336119543"/>
+                                <sin>
+                                  <time/>
+                                </sin>
+                              </div>
+                            </div>
+                          </cos>
+                          <pi/>
+                        </sub>
+                        <add>
+                          <sub>
+                            <const value="1.8196739574399055"/>
+                            <div>
+                              <mul>
+                                <mul>
+                                  <const value="0.4644398103174936"/>
+                                  <const value="0.11573815937746779"/>
+                                </mul>
+                                <cos>
+                                  <segment/>
+                                </cos>
+                              </mul>
+                              <add>
+                                <sub>
+                                  <pi/>
+                                  <segment/>
+                                </sub>
+                                <mul>
+                                  <segment/>
+                                  <segment/>
+                                </mul>
+                              </add>
+                            </div>
+                          </sub>
+                          <add>
+                            <sub>
+                              <pi/>
+                              <time/>
+                            </sub>
+                            <add>
+                              <sub>
+                                <pi/>
+                                <const value="1.4013506728989802"/>
+                              </sub>
+                              <mul>
+                                <segment/>
+                                <segment/>
+                              </mul>
+                            </add>
+                          </add>
+                        </add>
+                      </add>
+                    </add>
+                  </add>
+                </add>
+              </div>
+            </sub>
+            <add>
+              <sub>
+                <pi/>
+                <time/>
+              </sub>
+              <add>
+                <sub>
+                  <pi/>
+                  <time/>
+                </sub>
+                <add>
+                  <sub>
+                    <const value="1.8196739574399055"/>
+                    <div>
+                      <mul>
+                        <mul>
+                          <const value="0.8437784336904446"/>
+                          <segment/>
+                        </mul>
+                        <sub>
+                          <cos>
+                            <div>
+                              <segment/>
+                              <sub>
+                                <segment/>
+                                <pi/>
+                              </sub>
+                            </div>
+                          </cos>
+                          <pi/>
+                        </sub>
+                      </mul>
+                      <add>
+                        <sub>
+                          <pi/>
+                          <const value="1.4013506728989802"/>
+                        </sub>
+                        <mul>
+                          <segment/>
+                          <segment/>
+                        </mul>
+                      </add>
+                    </div>
+                  </sub>
+                  <add>
+                    <sub>
+                      <pi/>
+                      <time/>
+                    </sub>
+                    <add>
+                      <segment/>
+                      <const value="0.4644398103174936"/>
+                    </add>
+                  </add>
+                </add>
+              </add>
+            </add>
+          </add>
+        </add>
+      </add>
+    </cos>
+  </horizontal>
+  <vertical>
+    <mul>
+      <div>
+        <const value="1.748537117926666"/>
+        <pi/>
+      </div>
+      <adf/>
+    </mul>
+  </vertical>
+</genotype>
