@@ -1,0 +1,77 @@
+<genotype version="1" fitness="278.86380480311533" generation="77" gait="sidewinding" sidewinding_index="0.9859">
+  <horizontal>
+    <cos>
+      <add>
+        <add>
+          <add>
+            <mul>
+              <const value="0.3319019467268758"/>
+              <segment/>
+            </mul>
+            <add>
+              <add>
+                <add>
+                  <time/>
+                  <segment/>
+                </add>
+                <mul>
+                  <const value="1.7778800412895053"/>
+                  <time/>
+                </mul>
+              </add>
+              <mul>
+                <div>
+                  <div>
+                    <const value="1.0029852059001683"/>
+                    <segment/>
+                  </div>
+                  <div>
+                    <time/>
+                    <const value="0.7803410414250724"/>
+                  </div>
+                </div>
+                <sub>
+                  <const value="1.0029852059001683"/>
+                  <segment/>
+                </sub>
+              </mul>
+            </add>
+          </add>
+          <mul>
+            <const value="1.610216009338698"/>
+            <time/>
+          </mul>
+        </add>
+        <mul>
+          <div>
+            <segment/>
+            <mul>
+              <add>
+                <segment/>
+                <segment/>
+              </add>
+              <sin>
+                <const value="0.765359691877658"/>
+              </sin>
+            </mul>
+          </div>
+          <sub>
+            <sub>
+              <const value="0.9867457562695023"/>
+              <segment/>
+            </sub>
+            <sin>
+              <const value="1.6777652902453484"/>
+            </sin>
+          </sub>
+        </mul>
+      </add>
+    </cos>
+  </horizontal>
+  <vertical>
+    <mul>
+      <const value="1.4349641125923749"/>
+      <adf/>
+    </mul>
+  </vertical>
+</genotype>
