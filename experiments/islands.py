@@ -399,10 +399,16 @@ def compare_islands(first: Path, second: Path) -> dict[str, Any]:
             "first_immigrants": immigrants[0] if immigrants else None,
             "immigrant_generations": [immigrants,
                                       [g for g, r in enumerate(b) if r.get("immigrants")]],
+            "best_fitness": [_best_fitness(island), _best_fitness(second / island.name)],
             "best_xml_equal": (island / runfolder.BEST).read_text()
             == (second / island.name / runfolder.BEST).read_text(),
         }
     return {"islands": islands}
+
+
+def _best_fitness(island: Path) -> float | None:
+    summary = runfolder.read_summary(island) or {}
+    return (summary.get("best") or {}).get("fitness")
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -510,15 +516,17 @@ def _repeat_lines() -> list[str]:
              "(- : never), and the generations at which it took immigrants in, in each run "
              "(the first six).", "",
              "| island | " + " | ".join(COMPARED) + " | took immigrants at (first run) | "
-             "(second run) | best.xml equal |",
-             "| --- | " + "--- | " * len(COMPARED) + "--- | --- | --- |"]
+             "(second run) | best fitness, first run | second run | best.xml equal |",
+             "| --- | " + "--- | " * len(COMPARED) + "--- | --- | --- | --- | --- |"]
     for name, island in data["islands"].items():
         cells = " | ".join("-" if island["first_difference"][c] is None
                            else str(island["first_difference"][c]) for c in COMPARED)
         first, second = island.get("immigrant_generations",
                                    [[island["first_immigrants"]], []])
+        fitness = " | ".join("-" if f is None else f"{f:.1f}"
+                             for f in island.get("best_fitness", [None, None]))
         lines.append(f"| {name} | {cells} | {_generations(first)} | {_generations(second)} | "
-                     f"{'yes' if island['best_xml_equal'] else 'no'} |")
+                     f"{fitness} | {'yes' if island['best_xml_equal'] else 'no'} |")
     return lines
 
 
