@@ -1,0 +1,41 @@
+<genotype version="1" fitness="239.17385480722518" generation="78" gait="sidewinding" sidewinding_index="0.9959">
+  <horizontal>
+    <cos>
+      <add>
+        <mul>
+          <add>
+            <segment/>
+            <time/>
+          </add>
+          <mul>
+            <add>
+              <sin>
+                <cos>
+                  <div>
+                    <time/>
+                    <time/>
+                  </div>
+                </cos>
+              </sin>
+              <pi/>
+            </add>
+            <const value="1.8895829825333021"/>
+          </mul>
+        </mul>
+        <mul>
+          <time/>
+          <const value="1.8277479955405909"/>
+        </mul>
+      </add>
+    </cos>
+  </horizontal>
+  <vertical>
+    <div>
+      <adf/>
+      <add>
+        <segment/>
+        <pi/>
+      </add>
+    </div>
+  </vertical>
+</genotype>
