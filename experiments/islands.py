@@ -138,8 +138,9 @@ def paired_table(arms: dict[str, list[dict[str, Any]]]) -> list[str]:
              "of the two runs differs (best) | ring: best at gen. 79 | isolated | "
              "ring - isolated |", "| --- | --- | --- | --- | --- | --- |"]
     for seed in seeds:
-        first_in = _earliest(ring[seed], lambda column: [g for g, k in enumerate(column)
-                                                         if k])
+        first_in = min((g for island in ring[seed]["islands"].values()
+                        for g, k in enumerate(island["per_generation"]["immigrants"]) if k),
+                       default=None)
         parted = min((g for name, island in ring[seed]["islands"].items()
                       for g in _differs(island["per_generation"]["best"],
                                         isolated[seed]["islands"][name]["per_generation"]
@@ -152,12 +153,6 @@ def paired_table(arms: dict[str, list[dict[str, Any]]]) -> list[str]:
     lines += ["", f"Wilcoxon signed-rank, two-sided, exact, over the {used} seeds whose bests "
               f"differ: W = {w:g}, p = {p:.4f}."]
     return lines
-
-
-def _earliest(record: dict[str, Any], hits: Any) -> int | None:
-    found = [g for island in record["islands"].values()
-             for g in hits(island["per_generation"]["immigrants"])]
-    return min(found, default=None)
 
 
 def _differs(first: Sequence[Any], second: Sequence[Any]) -> list[int]:
@@ -202,10 +197,12 @@ def _cell(values: Sequence[float | None], rng: np.random.Generator) -> str:
     return f"{middle:.1f} [{low:.1f}, {high:.1f}]{missing}"
 
 
-def fitness_table(arms: dict[str, list[dict[str, Any]]]) -> list[str]:
-    """Best so far at equal numbers of simulations and at the end, per arm."""
+def fitness_table(arms: dict[str, list[dict[str, Any]]],
+                  shared: list[dict[str, Any]]) -> list[str]:
+    """Best so far at equal numbers of simulations and at the end, per arm; the wall
+    times leave out the runs of ``shared`` (:func:`contended`)."""
     rng = np.random.default_rng(38)
-    shared = {(run["case"], run["seed"]) for run in contended()}
+    untimed = {(run["case"], run["seed"]) for run in shared}
     head = " | ".join(f"best after {c:,} sims" for c in CHECKPOINTS)
     lines = [f"| arm | runs | {head} | best at generation 79 | simulations | wall (min) | "
              "simulations a second |",
@@ -215,7 +212,7 @@ def fitness_table(arms: dict[str, list[dict[str, Any]]]) -> list[str]:
         final = _cell([r["per_generation"]["best_so_far"][-1] for r in runs], rng)
         sims = statistics.median(sum(e or 0 for e in r["per_generation"]["evaluations"])
                                  for r in runs)
-        timed = [r for r in runs if not r.get(BORROWED) and (case, r["seed"]) not in shared]
+        timed = [r for r in runs if not r.get(BORROWED) and (case, r["seed"]) not in untimed]
         walls = [r["wall_s"] / 60 for r in timed]
         wall = (f"{statistics.median(walls):.1f} ({min(walls):.1f}-{max(walls):.1f}; "
                 f"n = {len(walls)})" if walls else "-")
@@ -444,6 +441,7 @@ def page(arms: dict[str, list[dict[str, Any]]], reproduced: list[str]) -> list[s
                          for case, runs in arms.items())
     borrowed = [r["seed"] for r in arms.get("single", []) if r.get(BORROWED)]
     repeat_lines = _repeat_lines()
+    shared = contended()
     discussion = EXPERIMENTS / "islands" / "discussion.md"
     return [
         "# Experiment: islands that migrate, islands that do not, one population (ours)", "",
@@ -476,11 +474,11 @@ def page(arms: dict[str, list[dict[str, Any]]], reproduced: list[str]) -> list[s
         "run's best is its best island's, its simulations the islands' sum, its wall time "
         "the run's (the islands run at once); wall times and simulations a second (median) "
         "of the runs made here, one at a time on the 2 workers.", "",
-        *fitness_table(arms), "",
+        *fitness_table(arms, shared), "",
         "![best so far against simulations](islands.png)", "",
         *(["Wall time left out (timed beside other work on the 2 cores): "
-           + "; ".join(f"{r['case']} seed {r['seed']} ({r['why']})" for r in contended())
-           + ".", ""] if contended() else []),
+           + "; ".join(f"{r['case']} seed {r['seed']} ({r['why']})" for r in shared)
+           + ".", ""] if shared else []),
         "Each arm's curve ends at its shortest run's simulations (beyond it, a median of the "
         "runs still going would not be of all runs).", "",
         "## The best's gait, both readings", "",
@@ -521,10 +519,8 @@ def _repeat_lines() -> list[str]:
     for name, island in data["islands"].items():
         cells = " | ".join("-" if island["first_difference"][c] is None
                            else str(island["first_difference"][c]) for c in COMPARED)
-        first, second = island.get("immigrant_generations",
-                                   [[island["first_immigrants"]], []])
-        fitness = " | ".join("-" if f is None else f"{f:.1f}"
-                             for f in island.get("best_fitness", [None, None]))
+        first, second = island["immigrant_generations"]
+        fitness = " | ".join("-" if f is None else f"{f:.1f}" for f in island["best_fitness"])
         lines.append(f"| {name} | {cells} | {_generations(first)} | {_generations(second)} | "
                      f"{fitness} | {'yes' if island['best_xml_equal'] else 'no'} |")
     return lines
