@@ -2,12 +2,15 @@
 
 Tanev, Ray and Shimohara (2006), sections 3.2 and 3.3: a population seeded with the 20 best
 flat-ground programs adapts to a challenging terrain (``experiments/campaigns/
-terrain-adaptation.toml``) or to 1, 2, 4 or 8 damaged segments (``damage.toml``, and
-``damage-robust.toml`` seeded from the terrain-adapted programs).
+terrain-paper.toml`` on the calibrated robot, from sidewinder seeds; earlier
+``terrain-adaptation.toml`` on the 3 N m robot) or to 1, 2, 4 or 8 damaged segments
+(``damage-paper.toml``, and ``damage-robust-paper.toml`` seeded from the terrain-adapted
+programs; earlier ``damage.toml`` and ``damage-robust.toml``). Each page shows the calibrated
+robot's runs first and keeps the 3 N m robot's below as a record.
 
 Usage (from the repository's root)::
 
-    python experiments/adaptation.py seeds experiments/campaigns/damage.toml [--write]
+    python experiments/adaptation.py seeds experiments/campaigns/terrain-paper.toml [--write]
     python experiments/adaptation.py terrain     # docs/experiments/terrain-adaptation.md
     python experiments/adaptation.py damage      # docs/experiments/damage.md
 
@@ -49,7 +52,7 @@ UNSEEN = ("pile", "burial", "high-pen")
 CENTRAL_SEGMENT = 7  # of 0..14
 
 
-TERRAIN_HALF_EXTENT_M = 3.0  # the terrain world's rocks lie within 3 m of the start
+TERRAIN_HALF_EXTENT_M = 3.0  # the rocks lie within 3 m of the start (x field_scale)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -80,15 +83,17 @@ def elevation(genotype: Genotype, sim: SimConfig, models: ModelCache) -> float:
 
 
 def score(genotype: Genotype, origin: str, sim: SimConfig, worlds: Sequence[str],
-          models: ModelCache, elevation_sim: SimConfig) -> Scored:
-    """Fitness of ``genotype`` in each of ``worlds`` (``sim`` otherwise, failures 0), and
-    its elevation under ``elevation_sim``."""
+          models: ModelCache, elevation_sim: SimConfig,
+          half_extent_m: float = TERRAIN_HALF_EXTENT_M) -> Scored:
+    """Fitness of ``genotype`` in each of ``worlds`` (``sim`` otherwise, failures 0), its
+    elevation under ``elevation_sim``, and the share of its terrain trial within
+    ``half_extent_m`` of the start (among the rocks)."""
     fitness, on_terrain = {}, float("nan")
     for world in worlds:
         result = evaluate_genotype(genotype, dataclasses.replace(sim, env=world), models)
         fitness[world] = result.fitness if result.ok else 0.0
         if world == "terrain" and result.com_path is not None:
-            inside = np.abs(result.com_path[:, :2]).max(axis=1) < TERRAIN_HALF_EXTENT_M
+            inside = np.abs(result.com_path[:, :2]).max(axis=1) < half_extent_m
             on_terrain = float(inside.mean())
     return Scored(origin, fitness, elevation(genotype, elevation_sim, models), on_terrain)
 
@@ -167,30 +172,64 @@ def _discussion(name: str) -> str:
     return "\n" + path.read_text(encoding="utf-8") if path.exists() else ""
 
 
+def _success_line(campaign_file: Path) -> float:
+    """The campaign's success line; an adaptation campaign without one is an error."""
+    line = load_campaign(campaign_file).spec.success_fitness
+    if line is None:
+        raise ValueError(f"{campaign_file}: an adaptation campaign needs success_fitness")
+    return line
+
+
 def _report(results: Path, out: Path) -> list[CaseResults]:
     cases = load_results(results)
     build_campaign_report(results, out)
     return cases
 
 
-def terrain_page(args: argparse.Namespace) -> int:
-    """Write docs/experiments/terrain-adaptation.md from the committed summaries."""
-    campaign_file = CAMPAIGNS / "terrain-adaptation.toml"
+PAPER_TERRAIN = ("The paper's text (sec. 3.2): \"The fitness of the best-of-run Snakebots "
+                 "immediately drops from initial value of 100 in the unconstrained environment "
+                 "to only 65 when Snakebot is first tested (at Generation #0) on the "
+                 "challenging terrain [...] About 20 generations of computational effort is "
+                 "required to reach fitness values of 100 in the challenging environment with "
+                 "probability of success 0.9.\"")
+
+
+def _run_rows(case: CaseResults, reached: list[int | None]) -> list[str]:
+    """One row per run: its best at generation 0, the generation it reached the line, its
+    final best and gait."""
+    rows = ["| run (seed) | best at generation 0 | first generation at the line | best at "
+            "the end | gait of the best |", "|---|---|---|---|---|"]
+    for run, generation in zip(case.runs, reached, strict=True):
+        gait = ((run.get("best") or {}).get("gait") or {}).get("gait", "-")
+        rows.append(f"| {run['seed']} | {run['per_generation']['best'][0]:.1f} | "
+                    f"{'-' if generation is None else generation} | "
+                    f"{run['per_generation']['best_so_far'][-1]:.1f} | {gait} |")
+    return rows
+
+
+def _terrain_section(campaign_file: Path, out: Path, setup: str,
+                     heading: str) -> tuple[list[str], int]:
+    """The lines of one terrain campaign's section and its number of runs (0: nothing to
+    show). ``setup`` describes the runs (``{n}`` and ``{line}`` are filled in); ``heading``
+    is the Markdown level of the section's own headings."""
     campaign = load_campaign(campaign_file)
     results = ROOT / campaign.spec.results
-    out = EXPERIMENTS / "terrain-adaptation"
+    if not any(results.glob("*/seed-*.json")):
+        return [], 0
     cases = _report(results, out / "report")
     case = cases[0]
     n = len(case.runs)
-    line = campaign.spec.success_fitness
+    line = _success_line(campaign_file)
     seeds, sim = campaign_seeds(campaign_file)
     models = ModelCache()
     worlds = ("flat", "terrain", *UNSEEN)
     flat = _intact_flat(sim)
     print(f"re-simulating {len(seeds)} seeds and {n} adapted programs in {len(worlds)} worlds",
           file=sys.stderr)
-    before = [score(g, f"seed {i}", sim, worlds, models, flat) for i, g in enumerate(seeds)]
-    after = [score(g, f"run {run['seed']}", sim, worlds, models, flat)
+    half_extent = TERRAIN_HALF_EXTENT_M * sim.field_scale
+    before = [score(g, f"seed {i}", sim, worlds, models, flat, half_extent)
+              for i, g in enumerate(seeds)]
+    after = [score(g, f"run {run['seed']}", sim, worlds, models, flat, half_extent)
              for g, run in zip(_best_programs(results, case), case.runs, strict=True)]
     curves = [run["per_generation"]["best_so_far"] for run in case.runs]
     start = [run["per_generation"]["best"][0] for run in case.runs]
@@ -198,61 +237,105 @@ def terrain_page(args: argparse.Namespace) -> int:
     probability = case.success_probability()
     k20 = sum(1 for g in reached if g is not None and g <= 20)
     k_all = sum(1 for g in reached if g is not None)
+    generations = campaign.cases[0].config.gp.generations
     rows = [f"| {w} | {_mean([s.fitness[w] for s in before])} | "
             f"{_mean([s.fitness[w] for s in after])} |" for w in worlds]
-    command = "snakebot campaign experiments/campaigns/terrain-adaptation.toml"
-    page = [
-        "# Adaptation to challenging terrain",
-        "",
-        f"**n = {n} runs** of 10 planned (`{command}`; this page: "
-        "`python experiments/adaptation.py terrain`), **on the 3 N m robot** (the default, "
-        "`configs/3nm.toml`; docs/simulation.md). Population 200 = the 20 best "
-        "flat-ground programs of the emergence experiment (the 2 best distinct programs of "
-        "each run's final population) + 180 random, 40 generations on the `terrain` world "
-        "(40 small rocks, a wall 0.5 D high, 3 stairs of 0.33 D), fitness in any direction. "
-        f"Success: the seeds' mean intact flat-ground fitness, **{line:.1f}**, reached on the "
-        "terrain.",
+    seeds_flat = statistics.fmean(s.fitness["flat"] for s in before)
+    seeds_terrain = statistics.fmean(s.fitness["terrain"] for s in before)
+    report = out.relative_to(EXPERIMENTS)
+    lines = [
+        setup.format(n=n, line=line),
         "",
         "| measure | paper (Tanev et al. 2006, sec. 3.2) | ours |",
         "|---|---|---|",
-        f"| seeds' flat-ground fitness | 100 | {line:.1f} (mean of 20) |",
-        f"| best at generation 0 on the terrain | 65 | {_mean(start)} (mean over runs) |",
+        f"| seeds' flat-ground fitness | 100 | {line:.1f} (mean of {len(seeds)}; "
+        f"re-simulated {seeds_flat:.1f}) |",
+        f"| seeds on the terrain, mean | - | {seeds_terrain:.1f} "
+        f"({seeds_terrain / seeds_flat:.0%} of flat) |",
+        f"| best at generation 0 on the terrain | 65 | {_mean(start)} (mean over runs; "
+        f"{statistics.fmean(start) / line:.0%} of the line) |",
         f"| P(success) by generation 20 | 0.9 | {_success_cell(k20, n, reached)} |",
-        f"| P(success) by generation 40 | - | {_success_cell(k_all, n, reached)} |",
+        f"| P(success) by generation {generations} | - | {_success_cell(k_all, n, reached)} |",
         "| elevation of the central segment, adapted / before | about 2 | "
         f"{_mean([s.elevation_m for s in after])} / {_mean([s.elevation_m for s in before])} m "
         "on flat ground |",
-        "| share of the terrain trial among the obstacles (within 3 m of the start), "
+        f"| share of the terrain trial among the rocks (within {half_extent:g} m of the start), "
         f"seeds / adapted | - | {_share([s.on_terrain for s in before])} / "
         f"{_share([s.on_terrain for s in after])} |",
+        "",
+        PAPER_TERRAIN,
         "",
         f"P(success) by generation (every 5): "
         f"{', '.join(f'{g}: {p:.2f}' for g, p in enumerate(probability) if g % 5 == 0)}.",
         f"Gait classes of the best-of-run programs: {_gait_counts(case)}.",
         "",
-        "![Fitness convergence](terrain-adaptation/report/convergence.png)",
-        "![P(success)](terrain-adaptation/report/success.png)",
+        *_run_rows(case, reached),
         "",
-        "## Generality: the unseen worlds",
+        f"![Fitness convergence]({report}/report/convergence.png)",
+        f"![P(success)]({report}/report/success.png)",
         "",
-        "Mean fitness of the 20 seeds and of the best-of-run adapted programs, each world "
-        "simulated anew (a failed trial counts 0). The paper shows snapshots of an adapted "
-        "Snakebot clearing a pile of boxes, a burial and a pen 1 D high (Figs. 11-13), "
+        f"{heading} Generality: the unseen worlds",
+        "",
+        f"Mean fitness of the {len(seeds)} seeds and of the best-of-run adapted programs, each "
+        "world simulated anew (a failed trial counts 0). The paper shows snapshots of an "
+        "adapted Snakebot clearing a pile of boxes, a burial and a pen 1 D high (Figs. 11-13), "
         "faster than before the adaptation.",
         "",
-        "| world | 20 seeds (flat-evolved) | adapted best-of-run |",
+        "| world | seeds (flat-evolved) | adapted best-of-run |",
         "|---|---|---|",
         *rows,
         "",
         "Elevation: the central segment's vertical range relative to the centre of mass "
         "(5th to 95th percentile) on flat ground.",
         "",
-        "## Campaign summary",
+        f"{heading} Campaign summary",
         "",
         (out / "report" / "summary.md").read_text(encoding="utf-8"),
     ]
-    write_atomic(EXPERIMENTS / "terrain-adaptation.md",
-                 "\n".join(page) + _discussion("terrain-adaptation"))
+    return lines, n
+
+
+def terrain_page(args: argparse.Namespace) -> int:
+    """Write docs/experiments/terrain-adaptation.md from the committed summaries: the
+    calibrated robot's runs (terrain-paper.toml), then the earlier 3 N m robot's."""
+    paper_setup = (
+        "**n = {n} runs** of 10 planned (`snakebot campaign experiments/campaigns/"
+        "terrain-paper.toml`; this page: `python experiments/adaptation.py terrain`), **on "
+        "the calibrated robot** (`configs/paper.toml`; docs/experiments/calibration.md). "
+        "Population 200 = the paper's kind of seeds, sidewinders: the 20 best distinct "
+        "sidewinders of the calibrated emergence runs' final populations, at most 3 a run "
+        "(only 7 of those 10 best-of-run programs sidewind, fewer than the paper's 20; "
+        "the campaign file lists where each comes from) + 180 random, 40 generations on the "
+        "`terrain` world (40 small rocks in 6 x 6 m, a wall 0.5 D high, 3 stairs of 0.33 D) "
+        "with its field of rocks 3.5 times as wide (`sim.field_scale = 3.5`: 490 rocks over "
+        "21 x 21 m, the density kept) so that it covers the whole trial's path at the "
+        "calibrated speed; fitness in any direction. Success, as the paper counts it: the "
+        "seeds' own flat-ground level, their mean intact flat fitness **{line:.1f}**, "
+        "reached on the terrain.")
+    earlier_setup = (
+        "**n = {n} runs** (`snakebot campaign experiments/campaigns/terrain-adaptation.toml`), "
+        "**on the 3 N m robot** (`configs/3nm.toml`; docs/simulation.md). Population 200 = "
+        "the 20 best flat-ground programs of the 3 N m emergence experiment (the 2 best "
+        "distinct programs of each run's final population: tumblers and rollers as well as "
+        "sidewinders) + 180 random, 40 generations on the `terrain` world at its first size "
+        "(rocks within 3 m of the start), fitness in any direction. Success: the seeds' mean "
+        "intact flat-ground fitness, **{line:.1f}**, reached on the terrain.")
+    paper, n_paper = _terrain_section(CAMPAIGNS / "terrain-paper.toml",
+                                      EXPERIMENTS / "terrain-paper", paper_setup, "###")
+    earlier, _ = _terrain_section(CAMPAIGNS / "terrain-adaptation.toml",
+                                  EXPERIMENTS / "terrain-adaptation", earlier_setup, "###")
+    page = ["# Adaptation to challenging terrain", ""]
+    if n_paper:
+        page += ["## The calibrated robot, the paper's seeds and line", "", *paper,
+                 *_discussion("terrain-paper").splitlines(), ""]
+    else:
+        page += ["The calibrated robot's campaign (`experiments/campaigns/terrain-paper.toml`) "
+                 "has no finished run yet.", ""]
+    page += ["## Earlier: the 3 N m robot, mixed seeds and the pool's line (superseded)", "",
+             "Kept as a record; its seeds, line and field are those issue 35 found not to "
+             "test what the paper tested.", "", *earlier,
+             *_discussion("terrain-adaptation").replace("\n## ", "\n### ").splitlines()]
+    write_atomic(EXPERIMENTS / "terrain-adaptation.md", "\n".join(page) + "\n")
     print(f"wrote {EXPERIMENTS / 'terrain-adaptation.md'}")
     return 0
 
@@ -300,44 +383,38 @@ def _robust_against_flat(flat: dict[str, list[float]],
     return [*lines, ""]
 
 
-def damage_page(args: argparse.Namespace) -> int:
-    """Write docs/experiments/damage.md from the committed summaries."""
-    campaign = load_campaign(CAMPAIGNS / "damage.toml")
-    line = campaign.spec.success_fitness
-    out = EXPERIMENTS / "damage"
-    paper = {"spread-1": "100%", "spread-2": "100%", "spread-4": "92%", "spread-8": "72%"}
-    seeds, sim = campaign_seeds(CAMPAIGNS / "damage.toml")
+PAPER_DAMAGE = {"spread-1": "100%", "spread-2": "100%", "spread-4": "92%", "spread-8": "72%"}
+
+
+def _damage_section(files: tuple[str, str], out: Path, setup: str,
+                    heading: str) -> tuple[list[str], int]:
+    """The lines of one pair of damage campaigns (flat-evolved seeds, terrain-adapted
+    seeds) and their number of runs (0: nothing to show). ``setup`` describes the runs
+    (``{n}``, ``{line}`` and ``{fastest}`` are filled in)."""
+    flat_file, robust_file = files
+    if not any((ROOT / load_campaign(CAMPAIGNS / file).spec.results).glob("*/seed-*.json")
+               for file in files):
+        return [], 0
+    line = _success_line(CAMPAIGNS / flat_file)
+    seeds, sim = campaign_seeds(CAMPAIGNS / flat_file)
     fastest = max(intact_fitness(seeds, sim, ModelCache()))
     rows, figures, summaries = [], [], []
     finals: dict[str, dict[str, list[float]]] = {}
-    for file, label in (("damage.toml", "flat-evolved seeds"),
-                        ("damage-robust.toml", "terrain-adapted seeds")):
+    for file, label in ((flat_file, "flat-evolved seeds"), (robust_file, "terrain-adapted seeds")):
         results = ROOT / load_campaign(CAMPAIGNS / file).spec.results
         if not any(results.glob("*/seed-*.json")):
             continue  # that campaign has no finished run yet
         cases = _report(results, out / f"report-{results.name}")
-        rows += _damage_rows(results, cases, line, fastest, paper)
+        rows += _damage_rows(results, cases, line, fastest, PAPER_DAMAGE)
         finals[file] = {case.name: [run["per_generation"]["best_so_far"][-1]
                                     for run in case.runs] for case in cases}
-        figures += [f"![Fitness convergence, {label}](damage/report-{results.name}/"
-                    f"convergence.png)"]
-        summaries += [f"### {label}", "",
+        figures += [f"![Fitness convergence, {label}]({out.relative_to(EXPERIMENTS)}/"
+                    f"report-{results.name}/convergence.png)"]
+        summaries += [f"{heading} {label}", "",
                       (out / f"report-{results.name}" / "summary.md").read_text()]
     total = sum(int(r.split("|")[2]) for r in rows)
-    page = [
-        "# Adaptation to partial damage",
-        "",
-        f"**n = {total} runs** in all (10 planned per case; per case below). Commands: "
-        "`snakebot campaign experiments/campaigns/damage.toml` (then `damage-robust.toml`); "
-        "this page: `python experiments/adaptation.py damage`; **on the 3 N m robot** (the "
-        "default, `configs/3nm.toml`; docs/simulation.md). 1, 2, 4 or 8 of the 15 "
-        "segments, evenly spread, lose both actuators of their joint (`sim.damage = "
-        "\"spread:K\"`). Population 200 = the 20 best flat-ground programs of the emergence "
-        "experiment (the 2 best distinct of each run) + 180 random, 30 generations on flat "
-        f"ground. Speeds are fractions of the seeds' mean intact fitness, **{line:.1f}**, "
-        f"and in brackets of the fastest seed's, **{fastest:.1f}** (the seeds range from "
-        "tumblers to sidewinders, so both are given); success is reaching the mean again "
-        "with the damage.",
+    lines = [
+        setup.format(n=total, line=line, fastest=fastest),
         "",
         "| results/case | n | generation 0 (damaged seeds) | generation 30 (mean best) | "
         "paper, recovered | generation the mean best reaches 100% | P(success) by 30 | "
@@ -347,17 +424,61 @@ def damage_page(args: argparse.Namespace) -> int:
         "",
         "The paper (Fig. 14) recovers 100, 100, 92 and 72% of the intact speed for 1, 2, 4 "
         "and 8 damaged segments, one damaged segment in about 7 generations, and faster and "
-        "higher from robust (terrain-adapted) seeds.",
+        "higher from robust (terrain-adapted) seeds: \"Snakebot quickly and completely "
+        "recovers from damage to a single segment, attaining its previous velocity only in 7 "
+        "generations\" (sec. 3.3).",
         "",
-        *_robust_against_flat(finals.get("damage.toml", {}),
-                              finals.get("damage-robust.toml", {})),
+        *_robust_against_flat(finals.get(flat_file, {}), finals.get(robust_file, {})),
         *figures,
         "",
-        "## Campaign summaries",
+        f"{heading[:-1]} Campaign summaries",
         "",
         *summaries,
     ]
-    write_atomic(EXPERIMENTS / "damage.md", "\n".join(page) + _discussion("damage"))
+    return lines, total
+
+
+def damage_page(args: argparse.Namespace) -> int:
+    """Write docs/experiments/damage.md from the committed summaries: the calibrated
+    robot's runs (damage-paper.toml, damage-robust-paper.toml), then the 3 N m robot's."""
+    common = ("1, 2, 4 or 8 of the 15 segments, evenly spread, lose both actuators of their "
+              "joint (`sim.damage = \"spread:K\"`); 30 generations on flat ground. ")
+    paper_setup = (
+        "**n = {n} runs** in all (10 planned per case; per case below). Commands: `snakebot "
+        "campaign experiments/campaigns/damage-paper.toml` (then `damage-robust-paper.toml`, "
+        "after terrain-paper.toml); this page: `python experiments/adaptation.py damage`; "
+        "**on the calibrated robot** (`configs/paper.toml`; docs/experiments/calibration.md). "
+        + common +
+        "Population 200 = the paper's kind of seeds: the 20 best distinct sidewinders of the "
+        "calibrated emergence runs' final populations (those of terrain-paper.toml) + 180 "
+        "random. Success, as the paper counts it: the seeds' own intact flat-ground level, "
+        "their mean **{line:.1f}**, reached again with the damage; in brackets, fractions of "
+        "the fastest seed's intact fitness, **{fastest:.1f}**.")
+    earlier_setup = (
+        "**n = {n} runs** in all. Commands: `snakebot campaign experiments/campaigns/"
+        "damage.toml` (then `damage-robust.toml`); **on the 3 N m robot** (`configs/3nm.toml`; "
+        "docs/simulation.md). " + common +
+        "Population 200 = the 20 best flat-ground programs of the 3 N m emergence experiment "
+        "(the 2 best distinct of each run: tumblers and rollers as well as sidewinders) + 180 "
+        "random. Speeds are fractions of the seeds' mean intact fitness, **{line:.1f}**, and "
+        "in brackets of the fastest seed's, **{fastest:.1f}**; success is reaching the mean "
+        "again with the damage.")
+    paper, n_paper = _damage_section(("damage-paper.toml", "damage-robust-paper.toml"),
+                                     EXPERIMENTS / "damage-paper", paper_setup, "####")
+    earlier, _ = _damage_section(("damage.toml", "damage-robust.toml"),
+                                 EXPERIMENTS / "damage", earlier_setup, "####")
+    page = ["# Adaptation to partial damage", ""]
+    if n_paper:
+        page += ["## The calibrated robot, the paper's seeds and line", "", *paper,
+                 *_discussion("damage-paper").splitlines(), ""]
+    else:
+        page += ["The calibrated robot's campaigns (`experiments/campaigns/damage-paper.toml`, "
+                 "`damage-robust-paper.toml`) have no finished run yet.", ""]
+    page += ["## Earlier: the 3 N m robot, mixed seeds and the pool's line (superseded)", "",
+             "Kept as a record; its seeds and line are those issue 35 found not to test what "
+             "the paper tested.", "", *earlier,
+             *_discussion("damage").replace("\n## ", "\n### ").splitlines()]
+    write_atomic(EXPERIMENTS / "damage.md", "\n".join(page) + "\n")
     print(f"wrote {EXPERIMENTS / 'damage.md'}")
     return 0
 
