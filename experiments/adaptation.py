@@ -36,7 +36,7 @@ import numpy as np
 
 from snakebot.analysis.campaign_report import CaseResults, build_campaign_report, load_results
 from snakebot.analysis.gait import record_gait
-from snakebot.analysis.stats import mann_whitney
+from snakebot.analysis.stats import fisher_exact, mann_whitney
 from snakebot.common.config import SimConfig
 from snakebot.common.files import write_atomic
 from snakebot.common.genotype import Genotype, parse
@@ -147,9 +147,23 @@ def _success_cell(successes: int, runs: int, reached: list[int | None]) -> str:
     return success_interval(successes, runs)
 
 
+def _against_paper(successes: int, runs: int, reached: list[int | None]) -> str:
+    """Fisher's exact test of ``successes`` of ``runs`` against the paper's 9 of 10 (its
+    P = 0.9 over 10 runs), unless every success is the seeds' at generation 0."""
+    if successes and all(g == 0 for g in reached if g is not None):
+        return ""
+    p = fisher_exact(successes, runs, 9, 10)
+    return f"; against the paper's 9/10, Fisher's exact p = {p:.3f}"
+
+
 def _mean(values: Sequence[float]) -> str:
     finite = [v for v in values if np.isfinite(v)]
     return f"{statistics.fmean(finite):.1f}" if finite else "-"
+
+
+def _metres(values: Sequence[float]) -> str:
+    finite = [v for v in values if np.isfinite(v)]
+    return f"{statistics.fmean(finite):.3f}" if finite else "-"
 
 
 def _share(values: Sequence[float]) -> str:
@@ -254,10 +268,11 @@ def _terrain_section(campaign_file: Path, out: Path, setup: str,
         f"({seeds_terrain / seeds_flat:.0%} of flat) |",
         f"| best at generation 0 on the terrain | 65 | {_mean(start)} (mean over runs; "
         f"{statistics.fmean(start) / line:.0%} of the line) |",
-        f"| P(success) by generation 20 | 0.9 | {_success_cell(k20, n, reached)} |",
+        f"| P(success) by generation 20 | 0.9 (of 10 runs) | {_success_cell(k20, n, reached)}"
+        f"{_against_paper(k20, n, reached)} |",
         f"| P(success) by generation {generations} | - | {_success_cell(k_all, n, reached)} |",
         "| elevation of the central segment, adapted / before | about 2 | "
-        f"{_mean([s.elevation_m for s in after])} / {_mean([s.elevation_m for s in before])} m "
+        f"{_metres([s.elevation_m for s in after])} / {_metres([s.elevation_m for s in before])} m "
         "on flat ground |",
         f"| share of the terrain trial among the rocks (within {half_extent:g} m of the start), "
         f"seeds / adapted | - | {_share([s.on_terrain for s in before])} / "

@@ -1,0 +1,72 @@
+<genotype version="1" fitness="221.9657790180071" generation="5" gait="sidewinding" sidewinding_index="0.9891">
+  <horizontal>
+    <mul>
+      <sin>
+        <mul>
+          <cos>
+            <const value="0.8878590428552087"/>
+          </cos>
+          <add>
+            <pi/>
+            <add>
+              <time/>
+              <add>
+                <time/>
+                <add>
+                  <time/>
+                  <add>
+                    <time/>
+                    <add>
+                      <time/>
+                      <add>
+                        <time/>
+                        <add>
+                          <time/>
+                          <add>
+                            <const value="0.8222670566925059"/>
+                            <add>
+                              <time/>
+                              <add>
+                                <segment/>
+                                <div>
+                                  <sub>
+                                    <segment/>
+                                    <time/>
+                                  </sub>
+                                  <add>
+                                    <time/>
+                                    <const value="1.7631386032533007"/>
+                                  </add>
+                                </div>
+                              </add>
+                            </add>
+                          </add>
+                        </add>
+                      </add>
+                    </add>
+                  </add>
+                </add>
+              </add>
+            </add>
+          </add>
+        </mul>
+      </sin>
+      <mul>
+        <div>
+          <const value="1.4370166595814393"/>
+          <mul>
+            <pi/>
+            <segment/>
+          </mul>
+        </div>
+        <segment/>
+      </mul>
+    </mul>
+  </horizontal>
+  <vertical>
+    <mul>
+      <const value="1.7242359698152563"/>
+      <adf/>
+    </mul>
+  </vertical>
+</genotype>

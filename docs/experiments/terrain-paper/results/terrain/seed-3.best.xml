@@ -1,0 +1,163 @@
+<genotype version="1" fitness="223.05648763437736" generation="21" gait="sidewinding" sidewinding_index="0.9794">
+  <horizontal>
+    <cos>
+      <add>
+        <mul>
+          <mul>
+            <pi/>
+            <const value="1.9582051815939188"/>
+          </mul>
+          <add>
+            <time/>
+            <segment/>
+          </add>
+        </mul>
+        <sub>
+          <div>
+            <sub>
+              <add>
+                <mul>
+                  <mul>
+                    <pi/>
+                    <const value="1.9582051815939188"/>
+                  </mul>
+                  <add>
+                    <time/>
+                    <segment/>
+                  </add>
+                </mul>
+                <sub>
+                  <div>
+                    <sub>
+                      <time/>
+                      <pi/>
+                    </sub>
+                    <add>
+                      <mul>
+                        <segment/>
+                        <const value="0.8598244837080347"/>
+                      </mul>
+                      <time/>
+                    </add>
+                  </div>
+                  <sub>
+                    <div>
+                      <sub>
+                        <const value="0.8878590428552087"/>
+                        <time/>
+                      </sub>
+                      <add>
+                        <time/>
+                        <pi/>
+                      </add>
+                    </div>
+                    <sub>
+                      <time/>
+                      <segment/>
+                    </sub>
+                  </sub>
+                </sub>
+              </add>
+              <segment/>
+            </sub>
+            <add>
+              <mul>
+                <segment/>
+                <const value="0.8598244837080347"/>
+              </mul>
+              <time/>
+            </add>
+          </div>
+          <sub>
+            <time/>
+            <segment/>
+          </sub>
+        </sub>
+      </add>
+    </cos>
+  </horizontal>
+  <vertical>
+    <mul>
+      <adf/>
+      <add>
+        <add>
+          <cos>
+            <const value="0.6243693716398335"/>
+          </cos>
+          <add>
+            <add>
+              <add>
+                <add>
+                  <cos>
+                    <const value="0.6199731037606657"/>
+                  </cos>
+                  <add>
+                    <add>
+                      <cos>
+                        <const value="0.6243693716398335"/>
+                      </cos>
+                      <add>
+                        <cos>
+                          <const value="0.6243693716398335"/>
+                        </cos>
+                        <add>
+                          <adf/>
+                          <mul>
+                            <cos>
+                              <const value="0.5012203620113118"/>
+                            </cos>
+                            <pi/>
+                          </mul>
+                        </add>
+                      </add>
+                    </add>
+                    <mul>
+                      <pi/>
+                      <const value="1.8399068597408592"/>
+                    </mul>
+                  </add>
+                </add>
+                <mul>
+                  <cos>
+                    <sin>
+                      <sub>
+                        <div>
+                          <sin>
+                            <segment/>
+                          </sin>
+                          <mul>
+                            <pi/>
+                            <pi/>
+                          </mul>
+                        </div>
+                        <mul>
+                          <pi/>
+                          <pi/>
+                        </mul>
+                      </sub>
+                    </sin>
+                  </cos>
+                  <pi/>
+                </mul>
+              </add>
+              <mul>
+                <cos>
+                  <const value="0.6199731037606657"/>
+                </cos>
+                <pi/>
+              </mul>
+            </add>
+            <mul>
+              <segment/>
+              <const value="1.8399068597408592"/>
+            </mul>
+          </add>
+        </add>
+        <mul>
+          <pi/>
+          <pi/>
+        </mul>
+      </add>
+    </mul>
+  </vertical>
+</genotype>

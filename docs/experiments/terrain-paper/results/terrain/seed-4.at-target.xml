@@ -1,0 +1,61 @@
+<genotype version="1" fitness="248.38731846940414" generation="7" gait="sidewinding" sidewinding_index="0.9868">
+  <horizontal>
+    <mul>
+      <sin>
+        <mul>
+          <cos>
+            <const value="0.8878590428552087"/>
+          </cos>
+          <add>
+            <pi/>
+            <add>
+              <time/>
+              <add>
+                <time/>
+                <add>
+                  <time/>
+                  <add>
+                    <time/>
+                    <add>
+                      <mul>
+                        <time/>
+                        <pi/>
+                      </mul>
+                      <mul>
+                        <const value="0.7427194345546417"/>
+                        <segment/>
+                      </mul>
+                    </add>
+                  </add>
+                </add>
+              </add>
+            </add>
+          </add>
+        </mul>
+      </sin>
+      <mul>
+        <div>
+          <const value="1.4370166595814393"/>
+          <mul>
+            <pi/>
+            <segment/>
+          </mul>
+        </div>
+        <segment/>
+      </mul>
+    </mul>
+  </horizontal>
+  <vertical>
+    <div>
+      <adf/>
+      <cos>
+        <sin>
+          <mul>
+            <pi/>
+            <adf/>
+          </mul>
+        </sin>
+      </cos>
+    </div>
+  </vertical>
+</genotype>
