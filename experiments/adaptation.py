@@ -365,13 +365,14 @@ def _damage_rows(results: Path, cases: list[CaseResults], line: float, fastest: 
         start = [run["per_generation"]["best"][0] for run in case.runs]
         mean_curve = np.mean(np.array(curves, dtype=float), axis=0)
         recovered = _first_generation(list(mean_curve), line)
-        k = sum(1 for c in curves if _first_generation(c, line) is not None)
+        reached = [_first_generation(c, line) for c in curves]
+        k = sum(1 for g in reached if g is not None)
         rows.append(
             f"| {results.name}/{case.name} | {n} | {100 * statistics.fmean(start) / line:.0f}% "
             f"({100 * statistics.fmean(start) / fastest:.0f}%) "
             f"| {100 * statistics.fmean(final) / line:.0f}% "
             f"({100 * statistics.fmean(final) / fastest:.0f}%) | {paper.get(case.name, '-')} | "
-            f"{'-' if recovered is None else recovered} | {success_interval(k, n)} | "
+            f"{'-' if recovered is None else recovered} | {_success_cell(k, n, reached)} | "
             f"{_gait_counts(case)} |")
     return rows
 
