@@ -156,19 +156,10 @@ def _against_paper(successes: int, runs: int, reached: list[int | None]) -> str:
     return f"; against the paper's 9/10, Fisher's exact p = {p:.3f}"
 
 
-def _mean(values: Sequence[float]) -> str:
+def _mean(values: Sequence[float], spec: str = ".1f") -> str:
+    """The mean of the finite values, formatted by ``spec`` (``-`` if there are none)."""
     finite = [v for v in values if np.isfinite(v)]
-    return f"{statistics.fmean(finite):.1f}" if finite else "-"
-
-
-def _metres(values: Sequence[float]) -> str:
-    finite = [v for v in values if np.isfinite(v)]
-    return f"{statistics.fmean(finite):.3f}" if finite else "-"
-
-
-def _share(values: Sequence[float]) -> str:
-    finite = [v for v in values if np.isfinite(v)]
-    return f"{statistics.fmean(finite):.0%}" if finite else "-"
+    return format(statistics.fmean(finite), spec) if finite else "-"
 
 
 def _first_generation(curve: Sequence[float], line: float) -> int | None:
@@ -272,11 +263,12 @@ def _terrain_section(campaign_file: Path, out: Path, setup: str,
         f"{_against_paper(k20, n, reached)} |",
         f"| P(success) by generation {generations} | - | {_success_cell(k_all, n, reached)} |",
         "| elevation of the central segment, adapted / before | about 2 | "
-        f"{_metres([s.elevation_m for s in after])} / {_metres([s.elevation_m for s in before])} m "
+        f"{_mean([s.elevation_m for s in after], '.3f')} / "
+        f"{_mean([s.elevation_m for s in before], '.3f')} m "
         "on flat ground |",
         f"| share of the terrain trial among the rocks (within {half_extent:g} m of the start), "
-        f"seeds / adapted | - | {_share([s.on_terrain for s in before])} / "
-        f"{_share([s.on_terrain for s in after])} |",
+        f"seeds / adapted | - | {_mean([s.on_terrain for s in before], '.0%')} / "
+        f"{_mean([s.on_terrain for s in after], '.0%')} |",
         "",
         PAPER_TERRAIN,
         "",
