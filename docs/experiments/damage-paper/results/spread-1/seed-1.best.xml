@@ -1,0 +1,95 @@
+<genotype version="1" fitness="227.34825817652222" generation="25" gait="sidewinding" sidewinding_index="0.9914">
+  <horizontal>
+    <cos>
+      <add>
+        <mul>
+          <mul>
+            <pi/>
+            <const value="1.9582051815939188"/>
+          </mul>
+          <add>
+            <time/>
+            <segment/>
+          </add>
+        </mul>
+        <sub>
+          <div>
+            <sub>
+              <add>
+                <pi/>
+                <time/>
+              </add>
+              <segment/>
+            </sub>
+            <add>
+              <time/>
+              <segment/>
+            </add>
+          </div>
+          <sub>
+            <time/>
+            <segment/>
+          </sub>
+        </sub>
+      </add>
+    </cos>
+  </horizontal>
+  <vertical>
+    <mul>
+      <adf/>
+      <add>
+        <add>
+          <add>
+            <const value="1.663080014208463"/>
+            <time/>
+          </add>
+          <mul>
+            <cos>
+              <sub>
+                <add>
+                  <mul>
+                    <segment/>
+                    <segment/>
+                  </mul>
+                  <div>
+                    <const value="1.1747410507146685"/>
+                    <const value="1.9480600060683917"/>
+                  </div>
+                </add>
+                <sin>
+                  <sub>
+                    <div>
+                      <adf/>
+                      <cos>
+                        <add>
+                          <sin>
+                            <pi/>
+                          </sin>
+                          <time/>
+                        </add>
+                      </cos>
+                    </div>
+                    <mul>
+                      <pi/>
+                      <pi/>
+                    </mul>
+                  </sub>
+                </sin>
+              </sub>
+            </cos>
+            <add>
+              <const value="0.15180254622543576"/>
+              <time/>
+            </add>
+          </mul>
+        </add>
+        <mul>
+          <cos>
+            <const value="0.6199731037606657"/>
+          </cos>
+          <pi/>
+        </mul>
+      </add>
+    </mul>
+  </vertical>
+</genotype>

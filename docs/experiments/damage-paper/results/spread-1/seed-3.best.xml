@@ -1,0 +1,71 @@
+<genotype version="1" fitness="230.72671803211634" generation="26" gait="rolling" sidewinding_index="0.9269">
+  <horizontal>
+    <cos>
+      <add>
+        <mul>
+          <mul>
+            <pi/>
+            <const value="1.9582051815939188"/>
+          </mul>
+          <add>
+            <const value="0.8222670566925059"/>
+            <add>
+              <time/>
+              <segment/>
+            </add>
+          </add>
+        </mul>
+        <sub>
+          <div>
+            <sub>
+              <add>
+                <pi/>
+                <time/>
+              </add>
+              <segment/>
+            </sub>
+            <add>
+              <time/>
+              <segment/>
+            </add>
+          </div>
+          <sub>
+            <time/>
+            <segment/>
+          </sub>
+        </sub>
+      </add>
+    </cos>
+  </horizontal>
+  <vertical>
+    <mul>
+      <adf/>
+      <add>
+        <add>
+          <add>
+            <const value="0.15180254622543576"/>
+            <time/>
+          </add>
+          <mul>
+            <cos>
+              <const value="0.5012203620113118"/>
+            </cos>
+            <pi/>
+          </mul>
+        </add>
+        <mul>
+          <adf/>
+          <add>
+            <adf/>
+            <mul>
+              <cos>
+                <const value="0.6243693716398335"/>
+              </cos>
+              <pi/>
+            </mul>
+          </add>
+        </mul>
+      </add>
+    </mul>
+  </vertical>
+</genotype>

@@ -1,0 +1,106 @@
+<genotype version="1" fitness="139.4976408488325" generation="26" gait="sidewinding" sidewinding_index="0.9603">
+  <horizontal>
+    <sin>
+      <add>
+        <time/>
+        <add>
+          <time/>
+          <add>
+            <const value="0.8222670566925059"/>
+            <add>
+              <time/>
+              <add>
+                <time/>
+                <add>
+                  <time/>
+                  <add>
+                    <segment/>
+                    <div>
+                      <const value="0.24786702761399715"/>
+                      <segment/>
+                    </div>
+                  </add>
+                </add>
+              </add>
+            </add>
+          </add>
+        </add>
+      </add>
+    </sin>
+  </horizontal>
+  <vertical>
+    <div>
+      <add>
+        <cos>
+          <sub>
+            <cos>
+              <sub>
+                <sub>
+                  <div>
+                    <time/>
+                    <time/>
+                  </div>
+                  <add>
+                    <const value="1.509921903467835"/>
+                    <pi/>
+                  </add>
+                </sub>
+                <cos>
+                  <sub>
+                    <cos>
+                      <cos>
+                        <cos>
+                          <time/>
+                        </cos>
+                      </cos>
+                    </cos>
+                    <div>
+                      <const value="1.4159596372639005"/>
+                      <const value="1.9712122144631017"/>
+                    </div>
+                  </sub>
+                </cos>
+              </sub>
+            </cos>
+            <div>
+              <const value="1.4159596372639005"/>
+              <const value="1.4159596372639005"/>
+            </div>
+          </sub>
+        </cos>
+        <sub>
+          <div>
+            <adf/>
+            <cos>
+              <cos>
+                <add>
+                  <sin>
+                    <sin>
+                      <const value="1.4259486311940954"/>
+                    </sin>
+                  </sin>
+                  <add>
+                    <sin>
+                      <mul>
+                        <pi/>
+                        <pi/>
+                      </mul>
+                    </sin>
+                    <sin>
+                      <adf/>
+                    </sin>
+                  </add>
+                </add>
+              </cos>
+            </cos>
+          </div>
+          <mul>
+            <pi/>
+            <pi/>
+          </mul>
+        </sub>
+      </add>
+      <adf/>
+    </div>
+  </vertical>
+</genotype>

@@ -1,0 +1,317 @@
+<population size="6">
+  <genotype version="1" fitness="86.86780294277906" gait="rolling">
+    <horizontal>
+      <sin>
+        <add>
+          <time/>
+          <add>
+            <time/>
+            <add>
+              <const value="1.0584966889173428"/>
+              <add>
+                <time/>
+                <add>
+                  <time/>
+                  <pi/>
+                </add>
+              </add>
+            </add>
+          </add>
+        </add>
+      </sin>
+    </horizontal>
+    <vertical>
+      <div>
+        <add>
+          <mul>
+            <cos>
+              <cos>
+                <const value="1.3597510235346972"/>
+              </cos>
+            </cos>
+            <add>
+              <const value="0.6199731037606657"/>
+              <time/>
+            </add>
+          </mul>
+          <add>
+            <const value="0.6199731037606657"/>
+            <time/>
+          </add>
+        </add>
+        <adf/>
+      </div>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="86.86780294277906" gait="rolling">
+    <horizontal>
+      <sin>
+        <add>
+          <time/>
+          <add>
+            <time/>
+            <add>
+              <const value="1.0584966889173428"/>
+              <add>
+                <time/>
+                <add>
+                  <time/>
+                  <pi/>
+                </add>
+              </add>
+            </add>
+          </add>
+        </add>
+      </sin>
+    </horizontal>
+    <vertical>
+      <div>
+        <add>
+          <mul>
+            <cos>
+              <cos>
+                <const value="1.3597510235346972"/>
+              </cos>
+            </cos>
+            <add>
+              <cos>
+                <sub>
+                  <pi/>
+                  <pi/>
+                </sub>
+              </cos>
+              <sub>
+                <const value="1.447360879033328"/>
+                <cos>
+                  <sub>
+                    <add>
+                      <segment/>
+                      <time/>
+                    </add>
+                    <div>
+                      <const value="1.4159596372639005"/>
+                      <const value="0.8210362094344625"/>
+                    </div>
+                  </sub>
+                </cos>
+              </sub>
+            </add>
+          </mul>
+          <add>
+            <const value="0.6199731037606657"/>
+            <time/>
+          </add>
+        </add>
+        <adf/>
+      </div>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="86.86780294277906" gait="rolling">
+    <horizontal>
+      <sin>
+        <add>
+          <time/>
+          <add>
+            <time/>
+            <add>
+              <const value="1.0584966889173428"/>
+              <add>
+                <time/>
+                <add>
+                  <time/>
+                  <pi/>
+                </add>
+              </add>
+            </add>
+          </add>
+        </add>
+      </sin>
+    </horizontal>
+    <vertical>
+      <div>
+        <add>
+          <cos>
+            <cos>
+              <add>
+                <mul>
+                  <pi/>
+                  <pi/>
+                </mul>
+                <add>
+                  <const value="0.6199731037606657"/>
+                  <time/>
+                </add>
+              </add>
+            </cos>
+          </cos>
+          <time/>
+        </add>
+        <adf/>
+      </div>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="86.86780294277906" gait="rolling">
+    <horizontal>
+      <sin>
+        <add>
+          <time/>
+          <add>
+            <time/>
+            <add>
+              <const value="1.0584966889173428"/>
+              <add>
+                <time/>
+                <add>
+                  <time/>
+                  <pi/>
+                </add>
+              </add>
+            </add>
+          </add>
+        </add>
+      </sin>
+    </horizontal>
+    <vertical>
+      <div>
+        <add>
+          <mul>
+            <cos>
+              <cos>
+                <const value="1.3597510235346972"/>
+              </cos>
+            </cos>
+            <add>
+              <cos>
+                <sub>
+                  <pi/>
+                  <pi/>
+                </sub>
+              </cos>
+              <sub>
+                <const value="1.447360879033328"/>
+                <cos>
+                  <segment/>
+                </cos>
+              </sub>
+            </add>
+          </mul>
+          <add>
+            <const value="0.6199731037606657"/>
+            <time/>
+          </add>
+        </add>
+        <adf/>
+      </div>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="86.86780294277906" gait="rolling">
+    <horizontal>
+      <sin>
+        <add>
+          <time/>
+          <add>
+            <time/>
+            <add>
+              <const value="1.0584966889173428"/>
+              <add>
+                <time/>
+                <add>
+                  <time/>
+                  <pi/>
+                </add>
+              </add>
+            </add>
+          </add>
+        </add>
+      </sin>
+    </horizontal>
+    <vertical>
+      <div>
+        <add>
+          <cos>
+            <sub>
+              <pi/>
+              <pi/>
+            </sub>
+          </cos>
+          <sub>
+            <const value="1.447360879033328"/>
+            <cos>
+              <add>
+                <mul>
+                  <pi/>
+                  <adf/>
+                </mul>
+                <add>
+                  <const value="0.6199731037606657"/>
+                  <time/>
+                </add>
+              </add>
+            </cos>
+          </sub>
+        </add>
+        <adf/>
+      </div>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="86.86780294277906" gait="rolling">
+    <horizontal>
+      <sin>
+        <add>
+          <time/>
+          <add>
+            <time/>
+            <add>
+              <const value="1.0584966889173428"/>
+              <add>
+                <time/>
+                <add>
+                  <time/>
+                  <pi/>
+                </add>
+              </add>
+            </add>
+          </add>
+        </add>
+      </sin>
+    </horizontal>
+    <vertical>
+      <div>
+        <add>
+          <cos>
+            <sub>
+              <pi/>
+              <pi/>
+            </sub>
+          </cos>
+          <sub>
+            <const value="1.447360879033328"/>
+            <cos>
+              <add>
+                <mul>
+                  <pi/>
+                  <adf/>
+                </mul>
+                <add>
+                  <cos>
+                    <add>
+                      <segment/>
+                      <time/>
+                    </add>
+                  </cos>
+                  <sub>
+                    <const value="1.3209380037964829"/>
+                    <cos>
+                      <const value="1.3209380037964829"/>
+                    </cos>
+                  </sub>
+                </add>
+              </add>
+            </cos>
+          </sub>
+        </add>
+        <adf/>
+      </div>
+    </vertical>
+  </genotype>
+</population>
