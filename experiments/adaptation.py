@@ -302,6 +302,29 @@ def _terrain_section(campaign_file: Path, out: Path, setup: str,
     return lines, n
 
 
+def _write_page(name: str, title: str, paper: tuple[list[str], int, str],
+                earlier: tuple[list[str], str], missing: str, superseded: str) -> int:
+    """Write docs/experiments/<name>.md: the calibrated robot's section (its lines, runs and
+    discussion's folder) with its discussion, then the 3 N m robot's kept as a record.
+    ``missing`` names the calibrated campaigns when they have no run yet; ``superseded``
+    says what of the earlier runs did not test what the paper tested."""
+    lines, runs, paper_discussion = paper
+    earlier_lines, earlier_discussion = earlier
+    page = [f"# {title}", ""]
+    if runs:
+        page += ["## The calibrated robot, the paper's seeds and line", "", *lines,
+                 *_discussion(paper_discussion).splitlines(), ""]
+    else:
+        page += [f"The calibrated robot's {missing} no finished run yet.", ""]
+    page += ["## Earlier: the 3 N m robot, mixed seeds and the pool's line (superseded)", "",
+             f"Kept as a record; {superseded} those issue 35 found not to test what the "
+             "paper tested.", "", *earlier_lines,
+             *_discussion(earlier_discussion).replace("\n## ", "\n### ").splitlines()]
+    write_atomic(EXPERIMENTS / f"{name}.md", "\n".join(page) + "\n")
+    print(f"wrote {EXPERIMENTS / f'{name}.md'}")
+    return 0
+
+
 def terrain_page(args: argparse.Namespace) -> int:
     """Write docs/experiments/terrain-adaptation.md from the committed summaries: the
     calibrated robot's runs (terrain-paper.toml), then the earlier 3 N m robot's."""
@@ -331,20 +354,10 @@ def terrain_page(args: argparse.Namespace) -> int:
                                       EXPERIMENTS / "terrain-paper", paper_setup, "###")
     earlier, _ = _terrain_section(CAMPAIGNS / "terrain-adaptation.toml",
                                   EXPERIMENTS / "terrain-adaptation", earlier_setup, "###")
-    page = ["# Adaptation to challenging terrain", ""]
-    if n_paper:
-        page += ["## The calibrated robot, the paper's seeds and line", "", *paper,
-                 *_discussion("terrain-paper").splitlines(), ""]
-    else:
-        page += ["The calibrated robot's campaign (`experiments/campaigns/terrain-paper.toml`) "
-                 "has no finished run yet.", ""]
-    page += ["## Earlier: the 3 N m robot, mixed seeds and the pool's line (superseded)", "",
-             "Kept as a record; its seeds, line and field are those issue 35 found not to "
-             "test what the paper tested.", "", *earlier,
-             *_discussion("terrain-adaptation").replace("\n## ", "\n### ").splitlines()]
-    write_atomic(EXPERIMENTS / "terrain-adaptation.md", "\n".join(page) + "\n")
-    print(f"wrote {EXPERIMENTS / 'terrain-adaptation.md'}")
-    return 0
+    return _write_page("terrain-adaptation", "Adaptation to challenging terrain",
+                       (paper, n_paper, "terrain-paper"), (earlier, "terrain-adaptation"),
+                       "campaign (`experiments/campaigns/terrain-paper.toml`) has",
+                       "its seeds, line and field are")
 
 
 def _damage_rows(results: Path, cases: list[CaseResults], line: float, fastest: float,
@@ -475,20 +488,10 @@ def damage_page(args: argparse.Namespace) -> int:
                                      EXPERIMENTS / "damage-paper", paper_setup, "####")
     earlier, _ = _damage_section(("damage.toml", "damage-robust.toml"),
                                  EXPERIMENTS / "damage", earlier_setup, "####")
-    page = ["# Adaptation to partial damage", ""]
-    if n_paper:
-        page += ["## The calibrated robot, the paper's seeds and line", "", *paper,
-                 *_discussion("damage-paper").splitlines(), ""]
-    else:
-        page += ["The calibrated robot's campaigns (`experiments/campaigns/damage-paper.toml`, "
-                 "`damage-robust-paper.toml`) have no finished run yet.", ""]
-    page += ["## Earlier: the 3 N m robot, mixed seeds and the pool's line (superseded)", "",
-             "Kept as a record; its seeds and line are those issue 35 found not to test what "
-             "the paper tested.", "", *earlier,
-             *_discussion("damage").replace("\n## ", "\n### ").splitlines()]
-    write_atomic(EXPERIMENTS / "damage.md", "\n".join(page) + "\n")
-    print(f"wrote {EXPERIMENTS / 'damage.md'}")
-    return 0
+    return _write_page("damage", "Adaptation to partial damage",
+                       (paper, n_paper, "damage-paper"), (earlier, "damage"),
+                       "campaigns (`experiments/campaigns/damage-paper.toml`, "
+                       "`damage-robust-paper.toml`) have", "its seeds and line are")
 
 
 def main() -> int:
