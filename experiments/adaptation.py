@@ -46,12 +46,14 @@ from snakebot.worker.evaluate import evaluate_genotype
 from snakebot.worker.model import ModelCache
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from pages import CAMPAIGNS, EXPERIMENTS, ROOT, success_interval
+from pages import CAMPAIGNS, EXPERIMENTS, ROOT, Section, success_interval, write_robot_sections
 
 UNSEEN = ("pile", "burial", "high-pen")
 CENTRAL_SEGMENT = 7  # of 0..14
 
 
+CURRENT = "The calibrated robot, the paper's seeds and line"
+EARLIER = "Earlier: the 3 N m robot, mixed seeds and the pool's line (superseded)"
 TERRAIN_HALF_EXTENT_M = 3.0  # the rocks lie within 3 m of the start (x field_scale)
 
 
@@ -170,11 +172,6 @@ def _gait_counts(case: CaseResults) -> str:
     counts = Counter(((run.get("best") or {}).get("gait") or {}).get("gait", "-")
                      for run in case.runs)
     return ", ".join(f"{name} {count}" for name, count in counts.most_common())
-
-
-def _discussion(name: str) -> str:
-    path = EXPERIMENTS / name / "discussion.md"
-    return "\n" + path.read_text(encoding="utf-8") if path.exists() else ""
 
 
 def _success_line(campaign_file: Path) -> float:
@@ -302,29 +299,6 @@ def _terrain_section(campaign_file: Path, out: Path, setup: str,
     return lines, n
 
 
-def _write_page(name: str, title: str, paper: tuple[list[str], int, str],
-                earlier: tuple[list[str], str], missing: str, superseded: str) -> int:
-    """Write docs/experiments/<name>.md: the calibrated robot's section (its lines, runs and
-    discussion's folder) with its discussion, then the 3 N m robot's kept as a record.
-    ``missing`` names the calibrated campaigns when they have no run yet; ``superseded``
-    says what of the earlier runs did not test what the paper tested."""
-    lines, runs, paper_discussion = paper
-    earlier_lines, earlier_discussion = earlier
-    page = [f"# {title}", ""]
-    if runs:
-        page += ["## The calibrated robot, the paper's seeds and line", "", *lines,
-                 *_discussion(paper_discussion).splitlines(), ""]
-    else:
-        page += [f"The calibrated robot's {missing} no finished run yet.", ""]
-    page += ["## Earlier: the 3 N m robot, mixed seeds and the pool's line (superseded)", "",
-             f"Kept as a record; {superseded} those issue 35 found not to test what the "
-             "paper tested.", "", *earlier_lines,
-             *_discussion(earlier_discussion).replace("\n## ", "\n### ").splitlines()]
-    write_atomic(EXPERIMENTS / f"{name}.md", "\n".join(page) + "\n")
-    print(f"wrote {EXPERIMENTS / f'{name}.md'}")
-    return 0
-
-
 def terrain_page(args: argparse.Namespace) -> int:
     """Write docs/experiments/terrain-adaptation.md from the committed summaries: the
     calibrated robot's runs (terrain-paper.toml), then the earlier 3 N m robot's."""
@@ -352,12 +326,14 @@ def terrain_page(args: argparse.Namespace) -> int:
         "intact flat-ground fitness, **{line:.1f}**, reached on the terrain.")
     paper, n_paper = _terrain_section(CAMPAIGNS / "terrain-paper.toml",
                                       EXPERIMENTS / "terrain-paper", paper_setup, "###")
-    earlier, _ = _terrain_section(CAMPAIGNS / "terrain-adaptation.toml",
+    earlier, n_earlier = _terrain_section(CAMPAIGNS / "terrain-adaptation.toml",
                                   EXPERIMENTS / "terrain-adaptation", earlier_setup, "###")
-    return _write_page("terrain-adaptation", "Adaptation to challenging terrain",
-                       (paper, n_paper, "terrain-paper"), (earlier, "terrain-adaptation"),
-                       "campaign (`experiments/campaigns/terrain-paper.toml`) has",
-                       "its seeds, line and field are")
+    return write_robot_sections(
+        "terrain-adaptation", "Adaptation to challenging terrain",
+        Section(CURRENT, paper, n_paper, "terrain-paper"),
+        Section(EARLIER, earlier, n_earlier, "terrain-adaptation"),
+        missing="campaign (`experiments/campaigns/terrain-paper.toml`) has",
+        superseded="its seeds, line and field are")
 
 
 def _damage_rows(results: Path, cases: list[CaseResults], line: float, fastest: float,
@@ -486,12 +462,14 @@ def damage_page(args: argparse.Namespace) -> int:
         "again with the damage.")
     paper, n_paper = _damage_section(("damage-paper.toml", "damage-robust-paper.toml"),
                                      EXPERIMENTS / "damage-paper", paper_setup, "####")
-    earlier, _ = _damage_section(("damage.toml", "damage-robust.toml"),
+    earlier, n_earlier = _damage_section(("damage.toml", "damage-robust.toml"),
                                  EXPERIMENTS / "damage", earlier_setup, "####")
-    return _write_page("damage", "Adaptation to partial damage",
-                       (paper, n_paper, "damage-paper"), (earlier, "damage"),
-                       "campaigns (`experiments/campaigns/damage-paper.toml`, "
-                       "`damage-robust-paper.toml`) have", "its seeds and line are")
+    return write_robot_sections(
+        "damage", "Adaptation to partial damage",
+        Section(CURRENT, paper, n_paper, "damage-paper"),
+        Section(EARLIER, earlier, n_earlier, "damage"),
+        missing="campaigns (`experiments/campaigns/damage-paper.toml`, "
+        "`damage-robust-paper.toml`) have", superseded="its seeds and line are")
 
 
 def main() -> int:

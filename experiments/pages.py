@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import sys
 from pathlib import Path
 
@@ -35,3 +36,60 @@ def publish(page: Path, lines: list[str], runs: int, write: bool) -> int:
     write_atomic(page, "\n".join(lines) + "\n")
     print(f"wrote {page}")
     return 0
+
+
+
+@dataclasses.dataclass(frozen=True)
+class Section:
+    """One robot's part of an experiment page.
+
+    Attributes:
+        heading: Its heading, without the ``## ``.
+        lines: Its lines (set-up, tables, figures).
+        runs: Its number of finished runs (0: nothing to show).
+        discussion: The folder under docs/experiments whose discussion.md follows it.
+    """
+
+    heading: str
+    lines: list[str]
+    runs: int
+    discussion: str
+
+
+def write_robot_sections(name: str, title: str, current: Section, earlier: Section, *,
+                         missing: str, superseded: str) -> int:
+    """Write docs/experiments/<name>.md: the calibrated robot's section with its discussion,
+    then the 3 N m robot's kept below as a record (its discussion's headings one level
+    down).
+
+    Args:
+        name: The page's name (``docs/experiments/<name>.md``).
+        title: The page's title.
+        current: The calibrated robot's section.
+        earlier: The 3 N m robot's section.
+        missing: What has no run yet, said when ``current`` has none
+            ("campaign (`...`) has").
+        superseded: What of the earlier runs did not test what the paper tested.
+
+    Returns:
+        The exit status (0).
+    """
+    page = [f"# {title}", ""]
+    if current.runs:
+        page += [f"## {current.heading}", "", *current.lines,
+                 *_discussion_text(current.discussion).splitlines(), ""]
+    else:
+        page += [f"The calibrated robot's {missing} no finished run yet.", ""]
+    page += [f"## {earlier.heading}", "",
+             f"Kept as a record; {superseded} those issue 35 found not to test what the "
+             "paper tested.", "", *earlier.lines,
+             *_discussion_text(earlier.discussion).replace("\n## ", "\n### ").splitlines()]
+    page_path = EXPERIMENTS / f"{name}.md"
+    write_atomic(page_path, "\n".join(page) + "\n")
+    print(f"wrote {page_path}")
+    return 0
+
+
+def _discussion_text(name: str) -> str:
+    path = EXPERIMENTS / name / "discussion.md"
+    return "\n" + path.read_text(encoding="utf-8").lstrip("\n") if path.exists() else ""

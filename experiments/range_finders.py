@@ -1,10 +1,11 @@
 """The page of the range-finders experiment (Tanev, Kuyucu and Shimohara 2012, sec. 4), from
 the committed campaign summaries and best-of-run programs.
 
-``experiments/campaigns/range-finders.toml``: the corridor without range finders
-(``blind``), 10 runs, seeded from the stage-1 pool; the case with range finders
-(``sensing``) is the canonical-pbc cell of the bloat experiment's stage 2 (the same config
-and seeds: its runs are read from there, not run twice). Per case: n, the
+``experiments/campaigns/range-finders-paper.toml`` (the calibrated robot; earlier
+``range-finders.toml``, the 3 N m robot, kept below on the page): the corridor without
+range finders (``blind``), 10 runs, seeded from the stage-1 pool; the case with range
+finders (``sensing``) is the canonical-pbc cell of the bloat experiment's stage 2 (the same
+config and seeds: its runs are read from there, not run twice). Per case: n, the
 runs that cleared the corridor (fitness 120) with their 95% Clopper-Pearson interval,
 Fisher's exact test between the cases, the mean best-of-run fitness and the gait classes of
 the best-of-run programs; for the sensing runs, whether each clearing program reads its
@@ -38,13 +39,40 @@ from snakebot.worker.evaluate import evaluate_xml
 from snakebot.worker.model import ModelCache
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from pages import CAMPAIGNS, EXPERIMENTS, ROOT, discussion, publish, success_interval
+from pages import CAMPAIGNS, EXPERIMENTS, ROOT, Section, success_interval, write_robot_sections
 
 PAGE = EXPERIMENTS / "range-finders.md"
-CAMPAIGN = CAMPAIGNS / "range-finders.toml"
-# The sensing case: stage 2's canonical cell seeded with the parsimonious pool.
-SENSING = EXPERIMENTS / "bloat-transposition" / "stage2" / "canonical-pbc"
 CLEARED = 120.0
+# The paper's canonical cell seeded from the parsimonious pool (Table 2): 3 of 40 cleared.
+PAPER_CANONICAL_PBC = 3
+PAPER_RUNS = 40
+
+
+@dataclasses.dataclass(frozen=True)
+class Experiment:
+    """One robot's blind campaign, its sensing case and where its figures go.
+
+    Attributes:
+        campaign: The blind case's campaign file.
+        sensing: The sensing case's results: stage 2's canonical cell seeded with the
+            parsimonious pool.
+        folder: docs/experiments/<folder>: its ``report`` figures and its discussion.md.
+    """
+
+    campaign: Path
+    sensing: Path
+    folder: str
+
+
+PAPER_EXPERIMENT = Experiment(
+    CAMPAIGNS / "range-finders-paper.toml",
+    EXPERIMENTS / "bloat-transposition-paper" / "stage2" / "canonical-pbc",
+    "range-finders-paper")
+EARLIER_EXPERIMENT = Experiment(CAMPAIGNS / "range-finders.toml",
+                                EXPERIMENTS / "bloat-transposition" / "stage2" / "canonical-pbc",
+                                "range-finders")
+CALIBRATED = "The calibrated robot: a corridor of 120 in the papers' normalisation"
+EARLIER = "Earlier: the 3 N m robot, a 3 m corridor (superseded)"
 
 
 def _blinded(node: Node) -> Node:
@@ -158,6 +186,14 @@ def table_lines(folder: Path, sensing: Path, report: Path,
         a, b = rows["sensing"], rows["blind"]
         p = fisher_exact(a["successes"], a["runs"], b["successes"], b["runs"])
         lines += ["", f"Fisher's exact test (two-sided), sensing against blind: p = {p:.3g}."]
+    for name in ("blind", "sensing"):
+        if name in rows:
+            row = rows[name]
+            p = fisher_exact(row["successes"], row["runs"], PAPER_CANONICAL_PBC, PAPER_RUNS)
+            lines += ["", f"{name.capitalize()} against the paper's canonical-pbc cell "
+                      f"({PAPER_CANONICAL_PBC} of {PAPER_RUNS} sensing runs cleared; Fisher's "
+                      f"exact test, two-sided): {row['successes']}/{row['runs']} against "
+                      f"{PAPER_CANONICAL_PBC}/{PAPER_RUNS}, p = {p:.3g}."]
     folder_name = report.relative_to(EXPERIMENTS).as_posix()
     lines += ["", f"![Fitness convergence]({folder_name}/convergence.png)",
               f"![P(clearing the corridor)]({folder_name}/success.png)",
@@ -165,48 +201,70 @@ def table_lines(folder: Path, sensing: Path, report: Path,
     return lines, sum(row["runs"] for row in rows.values())
 
 
+def section(experiment: Experiment, setup: str, figures: bool) -> tuple[list[str], int]:
+    """One robot's lines (``setup`` with its ``{n}`` filled in, the two cases, the sensing
+    programs blinded) and its number of runs."""
+    folder = ROOT / load_campaign(experiment.campaign).spec.results
+    report = EXPERIMENTS / experiment.folder / "report"
+    table, runs = table_lines(folder, experiment.sensing, report, figures=figures)
+    sensing = sensing_lines(experiment.sensing) if runs else []
+    return [setup.format(n=runs), "", "### Clearing the corridor", "", *table, "",
+            "### Are the clearing programs sensor-driven?", "",
+            "Each sensing run whose best program clears the corridor, simulated again with its "
+            "range finders open and blinded (every `lrf` replaced by 0, the same corridor):",
+            "", *(sensing or ["No sensing run yet."]), "",
+            "The paper (sec. 4, after its ref. [11]) gives no success counts for this "
+            "comparison: it reports that the evolved sensing Snakebots follow the walls, with "
+            "and without touching them, by sensor-driven differential steering of a fast "
+            "sidewinding gait."], runs
+
+
+BOTH_CASES = (
+    "The corridor is 5 D wide, with 3 large obstacles (0.5 m tall) on alternating sides and "
+    "20 small boxes; fitness 120 = the corridor cleared (docs/environments.md). Both cases: "
+    "the 6 best programs of the stage-1 pool + 194 random, parsimony pressure on, until 120 "
+    "or 80 generations; `sensing` adds the range-finder chromosome and the `lrf` terminal.")
+CALIBRATED_SETUP = (
+    "**n = {n} runs** in all, **on the calibrated robot** (`configs/paper.toml`; "
+    "docs/experiments/calibration.md) (per case below: blind, 10 planned; sensing, the runs "
+    "of the bloat experiment's stage-2 canonical-pbc cell, 20 planned). Commands: `snakebot "
+    "campaign experiments/campaigns/range-finders-paper.toml` (the blind case) and `snakebot "
+    "campaign experiments/campaigns/bloat-transposition-paper-stage2.toml --cases "
+    "canonical-pbc,transposition-nobc --runs 20` (the sensing case: that cell has the same "
+    "config and seeds, so its runs are not made twice; a test keeps the two files in step), "
+    "both after `bloat-transposition-paper-stage1.toml`, whose parsimonious pool seeds both "
+    "cases; this page: `python experiments/range_finders.py --page`. The corridor is 3.6 m "
+    "long: the paper's \"normalized fitness of 120 corresponds to the distance required to "
+    "be traveled during the trial in order to clear a narrow corridor\", and 120 in the "
+    "papers' normalisation (100 = two body lengths) is 2.4 body lengths of our 1.5 m robot. "
+    + BOTH_CASES)
+EARLIER_SETUP = (
+    "**n = {n} runs** in all, **on the 3 N m robot** (`configs/3nm.toml`; docs/simulation.md) "
+    "(per case below: blind, 10 planned; sensing, the runs of the bloat experiment's stage-2 "
+    "canonical-pbc cell, 20 planned). Commands: `snakebot campaign experiments/campaigns/"
+    "range-finders.toml` (the blind case) and `snakebot campaign experiments/campaigns/"
+    "bloat-transposition-stage2.toml --cases canonical-pbc,transposition-nobc --runs 20` (the "
+    "sensing case), both after `bloat-transposition-stage1.toml`, in a corridor 3 m long. "
+    + BOTH_CASES)
+
+
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--page", action="store_true", help=f"write {PAGE.relative_to(ROOT)}")
-    parser.add_argument("--results", type=Path, help="the results (default: the campaign's)")
-    parser.add_argument("--sensing", type=Path, default=SENSING,
-                        help="the sensing case's results (default: bloat stage 2's "
-                        "canonical-pbc cell)")
-    parser.add_argument("--report", type=Path, default=EXPERIMENTS / "range-finders" /
-                        "report", help="where the figures go")
     args = parser.parse_args()
-    folder = args.results or ROOT / load_campaign(CAMPAIGN).spec.results
-    table, runs = table_lines(folder, args.sensing, args.report, figures=args.page)
-    sensing = sensing_lines(args.sensing) if runs else []
-    print("\n".join([*table, "", *sensing]))
-    page = [
-        "# Range finders: the corridor with and without sensing", "",
-        f"**n = {runs} runs** in all, **on the 3 N m robot** (the default, `configs/3nm.toml`; "
-        "docs/simulation.md) (per case below: blind, 10 planned; sensing, the "
-        "runs of the bloat experiment's stage-2 canonical-pbc cell, 20 planned). Commands: "
-        "`snakebot campaign experiments/campaigns/range-finders.toml` (the blind case) and "
-        "`snakebot campaign experiments/campaigns/bloat-transposition-stage2.toml --cases "
-        "canonical-pbc,transposition-nobc --runs 20` (the sensing case: that cell has the "
-        "same config and seeds, so its runs are not made twice; a test keeps the two files "
-        "in step), both after `bloat-transposition-stage1.toml`, whose parsimonious pool "
-        "seeds both cases; this page: `python experiments/range_finders.py --page`. The "
-        "corridor is 5 D wide "
-        "and 3 m long, with 3 large obstacles on alternating sides and 20 small boxes; "
-        "fitness 120 = the corridor cleared (docs/environments.md). Both cases: the 6 best "
-        "programs of the stage-1 pool + 194 random, parsimony pressure on, until 120 or 80 "
-        "generations; `sensing` adds the range-finder chromosome and the `lrf` terminal.",
-        "", "## Clearing the corridor", "", *table, "",
-        "## Are the clearing programs sensor-driven?", "",
-        "Each sensing run whose best program clears the corridor, simulated again with its "
-        "range finders open and blinded (every `lrf` replaced by 0, the same corridor):", "",
-        *(sensing or ["No sensing run yet."]), "",
-        "The paper (sec. 4, after its ref. [11]) gives no success counts for this "
-        "comparison: it reports that the evolved sensing Snakebots follow the walls, with and "
-        "without touching them, by sensor-driven differential steering of a fast "
-        "sidewinding gait.", "",
-        *discussion("range-finders"),
-    ]
-    return publish(PAGE, page, runs, args.page)
+    current, n_current = section(PAPER_EXPERIMENT, CALIBRATED_SETUP, args.page)
+    earlier, n_earlier = section(EARLIER_EXPERIMENT, EARLIER_SETUP, args.page)
+    print("\n".join(current))
+    if not args.page:
+        return 0
+    return write_robot_sections(
+        "range-finders", "Range finders: the corridor with and without sensing",
+        Section(CALIBRATED, current, n_current, PAPER_EXPERIMENT.folder),
+        Section(EARLIER, earlier, n_earlier, EARLIER_EXPERIMENT.folder),
+        missing="campaigns (`experiments/campaigns/range-finders-paper.toml`, "
+        "`bloat-transposition-paper-stage2.toml`'s canonical-pbc cell) have",
+        superseded="its corridor (cleared by walking 3 m, which the seeds did in the open) "
+        "and its pool are")
 
 
 if __name__ == "__main__":
