@@ -1,0 +1,73 @@
+<genotype version="1" fitness="226.37198942458383" generation="13" gait="sidewinding" sidewinding_index="0.9831">
+  <horizontal>
+    <cos>
+      <add>
+        <mul>
+          <mul>
+            <pi/>
+            <const value="1.9582051815939188"/>
+          </mul>
+          <add>
+            <time/>
+            <segment/>
+          </add>
+        </mul>
+        <sub>
+          <div>
+            <sub>
+              <add>
+                <pi/>
+                <time/>
+              </add>
+              <segment/>
+            </sub>
+            <add>
+              <time/>
+              <segment/>
+            </add>
+          </div>
+          <sub>
+            <time/>
+            <segment/>
+          </sub>
+        </sub>
+      </add>
+    </cos>
+  </horizontal>
+  <vertical>
+    <mul>
+      <adf/>
+      <add>
+        <add>
+          <add>
+            <const value="0.15180254622543576"/>
+            <time/>
+          </add>
+          <mul>
+            <cos>
+              <cos>
+                <cos>
+                  <const value="0.6199731037606657"/>
+                </cos>
+              </cos>
+            </cos>
+            <add>
+              <const value="0.15180254622543576"/>
+              <time/>
+            </add>
+          </mul>
+        </add>
+        <mul>
+          <cos>
+            <cos>
+              <cos>
+                <const value="0.6199731037606657"/>
+              </cos>
+            </cos>
+          </cos>
+          <pi/>
+        </mul>
+      </add>
+    </mul>
+  </vertical>
+</genotype>

@@ -1,0 +1,67 @@
+<genotype version="1" fitness="227.0295197945625" generation="28" gait="sidewinding" sidewinding_index="0.9819">
+  <horizontal>
+    <cos>
+      <add>
+        <mul>
+          <mul>
+            <pi/>
+            <const value="1.9582051815939188"/>
+          </mul>
+          <add>
+            <time/>
+            <segment/>
+          </add>
+        </mul>
+        <sub>
+          <div>
+            <sub>
+              <add>
+                <pi/>
+                <time/>
+              </add>
+              <segment/>
+            </sub>
+            <add>
+              <time/>
+              <segment/>
+            </add>
+          </div>
+          <sub>
+            <time/>
+            <segment/>
+          </sub>
+        </sub>
+      </add>
+    </cos>
+  </horizontal>
+  <vertical>
+    <mul>
+      <adf/>
+      <add>
+        <add>
+          <add>
+            <segment/>
+            <time/>
+          </add>
+          <mul>
+            <cos>
+              <cos>
+                <const value="0.6243693716398335"/>
+              </cos>
+            </cos>
+            <add>
+              <adf/>
+              <const value="0.720292666186434"/>
+            </add>
+          </mul>
+        </add>
+        <mul>
+          <cos>
+            <const value="0.6199731037606657"/>
+          </cos>
+          <pi/>
+        </mul>
+      </add>
+    </mul>
+  </vertical>
+</genotype>

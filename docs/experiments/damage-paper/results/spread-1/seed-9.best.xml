@@ -1,0 +1,60 @@
+<genotype version="1" fitness="215.8894993172762" generation="9" gait="sidewinding" sidewinding_index="0.9789">
+  <horizontal>
+    <cos>
+      <add>
+        <mul>
+          <mul>
+            <pi/>
+            <const value="1.9582051815939188"/>
+          </mul>
+          <add>
+            <time/>
+            <segment/>
+          </add>
+        </mul>
+        <sub>
+          <div>
+            <sub>
+              <add>
+                <pi/>
+                <time/>
+              </add>
+              <segment/>
+            </sub>
+            <add>
+              <time/>
+              <segment/>
+            </add>
+          </div>
+          <sub>
+            <time/>
+            <segment/>
+          </sub>
+        </sub>
+      </add>
+    </cos>
+  </horizontal>
+  <vertical>
+    <mul>
+      <adf/>
+      <add>
+        <add>
+          <add>
+            <segment/>
+            <time/>
+          </add>
+          <mul>
+            <const value="1.7321362775153086"/>
+            <adf/>
+          </mul>
+        </add>
+        <mul>
+          <cos>
+            <const value="0.6199731037606657"/>
+          </cos>
+          <pi/>
+        </mul>
+      </add>
+    </mul>
+  </vertical>
+</genotype>

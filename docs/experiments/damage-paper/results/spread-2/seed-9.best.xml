@@ -1,0 +1,54 @@
+<genotype version="1" fitness="251.90004895609832" generation="1" gait="sidewinding" sidewinding_index="0.9927">
+  <horizontal>
+    <cos>
+      <mul>
+        <sub>
+          <add>
+            <const value="0.6959028724405523"/>
+            <segment/>
+          </add>
+          <sub>
+            <sub>
+              <sub>
+                <sub>
+                  <sub>
+                    <sub>
+                      <const value="1.5000319533133477"/>
+                      <time/>
+                    </sub>
+                    <time/>
+                  </sub>
+                  <time/>
+                </sub>
+                <time/>
+              </sub>
+              <time/>
+            </sub>
+            <time/>
+          </sub>
+        </sub>
+        <cos>
+          <sin>
+            <sin>
+              <const value="1.617207537414641"/>
+            </sin>
+          </sin>
+        </cos>
+      </mul>
+    </cos>
+  </horizontal>
+  <vertical>
+    <sin>
+      <add>
+        <add>
+          <pi/>
+          <sub>
+            <pi/>
+            <adf/>
+          </sub>
+        </add>
+        <pi/>
+      </add>
+    </sin>
+  </vertical>
+</genotype>

@@ -1,0 +1,126 @@
+<genotype version="1" fitness="144.57385512712176" generation="24" gait="sidewinding" sidewinding_index="0.952">
+  <horizontal>
+    <cos>
+      <add>
+        <time/>
+        <add>
+          <time/>
+          <add>
+            <time/>
+            <add>
+              <time/>
+              <add>
+                <time/>
+                <add>
+                  <segment/>
+                  <div>
+                    <const value="0.24786702761399715"/>
+                    <segment/>
+                  </div>
+                </add>
+              </add>
+            </add>
+          </add>
+        </add>
+      </add>
+    </cos>
+  </horizontal>
+  <vertical>
+    <mul>
+      <adf/>
+      <add>
+        <add>
+          <add>
+            <cos>
+              <const value="0.6243693716398335"/>
+            </cos>
+            <add>
+              <add>
+                <div>
+                  <time/>
+                  <time/>
+                </div>
+                <sub>
+                  <cos>
+                    <add>
+                      <cos>
+                        <cos>
+                          <const value="0.6199731037606657"/>
+                        </cos>
+                      </cos>
+                      <add>
+                        <add>
+                          <cos>
+                            <segment/>
+                          </cos>
+                          <add>
+                            <cos>
+                              <const value="0.6243693716398335"/>
+                            </cos>
+                            <add>
+                              <segment/>
+                              <time/>
+                            </add>
+                          </add>
+                        </add>
+                        <mul>
+                          <cos>
+                            <cos>
+                              <mul>
+                                <time/>
+                                <pi/>
+                              </mul>
+                            </cos>
+                          </cos>
+                          <pi/>
+                        </mul>
+                      </add>
+                    </add>
+                  </cos>
+                  <div>
+                    <add>
+                      <cos>
+                        <sub>
+                          <const value="1.447360879033328"/>
+                          <cos>
+                            <const value="1.3209380037964829"/>
+                          </cos>
+                        </sub>
+                      </cos>
+                      <sub>
+                        <const value="1.447360879033328"/>
+                        <cos>
+                          <const value="1.3209380037964829"/>
+                        </cos>
+                      </sub>
+                    </add>
+                    <adf/>
+                  </div>
+                </sub>
+              </add>
+              <mul>
+                <pi/>
+                <const value="1.8399068597408592"/>
+              </mul>
+            </add>
+          </add>
+          <mul>
+            <cos>
+              <sub>
+                <time/>
+                <adf/>
+              </sub>
+            </cos>
+            <pi/>
+          </mul>
+        </add>
+        <mul>
+          <cos>
+            <const value="0.6199731037606657"/>
+          </cos>
+          <pi/>
+        </mul>
+      </add>
+    </mul>
+  </vertical>
+</genotype>

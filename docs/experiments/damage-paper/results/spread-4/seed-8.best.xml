@@ -1,0 +1,71 @@
+<genotype version="1" fitness="152.63792472171306" generation="10" gait="sidewinding" sidewinding_index="0.9943">
+  <horizontal>
+    <sin>
+      <add>
+        <mul>
+          <time/>
+          <pi/>
+        </mul>
+        <mul>
+          <const value="0.7427194345546417"/>
+          <segment/>
+        </mul>
+      </add>
+    </sin>
+  </horizontal>
+  <vertical>
+    <sub>
+      <div>
+        <add>
+          <cos>
+            <const value="0.5012203620113118"/>
+          </cos>
+          <cos>
+            <sub>
+              <add>
+                <add>
+                  <cos>
+                    <sub>
+                      <cos>
+                        <cos>
+                          <const value="0.3757793490579535"/>
+                        </cos>
+                      </cos>
+                      <div>
+                        <const value="1.4159596372639005"/>
+                        <const value="1.9712122144631017"/>
+                      </div>
+                    </sub>
+                  </cos>
+                  <time/>
+                </add>
+                <segment/>
+              </add>
+              <sub>
+                <sub>
+                  <adf/>
+                  <segment/>
+                </sub>
+                <pi/>
+              </sub>
+            </sub>
+          </cos>
+        </add>
+        <sub>
+          <add>
+            <segment/>
+            <time/>
+          </add>
+          <div>
+            <adf/>
+            <pi/>
+          </div>
+        </sub>
+      </div>
+      <mul>
+        <pi/>
+        <adf/>
+      </mul>
+    </sub>
+  </vertical>
+</genotype>

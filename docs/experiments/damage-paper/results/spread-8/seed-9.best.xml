@@ -1,0 +1,78 @@
+<genotype version="1" fitness="92.02765056048321" generation="9" gait="rolling" sidewinding_index="0.9925">
+  <horizontal>
+    <sin>
+      <add>
+        <time/>
+        <add>
+          <time/>
+          <add>
+            <time/>
+            <add>
+              <time/>
+              <add>
+                <const value="1.5765807185600784"/>
+                <add>
+                  <time/>
+                  <add>
+                    <sub>
+                      <const value="0.9477216009181264"/>
+                      <time/>
+                    </sub>
+                    <add>
+                      <div>
+                        <segment/>
+                        <segment/>
+                      </div>
+                      <div>
+                        <segment/>
+                        <segment/>
+                      </div>
+                    </add>
+                  </add>
+                </add>
+              </add>
+            </add>
+          </add>
+        </add>
+      </add>
+    </sin>
+  </horizontal>
+  <vertical>
+    <div>
+      <add>
+        <cos>
+          <sub>
+            <cos>
+              <adf/>
+            </cos>
+            <add>
+              <segment/>
+              <adf/>
+            </add>
+          </sub>
+        </cos>
+        <sub>
+          <sub>
+            <const value="0.16620624971465414"/>
+            <adf/>
+          </sub>
+          <add>
+            <div>
+              <adf/>
+              <cos>
+                <cos>
+                  <const value="1.3209380037964829"/>
+                </cos>
+              </cos>
+            </div>
+            <sub>
+              <const value="1.0721295664716988"/>
+              <segment/>
+            </sub>
+          </add>
+        </sub>
+      </add>
+      <adf/>
+    </div>
+  </vertical>
+</genotype>
