@@ -118,17 +118,23 @@ def stage1_lines(experiment: Experiment, figures: bool = True) -> tuple[list[str
     if figures:
         build_campaign_report(stage1, report)
     seeds = pool_seed_sizes(stage1, experiment.stage2)
-    lines = ["| pool | runs | reached 100 (95% CI) | mean best-of-run fitness (sd) | final "
-             "generation's mean fitness | final mean size (Savr) | its 6 best's mean size "
-             "(SSeedavr) | best-of-run gaits | paper: Favr, Savr, SSeedavr |",
-             "|---|---|---|---|---|---|---|---|---|"]
+    lines = ["| pool | runs | reached 100 (95% CI) | generations run: median (range) | mean "
+             "best-of-run fitness (sd) | final generation's mean fitness | mean size: "
+             "generation 0, final (Savr) | its 6 best's mean size (SSeedavr) | best-of-run "
+             "gaits | paper: Favr, Savr, SSeedavr |",
+             "|---|---|---|---|---|---|---|---|---|---|"]
     for case, row in zip(cases, case_table(cases), strict=True):
         final_mean = statistics.fmean(r["per_generation"]["mean"][-1] for r in case.runs)
+        first_size = statistics.fmean(r["per_generation"]["mean_nodes"][0] for r in case.runs)
+        generations = [r["generations"] for r in case.runs]
         favr, savr, seed = PAPER_STAGE1.get(row["case"], (float("nan"),) * 3)
         lines.append(f"| {row['case']} | {row['runs']} | "
                      f"{success_interval(row['successes'], row['runs'])} | "
+                     f"{statistics.median(generations):g} ({min(generations)}-"
+                     f"{max(generations)}) | "
                      f"{row['best_mean']:.1f} ({row['best_sd']:.1f}) | {final_mean:.1f} | "
-                     f"{row['final_nodes']:.0f} | {_size(seeds.get(row['case']))} | "
+                     f"{first_size:.0f}, {row['final_nodes']:.0f} | "
+                     f"{_size(seeds.get(row['case']))} | "
                      f"{', '.join(f'{g} {c}' for g, c in row['gaits'].items())} | "
                      f"{favr:g}, {savr:g}, {seed:g} |")
     lines += ["", *_figures(report, "Stage 1")]

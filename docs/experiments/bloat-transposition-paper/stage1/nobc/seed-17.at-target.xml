@@ -1,0 +1,50 @@
+<genotype version="1" fitness="129.13199077614055" generation="9" gait="sidewinding" sidewinding_index="0.9533">
+  <horizontal>
+    <cos>
+      <mul>
+        <add>
+          <add>
+            <time/>
+            <segment/>
+          </add>
+          <sub>
+            <const value="1.1546653384888852"/>
+            <time/>
+          </sub>
+        </add>
+        <cos>
+          <time/>
+        </cos>
+      </mul>
+    </cos>
+  </horizontal>
+  <vertical>
+    <div>
+      <div>
+        <sub>
+          <cos>
+            <pi/>
+          </cos>
+          <pi/>
+        </sub>
+        <sub>
+          <segment/>
+          <segment/>
+        </sub>
+      </div>
+      <div>
+        <sub>
+          <sin>
+            <const value="1.6091572825526712"/>
+          </sin>
+          <cos>
+            <pi/>
+          </cos>
+        </sub>
+        <sin>
+          <adf/>
+        </sin>
+      </div>
+    </div>
+  </vertical>
+</genotype>

@@ -1,0 +1,54 @@
+<genotype version="1" fitness="113.5314863314996" generation="10" gait="sidewinding" sidewinding_index="0.7947">
+  <horizontal>
+    <cos>
+      <add>
+        <mul>
+          <add>
+            <const value="1.5021981429210725"/>
+            <time/>
+          </add>
+          <div>
+            <sin>
+              <time/>
+            </sin>
+            <sin>
+              <pi/>
+            </sin>
+          </div>
+        </mul>
+        <sub>
+          <mul>
+            <pi/>
+            <time/>
+          </mul>
+          <segment/>
+        </sub>
+      </add>
+    </cos>
+  </horizontal>
+  <vertical>
+    <add>
+      <mul>
+        <sub>
+          <div>
+            <segment/>
+            <adf/>
+          </div>
+          <div>
+            <const value="1.6020931320246907"/>
+            <adf/>
+          </div>
+        </sub>
+        <cos>
+          <sin>
+            <segment/>
+          </sin>
+        </cos>
+      </mul>
+      <div>
+        <adf/>
+        <adf/>
+      </div>
+    </add>
+  </vertical>
+</genotype>

@@ -1,0 +1,22 @@
+<genotype version="1" fitness="111.81135932810444" generation="16" gait="rolling" sidewinding_index="0.7917">
+  <horizontal>
+    <cos>
+      <sub>
+        <sub>
+          <segment/>
+          <time/>
+        </sub>
+        <mul>
+          <pi/>
+          <time/>
+        </mul>
+      </sub>
+    </cos>
+  </horizontal>
+  <vertical>
+    <mul>
+      <segment/>
+      <adf/>
+    </mul>
+  </vertical>
+</genotype>

@@ -1,0 +1,460 @@
+<population size="6">
+  <genotype version="1" fitness="165.62327840334112" gait="sidewinding">
+    <horizontal>
+      <cos>
+        <sub>
+          <sub>
+            <pi/>
+            <segment/>
+          </sub>
+          <div>
+            <time/>
+            <cos>
+              <const value="1.3532737594188071"/>
+            </cos>
+          </div>
+        </sub>
+      </cos>
+    </horizontal>
+    <vertical>
+      <mul>
+        <mul>
+          <cos>
+            <const value="0.1803816918861585"/>
+          </cos>
+          <div>
+            <pi/>
+            <adf/>
+          </div>
+        </mul>
+        <sub>
+          <add>
+            <time/>
+            <segment/>
+          </add>
+          <sin>
+            <sub>
+              <adf/>
+              <adf/>
+            </sub>
+          </sin>
+        </sub>
+      </mul>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="91.32117970929126" gait="undulation">
+    <horizontal>
+      <cos>
+        <sub>
+          <add>
+            <sub>
+              <const value="1.6829178524684838"/>
+              <time/>
+            </sub>
+            <sub>
+              <sub>
+                <div>
+                  <time/>
+                  <cos>
+                    <const value="1.4661089754538856"/>
+                  </cos>
+                </div>
+                <segment/>
+              </sub>
+              <sin>
+                <sub>
+                  <sub>
+                    <pi/>
+                    <segment/>
+                  </sub>
+                  <div>
+                    <segment/>
+                    <pi/>
+                  </div>
+                </sub>
+              </sin>
+            </sub>
+          </add>
+          <mul>
+            <const value="1.3532737594188071"/>
+            <const value="0.28470312052972946"/>
+          </mul>
+        </sub>
+      </cos>
+    </horizontal>
+    <vertical>
+      <mul>
+        <mul>
+          <cos>
+            <sin>
+              <sin>
+                <time/>
+              </sin>
+            </sin>
+          </cos>
+          <div>
+            <mul>
+              <const value="0.7208784097343348"/>
+              <time/>
+            </mul>
+            <adf/>
+          </div>
+        </mul>
+        <sub>
+          <segment/>
+          <time/>
+        </sub>
+      </mul>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="89.81964971058703" gait="sidewinding">
+    <horizontal>
+      <cos>
+        <sub>
+          <add>
+            <sub>
+              <const value="1.4661089754538856"/>
+              <time/>
+            </sub>
+            <sub>
+              <sub>
+                <div>
+                  <time/>
+                  <cos>
+                    <const value="1.4661089754538856"/>
+                  </cos>
+                </div>
+                <segment/>
+              </sub>
+              <sin>
+                <sub>
+                  <sub>
+                    <pi/>
+                    <segment/>
+                  </sub>
+                  <div>
+                    <segment/>
+                    <pi/>
+                  </div>
+                </sub>
+              </sin>
+            </sub>
+          </add>
+          <mul>
+            <const value="1.8382553160420465"/>
+            <const value="0.5909686020937677"/>
+          </mul>
+        </sub>
+      </cos>
+    </horizontal>
+    <vertical>
+      <mul>
+        <mul>
+          <cos>
+            <sin>
+              <sin>
+                <const value="0.9385296643317032"/>
+              </sin>
+            </sin>
+          </cos>
+          <div>
+            <mul>
+              <const value="0.7208784097343348"/>
+              <time/>
+            </mul>
+            <adf/>
+          </div>
+        </mul>
+        <sub>
+          <segment/>
+          <time/>
+        </sub>
+      </mul>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="89.31824650858404" gait="undulation">
+    <horizontal>
+      <cos>
+        <sub>
+          <add>
+            <sub>
+              <const value="1.6829178524684838"/>
+              <time/>
+            </sub>
+            <sub>
+              <sub>
+                <div>
+                  <time/>
+                  <cos>
+                    <const value="1.4661089754538856"/>
+                  </cos>
+                </div>
+                <segment/>
+              </sub>
+              <sin>
+                <sub>
+                  <sub>
+                    <pi/>
+                    <segment/>
+                  </sub>
+                  <div>
+                    <segment/>
+                    <pi/>
+                  </div>
+                </sub>
+              </sin>
+            </sub>
+          </add>
+          <mul>
+            <mul>
+              <const value="1.3532737594188071"/>
+              <const value="0.5909686020937677"/>
+            </mul>
+            <div>
+              <sub>
+                <const value="1.2767402176102427"/>
+                <time/>
+              </sub>
+              <add>
+                <const value="1.8088757114025935"/>
+                <const value="1.0584966889173428"/>
+              </add>
+            </div>
+          </mul>
+        </sub>
+      </cos>
+    </horizontal>
+    <vertical>
+      <mul>
+        <mul>
+          <cos>
+            <sin>
+              <sub>
+                <segment/>
+                <time/>
+              </sub>
+            </sin>
+          </cos>
+          <div>
+            <mul>
+              <const value="0.7208784097343348"/>
+              <time/>
+            </mul>
+            <adf/>
+          </div>
+        </mul>
+        <sub>
+          <segment/>
+          <time/>
+        </sub>
+      </mul>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="89.3114540893982" gait="undulation">
+    <horizontal>
+      <cos>
+        <sub>
+          <add>
+            <sub>
+              <const value="1.6829178524684838"/>
+              <time/>
+            </sub>
+            <sub>
+              <sub>
+                <div>
+                  <time/>
+                  <cos>
+                    <const value="1.4661089754538856"/>
+                  </cos>
+                </div>
+                <segment/>
+              </sub>
+              <sin>
+                <sub>
+                  <sub>
+                    <pi/>
+                    <segment/>
+                  </sub>
+                  <div>
+                    <segment/>
+                    <pi/>
+                  </div>
+                </sub>
+              </sin>
+            </sub>
+          </add>
+          <mul>
+            <mul>
+              <const value="1.3532737594188071"/>
+              <const value="0.5909686020937677"/>
+            </mul>
+            <div>
+              <sub>
+                <const value="1.2767402176102427"/>
+                <time/>
+              </sub>
+              <add>
+                <const value="1.8088757114025935"/>
+                <const value="1.0584966889173428"/>
+              </add>
+            </div>
+          </mul>
+        </sub>
+      </cos>
+    </horizontal>
+    <vertical>
+      <mul>
+        <mul>
+          <cos>
+            <sin>
+              <sin>
+                <time/>
+              </sin>
+            </sin>
+          </cos>
+          <div>
+            <mul>
+              <const value="0.7208784097343348"/>
+              <time/>
+            </mul>
+            <adf/>
+          </div>
+        </mul>
+        <sub>
+          <segment/>
+          <time/>
+        </sub>
+      </mul>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="87.68473116757677" gait="undulation">
+    <horizontal>
+      <cos>
+        <sub>
+          <add>
+            <sub>
+              <const value="1.6829178524684838"/>
+              <time/>
+            </sub>
+            <sub>
+              <sub>
+                <div>
+                  <time/>
+                  <cos>
+                    <const value="1.4661089754538856"/>
+                  </cos>
+                </div>
+                <segment/>
+              </sub>
+              <sin>
+                <sub>
+                  <sub>
+                    <pi/>
+                    <segment/>
+                  </sub>
+                  <div>
+                    <segment/>
+                    <pi/>
+                  </div>
+                </sub>
+              </sin>
+            </sub>
+          </add>
+          <mul>
+            <mul>
+              <const value="1.3532737594188071"/>
+              <const value="0.5909686020937677"/>
+            </mul>
+            <div>
+              <sub>
+                <const value="1.2767402176102427"/>
+                <const value="0.28470312052972946"/>
+              </sub>
+              <add>
+                <add>
+                  <pi/>
+                  <segment/>
+                </add>
+                <div>
+                  <add>
+                    <time/>
+                    <time/>
+                  </add>
+                  <add>
+                    <time/>
+                    <segment/>
+                  </add>
+                </div>
+              </add>
+            </div>
+          </mul>
+        </sub>
+      </cos>
+    </horizontal>
+    <vertical>
+      <mul>
+        <mul>
+          <cos>
+            <sin>
+              <mul>
+                <add>
+                  <sub>
+                    <sub>
+                      <segment/>
+                      <time/>
+                    </sub>
+                    <add>
+                      <adf/>
+                      <const value="0.6430264602324474"/>
+                    </add>
+                  </sub>
+                  <mul>
+                    <cos>
+                      <add>
+                        <time/>
+                        <const value="0.48602485765333725"/>
+                      </add>
+                    </cos>
+                    <sub>
+                      <segment/>
+                      <mul>
+                        <cos>
+                          <sin>
+                            <pi/>
+                          </sin>
+                        </cos>
+                        <div>
+                          <cos>
+                            <segment/>
+                          </cos>
+                          <add>
+                            <time/>
+                            <time/>
+                          </add>
+                        </div>
+                      </mul>
+                    </sub>
+                  </mul>
+                </add>
+                <sin>
+                  <segment/>
+                </sin>
+              </mul>
+            </sin>
+          </cos>
+          <div>
+            <mul>
+              <const value="0.7208784097343348"/>
+              <time/>
+            </mul>
+            <adf/>
+          </div>
+        </mul>
+        <sub>
+          <segment/>
+          <time/>
+        </sub>
+      </mul>
+    </vertical>
+  </genotype>
+</population>

@@ -1,0 +1,37 @@
+<genotype version="1" fitness="148.32983264270345" generation="16" gait="rolling" sidewinding_index="0.9971">
+  <horizontal>
+    <div>
+      <cos>
+        <mul>
+          <mul>
+            <const value="0.21280900696760674"/>
+            <time/>
+          </mul>
+          <add>
+            <time/>
+            <time/>
+          </add>
+        </mul>
+      </cos>
+      <mul>
+        <time/>
+        <sub>
+          <div>
+            <segment/>
+            <segment/>
+          </div>
+          <sub>
+            <pi/>
+            <pi/>
+          </sub>
+        </sub>
+      </mul>
+    </div>
+  </horizontal>
+  <vertical>
+    <mul>
+      <pi/>
+      <adf/>
+    </mul>
+  </vertical>
+</genotype>

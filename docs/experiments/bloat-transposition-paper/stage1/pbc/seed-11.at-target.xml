@@ -1,0 +1,47 @@
+<genotype version="1" fitness="100.5715726993471" generation="18" gait="sidewinding" sidewinding_index="0.9114">
+  <horizontal>
+    <mul>
+      <cos>
+        <sub>
+          <add>
+            <mul>
+              <time/>
+              <mul>
+                <pi/>
+                <pi/>
+              </mul>
+            </mul>
+            <sub>
+              <sub>
+                <segment/>
+                <pi/>
+              </sub>
+              <sin>
+                <pi/>
+              </sin>
+            </sub>
+          </add>
+          <add>
+            <time/>
+            <time/>
+          </add>
+        </sub>
+      </cos>
+      <sin>
+        <time/>
+      </sin>
+    </mul>
+  </horizontal>
+  <vertical>
+    <div>
+      <adf/>
+      <sub>
+        <adf/>
+        <mul>
+          <pi/>
+          <const value="0.7495390848238579"/>
+        </mul>
+      </sub>
+    </div>
+  </vertical>
+</genotype>

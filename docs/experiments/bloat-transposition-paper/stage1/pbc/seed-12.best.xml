@@ -1,0 +1,46 @@
+<genotype version="1" fitness="110.9349285893921" generation="17" gait="sidewinding" sidewinding_index="0.9283">
+  <horizontal>
+    <sin>
+      <mul>
+        <mul>
+          <pi/>
+          <const value="1.7578887889016934"/>
+        </mul>
+        <sub>
+          <time/>
+          <segment/>
+        </sub>
+      </mul>
+    </sin>
+  </horizontal>
+  <vertical>
+    <mul>
+      <cos>
+        <sin>
+          <adf/>
+        </sin>
+      </cos>
+      <mul>
+        <sub>
+          <add>
+            <segment/>
+            <time/>
+          </add>
+          <sub>
+            <pi/>
+            <pi/>
+          </sub>
+        </sub>
+        <add>
+          <mul>
+            <adf/>
+            <time/>
+          </mul>
+          <sin>
+            <segment/>
+          </sin>
+        </add>
+      </mul>
+    </mul>
+  </vertical>
+</genotype>

@@ -1,0 +1,196 @@
+<population size="6">
+  <genotype version="1" fitness="110.9349285893921" gait="sidewinding">
+    <horizontal>
+      <sin>
+        <mul>
+          <mul>
+            <pi/>
+            <const value="1.7578887889016934"/>
+          </mul>
+          <sub>
+            <time/>
+            <segment/>
+          </sub>
+        </mul>
+      </sin>
+    </horizontal>
+    <vertical>
+      <mul>
+        <cos>
+          <sin>
+            <adf/>
+          </sin>
+        </cos>
+        <mul>
+          <sub>
+            <add>
+              <segment/>
+              <time/>
+            </add>
+            <sub>
+              <pi/>
+              <pi/>
+            </sub>
+          </sub>
+          <add>
+            <mul>
+              <adf/>
+              <time/>
+            </mul>
+            <sin>
+              <segment/>
+            </sin>
+          </add>
+        </mul>
+      </mul>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="92.67530345882928" gait="rolling">
+    <horizontal>
+      <sin>
+        <sub>
+          <sub>
+            <time/>
+            <segment/>
+          </sub>
+          <sin>
+            <segment/>
+          </sin>
+        </sub>
+      </sin>
+    </horizontal>
+    <vertical>
+      <mul>
+        <cos>
+          <pi/>
+        </cos>
+        <mul>
+          <adf/>
+          <mul>
+            <const value="1.4932119432652844"/>
+            <const value="1.6694203851207532"/>
+          </mul>
+        </mul>
+      </mul>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="92.67530345859205" gait="rolling">
+    <horizontal>
+      <sin>
+        <sub>
+          <sub>
+            <time/>
+            <segment/>
+          </sub>
+          <sin>
+            <segment/>
+          </sin>
+        </sub>
+      </sin>
+    </horizontal>
+    <vertical>
+      <mul>
+        <adf/>
+        <mul>
+          <const value="1.4932119432652844"/>
+          <const value="1.6694203851207532"/>
+        </mul>
+      </mul>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="90.1569140530557" gait="rolling">
+    <horizontal>
+      <sin>
+        <sub>
+          <sub>
+            <time/>
+            <segment/>
+          </sub>
+          <sin>
+            <segment/>
+          </sin>
+        </sub>
+      </sin>
+    </horizontal>
+    <vertical>
+      <mul>
+        <cos>
+          <pi/>
+        </cos>
+        <mul>
+          <adf/>
+          <mul>
+            <const value="1.38267794920068"/>
+            <const value="1.6694203851207532"/>
+          </mul>
+        </mul>
+      </mul>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="89.5896938192406" gait="rolling">
+    <horizontal>
+      <sin>
+        <sub>
+          <sub>
+            <time/>
+            <segment/>
+          </sub>
+          <sin>
+            <segment/>
+          </sin>
+        </sub>
+      </sin>
+    </horizontal>
+    <vertical>
+      <mul>
+        <cos>
+          <div>
+            <adf/>
+            <time/>
+          </div>
+        </cos>
+        <mul>
+          <adf/>
+          <mul>
+            <const value="1.4932119432652844"/>
+            <const value="1.6694203851207532"/>
+          </mul>
+        </mul>
+      </mul>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="89.19525722773609" gait="rolling">
+    <horizontal>
+      <sin>
+        <sub>
+          <sub>
+            <time/>
+            <segment/>
+          </sub>
+          <sin>
+            <segment/>
+          </sin>
+        </sub>
+      </sin>
+    </horizontal>
+    <vertical>
+      <mul>
+        <cos>
+          <sub>
+            <pi/>
+            <pi/>
+          </sub>
+        </cos>
+        <mul>
+          <sin>
+            <adf/>
+          </sin>
+          <mul>
+            <const value="1.4932119432652844"/>
+            <const value="1.6694203851207532"/>
+          </mul>
+        </mul>
+      </mul>
+    </vertical>
+  </genotype>
+</population>

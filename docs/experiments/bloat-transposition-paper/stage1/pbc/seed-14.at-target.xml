@@ -1,0 +1,34 @@
+<genotype version="1" fitness="109.00981669275323" generation="13" gait="sidewinding" sidewinding_index="0.9928">
+  <horizontal>
+    <cos>
+      <add>
+        <add>
+          <time/>
+          <pi/>
+        </add>
+        <add>
+          <time/>
+          <segment/>
+        </add>
+      </add>
+    </cos>
+  </horizontal>
+  <vertical>
+    <div>
+      <sin>
+        <add>
+          <adf/>
+          <adf/>
+        </add>
+      </sin>
+      <sin>
+        <sin>
+          <mul>
+            <adf/>
+            <adf/>
+          </mul>
+        </sin>
+      </sin>
+    </div>
+  </vertical>
+</genotype>

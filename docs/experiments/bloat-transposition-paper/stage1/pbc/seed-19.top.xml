@@ -1,0 +1,161 @@
+<population size="6">
+  <genotype version="1" fitness="109.99928161077862" gait="sidewinding">
+    <horizontal>
+      <sin>
+        <sin>
+          <sub>
+            <segment/>
+            <mul>
+              <time/>
+              <mul>
+                <pi/>
+                <const value="1.140525119646667"/>
+              </mul>
+            </mul>
+          </sub>
+        </sin>
+      </sin>
+    </horizontal>
+    <vertical>
+      <div>
+        <adf/>
+        <pi/>
+      </div>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="109.44096180997207" gait="sidewinding">
+    <horizontal>
+      <cos>
+        <sub>
+          <segment/>
+          <sub>
+            <const value="1.800688107359696"/>
+            <add>
+              <time/>
+              <time/>
+            </add>
+          </sub>
+        </sub>
+      </cos>
+    </horizontal>
+    <vertical>
+      <div>
+        <const value="1.1977228414411385"/>
+        <adf/>
+      </div>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="88.96437809838108" gait="sidewinding">
+    <horizontal>
+      <sin>
+        <sin>
+          <sub>
+            <segment/>
+            <mul>
+              <time/>
+              <mul>
+                <pi/>
+                <const value="1.140525119646667"/>
+              </mul>
+            </mul>
+          </sub>
+        </sin>
+      </sin>
+    </horizontal>
+    <vertical>
+      <div>
+        <add>
+          <mul>
+            <time/>
+            <adf/>
+          </mul>
+          <add>
+            <pi/>
+            <add>
+              <segment/>
+              <adf/>
+            </add>
+          </add>
+        </add>
+        <adf/>
+      </div>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="81.97507651146881" gait="sidewinding">
+    <horizontal>
+      <sin>
+        <sin>
+          <sub>
+            <segment/>
+            <mul>
+              <time/>
+              <mul>
+                <pi/>
+                <const value="1.140525119646667"/>
+              </mul>
+            </mul>
+          </sub>
+        </sin>
+      </sin>
+    </horizontal>
+    <vertical>
+      <div>
+        <time/>
+        <adf/>
+      </div>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="79.05295557951422" gait="rolling">
+    <horizontal>
+      <sin>
+        <sin>
+          <sub>
+            <segment/>
+            <mul>
+              <time/>
+              <mul>
+                <pi/>
+                <const value="1.140525119646667"/>
+              </mul>
+            </mul>
+          </sub>
+        </sin>
+      </sin>
+    </horizontal>
+    <vertical>
+      <div>
+        <cos>
+          <mul>
+            <time/>
+            <pi/>
+          </mul>
+        </cos>
+        <adf/>
+      </div>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="76.76060291097706" gait="sidewinding">
+    <horizontal>
+      <sin>
+        <sin>
+          <sub>
+            <segment/>
+            <mul>
+              <time/>
+              <mul>
+                <pi/>
+                <const value="1.140525119646667"/>
+              </mul>
+            </mul>
+          </sub>
+        </sin>
+      </sin>
+    </horizontal>
+    <vertical>
+      <div>
+        <const value="1.1977228414411385"/>
+        <adf/>
+      </div>
+    </vertical>
+  </genotype>
+</population>

@@ -1,0 +1,31 @@
+<genotype version="1" fitness="151.8461922633378" generation="7" gait="rolling" sidewinding_index="0.9918">
+  <horizontal>
+    <cos>
+      <sub>
+        <mul>
+          <div>
+            <segment/>
+            <time/>
+          </div>
+          <add>
+            <time/>
+            <time/>
+          </add>
+        </mul>
+        <sub>
+          <sub>
+            <time/>
+            <const value="0.6647381244651724"/>
+          </sub>
+          <sub>
+            <segment/>
+            <time/>
+          </sub>
+        </sub>
+      </sub>
+    </cos>
+  </horizontal>
+  <vertical>
+    <adf/>
+  </vertical>
+</genotype>

@@ -1,0 +1,159 @@
+<population size="6">
+  <genotype version="1" fitness="141.78216875724607" gait="sidewinding">
+    <horizontal>
+      <sin>
+        <sub>
+          <sub>
+            <const value="1.133777460854665"/>
+            <segment/>
+          </sub>
+          <mul>
+            <time/>
+            <pi/>
+          </mul>
+        </sub>
+      </sin>
+    </horizontal>
+    <vertical>
+      <mul>
+        <segment/>
+        <adf/>
+      </mul>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="37.78132560720771" gait="sidewinding">
+    <horizontal>
+      <mul>
+        <const value="1.2648680994219244"/>
+        <div>
+          <segment/>
+          <cos>
+            <sub>
+              <segment/>
+              <time/>
+            </sub>
+          </cos>
+        </div>
+      </mul>
+    </horizontal>
+    <vertical>
+      <adf/>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="35.43838282754812" gait="tumbling">
+    <horizontal>
+      <sin>
+        <sub>
+          <pi/>
+          <sub>
+            <sub>
+              <time/>
+              <div>
+                <time/>
+                <segment/>
+              </div>
+            </sub>
+            <div>
+              <mul>
+                <const value="1.0056913026976129"/>
+                <const value="1.458670126726059"/>
+              </mul>
+              <time/>
+            </div>
+          </sub>
+        </sub>
+      </sin>
+    </horizontal>
+    <vertical>
+      <mul>
+        <pi/>
+        <adf/>
+      </mul>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="35.23093251123122" gait="rolling">
+    <horizontal>
+      <cos>
+        <sub>
+          <sub>
+            <pi/>
+            <time/>
+          </sub>
+          <mul>
+            <const value="1.2648680994219244"/>
+            <div>
+              <segment/>
+              <cos>
+                <sin>
+                  <time/>
+                </sin>
+              </cos>
+            </div>
+          </mul>
+        </sub>
+      </cos>
+    </horizontal>
+    <vertical>
+      <mul>
+        <cos>
+          <mul>
+            <time/>
+            <pi/>
+          </mul>
+        </cos>
+        <cos>
+          <sin>
+            <div>
+              <adf/>
+              <pi/>
+            </div>
+          </sin>
+        </cos>
+      </mul>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="34.338232750894136" gait="undulation">
+    <horizontal>
+      <sin>
+        <sub>
+          <sub>
+            <const value="1.133777460854665"/>
+            <segment/>
+          </sub>
+          <mul>
+            <time/>
+            <pi/>
+          </mul>
+        </sub>
+      </sin>
+    </horizontal>
+    <vertical>
+      <sin>
+        <div>
+          <pi/>
+          <div>
+            <segment/>
+            <segment/>
+          </div>
+        </div>
+      </sin>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="31.401188383070878" gait="tumbling">
+    <horizontal>
+      <mul>
+        <const value="1.2648680994219244"/>
+        <div>
+          <sub>
+            <segment/>
+            <time/>
+          </sub>
+          <const value="0.08985094017842776"/>
+        </div>
+      </mul>
+    </horizontal>
+    <vertical>
+      <adf/>
+    </vertical>
+  </genotype>
+</population>

@@ -1,0 +1,55 @@
+<genotype version="1" fitness="135.35256222449166" generation="7" gait="sidewinding" sidewinding_index="0.9572">
+  <horizontal>
+    <cos>
+      <sub>
+        <add>
+          <div>
+            <sub>
+              <pi/>
+              <time/>
+            </sub>
+            <div>
+              <segment/>
+              <segment/>
+            </div>
+          </div>
+          <mul>
+            <add>
+              <time/>
+              <segment/>
+            </add>
+            <div>
+              <const value="1.6098943886376054"/>
+              <time/>
+            </div>
+          </mul>
+        </add>
+        <add>
+          <div>
+            <time/>
+            <const value="0.7057341149807907"/>
+          </div>
+          <add>
+            <pi/>
+            <segment/>
+          </add>
+        </add>
+      </sub>
+    </cos>
+  </horizontal>
+  <vertical>
+    <div>
+      <mul>
+        <segment/>
+        <adf/>
+      </mul>
+      <cos>
+        <sin>
+          <cos>
+            <segment/>
+          </cos>
+        </sin>
+      </cos>
+    </div>
+  </vertical>
+</genotype>

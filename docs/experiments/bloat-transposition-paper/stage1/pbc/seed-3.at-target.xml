@@ -1,0 +1,35 @@
+<genotype version="1" fitness="113.9729393440934" generation="10" gait="rolling" sidewinding_index="0.9899">
+  <horizontal>
+    <cos>
+      <sub>
+        <sub>
+          <segment/>
+          <time/>
+        </sub>
+        <sub>
+          <time/>
+          <mul>
+            <segment/>
+            <div>
+              <segment/>
+              <sin>
+                <pi/>
+              </sin>
+            </div>
+          </mul>
+        </sub>
+      </sub>
+    </cos>
+  </horizontal>
+  <vertical>
+    <add>
+      <cos>
+        <time/>
+      </cos>
+      <div>
+        <pi/>
+        <adf/>
+      </div>
+    </add>
+  </vertical>
+</genotype>

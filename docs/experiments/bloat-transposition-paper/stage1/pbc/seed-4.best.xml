@@ -1,0 +1,39 @@
+<genotype version="1" fitness="94.15975795704918" generation="79" gait="rolling" sidewinding_index="0.7626">
+  <horizontal>
+    <mul>
+      <add>
+        <segment/>
+        <sub>
+          <sin>
+            <mul>
+              <sin>
+                <cos>
+                  <const value="0.45743739702010777"/>
+                </cos>
+              </sin>
+              <segment/>
+            </mul>
+          </sin>
+          <pi/>
+        </sub>
+      </add>
+      <div>
+        <cos>
+          <const value="1.114763007936586"/>
+        </cos>
+        <pi/>
+      </div>
+    </mul>
+  </horizontal>
+  <vertical>
+    <mul>
+      <cos>
+        <add>
+          <adf/>
+          <time/>
+        </add>
+      </cos>
+      <pi/>
+    </mul>
+  </vertical>
+</genotype>

@@ -1,0 +1,46 @@
+<genotype version="1" fitness="103.56594752505522" generation="22" gait="sidewinding" sidewinding_index="0.9705">
+  <horizontal>
+    <sin>
+      <sub>
+        <div>
+          <cos>
+            <time/>
+          </cos>
+          <pi/>
+        </div>
+        <sub>
+          <add>
+            <time/>
+            <const value="1.8374147865795663"/>
+          </add>
+          <mul>
+            <cos>
+              <cos>
+                <cos>
+                  <time/>
+                </cos>
+              </cos>
+            </cos>
+            <mul>
+              <sub>
+                <time/>
+                <segment/>
+              </sub>
+              <cos>
+                <pi/>
+              </cos>
+            </mul>
+          </mul>
+        </sub>
+      </sub>
+    </sin>
+  </horizontal>
+  <vertical>
+    <sin>
+      <div>
+        <adf/>
+        <pi/>
+      </div>
+    </sin>
+  </vertical>
+</genotype>

@@ -1,0 +1,25 @@
+<genotype version="1" fitness="100.80570092811739" generation="13" gait="rolling" sidewinding_index="0.9855">
+  <horizontal>
+    <div>
+      <sin>
+        <mul>
+          <pi/>
+          <time/>
+        </mul>
+      </sin>
+      <sin>
+        <segment/>
+      </sin>
+    </div>
+  </horizontal>
+  <vertical>
+    <div>
+      <adf/>
+      <sin>
+        <cos>
+          <segment/>
+        </cos>
+      </sin>
+    </div>
+  </vertical>
+</genotype>

@@ -1,0 +1,30 @@
+<genotype version="1" fitness="107.2401523597373" generation="32" gait="sidewinding" sidewinding_index="0.9954">
+  <horizontal>
+    <cos>
+      <add>
+        <add>
+          <time/>
+          <segment/>
+        </add>
+        <time/>
+      </add>
+    </cos>
+  </horizontal>
+  <vertical>
+    <div>
+      <sub>
+        <pi/>
+        <adf/>
+      </sub>
+      <sub>
+        <sin>
+          <pi/>
+        </sin>
+        <div>
+          <adf/>
+          <time/>
+        </div>
+      </sub>
+    </div>
+  </vertical>
+</genotype>

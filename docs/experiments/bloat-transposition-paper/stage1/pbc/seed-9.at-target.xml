@@ -1,0 +1,30 @@
+<genotype version="1" fitness="107.89484072226661" generation="12" gait="sidewinding" sidewinding_index="0.9948">
+  <horizontal>
+    <cos>
+      <add>
+        <time/>
+        <add>
+          <segment/>
+          <time/>
+        </add>
+      </add>
+    </cos>
+  </horizontal>
+  <vertical>
+    <div>
+      <sub>
+        <sub>
+          <time/>
+          <time/>
+        </sub>
+        <mul>
+          <adf/>
+          <time/>
+        </mul>
+      </sub>
+      <cos>
+        <const value="1.5385567307879826"/>
+      </cos>
+    </div>
+  </vertical>
+</genotype>
