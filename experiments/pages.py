@@ -38,7 +38,6 @@ def publish(page: Path, lines: list[str], runs: int, write: bool) -> int:
     return 0
 
 
-
 @dataclasses.dataclass(frozen=True)
 class Section:
     """One robot's part of an experiment page.
@@ -72,7 +71,7 @@ def write_robot_sections(name: str, title: str, current: Section, earlier: Secti
         superseded: What of the earlier runs did not test what the paper tested.
 
     Returns:
-        The exit status (0).
+        The exit status (0; 1 if neither section has a run).
     """
     page = [f"# {title}", ""]
     if current.runs:
@@ -84,12 +83,8 @@ def write_robot_sections(name: str, title: str, current: Section, earlier: Secti
              f"Kept as a record; {superseded} those issue 35 found not to test what the "
              "paper tested.", "", *earlier.lines,
              *_discussion_text(earlier.discussion).replace("\n## ", "\n### ").splitlines()]
-    page_path = EXPERIMENTS / f"{name}.md"
-    write_atomic(page_path, "\n".join(page) + "\n")
-    print(f"wrote {page_path}")
-    return 0
+    return publish(EXPERIMENTS / f"{name}.md", page, current.runs + earlier.runs, write=True)
 
 
 def _discussion_text(name: str) -> str:
-    path = EXPERIMENTS / name / "discussion.md"
-    return "\n" + path.read_text(encoding="utf-8").lstrip("\n") if path.exists() else ""
+    return "".join("\n" + text.lstrip("\n") for text in discussion(name))
