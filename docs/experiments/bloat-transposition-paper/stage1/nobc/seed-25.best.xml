@@ -1,0 +1,73 @@
+<genotype version="1" fitness="100.05363279183236" generation="21" gait="rolling" sidewinding_index="0.727">
+  <horizontal>
+    <sub>
+      <sin>
+        <mul>
+          <time/>
+          <cos>
+            <const value="1.5816191999248597"/>
+          </cos>
+        </mul>
+      </sin>
+      <mul>
+        <mul>
+          <div>
+            <mul>
+              <div>
+                <segment/>
+                <pi/>
+              </div>
+              <mul>
+                <segment/>
+                <pi/>
+              </mul>
+            </mul>
+            <div>
+              <div>
+                <pi/>
+                <const value="0.40045438412300194"/>
+              </div>
+              <sin>
+                <pi/>
+              </sin>
+            </div>
+          </div>
+          <sin>
+            <add>
+              <segment/>
+              <const value="0.49007498463757804"/>
+            </add>
+          </sin>
+        </mul>
+        <mul>
+          <cos>
+            <div>
+              <pi/>
+              <pi/>
+            </div>
+          </cos>
+          <sin>
+            <mul>
+              <segment/>
+              <const value="0.2768123095328152"/>
+            </mul>
+          </sin>
+        </mul>
+      </mul>
+    </sub>
+  </horizontal>
+  <vertical>
+    <sin>
+      <add>
+        <div>
+          <time/>
+          <const value="0.5158409797831609"/>
+        </div>
+        <add>
+          <time/>
+          <segment/>
+        </add>
+      </add>
+    </sin>
+  </vertical>
+</genotype>

@@ -1,0 +1,122 @@
+<genotype version="1" fitness="121.9114648694299" generation="27" gait="tumbling" sidewinding_index="0.9692">
+  <horizontal>
+    <sin>
+      <sub>
+        <add>
+          <sub>
+            <mul>
+              <const value="0.27648542534271114"/>
+              <segment/>
+            </mul>
+            <sub>
+              <add>
+                <time/>
+                <add>
+                  <time/>
+                  <segment/>
+                </add>
+              </add>
+              <mul>
+                <const value="1.561104910989948"/>
+                <pi/>
+              </mul>
+            </sub>
+          </sub>
+          <sin>
+            <cos>
+              <div>
+                <sin>
+                  <segment/>
+                </sin>
+                <mul>
+                  <cos>
+                    <cos>
+                      <pi/>
+                    </cos>
+                  </cos>
+                  <pi/>
+                </mul>
+              </div>
+            </cos>
+          </sin>
+        </add>
+        <div>
+          <add>
+            <mul>
+              <sin>
+                <segment/>
+              </sin>
+              <sin>
+                <const value="0.5344916445599333"/>
+              </sin>
+            </mul>
+            <sub>
+              <add>
+                <cos>
+                  <time/>
+                </cos>
+                <sub>
+                  <segment/>
+                  <const value="0.1961990480571818"/>
+                </sub>
+              </add>
+              <div>
+                <cos>
+                  <time/>
+                </cos>
+                <add>
+                  <time/>
+                  <const value="0.27648542534271114"/>
+                </add>
+              </div>
+            </sub>
+          </add>
+          <sub>
+            <add>
+              <cos>
+                <time/>
+              </cos>
+              <sub>
+                <add>
+                  <cos>
+                    <time/>
+                  </cos>
+                  <sub>
+                    <segment/>
+                    <const value="0.1961990480571818"/>
+                  </sub>
+                </add>
+                <div>
+                  <cos>
+                    <time/>
+                  </cos>
+                  <add>
+                    <time/>
+                    <const value="0.944659598302868"/>
+                  </add>
+                </div>
+              </sub>
+            </add>
+            <div>
+              <cos>
+                <cos>
+                  <pi/>
+                </cos>
+              </cos>
+              <add>
+                <time/>
+                <const value="0.944659598302868"/>
+              </add>
+            </div>
+          </sub>
+        </div>
+      </sub>
+    </sin>
+  </horizontal>
+  <vertical>
+    <div>
+      <const value="1.5785792116833772"/>
+      <adf/>
+    </div>
+  </vertical>
+</genotype>

@@ -1,0 +1,59 @@
+<genotype version="1" fitness="152.31902818008254" generation="7" gait="rolling" sidewinding_index="0.9783">
+  <horizontal>
+    <div>
+      <cos>
+        <mul>
+          <add>
+            <const value="1.9732682941810795"/>
+            <const value="1.3108328894568206"/>
+          </add>
+          <sub>
+            <time/>
+            <segment/>
+          </sub>
+        </mul>
+      </cos>
+      <sin>
+        <mul>
+          <pi/>
+          <const value="0.2786098377008561"/>
+        </mul>
+      </sin>
+    </div>
+  </horizontal>
+  <vertical>
+    <div>
+      <add>
+        <sin>
+          <sub>
+            <segment/>
+            <segment/>
+          </sub>
+        </sin>
+        <time/>
+      </add>
+      <sub>
+        <div>
+          <div>
+            <mul>
+              <pi/>
+              <pi/>
+            </mul>
+            <cos>
+              <pi/>
+            </cos>
+          </div>
+          <sin>
+            <adf/>
+          </sin>
+        </div>
+        <sin>
+          <div>
+            <segment/>
+            <adf/>
+          </div>
+        </sin>
+      </sub>
+    </div>
+  </vertical>
+</genotype>

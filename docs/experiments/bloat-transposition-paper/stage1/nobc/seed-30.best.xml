@@ -1,0 +1,37 @@
+<genotype version="1" fitness="109.32102909129468" generation="10" gait="rolling" sidewinding_index="0.8581">
+  <horizontal>
+    <sin>
+      <add>
+        <mul>
+          <time/>
+          <time/>
+        </mul>
+        <add>
+          <pi/>
+          <segment/>
+        </add>
+      </add>
+    </sin>
+  </horizontal>
+  <vertical>
+    <div>
+      <sin>
+        <adf/>
+      </sin>
+      <add>
+        <sub>
+          <pi/>
+          <time/>
+        </sub>
+        <sin>
+          <sin>
+            <div>
+              <segment/>
+              <segment/>
+            </div>
+          </sin>
+        </sin>
+      </add>
+    </div>
+  </vertical>
+</genotype>

@@ -1,0 +1,53 @@
+<genotype version="1" fitness="108.22388599192777" generation="10" gait="sidewinding" sidewinding_index="0.9919">
+  <horizontal>
+    <sin>
+      <sub>
+        <sub>
+          <sub>
+            <sub>
+              <const value="0.9700209336615173"/>
+              <time/>
+            </sub>
+            <sub>
+              <add>
+                <const value="1.5462280597539866"/>
+                <time/>
+              </add>
+              <pi/>
+            </sub>
+          </sub>
+          <sub>
+            <segment/>
+            <pi/>
+          </sub>
+        </sub>
+        <cos>
+          <sub>
+            <pi/>
+            <pi/>
+          </sub>
+        </cos>
+      </sub>
+    </sin>
+  </horizontal>
+  <vertical>
+    <sub>
+      <sub>
+        <sin>
+          <div>
+            <pi/>
+            <time/>
+          </div>
+        </sin>
+        <mul>
+          <adf/>
+          <mul>
+            <const value="1.0200242892480278"/>
+            <segment/>
+          </mul>
+        </mul>
+      </sub>
+      <adf/>
+    </sub>
+  </vertical>
+</genotype>

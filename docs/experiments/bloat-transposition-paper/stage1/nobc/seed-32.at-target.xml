@@ -1,0 +1,40 @@
+<genotype version="1" fitness="110.0220731860055" generation="8" gait="sidewinding" sidewinding_index="0.9816">
+  <horizontal>
+    <cos>
+      <sub>
+        <sin>
+          <sub>
+            <div>
+              <segment/>
+              <time/>
+            </div>
+            <sub>
+              <cos>
+                <sub>
+                  <time/>
+                  <const value="0.7917181816175942"/>
+                </sub>
+              </cos>
+              <sin>
+                <time/>
+              </sin>
+            </sub>
+          </sub>
+        </sin>
+        <add>
+          <sub>
+            <segment/>
+            <pi/>
+          </sub>
+          <mul>
+            <time/>
+            <pi/>
+          </mul>
+        </add>
+      </sub>
+    </cos>
+  </horizontal>
+  <vertical>
+    <adf/>
+  </vertical>
+</genotype>

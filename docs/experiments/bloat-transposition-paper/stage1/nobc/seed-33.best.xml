@@ -1,0 +1,33 @@
+<genotype version="1" fitness="100.61419312501232" generation="21" gait="rolling" sidewinding_index="0.9904">
+  <horizontal>
+    <cos>
+      <sub>
+        <sub>
+          <sub>
+            <segment/>
+            <time/>
+          </sub>
+          <div>
+            <time/>
+            <add>
+              <sin>
+                <const value="0.4233232651272978"/>
+              </sin>
+              <time/>
+            </add>
+          </div>
+        </sub>
+        <sub>
+          <time/>
+          <segment/>
+        </sub>
+      </sub>
+    </cos>
+  </horizontal>
+  <vertical>
+    <mul>
+      <time/>
+      <adf/>
+    </mul>
+  </vertical>
+</genotype>

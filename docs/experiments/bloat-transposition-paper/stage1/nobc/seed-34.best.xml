@@ -1,0 +1,43 @@
+<genotype version="1" fitness="101.23335844671887" generation="24" gait="rolling" sidewinding_index="0.8811">
+  <horizontal>
+    <add>
+      <mul>
+        <cos>
+          <segment/>
+        </cos>
+        <mul>
+          <sin>
+            <mul>
+              <pi/>
+              <time/>
+            </mul>
+          </sin>
+          <sub>
+            <sub>
+              <pi/>
+              <pi/>
+            </sub>
+            <div>
+              <div>
+                <time/>
+                <time/>
+              </div>
+              <sin>
+                <const value="0.08489692369722346"/>
+              </sin>
+            </div>
+          </sub>
+        </mul>
+      </mul>
+      <cos>
+        <segment/>
+      </cos>
+    </add>
+  </horizontal>
+  <vertical>
+    <div>
+      <adf/>
+      <pi/>
+    </div>
+  </vertical>
+</genotype>

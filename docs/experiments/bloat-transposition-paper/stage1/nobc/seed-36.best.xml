@@ -1,0 +1,65 @@
+<genotype version="1" fitness="108.78689706457253" generation="15" gait="sidewinding" sidewinding_index="0.9963">
+  <horizontal>
+    <sin>
+      <sin>
+        <add>
+          <segment/>
+          <add>
+            <time/>
+            <time/>
+          </add>
+        </add>
+      </sin>
+    </sin>
+  </horizontal>
+  <vertical>
+    <sub>
+      <sin>
+        <sin>
+          <div>
+            <sin>
+              <sub>
+                <pi/>
+                <adf/>
+              </sub>
+            </sin>
+            <mul>
+              <mul>
+                <adf/>
+                <const value="0.3857718408514539"/>
+              </mul>
+              <mul>
+                <adf/>
+                <const value="0.2130953373048774"/>
+              </mul>
+            </mul>
+          </div>
+        </sin>
+      </sin>
+      <add>
+        <div>
+          <sin>
+            <sub>
+              <pi/>
+              <adf/>
+            </sub>
+          </sin>
+          <mul>
+            <mul>
+              <adf/>
+              <const value="0.3857718408514539"/>
+            </mul>
+            <mul>
+              <adf/>
+              <const value="0.2130953373048774"/>
+            </mul>
+          </mul>
+        </div>
+        <mul>
+          <pi/>
+          <adf/>
+        </mul>
+      </add>
+    </sub>
+  </vertical>
+</genotype>

@@ -1,0 +1,42 @@
+<genotype version="1" fitness="102.16427504145521" generation="12" gait="sidewinding" sidewinding_index="0.9978">
+  <horizontal>
+    <mul>
+      <sub>
+        <segment/>
+        <mul>
+          <const value="0.40683459442496717"/>
+          <sub>
+            <segment/>
+            <mul>
+              <sin>
+                <const value="0.05979106141558588"/>
+              </sin>
+              <add>
+                <pi/>
+                <pi/>
+              </add>
+            </mul>
+          </sub>
+        </mul>
+      </sub>
+      <sin>
+        <add>
+          <time/>
+          <add>
+            <time/>
+            <segment/>
+          </add>
+        </add>
+      </sin>
+    </mul>
+  </horizontal>
+  <vertical>
+    <mul>
+      <pi/>
+      <div>
+        <time/>
+        <adf/>
+      </div>
+    </mul>
+  </vertical>
+</genotype>

@@ -1,0 +1,32 @@
+<genotype version="1" fitness="92.74374052944972" generation="50" gait="sidewinding" sidewinding_index="0.9721">
+  <horizontal>
+    <sin>
+      <div>
+        <add>
+          <const value="1.8153170705468218"/>
+          <segment/>
+        </add>
+        <div>
+          <segment/>
+          <add>
+            <time/>
+            <time/>
+          </add>
+        </div>
+      </div>
+    </sin>
+  </horizontal>
+  <vertical>
+    <div>
+      <div>
+        <adf/>
+        <pi/>
+      </div>
+      <cos>
+        <cos>
+          <segment/>
+        </cos>
+      </cos>
+    </div>
+  </vertical>
+</genotype>

@@ -1,0 +1,49 @@
+<genotype version="1" fitness="103.85095650620599" generation="17" gait="rolling" sidewinding_index="0.8325">
+  <horizontal>
+    <cos>
+      <div>
+        <cos>
+          <add>
+            <const value="0.973327564979739"/>
+            <time/>
+          </add>
+        </cos>
+        <div>
+          <div>
+            <time/>
+            <segment/>
+          </div>
+          <time/>
+        </div>
+      </div>
+    </cos>
+  </horizontal>
+  <vertical>
+    <add>
+      <sin>
+        <add>
+          <const value="0.9880984975510319"/>
+          <pi/>
+        </add>
+      </sin>
+      <div>
+        <sub>
+          <sub>
+            <time/>
+            <adf/>
+          </sub>
+          <sub>
+            <sin>
+              <adf/>
+            </sin>
+            <time/>
+          </sub>
+        </sub>
+        <mul>
+          <adf/>
+          <const value="1.4236563849956523"/>
+        </mul>
+      </div>
+    </add>
+  </vertical>
+</genotype>

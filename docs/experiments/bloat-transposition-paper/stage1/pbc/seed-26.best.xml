@@ -1,0 +1,30 @@
+<genotype version="1" fitness="121.07595763712958" generation="20" gait="sidewinding" sidewinding_index="0.9878">
+  <horizontal>
+    <cos>
+      <add>
+        <mul>
+          <time/>
+          <pi/>
+        </mul>
+        <segment/>
+      </add>
+    </cos>
+  </horizontal>
+  <vertical>
+    <add>
+      <mul>
+        <time/>
+        <mul>
+          <adf/>
+          <pi/>
+        </mul>
+      </mul>
+      <cos>
+        <div>
+          <segment/>
+          <segment/>
+        </div>
+      </cos>
+    </add>
+  </vertical>
+</genotype>

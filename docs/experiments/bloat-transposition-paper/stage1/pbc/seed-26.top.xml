@@ -1,0 +1,152 @@
+<population size="6">
+  <genotype version="1" fitness="121.07595763712958" gait="sidewinding">
+    <horizontal>
+      <cos>
+        <add>
+          <mul>
+            <time/>
+            <pi/>
+          </mul>
+          <segment/>
+        </add>
+      </cos>
+    </horizontal>
+    <vertical>
+      <add>
+        <mul>
+          <time/>
+          <mul>
+            <adf/>
+            <pi/>
+          </mul>
+        </mul>
+        <cos>
+          <div>
+            <segment/>
+            <segment/>
+          </div>
+        </cos>
+      </add>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="85.4163623346808" gait="sidewinding">
+    <horizontal>
+      <cos>
+        <add>
+          <mul>
+            <time/>
+            <pi/>
+          </mul>
+          <segment/>
+        </add>
+      </cos>
+    </horizontal>
+    <vertical>
+      <sin>
+        <adf/>
+      </sin>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="83.24423118294514" gait="sidewinding">
+    <horizontal>
+      <cos>
+        <add>
+          <mul>
+            <time/>
+            <pi/>
+          </mul>
+          <segment/>
+        </add>
+      </cos>
+    </horizontal>
+    <vertical>
+      <adf/>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="79.44623005553863" gait="sidewinding">
+    <horizontal>
+      <cos>
+        <add>
+          <add>
+            <segment/>
+            <time/>
+          </add>
+          <sub>
+            <time/>
+            <const value="1.7984431231326692"/>
+          </sub>
+        </add>
+      </cos>
+    </horizontal>
+    <vertical>
+      <adf/>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="68.03840845994442" gait="rolling">
+    <horizontal>
+      <cos>
+        <add>
+          <add>
+            <segment/>
+            <time/>
+          </add>
+          <cos>
+            <div>
+              <pi/>
+              <pi/>
+            </div>
+          </cos>
+        </add>
+      </cos>
+    </horizontal>
+    <vertical>
+      <sin>
+        <sub>
+          <add>
+            <mul>
+              <const value="1.5785792116833772"/>
+              <time/>
+            </mul>
+            <add>
+              <sub>
+                <time/>
+                <segment/>
+              </sub>
+              <const value="0.6069595739274354"/>
+            </add>
+          </add>
+          <cos>
+            <div>
+              <time/>
+              <const value="1.4977652866267446"/>
+            </div>
+          </cos>
+        </sub>
+      </sin>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="59.813200180784946" gait="rolling">
+    <horizontal>
+      <cos>
+        <add>
+          <mul>
+            <sin>
+              <time/>
+            </sin>
+            <mul>
+              <const value="0.27648542534271114"/>
+              <const value="0.5591778385006727"/>
+            </mul>
+          </mul>
+          <div>
+            <time/>
+            <const value="0.22365413564156555"/>
+          </div>
+        </add>
+      </cos>
+    </horizontal>
+    <vertical>
+      <adf/>
+    </vertical>
+  </genotype>
+</population>

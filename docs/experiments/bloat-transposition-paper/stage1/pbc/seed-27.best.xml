@@ -1,0 +1,45 @@
+<genotype version="1" fitness="132.2070215096001" generation="17" gait="sidewinding" sidewinding_index="0.9892">
+  <horizontal>
+    <cos>
+      <div>
+        <add>
+          <sub>
+            <segment/>
+            <time/>
+          </sub>
+          <add>
+            <div>
+              <pi/>
+              <pi/>
+            </div>
+            <sub>
+              <add>
+                <div>
+                  <const value="0.09353509233792767"/>
+                  <pi/>
+                </div>
+                <sub>
+                  <pi/>
+                  <time/>
+                </sub>
+              </add>
+              <time/>
+            </sub>
+          </add>
+        </add>
+        <sub>
+          <add>
+            <time/>
+            <const value="1.247062874649245"/>
+          </add>
+          <time/>
+        </sub>
+      </div>
+    </cos>
+  </horizontal>
+  <vertical>
+    <sin>
+      <adf/>
+    </sin>
+  </vertical>
+</genotype>

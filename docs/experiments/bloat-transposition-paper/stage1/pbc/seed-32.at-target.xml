@@ -1,0 +1,36 @@
+<genotype version="1" fitness="205.09573233606525" generation="11" gait="rolling" sidewinding_index="0.9899">
+  <horizontal>
+    <cos>
+      <sub>
+        <add>
+          <segment/>
+          <sub>
+            <add>
+              <add>
+                <pi/>
+                <segment/>
+              </add>
+              <sub>
+                <add>
+                  <segment/>
+                  <sub>
+                    <pi/>
+                    <time/>
+                  </sub>
+                </add>
+                <time/>
+              </sub>
+            </add>
+            <time/>
+          </sub>
+        </add>
+        <time/>
+      </sub>
+    </cos>
+  </horizontal>
+  <vertical>
+    <sin>
+      <adf/>
+    </sin>
+  </vertical>
+</genotype>

@@ -1,0 +1,33 @@
+<genotype version="1" fitness="102.8476073486684" generation="15" gait="tumbling" sidewinding_index="0.9764">
+  <horizontal>
+    <sin>
+      <cos>
+        <sub>
+          <add>
+            <segment/>
+            <time/>
+          </add>
+          <div>
+            <add>
+              <pi/>
+              <sub>
+                <segment/>
+                <time/>
+              </sub>
+            </add>
+            <pi/>
+          </div>
+        </sub>
+      </cos>
+    </sin>
+  </horizontal>
+  <vertical>
+    <mul>
+      <adf/>
+      <add>
+        <const value="0.32156957681715115"/>
+        <time/>
+      </add>
+    </mul>
+  </vertical>
+</genotype>

@@ -1,0 +1,33 @@
+<genotype version="1" fitness="101.35486708372507" generation="15" gait="sidewinding" sidewinding_index="0.9225">
+  <horizontal>
+    <cos>
+      <sub>
+        <mul>
+          <add>
+            <time/>
+            <segment/>
+          </add>
+          <sin>
+            <add>
+              <time/>
+              <const value="1.1237544790360525"/>
+            </add>
+          </sin>
+        </mul>
+        <pi/>
+      </sub>
+    </cos>
+  </horizontal>
+  <vertical>
+    <mul>
+      <div>
+        <pi/>
+        <adf/>
+      </div>
+      <div>
+        <pi/>
+        <pi/>
+      </div>
+    </mul>
+  </vertical>
+</genotype>

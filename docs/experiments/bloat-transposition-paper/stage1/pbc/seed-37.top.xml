@@ -1,0 +1,251 @@
+<population size="6">
+  <genotype version="1" fitness="145.54714807324936" gait="tumbling">
+    <horizontal>
+      <cos>
+        <add>
+          <sub>
+            <div>
+              <const value="0.2845088893194929"/>
+              <time/>
+            </div>
+            <div>
+              <segment/>
+              <pi/>
+            </div>
+          </sub>
+          <sub>
+            <segment/>
+            <div>
+              <time/>
+              <const value="0.5054574016729092"/>
+            </div>
+          </sub>
+        </add>
+      </cos>
+    </horizontal>
+    <vertical>
+      <adf/>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="90.10985088159362" gait="sidewinding">
+    <horizontal>
+      <cos>
+        <add>
+          <sub>
+            <mul>
+              <sub>
+                <div>
+                  <pi/>
+                  <time/>
+                </div>
+                <mul>
+                  <const value="1.7177184363242373"/>
+                  <pi/>
+                </mul>
+              </sub>
+              <mul>
+                <time/>
+                <const value="0.4763992202337568"/>
+              </mul>
+            </mul>
+            <sub>
+              <pi/>
+              <pi/>
+            </sub>
+          </sub>
+          <sub>
+            <segment/>
+            <sub>
+              <pi/>
+              <sin>
+                <pi/>
+              </sin>
+            </sub>
+          </sub>
+        </add>
+      </cos>
+    </horizontal>
+    <vertical>
+      <adf/>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="89.68553144430656" gait="sidewinding">
+    <horizontal>
+      <cos>
+        <add>
+          <sub>
+            <mul>
+              <sub>
+                <div>
+                  <pi/>
+                  <time/>
+                </div>
+                <mul>
+                  <const value="1.7177184363242373"/>
+                  <pi/>
+                </mul>
+              </sub>
+              <mul>
+                <time/>
+                <const value="0.4763992202337568"/>
+              </mul>
+            </mul>
+            <sin>
+              <sin>
+                <mul>
+                  <const value="0.4650988381552914"/>
+                  <const value="1.0603283589348245"/>
+                </mul>
+              </sin>
+            </sin>
+          </sub>
+          <sub>
+            <segment/>
+            <sub>
+              <pi/>
+              <sin>
+                <pi/>
+              </sin>
+            </sub>
+          </sub>
+        </add>
+      </cos>
+    </horizontal>
+    <vertical>
+      <adf/>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="88.06532247094634" gait="sidewinding">
+    <horizontal>
+      <cos>
+        <add>
+          <sub>
+            <mul>
+              <sub>
+                <div>
+                  <pi/>
+                  <time/>
+                </div>
+                <mul>
+                  <const value="1.7177184363242373"/>
+                  <pi/>
+                </mul>
+              </sub>
+              <mul>
+                <time/>
+                <const value="0.4763992202337568"/>
+              </mul>
+            </mul>
+            <sin>
+              <sin>
+                <mul>
+                  <const value="0.4650988381552914"/>
+                  <const value="1.0603283589348245"/>
+                </mul>
+              </sin>
+            </sin>
+          </sub>
+          <sub>
+            <segment/>
+            <sub>
+              <pi/>
+              <const value="0.9571242446898973"/>
+            </sub>
+          </sub>
+        </add>
+      </cos>
+    </horizontal>
+    <vertical>
+      <adf/>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="85.7017500520913" gait="sidewinding">
+    <horizontal>
+      <cos>
+        <add>
+          <sub>
+            <mul>
+              <sub>
+                <div>
+                  <pi/>
+                  <time/>
+                </div>
+                <mul>
+                  <const value="1.7177184363242373"/>
+                  <pi/>
+                </mul>
+              </sub>
+              <mul>
+                <time/>
+                <const value="0.4763992202337568"/>
+              </mul>
+            </mul>
+            <sin>
+              <sin>
+                <time/>
+              </sin>
+            </sin>
+          </sub>
+          <sub>
+            <segment/>
+            <sub>
+              <pi/>
+              <sin>
+                <pi/>
+              </sin>
+            </sub>
+          </sub>
+        </add>
+      </cos>
+    </horizontal>
+    <vertical>
+      <adf/>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="84.77309801144735" gait="sidewinding">
+    <horizontal>
+      <cos>
+        <add>
+          <sub>
+            <mul>
+              <sub>
+                <div>
+                  <pi/>
+                  <time/>
+                </div>
+                <mul>
+                  <const value="1.7177184363242373"/>
+                  <pi/>
+                </mul>
+              </sub>
+              <mul>
+                <time/>
+                <const value="0.4763992202337568"/>
+              </mul>
+            </mul>
+            <sin>
+              <sin>
+                <add>
+                  <time/>
+                  <pi/>
+                </add>
+              </sin>
+            </sin>
+          </sub>
+          <sub>
+            <segment/>
+            <sub>
+              <pi/>
+              <sin>
+                <pi/>
+              </sin>
+            </sub>
+          </sub>
+        </add>
+      </cos>
+    </horizontal>
+    <vertical>
+      <adf/>
+    </vertical>
+  </genotype>
+</population>

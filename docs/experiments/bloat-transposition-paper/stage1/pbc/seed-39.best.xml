@@ -1,0 +1,22 @@
+<genotype version="1" fitness="107.64226561036969" generation="6" gait="sidewinding" sidewinding_index="0.9955">
+  <horizontal>
+    <cos>
+      <add>
+        <add>
+          <time/>
+          <time/>
+        </add>
+        <segment/>
+      </add>
+    </cos>
+  </horizontal>
+  <vertical>
+    <mul>
+      <pi/>
+      <div>
+        <time/>
+        <adf/>
+      </div>
+    </mul>
+  </vertical>
+</genotype>

@@ -1,0 +1,30 @@
+<genotype version="1" fitness="100.42333301244695" generation="20" gait="sidewinding" sidewinding_index="0.9943">
+  <horizontal>
+    <mul>
+      <mul>
+        <time/>
+        <segment/>
+      </mul>
+      <sin>
+        <cos>
+          <sub>
+            <sub>
+              <segment/>
+              <time/>
+            </sub>
+            <mul>
+              <const value="1.962654093835945"/>
+              <add>
+                <time/>
+                <segment/>
+              </add>
+            </mul>
+          </sub>
+        </cos>
+      </sin>
+    </mul>
+  </horizontal>
+  <vertical>
+    <adf/>
+  </vertical>
+</genotype>
