@@ -1,0 +1,62 @@
+<genotype version="1" fitness="69.55454344364098" generation="14" gait="rolling" sidewinding_index="0.3422">
+  <horizontal>
+    <sin>
+      <mul>
+        <add>
+          <sub>
+            <div>
+              <time/>
+              <const value="0.6098456747951388"/>
+            </div>
+            <div>
+              <segment/>
+              <pi/>
+            </div>
+          </sub>
+          <add>
+            <time/>
+            <segment/>
+          </add>
+        </add>
+        <add>
+          <cos>
+            <mul>
+              <const value="1.1061965940414746"/>
+              <const value="0.5412447650023362"/>
+            </mul>
+          </cos>
+          <cos>
+            <div>
+              <pi/>
+              <pi/>
+            </div>
+          </cos>
+        </add>
+      </mul>
+    </sin>
+  </horizontal>
+  <vertical>
+    <sub>
+      <mul>
+        <time/>
+        <adf/>
+      </mul>
+      <div>
+        <cos>
+          <time/>
+        </cos>
+        <add>
+          <mul>
+            <time/>
+            <adf/>
+          </mul>
+          <add>
+            <pi/>
+            <segment/>
+          </add>
+        </add>
+      </div>
+    </sub>
+  </vertical>
+  <sensor orientation="-0.9804876951047384" range="1.3691288939970168" threshold="0.6001978392198504"/>
+</genotype>

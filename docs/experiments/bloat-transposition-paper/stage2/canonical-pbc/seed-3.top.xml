@@ -1,0 +1,446 @@
+<population size="6">
+  <genotype version="1" fitness="81.26515117044784" gait="rolling">
+    <horizontal>
+      <sin>
+        <mul>
+          <add>
+            <sub>
+              <div>
+                <time/>
+                <const value="0.6098456747951388"/>
+              </div>
+              <div>
+                <segment/>
+                <pi/>
+              </div>
+            </sub>
+            <add>
+              <sub>
+                <div>
+                  <time/>
+                  <const value="0.5412447650023362"/>
+                </div>
+                <div>
+                  <segment/>
+                  <pi/>
+                </div>
+              </sub>
+              <add>
+                <time/>
+                <segment/>
+              </add>
+            </add>
+          </add>
+          <add>
+            <cos>
+              <mul>
+                <const value="1.1061965940414746"/>
+                <const value="0.28623659625610176"/>
+              </mul>
+            </cos>
+            <cos>
+              <mul>
+                <const value="1.1061965940414746"/>
+                <const value="0.5412447650023362"/>
+              </mul>
+            </cos>
+          </add>
+        </mul>
+      </sin>
+    </horizontal>
+    <vertical>
+      <sub>
+        <mul>
+          <time/>
+          <adf/>
+        </mul>
+        <div>
+          <cos>
+            <div>
+              <pi/>
+              <mul>
+                <time/>
+                <adf/>
+              </mul>
+            </div>
+          </cos>
+          <add>
+            <const value="1.8197552222891589"/>
+            <adf/>
+          </add>
+        </div>
+      </sub>
+    </vertical>
+    <sensor orientation="1.056785881331253" range="0.10081835735622388" threshold="0.5652730345012745"/>
+  </genotype>
+  <genotype version="1" fitness="81.26515117044784" gait="rolling">
+    <horizontal>
+      <sin>
+        <mul>
+          <add>
+            <sub>
+              <div>
+                <time/>
+                <const value="0.6098456747951388"/>
+              </div>
+              <div>
+                <segment/>
+                <pi/>
+              </div>
+            </sub>
+            <add>
+              <sub>
+                <div>
+                  <time/>
+                  <const value="0.5412447650023362"/>
+                </div>
+                <div>
+                  <segment/>
+                  <pi/>
+                </div>
+              </sub>
+              <add>
+                <time/>
+                <segment/>
+              </add>
+            </add>
+          </add>
+          <add>
+            <cos>
+              <mul>
+                <const value="1.1061965940414746"/>
+                <const value="0.28623659625610176"/>
+              </mul>
+            </cos>
+            <cos>
+              <mul>
+                <const value="1.1061965940414746"/>
+                <const value="0.5412447650023362"/>
+              </mul>
+            </cos>
+          </add>
+        </mul>
+      </sin>
+    </horizontal>
+    <vertical>
+      <sub>
+        <mul>
+          <time/>
+          <adf/>
+        </mul>
+        <div>
+          <cos>
+            <div>
+              <pi/>
+              <mul>
+                <time/>
+                <adf/>
+              </mul>
+            </div>
+          </cos>
+          <add>
+            <const value="1.8197552222891589"/>
+            <adf/>
+          </add>
+        </div>
+      </sub>
+    </vertical>
+    <sensor orientation="1.056785881331253" range="0.10081835735622388" threshold="0.4345121390909374"/>
+  </genotype>
+  <genotype version="1" fitness="81.26515117044784" gait="rolling">
+    <horizontal>
+      <sin>
+        <mul>
+          <add>
+            <sub>
+              <div>
+                <time/>
+                <const value="0.6098456747951388"/>
+              </div>
+              <div>
+                <segment/>
+                <pi/>
+              </div>
+            </sub>
+            <add>
+              <sub>
+                <div>
+                  <time/>
+                  <const value="0.5412447650023362"/>
+                </div>
+                <div>
+                  <segment/>
+                  <pi/>
+                </div>
+              </sub>
+              <add>
+                <time/>
+                <segment/>
+              </add>
+            </add>
+          </add>
+          <add>
+            <cos>
+              <mul>
+                <const value="1.1061965940414746"/>
+                <const value="0.28623659625610176"/>
+              </mul>
+            </cos>
+            <cos>
+              <mul>
+                <const value="1.1061965940414746"/>
+                <const value="0.5412447650023362"/>
+              </mul>
+            </cos>
+          </add>
+        </mul>
+      </sin>
+    </horizontal>
+    <vertical>
+      <sub>
+        <mul>
+          <time/>
+          <adf/>
+        </mul>
+        <div>
+          <cos>
+            <div>
+              <pi/>
+              <mul>
+                <time/>
+                <adf/>
+              </mul>
+            </div>
+          </cos>
+          <add>
+            <const value="1.8197552222891589"/>
+            <adf/>
+          </add>
+        </div>
+      </sub>
+    </vertical>
+    <sensor orientation="1.056785881331253" range="1.5426862518005453" threshold="0.5918365213005211"/>
+  </genotype>
+  <genotype version="1" fitness="81.26515117044784" gait="rolling">
+    <horizontal>
+      <sin>
+        <mul>
+          <add>
+            <sub>
+              <div>
+                <time/>
+                <const value="0.6098456747951388"/>
+              </div>
+              <div>
+                <segment/>
+                <pi/>
+              </div>
+            </sub>
+            <add>
+              <sub>
+                <div>
+                  <time/>
+                  <const value="0.5412447650023362"/>
+                </div>
+                <div>
+                  <segment/>
+                  <pi/>
+                </div>
+              </sub>
+              <add>
+                <time/>
+                <segment/>
+              </add>
+            </add>
+          </add>
+          <add>
+            <cos>
+              <mul>
+                <const value="1.1061965940414746"/>
+                <const value="0.28623659625610176"/>
+              </mul>
+            </cos>
+            <cos>
+              <mul>
+                <const value="1.1061965940414746"/>
+                <const value="0.5412447650023362"/>
+              </mul>
+            </cos>
+          </add>
+        </mul>
+      </sin>
+    </horizontal>
+    <vertical>
+      <sub>
+        <mul>
+          <time/>
+          <adf/>
+        </mul>
+        <div>
+          <cos>
+            <div>
+              <pi/>
+              <mul>
+                <time/>
+                <adf/>
+              </mul>
+            </div>
+          </cos>
+          <add>
+            <const value="1.8197552222891589"/>
+            <adf/>
+          </add>
+        </div>
+      </sub>
+    </vertical>
+    <sensor orientation="1.056785881331253" range="0.10081835735622388" threshold="0.38922279695952255"/>
+  </genotype>
+  <genotype version="1" fitness="81.26515117044784" gait="rolling">
+    <horizontal>
+      <sin>
+        <mul>
+          <add>
+            <sub>
+              <div>
+                <time/>
+                <const value="0.6098456747951388"/>
+              </div>
+              <div>
+                <segment/>
+                <pi/>
+              </div>
+            </sub>
+            <add>
+              <sub>
+                <div>
+                  <time/>
+                  <const value="0.5412447650023362"/>
+                </div>
+                <div>
+                  <segment/>
+                  <pi/>
+                </div>
+              </sub>
+              <add>
+                <time/>
+                <segment/>
+              </add>
+            </add>
+          </add>
+          <add>
+            <cos>
+              <mul>
+                <const value="1.1061965940414746"/>
+                <const value="0.5412447650023362"/>
+              </mul>
+            </cos>
+            <cos>
+              <mul>
+                <const value="1.1061965940414746"/>
+                <const value="0.28623659625610176"/>
+              </mul>
+            </cos>
+          </add>
+        </mul>
+      </sin>
+    </horizontal>
+    <vertical>
+      <sub>
+        <mul>
+          <time/>
+          <adf/>
+        </mul>
+        <div>
+          <cos>
+            <div>
+              <pi/>
+              <mul>
+                <time/>
+                <adf/>
+              </mul>
+            </div>
+          </cos>
+          <add>
+            <const value="1.8197552222891589"/>
+            <adf/>
+          </add>
+        </div>
+      </sub>
+    </vertical>
+    <sensor orientation="0.781243246432965" range="1.1676758381025703" threshold="0.5652730345012745"/>
+  </genotype>
+  <genotype version="1" fitness="81.26515117044784" gait="rolling">
+    <horizontal>
+      <sin>
+        <mul>
+          <add>
+            <sub>
+              <div>
+                <time/>
+                <const value="0.6098456747951388"/>
+              </div>
+              <div>
+                <segment/>
+                <pi/>
+              </div>
+            </sub>
+            <add>
+              <sub>
+                <div>
+                  <time/>
+                  <const value="0.5412447650023362"/>
+                </div>
+                <div>
+                  <segment/>
+                  <pi/>
+                </div>
+              </sub>
+              <add>
+                <time/>
+                <segment/>
+              </add>
+            </add>
+          </add>
+          <add>
+            <cos>
+              <mul>
+                <const value="1.1061965940414746"/>
+                <const value="0.5412447650023362"/>
+              </mul>
+            </cos>
+            <cos>
+              <mul>
+                <const value="1.1061965940414746"/>
+                <const value="0.28623659625610176"/>
+              </mul>
+            </cos>
+          </add>
+        </mul>
+      </sin>
+    </horizontal>
+    <vertical>
+      <sub>
+        <mul>
+          <time/>
+          <adf/>
+        </mul>
+        <div>
+          <cos>
+            <div>
+              <pi/>
+              <mul>
+                <time/>
+                <adf/>
+              </mul>
+            </div>
+          </cos>
+          <add>
+            <const value="1.8197552222891589"/>
+            <adf/>
+          </add>
+        </div>
+      </sub>
+    </vertical>
+    <sensor orientation="0.781243246432965" range="1.5426862518005453" threshold="0.1074068731004208"/>
+  </genotype>
+</population>
