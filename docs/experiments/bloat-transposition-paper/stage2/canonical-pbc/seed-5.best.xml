@@ -1,0 +1,54 @@
+<genotype version="1" fitness="66.2472935473134" generation="11" gait="rolling" sidewinding_index="0.2192">
+  <horizontal>
+    <sin>
+      <mul>
+        <add>
+          <sub>
+            <div>
+              <time/>
+              <const value="0.6098456747951388"/>
+            </div>
+            <div>
+              <segment/>
+              <pi/>
+            </div>
+          </sub>
+          <add>
+            <time/>
+            <segment/>
+          </add>
+        </add>
+        <add>
+          <cos>
+            <mul>
+              <const value="1.1061965940414746"/>
+              <const value="0.5412447650023362"/>
+            </mul>
+          </cos>
+          <cos>
+            <div>
+              <pi/>
+              <pi/>
+            </div>
+          </cos>
+        </add>
+      </mul>
+    </sin>
+  </horizontal>
+  <vertical>
+    <sub>
+      <mul>
+        <time/>
+        <adf/>
+      </mul>
+      <div>
+        <lrf/>
+        <add>
+          <const value="0.1401413583440858"/>
+          <adf/>
+        </add>
+      </div>
+    </sub>
+  </vertical>
+  <sensor orientation="0.23322645248909524" range="0.18602286841464583" threshold="0.5132922272112506"/>
+</genotype>
