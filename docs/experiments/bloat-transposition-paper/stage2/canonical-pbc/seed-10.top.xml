@@ -1,0 +1,302 @@
+<population size="6">
+  <genotype version="1" fitness="69.87561545469092" gait="rolling">
+    <horizontal>
+      <sin>
+        <mul>
+          <add>
+            <div>
+              <segment/>
+              <const value="1.8067916485164015"/>
+            </div>
+            <mul>
+              <pi/>
+              <time/>
+            </mul>
+          </add>
+          <add>
+            <cos>
+              <mul>
+                <const value="0.5412447650023362"/>
+                <const value="0.5412447650023362"/>
+              </mul>
+            </cos>
+            <cos>
+              <mul>
+                <const value="1.8067916485164015"/>
+                <const value="0.5412447650023362"/>
+              </mul>
+            </cos>
+          </add>
+        </mul>
+      </sin>
+    </horizontal>
+    <vertical>
+      <sub>
+        <mul>
+          <adf/>
+          <pi/>
+        </mul>
+        <div>
+          <cos>
+            <adf/>
+          </cos>
+          <add>
+            <const value="1.9665041286403546"/>
+            <const value="1.06961295650264"/>
+          </add>
+        </div>
+      </sub>
+    </vertical>
+    <sensor orientation="-0.01977213838043368" range="1.7653307552454527" threshold="0.6713778569967572"/>
+  </genotype>
+  <genotype version="1" fitness="69.87561545469092" gait="rolling">
+    <horizontal>
+      <sin>
+        <mul>
+          <add>
+            <div>
+              <segment/>
+              <const value="1.8067916485164015"/>
+            </div>
+            <mul>
+              <pi/>
+              <time/>
+            </mul>
+          </add>
+          <add>
+            <cos>
+              <mul>
+                <const value="1.8067916485164015"/>
+                <const value="0.5412447650023362"/>
+              </mul>
+            </cos>
+            <cos>
+              <mul>
+                <const value="0.5412447650023362"/>
+                <const value="0.5412447650023362"/>
+              </mul>
+            </cos>
+          </add>
+        </mul>
+      </sin>
+    </horizontal>
+    <vertical>
+      <sub>
+        <mul>
+          <adf/>
+          <pi/>
+        </mul>
+        <div>
+          <cos>
+            <adf/>
+          </cos>
+          <add>
+            <const value="1.9665041286403546"/>
+            <const value="1.06961295650264"/>
+          </add>
+        </div>
+      </sub>
+    </vertical>
+    <sensor orientation="-0.01977213838043368" range="1.211433210227848" threshold="0.009046010898006319"/>
+  </genotype>
+  <genotype version="1" fitness="69.87561545469092" gait="rolling">
+    <horizontal>
+      <sin>
+        <mul>
+          <add>
+            <div>
+              <segment/>
+              <const value="1.8067916485164015"/>
+            </div>
+            <mul>
+              <pi/>
+              <time/>
+            </mul>
+          </add>
+          <add>
+            <cos>
+              <mul>
+                <const value="0.5412447650023362"/>
+                <const value="0.5412447650023362"/>
+              </mul>
+            </cos>
+            <cos>
+              <mul>
+                <const value="1.8067916485164015"/>
+                <const value="0.5412447650023362"/>
+              </mul>
+            </cos>
+          </add>
+        </mul>
+      </sin>
+    </horizontal>
+    <vertical>
+      <sub>
+        <mul>
+          <adf/>
+          <pi/>
+        </mul>
+        <div>
+          <cos>
+            <adf/>
+          </cos>
+          <add>
+            <const value="1.9665041286403546"/>
+            <const value="1.06961295650264"/>
+          </add>
+        </div>
+      </sub>
+    </vertical>
+    <sensor orientation="-0.01977213838043368" range="0.8406374507749456" threshold="0.045547453155529986"/>
+  </genotype>
+  <genotype version="1" fitness="69.87561545469092" gait="rolling">
+    <horizontal>
+      <sin>
+        <mul>
+          <add>
+            <div>
+              <segment/>
+              <const value="1.8067916485164015"/>
+            </div>
+            <mul>
+              <pi/>
+              <time/>
+            </mul>
+          </add>
+          <add>
+            <cos>
+              <mul>
+                <const value="0.5412447650023362"/>
+                <const value="0.5412447650023362"/>
+              </mul>
+            </cos>
+            <cos>
+              <mul>
+                <const value="1.8067916485164015"/>
+                <const value="0.5412447650023362"/>
+              </mul>
+            </cos>
+          </add>
+        </mul>
+      </sin>
+    </horizontal>
+    <vertical>
+      <sub>
+        <mul>
+          <adf/>
+          <pi/>
+        </mul>
+        <div>
+          <cos>
+            <adf/>
+          </cos>
+          <add>
+            <const value="1.9665041286403546"/>
+            <const value="1.06961295650264"/>
+          </add>
+        </div>
+      </sub>
+    </vertical>
+    <sensor orientation="-0.01977213838043368" range="0.4274725210487116" threshold="0.6713778569967572"/>
+  </genotype>
+  <genotype version="1" fitness="69.87561545469092" gait="rolling">
+    <horizontal>
+      <sin>
+        <mul>
+          <add>
+            <div>
+              <segment/>
+              <const value="1.8067916485164015"/>
+            </div>
+            <mul>
+              <pi/>
+              <time/>
+            </mul>
+          </add>
+          <add>
+            <cos>
+              <mul>
+                <const value="0.5412447650023362"/>
+                <const value="0.5412447650023362"/>
+              </mul>
+            </cos>
+            <cos>
+              <mul>
+                <const value="1.8067916485164015"/>
+                <const value="0.5412447650023362"/>
+              </mul>
+            </cos>
+          </add>
+        </mul>
+      </sin>
+    </horizontal>
+    <vertical>
+      <sub>
+        <mul>
+          <adf/>
+          <pi/>
+        </mul>
+        <div>
+          <cos>
+            <adf/>
+          </cos>
+          <add>
+            <const value="1.9665041286403546"/>
+            <const value="1.06961295650264"/>
+          </add>
+        </div>
+      </sub>
+    </vertical>
+    <sensor orientation="-0.01977213838043368" range="0.727717971358652" threshold="0.03567620374233886"/>
+  </genotype>
+  <genotype version="1" fitness="69.87561545469092" gait="rolling">
+    <horizontal>
+      <sin>
+        <mul>
+          <add>
+            <div>
+              <segment/>
+              <const value="1.8067916485164015"/>
+            </div>
+            <mul>
+              <pi/>
+              <time/>
+            </mul>
+          </add>
+          <add>
+            <cos>
+              <mul>
+                <const value="1.8067916485164015"/>
+                <const value="0.5412447650023362"/>
+              </mul>
+            </cos>
+            <cos>
+              <mul>
+                <const value="0.5412447650023362"/>
+                <const value="0.5412447650023362"/>
+              </mul>
+            </cos>
+          </add>
+        </mul>
+      </sin>
+    </horizontal>
+    <vertical>
+      <sub>
+        <mul>
+          <adf/>
+          <pi/>
+        </mul>
+        <div>
+          <cos>
+            <adf/>
+          </cos>
+          <add>
+            <const value="1.9665041286403546"/>
+            <const value="1.06961295650264"/>
+          </add>
+        </div>
+      </sub>
+    </vertical>
+    <sensor orientation="0.10163796963445804" range="0.13689354716450264" threshold="0.5842027194663412"/>
+  </genotype>
+</population>

@@ -1,0 +1,62 @@
+<genotype version="1" fitness="69.27251109771278" generation="78" gait="rolling" sidewinding_index="0.3421">
+  <horizontal>
+    <sin>
+      <mul>
+        <add>
+          <sub>
+            <div>
+              <time/>
+              <const value="0.6098456747951388"/>
+            </div>
+            <div>
+              <segment/>
+              <pi/>
+            </div>
+          </sub>
+          <add>
+            <time/>
+            <segment/>
+          </add>
+        </add>
+        <add>
+          <cos>
+            <mul>
+              <const value="1.1061965940414746"/>
+              <const value="0.5412447650023362"/>
+            </mul>
+          </cos>
+          <cos>
+            <div>
+              <pi/>
+              <pi/>
+            </div>
+          </cos>
+        </add>
+      </mul>
+    </sin>
+  </horizontal>
+  <vertical>
+    <sub>
+      <mul>
+        <adf/>
+        <time/>
+      </mul>
+      <div>
+        <cos>
+          <time/>
+        </cos>
+        <add>
+          <add>
+            <mul>
+              <time/>
+              <adf/>
+            </mul>
+            <pi/>
+          </add>
+          <segment/>
+        </add>
+      </div>
+    </sub>
+  </vertical>
+  <sensor orientation="-1.3495635620873112" range="1.5274087811997363" threshold="0.23555071682158862"/>
+</genotype>

@@ -1,0 +1,71 @@
+<genotype version="1" fitness="69.10265057955584" generation="79" gait="rolling" sidewinding_index="0.4232">
+  <horizontal>
+    <mul>
+      <div>
+        <time/>
+        <time/>
+      </div>
+      <div>
+        <sin>
+          <add>
+            <add>
+              <time/>
+              <segment/>
+            </add>
+            <mul>
+              <time/>
+              <pi/>
+            </mul>
+          </add>
+        </sin>
+        <cos>
+          <add>
+            <sin>
+              <time/>
+            </sin>
+            <div>
+              <sub>
+                <pi/>
+                <pi/>
+              </sub>
+              <sin>
+                <mul>
+                  <time/>
+                  <segment/>
+                </mul>
+              </sin>
+            </div>
+          </add>
+        </cos>
+      </div>
+    </mul>
+  </horizontal>
+  <vertical>
+    <div>
+      <mul>
+        <mul>
+          <cos>
+            <const value="0.1803816918861585"/>
+          </cos>
+          <div>
+            <pi/>
+            <adf/>
+          </div>
+        </mul>
+        <sub>
+          <add>
+            <time/>
+            <segment/>
+          </add>
+          <sin>
+            <const value="1.6492144962493172"/>
+          </sin>
+        </sub>
+      </mul>
+      <cos>
+        <const value="0.0"/>
+      </cos>
+    </div>
+  </vertical>
+  <sensor orientation="0.2420109482571351" range="0.6016714589829478" threshold="0.41185215563571126"/>
+</genotype>

@@ -1,0 +1,69 @@
+<genotype version="1" fitness="68.19063068820724" generation="56" gait="rolling" sidewinding_index="0.3777">
+  <horizontal>
+    <div>
+      <sin>
+        <add>
+          <add>
+            <time/>
+            <segment/>
+          </add>
+          <mul>
+            <time/>
+            <pi/>
+          </mul>
+        </add>
+      </sin>
+      <cos>
+        <add>
+          <sin>
+            <mul>
+              <time/>
+              <cos>
+                <const value="0.10700924409862034"/>
+              </cos>
+            </mul>
+          </sin>
+          <div>
+            <sin>
+              <sub>
+                <pi/>
+                <pi/>
+              </sub>
+            </sin>
+            <sin>
+              <segment/>
+            </sin>
+          </div>
+        </add>
+      </cos>
+    </div>
+  </horizontal>
+  <vertical>
+    <div>
+      <mul>
+        <mul>
+          <cos>
+            <const value="0.1803816918861585"/>
+          </cos>
+          <div>
+            <pi/>
+            <adf/>
+          </div>
+        </mul>
+        <sub>
+          <add>
+            <time/>
+            <segment/>
+          </add>
+          <sin>
+            <segment/>
+          </sin>
+        </sub>
+      </mul>
+      <cos>
+        <const value="0.0"/>
+      </cos>
+    </div>
+  </vertical>
+  <sensor orientation="0.19890946126878406" range="1.2973732666933235" threshold="0.6725233144248821"/>
+</genotype>

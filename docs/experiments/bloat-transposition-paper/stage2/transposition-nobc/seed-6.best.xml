@@ -1,0 +1,83 @@
+<genotype version="1" fitness="73.54908836742564" generation="58" gait="rolling" sidewinding_index="0.4209">
+  <horizontal>
+    <mul>
+      <div>
+        <sin>
+          <add>
+            <add>
+              <time/>
+              <segment/>
+            </add>
+            <mul>
+              <time/>
+              <pi/>
+            </mul>
+          </add>
+        </sin>
+        <cos>
+          <add>
+            <sin>
+              <time/>
+            </sin>
+            <div>
+              <sin>
+                <pi/>
+              </sin>
+              <sin>
+                <mul>
+                  <time/>
+                  <segment/>
+                </mul>
+              </sin>
+            </div>
+          </add>
+        </cos>
+      </div>
+      <cos>
+        <mul>
+          <const value="0.0"/>
+          <const value="1.173432169427798"/>
+        </mul>
+      </cos>
+    </mul>
+  </horizontal>
+  <vertical>
+    <mul>
+      <cos>
+        <const value="0.1803816918861585"/>
+      </cos>
+      <mul>
+        <mul>
+          <cos>
+            <const value="0.1803816918861585"/>
+          </cos>
+          <div>
+            <pi/>
+            <adf/>
+          </div>
+        </mul>
+        <sub>
+          <add>
+            <time/>
+            <segment/>
+          </add>
+          <sin>
+            <sub>
+              <add>
+                <segment/>
+                <mul>
+                  <time/>
+                  <lrf/>
+                </mul>
+              </add>
+              <sin>
+                <segment/>
+              </sin>
+            </sub>
+          </sin>
+        </sub>
+      </mul>
+    </mul>
+  </vertical>
+  <sensor orientation="1.2017670193333094" range="1.862058689070548" threshold="0.3423355296036903"/>
+</genotype>

@@ -1,0 +1,67 @@
+<genotype version="1" fitness="77.94748954980366" generation="69" gait="rolling" sidewinding_index="0.2667">
+  <horizontal>
+    <mul>
+      <cos>
+        <mul>
+          <cos>
+            <segment/>
+          </cos>
+          <const value="0.0"/>
+        </mul>
+      </cos>
+      <div>
+        <sin>
+          <add>
+            <add>
+              <time/>
+              <segment/>
+            </add>
+            <mul>
+              <time/>
+              <pi/>
+            </mul>
+          </add>
+        </sin>
+        <cos>
+          <add>
+            <sin>
+              <time/>
+            </sin>
+            <div>
+              <sin>
+                <sub>
+                  <pi/>
+                  <pi/>
+                </sub>
+              </sin>
+              <segment/>
+            </div>
+          </add>
+        </cos>
+      </div>
+    </mul>
+  </horizontal>
+  <vertical>
+    <mul>
+      <mul>
+        <adf/>
+        <pi/>
+      </mul>
+      <cos>
+        <mul>
+          <add>
+            <add>
+              <time/>
+              <const value="0.572606777873296"/>
+            </add>
+            <cos>
+              <lrf/>
+            </cos>
+          </add>
+          <const value="0.1803816918861585"/>
+        </mul>
+      </cos>
+    </mul>
+  </vertical>
+  <sensor orientation="-0.24666322766549476" range="1.0708096841206887" threshold="0.19464708777096631"/>
+</genotype>
