@@ -1,0 +1,80 @@
+<genotype version="1" fitness="73.99634101537187" generation="61" gait="rolling" sidewinding_index="0.4403">
+  <horizontal>
+    <mul>
+      <cos>
+        <mul>
+          <const value="0.0"/>
+          <const value="0.7081076378484423"/>
+        </mul>
+      </cos>
+      <div>
+        <sin>
+          <add>
+            <add>
+              <time/>
+              <segment/>
+            </add>
+            <mul>
+              <time/>
+              <pi/>
+            </mul>
+          </add>
+        </sin>
+        <cos>
+          <add>
+            <sin>
+              <time/>
+            </sin>
+            <div>
+              <sin>
+                <pi/>
+              </sin>
+              <segment/>
+            </div>
+          </add>
+        </cos>
+      </div>
+    </mul>
+  </horizontal>
+  <vertical>
+    <mul>
+      <cos>
+        <const value="0.1803816918861585"/>
+      </cos>
+      <mul>
+        <mul>
+          <cos>
+            <const value="0.1803816918861585"/>
+          </cos>
+          <div>
+            <pi/>
+            <adf/>
+          </div>
+        </mul>
+        <sub>
+          <add>
+            <time/>
+            <segment/>
+          </add>
+          <sin>
+            <sub>
+              <add>
+                <time/>
+                <segment/>
+              </add>
+              <sin>
+                <sub>
+                  <adf/>
+                  <cos>
+                    <pi/>
+                  </cos>
+                </sub>
+              </sin>
+            </sub>
+          </sin>
+        </sub>
+      </mul>
+    </mul>
+  </vertical>
+  <sensor orientation="1.5415909467103623" range="0.7516501193308244" threshold="0.6021348376039971"/>
+</genotype>
