@@ -1,0 +1,65 @@
+<genotype version="1" fitness="76.28758156967442" generation="50" gait="rolling" sidewinding_index="0.3496">
+  <horizontal>
+    <sin>
+      <mul>
+        <add>
+          <sub>
+            <time/>
+            <div>
+              <segment/>
+              <pi/>
+            </div>
+          </sub>
+          <add>
+            <sub>
+              <div>
+                <time/>
+                <const value="0.6098456747951388"/>
+              </div>
+              <div>
+                <time/>
+                <time/>
+              </div>
+            </sub>
+            <add>
+              <time/>
+              <segment/>
+            </add>
+          </add>
+        </add>
+        <add>
+          <cos>
+            <mul>
+              <const value="0.6098456747951388"/>
+              <const value="0.5412447650023362"/>
+            </mul>
+          </cos>
+          <cos>
+            <div>
+              <pi/>
+              <pi/>
+            </div>
+          </cos>
+        </add>
+      </mul>
+    </sin>
+  </horizontal>
+  <vertical>
+    <sub>
+      <mul>
+        <time/>
+        <adf/>
+      </mul>
+      <div>
+        <cos>
+          <time/>
+        </cos>
+        <sub>
+          <lrf/>
+          <segment/>
+        </sub>
+      </div>
+    </sub>
+  </vertical>
+  <sensor orientation="0.8240819211619921" range="1.0814983510187106" threshold="0.48819916482379666"/>
+</genotype>

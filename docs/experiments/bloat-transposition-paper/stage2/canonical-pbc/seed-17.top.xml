@@ -1,0 +1,380 @@
+<population size="6">
+  <genotype version="1" fitness="72.12214127655297" gait="rolling">
+    <horizontal>
+      <sin>
+        <mul>
+          <add>
+            <sub>
+              <div>
+                <time/>
+                <const value="0.6659084472834105"/>
+              </div>
+              <div>
+                <segment/>
+                <pi/>
+              </div>
+            </sub>
+            <add>
+              <time/>
+              <segment/>
+            </add>
+          </add>
+          <add>
+            <cos>
+              <mul>
+                <const value="1.1061965940414746"/>
+                <const value="0.5412447650023362"/>
+              </mul>
+            </cos>
+            <cos>
+              <div>
+                <pi/>
+                <pi/>
+              </div>
+            </cos>
+          </add>
+        </mul>
+      </sin>
+    </horizontal>
+    <vertical>
+      <sub>
+        <mul>
+          <const value="1.7089031265517112"/>
+          <adf/>
+        </mul>
+        <div>
+          <adf/>
+          <add>
+            <pi/>
+            <add>
+              <lrf/>
+              <add>
+                <mul>
+                  <segment/>
+                  <const value="1.771370785627964"/>
+                </mul>
+                <pi/>
+              </add>
+            </add>
+          </add>
+        </div>
+      </sub>
+    </vertical>
+    <sensor orientation="-0.06834536969531158" range="1.5185318041939424" threshold="0.2683953090717137"/>
+  </genotype>
+  <genotype version="1" fitness="72.12214127655297" gait="rolling">
+    <horizontal>
+      <sin>
+        <mul>
+          <add>
+            <sub>
+              <div>
+                <time/>
+                <const value="0.6659084472834105"/>
+              </div>
+              <div>
+                <segment/>
+                <pi/>
+              </div>
+            </sub>
+            <add>
+              <time/>
+              <segment/>
+            </add>
+          </add>
+          <add>
+            <cos>
+              <mul>
+                <const value="1.1061965940414746"/>
+                <const value="0.5412447650023362"/>
+              </mul>
+            </cos>
+            <cos>
+              <div>
+                <pi/>
+                <pi/>
+              </div>
+            </cos>
+          </add>
+        </mul>
+      </sin>
+    </horizontal>
+    <vertical>
+      <sub>
+        <mul>
+          <const value="1.7089031265517112"/>
+          <adf/>
+        </mul>
+        <div>
+          <adf/>
+          <add>
+            <pi/>
+            <add>
+              <lrf/>
+              <add>
+                <mul>
+                  <segment/>
+                  <const value="1.771370785627964"/>
+                </mul>
+                <pi/>
+              </add>
+            </add>
+          </add>
+        </div>
+      </sub>
+    </vertical>
+    <sensor orientation="-0.06834536969531158" range="1.5185318041939424" threshold="0.2477477455419535"/>
+  </genotype>
+  <genotype version="1" fitness="72.12214127655297" gait="rolling">
+    <horizontal>
+      <sin>
+        <mul>
+          <add>
+            <sub>
+              <div>
+                <time/>
+                <const value="0.6659084472834105"/>
+              </div>
+              <div>
+                <segment/>
+                <pi/>
+              </div>
+            </sub>
+            <add>
+              <time/>
+              <segment/>
+            </add>
+          </add>
+          <add>
+            <cos>
+              <mul>
+                <const value="1.1061965940414746"/>
+                <const value="0.5412447650023362"/>
+              </mul>
+            </cos>
+            <cos>
+              <div>
+                <pi/>
+                <pi/>
+              </div>
+            </cos>
+          </add>
+        </mul>
+      </sin>
+    </horizontal>
+    <vertical>
+      <sub>
+        <mul>
+          <const value="1.7089031265517112"/>
+          <adf/>
+        </mul>
+        <div>
+          <adf/>
+          <add>
+            <pi/>
+            <add>
+              <lrf/>
+              <add>
+                <mul>
+                  <segment/>
+                  <const value="1.771370785627964"/>
+                </mul>
+                <pi/>
+              </add>
+            </add>
+          </add>
+        </div>
+      </sub>
+    </vertical>
+    <sensor orientation="-0.06834536969531158" range="1.5185318041939424" threshold="0.3119501261554817"/>
+  </genotype>
+  <genotype version="1" fitness="72.12214127655297" gait="rolling">
+    <horizontal>
+      <sin>
+        <mul>
+          <add>
+            <sub>
+              <div>
+                <time/>
+                <const value="0.6659084472834105"/>
+              </div>
+              <div>
+                <segment/>
+                <pi/>
+              </div>
+            </sub>
+            <add>
+              <time/>
+              <segment/>
+            </add>
+          </add>
+          <add>
+            <cos>
+              <mul>
+                <const value="1.1061965940414746"/>
+                <const value="0.5412447650023362"/>
+              </mul>
+            </cos>
+            <cos>
+              <div>
+                <pi/>
+                <pi/>
+              </div>
+            </cos>
+          </add>
+        </mul>
+      </sin>
+    </horizontal>
+    <vertical>
+      <sub>
+        <mul>
+          <const value="1.7089031265517112"/>
+          <adf/>
+        </mul>
+        <div>
+          <adf/>
+          <add>
+            <pi/>
+            <add>
+              <lrf/>
+              <add>
+                <mul>
+                  <segment/>
+                  <const value="1.771370785627964"/>
+                </mul>
+                <pi/>
+              </add>
+            </add>
+          </add>
+        </div>
+      </sub>
+    </vertical>
+    <sensor orientation="-0.06834536969531158" range="1.5185318041939424" threshold="0.16571766444788769"/>
+  </genotype>
+  <genotype version="1" fitness="72.12214127655297" gait="rolling">
+    <horizontal>
+      <sin>
+        <mul>
+          <add>
+            <sub>
+              <div>
+                <time/>
+                <const value="0.6659084472834105"/>
+              </div>
+              <div>
+                <segment/>
+                <pi/>
+              </div>
+            </sub>
+            <add>
+              <time/>
+              <segment/>
+            </add>
+          </add>
+          <add>
+            <cos>
+              <mul>
+                <const value="1.1061965940414746"/>
+                <const value="0.5412447650023362"/>
+              </mul>
+            </cos>
+            <cos>
+              <div>
+                <pi/>
+                <pi/>
+              </div>
+            </cos>
+          </add>
+        </mul>
+      </sin>
+    </horizontal>
+    <vertical>
+      <sub>
+        <mul>
+          <const value="1.7089031265517112"/>
+          <adf/>
+        </mul>
+        <div>
+          <adf/>
+          <add>
+            <pi/>
+            <add>
+              <lrf/>
+              <add>
+                <mul>
+                  <segment/>
+                  <const value="1.771370785627964"/>
+                </mul>
+                <pi/>
+              </add>
+            </add>
+          </add>
+        </div>
+      </sub>
+    </vertical>
+    <sensor orientation="-0.06834536969531158" range="1.5185318041939424" threshold="0.2707806169708905"/>
+  </genotype>
+  <genotype version="1" fitness="72.12214127655297" gait="rolling">
+    <horizontal>
+      <sin>
+        <mul>
+          <add>
+            <sub>
+              <div>
+                <time/>
+                <const value="0.6659084472834105"/>
+              </div>
+              <div>
+                <segment/>
+                <pi/>
+              </div>
+            </sub>
+            <add>
+              <time/>
+              <segment/>
+            </add>
+          </add>
+          <add>
+            <cos>
+              <mul>
+                <const value="1.1061965940414746"/>
+                <const value="0.5412447650023362"/>
+              </mul>
+            </cos>
+            <cos>
+              <div>
+                <pi/>
+                <pi/>
+              </div>
+            </cos>
+          </add>
+        </mul>
+      </sin>
+    </horizontal>
+    <vertical>
+      <sub>
+        <mul>
+          <const value="1.7089031265517112"/>
+          <adf/>
+        </mul>
+        <div>
+          <adf/>
+          <add>
+            <pi/>
+            <add>
+              <lrf/>
+              <add>
+                <mul>
+                  <segment/>
+                  <const value="1.771370785627964"/>
+                </mul>
+                <pi/>
+              </add>
+            </add>
+          </add>
+        </div>
+      </sub>
+    </vertical>
+    <sensor orientation="-0.06834536969531158" range="1.5185318041939424" threshold="0.39106406863954685"/>
+  </genotype>
+</population>

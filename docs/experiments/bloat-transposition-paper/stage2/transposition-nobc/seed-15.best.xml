@@ -1,0 +1,72 @@
+<genotype version="1" fitness="71.70821283854704" generation="40" gait="rolling" sidewinding_index="0.3933">
+  <horizontal>
+    <div>
+      <sin>
+        <add>
+          <add>
+            <time/>
+            <segment/>
+          </add>
+          <mul>
+            <time/>
+            <pi/>
+          </mul>
+        </add>
+      </sin>
+      <cos>
+        <add>
+          <sin>
+            <time/>
+          </sin>
+          <div>
+            <sin>
+              <pi/>
+            </sin>
+            <sin>
+              <mul>
+                <const value="0.22016818498061452"/>
+                <segment/>
+              </mul>
+            </sin>
+          </div>
+        </add>
+      </cos>
+    </div>
+  </horizontal>
+  <vertical>
+    <mul>
+      <mul>
+        <mul>
+          <cos>
+            <const value="0.1803816918861585"/>
+          </cos>
+          <div>
+            <pi/>
+            <adf/>
+          </div>
+        </mul>
+        <sub>
+          <add>
+            <time/>
+            <segment/>
+          </add>
+          <sin>
+            <sub>
+              <add>
+                <time/>
+                <segment/>
+              </add>
+              <sin>
+                <segment/>
+              </sin>
+            </sub>
+          </sin>
+        </sub>
+      </mul>
+      <cos>
+        <const value="0.1803816918861585"/>
+      </cos>
+    </mul>
+  </vertical>
+  <sensor orientation="1.1043796586286172" range="1.0849201873308312" threshold="0.5810697364609037"/>
+</genotype>

@@ -1,0 +1,47 @@
+<genotype version="1" fitness="71.64596163757355" generation="69" gait="rolling" sidewinding_index="0.3232">
+  <horizontal>
+    <mul>
+      <div>
+        <cos>
+          <sub>
+            <sub>
+              <sub>
+                <pi/>
+                <segment/>
+              </sub>
+              <add>
+                <pi/>
+                <time/>
+              </add>
+            </sub>
+            <div>
+              <time/>
+              <cos>
+                <const value="1.3532737594188071"/>
+              </cos>
+            </div>
+          </sub>
+        </cos>
+        <cos>
+          <mul>
+            <time/>
+            <segment/>
+          </mul>
+        </cos>
+      </div>
+      <cos>
+        <mul>
+          <segment/>
+          <time/>
+        </mul>
+      </cos>
+    </mul>
+  </horizontal>
+  <vertical>
+    <div>
+      <pi/>
+      <adf/>
+    </div>
+  </vertical>
+  <sensor orientation="-0.07453232451459169" range="1.1669608838553125" threshold="0.10638411061868254"/>
+</genotype>

@@ -1,0 +1,63 @@
+<genotype version="1" fitness="77.0378245601122" generation="74" gait="rolling" sidewinding_index="0.3138">
+  <horizontal>
+    <div>
+      <cos>
+        <sub>
+          <sub>
+            <mul>
+              <pi/>
+              <pi/>
+            </mul>
+            <segment/>
+          </sub>
+          <div>
+            <time/>
+            <cos>
+              <const value="1.3532737594188071"/>
+            </cos>
+          </div>
+        </sub>
+      </cos>
+      <cos>
+        <sin>
+          <div>
+            <segment/>
+            <pi/>
+          </div>
+        </sin>
+      </cos>
+    </div>
+  </horizontal>
+  <vertical>
+    <mul>
+      <mul>
+        <mul>
+          <cos>
+            <const value="0.1803816918861585"/>
+          </cos>
+          <div>
+            <pi/>
+            <adf/>
+          </div>
+        </mul>
+        <sub>
+          <add>
+            <time/>
+            <segment/>
+          </add>
+          <sin>
+            <pi/>
+          </sin>
+        </sub>
+      </mul>
+      <sub>
+        <add>
+          <time/>
+          <segment/>
+        </add>
+        <lrf/>
+      </sub>
+    </mul>
+  </vertical>
+  <sensor orientation="0.872683437780374" range="0.3687263441422519" threshold="0.14194222672023"/>
+</genotype>
