@@ -1,0 +1,54 @@
+<genotype version="1" fitness="68.79625027271973" generation="68" gait="rolling" sidewinding_index="0.2766">
+  <horizontal>
+    <cos>
+      <sub>
+        <sub>
+          <sub>
+            <pi/>
+            <segment/>
+          </sub>
+          <div>
+            <sin>
+              <pi/>
+            </sin>
+            <sin>
+              <mul>
+                <time/>
+                <pi/>
+              </mul>
+            </sin>
+          </div>
+        </sub>
+        <div>
+          <time/>
+          <cos>
+            <const value="1.3532737594188071"/>
+          </cos>
+        </div>
+      </sub>
+    </cos>
+  </horizontal>
+  <vertical>
+    <mul>
+      <mul>
+        <cos>
+          <const value="0.1803816918861585"/>
+        </cos>
+        <div>
+          <pi/>
+          <adf/>
+        </div>
+      </mul>
+      <sub>
+        <add>
+          <time/>
+          <segment/>
+        </add>
+        <sin>
+          <lrf/>
+        </sin>
+      </sub>
+    </mul>
+  </vertical>
+  <sensor orientation="-0.6570075060231821" range="1.2918268784727787" threshold="0.25269103843661483"/>
+</genotype>

@@ -1,0 +1,46 @@
+<genotype version="1" fitness="73.76622127718815" generation="37" gait="rolling" sidewinding_index="0.259">
+  <horizontal>
+    <cos>
+      <sub>
+        <div>
+          <time/>
+          <pi/>
+        </div>
+        <add>
+          <add>
+            <add>
+              <const value="1.0151623472543563"/>
+              <div>
+                <sin>
+                  <div>
+                    <pi/>
+                    <pi/>
+                  </div>
+                </sin>
+                <pi/>
+              </div>
+            </add>
+            <time/>
+          </add>
+          <add>
+            <add>
+              <time/>
+              <segment/>
+            </add>
+            <mul>
+              <time/>
+              <pi/>
+            </mul>
+          </add>
+        </add>
+      </sub>
+    </cos>
+  </horizontal>
+  <vertical>
+    <mul>
+      <adf/>
+      <pi/>
+    </mul>
+  </vertical>
+  <sensor orientation="-0.40926849275536314" range="0.44481763932373475" threshold="0.5866450169974327"/>
+</genotype>
