@@ -1,0 +1,53 @@
+<genotype version="1" fitness="70.9574807792927" generation="68" gait="rolling" sidewinding_index="0.3045">
+  <horizontal>
+    <div>
+      <sin>
+        <add>
+          <add>
+            <time/>
+            <segment/>
+          </add>
+          <mul>
+            <time/>
+            <pi/>
+          </mul>
+        </add>
+      </sin>
+      <cos>
+        <add>
+          <sin>
+            <time/>
+          </sin>
+          <div>
+            <sub>
+              <segment/>
+              <segment/>
+            </sub>
+            <segment/>
+          </div>
+        </add>
+      </cos>
+    </div>
+  </horizontal>
+  <vertical>
+    <mul>
+      <mul>
+        <pi/>
+        <div>
+          <const value="1.555638007356767"/>
+          <adf/>
+        </div>
+      </mul>
+      <sub>
+        <add>
+          <time/>
+          <segment/>
+        </add>
+        <sin>
+          <pi/>
+        </sin>
+      </sub>
+    </mul>
+  </vertical>
+  <sensor orientation="0.5490793667575988" range="0.6999912444949282" threshold="0.5081614666566313"/>
+</genotype>

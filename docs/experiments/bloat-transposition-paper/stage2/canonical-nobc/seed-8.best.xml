@@ -1,0 +1,41 @@
+<genotype version="1" fitness="71.51526534893262" generation="66" gait="rolling" sidewinding_index="0.2619">
+  <horizontal>
+    <div>
+      <sin>
+        <add>
+          <add>
+            <time/>
+            <segment/>
+          </add>
+          <mul>
+            <time/>
+            <pi/>
+          </mul>
+        </add>
+      </sin>
+      <cos>
+        <add>
+          <cos>
+            <add>
+              <time/>
+              <sin>
+                <pi/>
+              </sin>
+            </add>
+          </cos>
+          <pi/>
+        </add>
+      </cos>
+    </div>
+  </horizontal>
+  <vertical>
+    <mul>
+      <adf/>
+      <add>
+        <time/>
+        <pi/>
+      </add>
+    </mul>
+  </vertical>
+  <sensor orientation="-1.3931432502602024" range="0.9981539701904446" threshold="0.7452565816842958"/>
+</genotype>

@@ -1,0 +1,48 @@
+<genotype version="1" fitness="69.32221124630287" generation="29" gait="rolling" sidewinding_index="0.3129">
+  <horizontal>
+    <div>
+      <sin>
+        <add>
+          <add>
+            <time/>
+            <segment/>
+          </add>
+          <mul>
+            <time/>
+            <pi/>
+          </mul>
+        </add>
+      </sin>
+      <cos>
+        <add>
+          <sin>
+            <time/>
+          </sin>
+          <div>
+            <sin>
+              <pi/>
+            </sin>
+            <sin>
+              <mul>
+                <time/>
+                <pi/>
+              </mul>
+            </sin>
+          </div>
+        </add>
+      </cos>
+    </div>
+  </horizontal>
+  <vertical>
+    <mul>
+      <cos>
+        <const value="0.1803816918861585"/>
+      </cos>
+      <div>
+        <segment/>
+        <adf/>
+      </div>
+    </mul>
+  </vertical>
+  <sensor orientation="1.5111713320350542" range="0.6996466309587189" threshold="0.3604373692038665"/>
+</genotype>

@@ -1,0 +1,266 @@
+<population size="6">
+  <genotype version="1" fitness="63.38457678125958" gait="rolling">
+    <horizontal>
+      <mul>
+        <cos>
+          <add>
+            <div>
+              <segment/>
+              <const value="1.8067916485164015"/>
+            </div>
+            <mul>
+              <pi/>
+              <time/>
+            </mul>
+          </add>
+        </cos>
+        <cos>
+          <mul>
+            <cos>
+              <add>
+                <segment/>
+                <mul>
+                  <pi/>
+                  <time/>
+                </mul>
+              </add>
+            </cos>
+            <cos>
+              <mul>
+                <const value="1.1061965940414746"/>
+                <const value="0.5412447650023362"/>
+              </mul>
+            </cos>
+          </mul>
+        </cos>
+      </mul>
+    </horizontal>
+    <vertical>
+      <mul>
+        <time/>
+        <adf/>
+      </mul>
+    </vertical>
+    <sensor orientation="-0.15612812381035535" range="1.9691406534179146" threshold="0.7704367840074613"/>
+  </genotype>
+  <genotype version="1" fitness="63.38457678125958" gait="rolling">
+    <horizontal>
+      <mul>
+        <cos>
+          <add>
+            <div>
+              <segment/>
+              <const value="1.8067916485164015"/>
+            </div>
+            <mul>
+              <pi/>
+              <time/>
+            </mul>
+          </add>
+        </cos>
+        <cos>
+          <mul>
+            <cos>
+              <add>
+                <segment/>
+                <mul>
+                  <pi/>
+                  <time/>
+                </mul>
+              </add>
+            </cos>
+            <cos>
+              <mul>
+                <const value="1.1061965940414746"/>
+                <const value="0.5412447650023362"/>
+              </mul>
+            </cos>
+          </mul>
+        </cos>
+      </mul>
+    </horizontal>
+    <vertical>
+      <mul>
+        <time/>
+        <adf/>
+      </mul>
+    </vertical>
+    <sensor orientation="-0.1392825201275536" range="0.24155303320362959" threshold="0.5762054543867949"/>
+  </genotype>
+  <genotype version="1" fitness="63.38457678125958" gait="rolling">
+    <horizontal>
+      <mul>
+        <cos>
+          <add>
+            <div>
+              <segment/>
+              <const value="1.8067916485164015"/>
+            </div>
+            <mul>
+              <pi/>
+              <time/>
+            </mul>
+          </add>
+        </cos>
+        <cos>
+          <mul>
+            <cos>
+              <add>
+                <segment/>
+                <mul>
+                  <pi/>
+                  <time/>
+                </mul>
+              </add>
+            </cos>
+            <cos>
+              <mul>
+                <const value="1.1061965940414746"/>
+                <const value="0.5412447650023362"/>
+              </mul>
+            </cos>
+          </mul>
+        </cos>
+      </mul>
+    </horizontal>
+    <vertical>
+      <mul>
+        <time/>
+        <adf/>
+      </mul>
+    </vertical>
+    <sensor orientation="-0.1392825201275536" range="0.8406374507749456" threshold="0.6937828309232968"/>
+  </genotype>
+  <genotype version="1" fitness="63.38457678125958" gait="rolling">
+    <horizontal>
+      <mul>
+        <cos>
+          <add>
+            <div>
+              <segment/>
+              <const value="1.8067916485164015"/>
+            </div>
+            <mul>
+              <pi/>
+              <time/>
+            </mul>
+          </add>
+        </cos>
+        <cos>
+          <mul>
+            <cos>
+              <add>
+                <segment/>
+                <mul>
+                  <pi/>
+                  <time/>
+                </mul>
+              </add>
+            </cos>
+            <cos>
+              <mul>
+                <const value="1.1061965940414746"/>
+                <const value="0.5412447650023362"/>
+              </mul>
+            </cos>
+          </mul>
+        </cos>
+      </mul>
+    </horizontal>
+    <vertical>
+      <mul>
+        <time/>
+        <adf/>
+      </mul>
+    </vertical>
+    <sensor orientation="-0.1392825201275536" range="0.24155303320362959" threshold="0.2588538040698438"/>
+  </genotype>
+  <genotype version="1" fitness="63.38457678125958" gait="rolling">
+    <horizontal>
+      <mul>
+        <cos>
+          <add>
+            <div>
+              <segment/>
+              <const value="1.8067916485164015"/>
+            </div>
+            <mul>
+              <pi/>
+              <time/>
+            </mul>
+          </add>
+        </cos>
+        <cos>
+          <mul>
+            <cos>
+              <add>
+                <segment/>
+                <mul>
+                  <pi/>
+                  <time/>
+                </mul>
+              </add>
+            </cos>
+            <cos>
+              <mul>
+                <const value="1.1061965940414746"/>
+                <const value="0.5412447650023362"/>
+              </mul>
+            </cos>
+          </mul>
+        </cos>
+      </mul>
+    </horizontal>
+    <vertical>
+      <mul>
+        <time/>
+        <adf/>
+      </mul>
+    </vertical>
+    <sensor orientation="0.9878586226323862" range="1.9691406534179146" threshold="0.2588538040698438"/>
+  </genotype>
+  <genotype version="1" fitness="63.38457678125958" gait="rolling">
+    <horizontal>
+      <mul>
+        <cos>
+          <add>
+            <div>
+              <segment/>
+              <const value="1.8067916485164015"/>
+            </div>
+            <mul>
+              <pi/>
+              <time/>
+            </mul>
+          </add>
+        </cos>
+        <cos>
+          <mul>
+            <cos>
+              <add>
+                <segment/>
+                <mul>
+                  <pi/>
+                  <time/>
+                </mul>
+              </add>
+            </cos>
+            <cos>
+              <mul>
+                <const value="1.1061965940414746"/>
+                <const value="0.5412447650023362"/>
+              </mul>
+            </cos>
+          </mul>
+        </cos>
+      </mul>
+    </horizontal>
+    <vertical>
+      <mul>
+        <time/>
+        <adf/>
+      </mul>
+    </vertical>
+    <sensor orientation="-0.1392825201275536" range="1.9691406534179146" threshold="0.7704367840074613"/>
+  </genotype>
+</population>

@@ -1,0 +1,45 @@
+<genotype version="1" fitness="72.52808588207475" generation="65" gait="rolling" sidewinding_index="0.3755">
+  <horizontal>
+    <mul>
+      <cos>
+        <sin>
+          <pi/>
+        </sin>
+      </cos>
+      <sin>
+        <mul>
+          <add>
+            <div>
+              <segment/>
+              <const value="1.8067916485164015"/>
+            </div>
+            <mul>
+              <pi/>
+              <time/>
+            </mul>
+          </add>
+          <add>
+            <cos>
+              <sin>
+                <pi/>
+              </sin>
+            </cos>
+            <cos>
+              <div>
+                <pi/>
+                <pi/>
+              </div>
+            </cos>
+          </add>
+        </mul>
+      </sin>
+    </mul>
+  </horizontal>
+  <vertical>
+    <mul>
+      <time/>
+      <adf/>
+    </mul>
+  </vertical>
+  <sensor orientation="0.46776609982787676" range="0.63992379890807" threshold="0.16325625226846377"/>
+</genotype>
