@@ -1,0 +1,65 @@
+<genotype version="1" fitness="73.70823968044319" generation="49" gait="rolling" sidewinding_index="0.2802">
+  <horizontal>
+    <sin>
+      <mul>
+        <add>
+          <sub>
+            <div>
+              <pi/>
+              <pi/>
+            </div>
+            <div>
+              <segment/>
+              <pi/>
+            </div>
+          </sub>
+          <add>
+            <sub>
+              <time/>
+              <sub>
+                <add>
+                  <const value="1.5462836965935198"/>
+                  <pi/>
+                </add>
+                <div>
+                  <time/>
+                  <const value="0.6098456747951388"/>
+                </div>
+              </sub>
+            </sub>
+            <add>
+              <time/>
+              <segment/>
+            </add>
+          </add>
+        </add>
+        <add>
+          <cos>
+            <mul>
+              <const value="1.1061965940414746"/>
+              <const value="0.5412447650023362"/>
+            </mul>
+          </cos>
+          <cos>
+            <div>
+              <pi/>
+              <pi/>
+            </div>
+          </cos>
+        </add>
+      </mul>
+    </sin>
+  </horizontal>
+  <vertical>
+    <sub>
+      <mul>
+        <time/>
+        <adf/>
+      </mul>
+      <div>
+        <adf/>
+        <time/>
+      </div>
+    </sub>
+  </vertical>
+</genotype>

@@ -1,0 +1,60 @@
+<genotype version="1" fitness="78.03278124296207" generation="71" gait="rolling" sidewinding_index="0.2607">
+  <horizontal>
+    <sin>
+      <mul>
+        <add>
+          <div>
+            <segment/>
+            <const value="1.8067916485164015"/>
+          </div>
+          <mul>
+            <pi/>
+            <time/>
+          </mul>
+        </add>
+        <add>
+          <cos>
+            <mul>
+              <const value="0.6098456747951388"/>
+              <const value="0.5412447650023362"/>
+            </mul>
+          </cos>
+          <cos>
+            <div>
+              <pi/>
+              <pi/>
+            </div>
+          </cos>
+        </add>
+      </mul>
+    </sin>
+  </horizontal>
+  <vertical>
+    <sub>
+      <mul>
+        <time/>
+        <adf/>
+      </mul>
+      <div>
+        <sin>
+          <div>
+            <cos>
+              <mul>
+                <time/>
+                <adf/>
+              </mul>
+            </cos>
+            <add>
+              <const value="1.2590742057908064"/>
+              <time/>
+            </add>
+          </div>
+        </sin>
+        <add>
+          <pi/>
+          <pi/>
+        </add>
+      </div>
+    </sub>
+  </vertical>
+</genotype>

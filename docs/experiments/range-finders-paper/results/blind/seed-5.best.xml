@@ -1,0 +1,73 @@
+<genotype version="1" fitness="79.2159765508833" generation="66" gait="rolling" sidewinding_index="0.3268">
+  <horizontal>
+    <sin>
+      <mul>
+        <add>
+          <sub>
+            <div>
+              <time/>
+              <const value="0.6098456747951388"/>
+            </div>
+            <div>
+              <pi/>
+              <pi/>
+            </div>
+          </sub>
+          <add>
+            <sub>
+              <div>
+                <time/>
+                <const value="0.6098456747951388"/>
+              </div>
+              <div>
+                <segment/>
+                <pi/>
+              </div>
+            </sub>
+            <add>
+              <sub>
+                <sin>
+                  <const value="0.20808949326736492"/>
+                </sin>
+                <div>
+                  <pi/>
+                  <pi/>
+                </div>
+              </sub>
+              <add>
+                <time/>
+                <segment/>
+              </add>
+            </add>
+          </add>
+        </add>
+        <add>
+          <cos>
+            <div>
+              <pi/>
+              <pi/>
+            </div>
+          </cos>
+          <cos>
+            <div>
+              <pi/>
+              <pi/>
+            </div>
+          </cos>
+        </add>
+      </mul>
+    </sin>
+  </horizontal>
+  <vertical>
+    <sub>
+      <mul>
+        <pi/>
+        <adf/>
+      </mul>
+      <div>
+        <const value="0.5057045756912959"/>
+        <pi/>
+      </div>
+    </sub>
+  </vertical>
+</genotype>

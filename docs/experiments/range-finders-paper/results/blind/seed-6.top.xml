@@ -1,0 +1,328 @@
+<population size="6">
+  <genotype version="1" fitness="78.10085191307526" gait="rolling">
+    <horizontal>
+      <sin>
+        <mul>
+          <add>
+            <div>
+              <segment/>
+              <const value="1.8067916485164015"/>
+            </div>
+            <mul>
+              <pi/>
+              <time/>
+            </mul>
+          </add>
+          <add>
+            <cos>
+              <mul>
+                <const value="1.8067916485164015"/>
+                <const value="0.5412447650023362"/>
+              </mul>
+            </cos>
+            <cos>
+              <const value="0.30343973610610275"/>
+            </cos>
+          </add>
+        </mul>
+      </sin>
+    </horizontal>
+    <vertical>
+      <sub>
+        <mul>
+          <time/>
+          <sin>
+            <mul>
+              <pi/>
+              <adf/>
+            </mul>
+          </sin>
+        </mul>
+        <div>
+          <cos>
+            <sub>
+              <pi/>
+              <const value="0.9980564926911917"/>
+            </sub>
+          </cos>
+          <add>
+            <pi/>
+            <time/>
+          </add>
+        </div>
+      </sub>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="78.10085191307526" gait="rolling">
+    <horizontal>
+      <sin>
+        <mul>
+          <add>
+            <div>
+              <segment/>
+              <const value="1.8067916485164015"/>
+            </div>
+            <mul>
+              <pi/>
+              <time/>
+            </mul>
+          </add>
+          <add>
+            <cos>
+              <mul>
+                <const value="1.8067916485164015"/>
+                <const value="0.5412447650023362"/>
+              </mul>
+            </cos>
+            <cos>
+              <const value="0.30343973610610275"/>
+            </cos>
+          </add>
+        </mul>
+      </sin>
+    </horizontal>
+    <vertical>
+      <sub>
+        <mul>
+          <time/>
+          <sin>
+            <mul>
+              <pi/>
+              <adf/>
+            </mul>
+          </sin>
+        </mul>
+        <div>
+          <cos>
+            <sub>
+              <pi/>
+              <const value="0.9980564926911917"/>
+            </sub>
+          </cos>
+          <add>
+            <time/>
+            <pi/>
+          </add>
+        </div>
+      </sub>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="69.85281708728267" gait="rolling">
+    <horizontal>
+      <sin>
+        <mul>
+          <add>
+            <div>
+              <segment/>
+              <const value="1.8067916485164015"/>
+            </div>
+            <mul>
+              <pi/>
+              <time/>
+            </mul>
+          </add>
+          <add>
+            <cos>
+              <mul>
+                <const value="1.1061965940414746"/>
+                <const value="0.5412447650023362"/>
+              </mul>
+            </cos>
+            <cos>
+              <const value="0.30343973610610275"/>
+            </cos>
+          </add>
+        </mul>
+      </sin>
+    </horizontal>
+    <vertical>
+      <sub>
+        <mul>
+          <time/>
+          <adf/>
+        </mul>
+        <div>
+          <cos>
+            <sub>
+              <pi/>
+              <const value="0.9980564926911917"/>
+            </sub>
+          </cos>
+          <add>
+            <pi/>
+            <time/>
+          </add>
+        </div>
+      </sub>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="69.85281708728267" gait="rolling">
+    <horizontal>
+      <sin>
+        <mul>
+          <add>
+            <div>
+              <segment/>
+              <const value="1.8067916485164015"/>
+            </div>
+            <mul>
+              <pi/>
+              <time/>
+            </mul>
+          </add>
+          <add>
+            <cos>
+              <mul>
+                <const value="1.1061965940414746"/>
+                <const value="0.5412447650023362"/>
+              </mul>
+            </cos>
+            <cos>
+              <const value="0.30343973610610275"/>
+            </cos>
+          </add>
+        </mul>
+      </sin>
+    </horizontal>
+    <vertical>
+      <sub>
+        <mul>
+          <time/>
+          <adf/>
+        </mul>
+        <div>
+          <cos>
+            <sub>
+              <pi/>
+              <const value="0.9980564926911917"/>
+            </sub>
+          </cos>
+          <add>
+            <time/>
+            <pi/>
+          </add>
+        </div>
+      </sub>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="69.85281708728267" gait="rolling">
+    <horizontal>
+      <sin>
+        <mul>
+          <add>
+            <div>
+              <segment/>
+              <const value="1.8067916485164015"/>
+            </div>
+            <mul>
+              <pi/>
+              <time/>
+            </mul>
+          </add>
+          <add>
+            <cos>
+              <const value="0.30343973610610275"/>
+            </cos>
+            <cos>
+              <mul>
+                <const value="1.1061965940414746"/>
+                <const value="0.5412447650023362"/>
+              </mul>
+            </cos>
+          </add>
+        </mul>
+      </sin>
+    </horizontal>
+    <vertical>
+      <sub>
+        <mul>
+          <time/>
+          <adf/>
+        </mul>
+        <div>
+          <cos>
+            <sub>
+              <pi/>
+              <const value="0.9980564926911917"/>
+            </sub>
+          </cos>
+          <add>
+            <pi/>
+            <time/>
+          </add>
+        </div>
+      </sub>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="68.82507900963208" gait="rolling">
+    <horizontal>
+      <sin>
+        <mul>
+          <add>
+            <div>
+              <segment/>
+              <const value="1.8067916485164015"/>
+            </div>
+            <mul>
+              <pi/>
+              <time/>
+            </mul>
+          </add>
+          <add>
+            <cos>
+              <const value="0.30343973610610275"/>
+            </cos>
+            <cos>
+              <mul>
+                <const value="1.1061965940414746"/>
+                <const value="0.5412447650023362"/>
+              </mul>
+            </cos>
+          </add>
+        </mul>
+      </sin>
+    </horizontal>
+    <vertical>
+      <sub>
+        <mul>
+          <add>
+            <time/>
+            <adf/>
+          </add>
+          <adf/>
+        </mul>
+        <div>
+          <cos>
+            <sub>
+              <mul>
+                <time/>
+                <sin>
+                  <mul>
+                    <pi/>
+                    <adf/>
+                  </mul>
+                </sin>
+              </mul>
+              <div>
+                <cos>
+                  <sub>
+                    <pi/>
+                    <const value="0.9980564926911917"/>
+                  </sub>
+                </cos>
+                <add>
+                  <pi/>
+                  <time/>
+                </add>
+              </div>
+            </sub>
+          </cos>
+          <add>
+            <pi/>
+            <time/>
+          </add>
+        </div>
+      </sub>
+    </vertical>
+  </genotype>
+</population>
