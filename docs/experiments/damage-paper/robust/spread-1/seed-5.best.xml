@@ -1,0 +1,82 @@
+<genotype version="1" fitness="226.41385826662636" generation="24" gait="rolling" sidewinding_index="0.9736">
+  <horizontal>
+    <cos>
+      <add>
+        <mul>
+          <mul>
+            <pi/>
+            <const value="1.9582051815939188"/>
+          </mul>
+          <add>
+            <time/>
+            <segment/>
+          </add>
+        </mul>
+        <sub>
+          <div>
+            <sub>
+              <add>
+                <mul>
+                  <mul>
+                    <pi/>
+                    <const value="1.9582051815939188"/>
+                  </mul>
+                  <add>
+                    <time/>
+                    <segment/>
+                  </add>
+                </mul>
+                <sub>
+                  <time/>
+                  <segment/>
+                </sub>
+              </add>
+              <segment/>
+            </sub>
+            <add>
+              <mul>
+                <segment/>
+                <const value="0.8598244837080347"/>
+              </mul>
+              <time/>
+            </add>
+          </div>
+          <sub>
+            <time/>
+            <segment/>
+          </sub>
+        </sub>
+      </add>
+    </cos>
+  </horizontal>
+  <vertical>
+    <mul>
+      <adf/>
+      <add>
+        <mul>
+          <pi/>
+          <pi/>
+        </mul>
+        <add>
+          <cos>
+            <const value="0.6243693716398335"/>
+          </cos>
+          <add>
+            <cos>
+              <const value="0.6243693716398335"/>
+            </cos>
+            <add>
+              <adf/>
+              <mul>
+                <cos>
+                  <adf/>
+                </cos>
+                <pi/>
+              </mul>
+            </add>
+          </add>
+        </add>
+      </add>
+    </mul>
+  </vertical>
+</genotype>
