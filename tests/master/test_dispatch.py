@@ -256,7 +256,10 @@ def test_a_worker_of_protocol_version_1_only_gets_single_requests(deployment):
 def versioned_answerer(name: str, versions: tuple[int, ...], received: list[int]):
     """A hand-made worker serving request ``versions`` (a grouped reply to a version-3
     batch, else a reply per job), recording the version of every request it gets."""
-    ok = EvalResult(status=Status.OK, fitness=1.0, wall_seconds=0.0001)
+    # No evaluation time at all: the round trip is then never small beside the evaluations,
+    # so the second generation batches on any machine (0.1 ms fake evaluations batched only
+    # where the measured overhead passed 5 us, which a fast machine's loopback may not).
+    ok = EvalResult(status=Status.OK, fitness=1.0, wall_seconds=0.0)
 
     def answer(query):
         with query:

@@ -150,17 +150,22 @@ def test_a_version_3_batch_sends_what_is_done_once_the_flush_interval_has_passed
     assert [[r.id for r in decode_replies(p)] for p in payloads] == [["j0"], ["j1"], ["j2"]]
 
 
+# A wall bound no evaluation can keep to on any machine (a fast one runs a 16 s trial in under
+# 0.05 s, so a bound of 0.05 s let a second job in there).
+BOUND_S = 1e-6
+
+
 def test_a_version_3_batch_cut_at_the_wall_bound_still_sends_the_jobs_it_did():
     jobs = [(f"j{i}", example("sidewinder")) for i in range(5)]
     payloads = list(reply_payloads(encode_batch_request(jobs, {}, version=3), "w",
-                                   WorkerModels(), GenotypeLimits(), 0.05, flush_s=60.0))
+                                   WorkerModels(), GenotypeLimits(), BOUND_S, flush_s=60.0))
     assert [[r.id for r in decode_replies(p)] for p in payloads] == [["j0"]]
 
 
 def test_a_batch_stops_after_one_evaluations_wall_bound_and_leaves_the_rest_unanswered():
-    jobs = [(f"j{i}", example("sidewinder")) for i in range(5)]  # 16 s trials: > 0.05 s each
+    jobs = [(f"j{i}", example("sidewinder")) for i in range(5)]
     replies = list(reply_payloads(encode_batch_request(jobs, {}), "w", WorkerModels(),
-                                  GenotypeLimits(), 0.05))
+                                  GenotypeLimits(), BOUND_S))
     assert [decode_reply(p).id for p in replies] == ["j0"]  # the master resubmits j1..j4
 
 
