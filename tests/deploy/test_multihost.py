@@ -29,7 +29,7 @@ pytestmark = pytest.mark.slow
 
 SUBNET = "10.213.77"
 HOSTS = {"router": 1, "worker1": 2, "worker2": 3, "master": 4}
-RUN = ["--set", "gp.population=16", "--set", "gp.generations=6",
+RUN = ["--set", "gp.population=16", "--set", "gp.generations=20",
        "--set", "gp.target_fitness=1e9", "--set", "sim.duration=2.0", "--seed", "5"]
 WAIT_S = 120.0
 
@@ -143,6 +143,9 @@ def test_router_workers_and_master_on_separate_hosts_survive_a_cut_link(lan, tmp
         _wait_for(lambda: (out / "log.jsonl").exists()
                   and len((out / "log.jsonl").read_text().splitlines()) >= 2, WAIT_S,
                   "two generations on the namespaced hosts")
+        # 20 generations, so that the cut falls inside the run even on a fast machine (one
+        # ran all of 6 generations between two polls, and no job was lost to the cut).
+        assert master.poll() is None, "the run ended before the link was cut"
         lan.cut("worker1")
         assert master.wait(timeout=WAIT_S) == 0, (tmp_path / "master.log").read_text()
     finally:
@@ -151,7 +154,7 @@ def test_router_workers_and_master_on_separate_hosts_survive_a_cut_link(lan, tmp
                 process.kill()
             process.wait(timeout=30)
     summary = json.loads((out / "summary.json").read_text())
-    assert summary["generations"] == 6 and summary["failures"] == 0
+    assert summary["generations"] == 20 and summary["failures"] == 0
     reference = tmp_path / "reference"
     subprocess.run(snakebot_command("evolve", "--workers", "1", "--out", str(reference), *RUN),
                    check=True, capture_output=True, timeout=600)
