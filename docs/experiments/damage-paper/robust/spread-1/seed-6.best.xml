@@ -1,0 +1,112 @@
+<genotype version="1" fitness="239.96517359008752" generation="27" gait="sidewinding" sidewinding_index="0.9926">
+  <horizontal>
+    <add>
+      <mul>
+        <sub>
+          <pi/>
+          <pi/>
+        </sub>
+        <div>
+          <time/>
+          <cos>
+            <pi/>
+          </cos>
+        </div>
+      </mul>
+      <sin>
+        <add>
+          <mul>
+            <const value="0.7427194345546417"/>
+            <segment/>
+          </mul>
+          <add>
+            <mul>
+              <sub>
+                <time/>
+                <const value="0.8598244837080347"/>
+              </sub>
+              <pi/>
+            </mul>
+            <time/>
+          </add>
+        </add>
+      </sin>
+    </add>
+  </horizontal>
+  <vertical>
+    <sin>
+      <sub>
+        <div>
+          <adf/>
+          <cos>
+            <cos>
+              <add>
+                <mul>
+                  <sin>
+                    <sub>
+                      <div>
+                        <adf/>
+                        <cos>
+                          <const value="0.6243693716398335"/>
+                        </cos>
+                      </div>
+                      <mul>
+                        <pi/>
+                        <pi/>
+                      </mul>
+                    </sub>
+                  </sin>
+                  <sin>
+                    <sub>
+                      <div>
+                        <adf/>
+                        <cos>
+                          <const value="0.6243693716398335"/>
+                        </cos>
+                      </div>
+                      <adf/>
+                    </sub>
+                  </sin>
+                </mul>
+                <add>
+                  <cos>
+                    <const value="0.6199731037606657"/>
+                  </cos>
+                  <add>
+                    <add>
+                      <cos>
+                        <const value="0.6243693716398335"/>
+                      </cos>
+                      <add>
+                        <sin>
+                          <mul>
+                            <pi/>
+                            <const value="1.8399068597408592"/>
+                          </mul>
+                        </sin>
+                        <sin>
+                          <mul>
+                            <pi/>
+                            <const value="1.8399068597408592"/>
+                          </mul>
+                        </sin>
+                      </add>
+                    </add>
+                    <mul>
+                      <pi/>
+                      <const value="1.8399068597408592"/>
+                    </mul>
+                  </add>
+                </add>
+              </add>
+            </cos>
+          </cos>
+        </div>
+        <mul>
+          <pi/>
+          <pi/>
+        </mul>
+      </sub>
+    </sin>
+  </vertical>
+</genotype>

@@ -1,0 +1,60 @@
+<genotype version="1" fitness="267.8798436267014" generation="0" gait="sidewinding" sidewinding_index="0.9793">
+  <horizontal>
+    <mul>
+      <sin>
+        <mul>
+          <cos>
+            <const value="0.8878590428552087"/>
+          </cos>
+          <add>
+            <pi/>
+            <add>
+              <time/>
+              <add>
+                <time/>
+                <add>
+                  <time/>
+                  <add>
+                    <time/>
+                    <add>
+                      <time/>
+                      <add>
+                        <time/>
+                        <add>
+                          <const value="0.43356786281993176"/>
+                          <add>
+                            <time/>
+                            <add>
+                              <time/>
+                              <segment/>
+                            </add>
+                          </add>
+                        </add>
+                      </add>
+                    </add>
+                  </add>
+                </add>
+              </add>
+            </add>
+          </add>
+        </mul>
+      </sin>
+      <mul>
+        <div>
+          <const value="1.560507062713538"/>
+          <mul>
+            <pi/>
+            <segment/>
+          </mul>
+        </div>
+        <segment/>
+      </mul>
+    </mul>
+  </horizontal>
+  <vertical>
+    <mul>
+      <const value="1.7242359698152563"/>
+      <adf/>
+    </mul>
+  </vertical>
+</genotype>

@@ -1,0 +1,107 @@
+<genotype version="1" fitness="146.21967362074346" generation="29" gait="sidewinding" sidewinding_index="0.9766">
+  <horizontal>
+    <cos>
+      <add>
+        <mul>
+          <mul>
+            <pi/>
+            <const value="1.9582051815939188"/>
+          </mul>
+          <add>
+            <mul>
+              <div>
+                <const value="1.560507062713538"/>
+                <mul>
+                  <mul>
+                    <pi/>
+                    <const value="1.9582051815939188"/>
+                  </mul>
+                  <add>
+                    <time/>
+                    <segment/>
+                  </add>
+                </mul>
+              </div>
+              <segment/>
+            </mul>
+            <time/>
+          </add>
+        </mul>
+        <sub>
+          <div>
+            <sub>
+              <add>
+                <time/>
+                <const value="0.20971280478684995"/>
+              </add>
+              <segment/>
+            </sub>
+            <add>
+              <mul>
+                <segment/>
+                <const value="0.8598244837080347"/>
+              </mul>
+              <time/>
+            </add>
+          </div>
+          <sub>
+            <time/>
+            <segment/>
+          </sub>
+        </sub>
+      </add>
+    </cos>
+  </horizontal>
+  <vertical>
+    <mul>
+      <adf/>
+      <add>
+        <add>
+          <add>
+            <add>
+              <cos>
+                <const value="0.6199731037606657"/>
+              </cos>
+              <add>
+                <add>
+                  <cos>
+                    <const value="0.6243693716398335"/>
+                  </cos>
+                  <add>
+                    <adf/>
+                    <div>
+                      <pi/>
+                      <cos>
+                        <sin>
+                          <segment/>
+                        </sin>
+                      </cos>
+                    </div>
+                  </add>
+                </add>
+                <mul>
+                  <pi/>
+                  <pi/>
+                </mul>
+              </add>
+            </add>
+            <mul>
+              <adf/>
+              <pi/>
+            </mul>
+          </add>
+          <mul>
+            <cos>
+              <const value="1.8399068597408592"/>
+            </cos>
+            <pi/>
+          </mul>
+        </add>
+        <mul>
+          <pi/>
+          <pi/>
+        </mul>
+      </add>
+    </mul>
+  </vertical>
+</genotype>

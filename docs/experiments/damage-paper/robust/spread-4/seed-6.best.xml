@@ -1,0 +1,169 @@
+<genotype version="1" fitness="154.2882110465553" generation="27" gait="sidewinding" sidewinding_index="0.9731">
+  <horizontal>
+    <cos>
+      <add>
+        <mul>
+          <mul>
+            <pi/>
+            <const value="1.9582051815939188"/>
+          </mul>
+          <add>
+            <const value="1.232564081327412"/>
+            <add>
+              <time/>
+              <add>
+                <const value="0.6959028724405523"/>
+                <const value="1.487022652949719"/>
+              </add>
+            </add>
+          </add>
+        </mul>
+        <sub>
+          <div>
+            <sub>
+              <add>
+                <mul>
+                  <mul>
+                    <pi/>
+                    <const value="1.9582051815939188"/>
+                  </mul>
+                  <add>
+                    <time/>
+                    <segment/>
+                  </add>
+                </mul>
+                <sub>
+                  <div>
+                    <sub>
+                      <time/>
+                      <pi/>
+                    </sub>
+                    <add>
+                      <mul>
+                        <segment/>
+                        <const value="0.8598244837080347"/>
+                      </mul>
+                      <time/>
+                    </add>
+                  </div>
+                  <sub>
+                    <div>
+                      <sub>
+                        <time/>
+                        <segment/>
+                      </sub>
+                      <add>
+                        <time/>
+                        <pi/>
+                      </add>
+                    </div>
+                    <sub>
+                      <time/>
+                      <segment/>
+                    </sub>
+                  </sub>
+                </sub>
+              </add>
+              <segment/>
+            </sub>
+            <add>
+              <mul>
+                <segment/>
+                <const value="0.8598244837080347"/>
+              </mul>
+              <time/>
+            </add>
+          </div>
+          <sub>
+            <time/>
+            <segment/>
+          </sub>
+        </sub>
+      </add>
+    </cos>
+  </horizontal>
+  <vertical>
+    <mul>
+      <adf/>
+      <add>
+        <add>
+          <cos>
+            <add>
+              <mul>
+                <adf/>
+                <const value="0.2805037923028457"/>
+              </mul>
+              <add>
+                <sin>
+                  <mul>
+                    <pi/>
+                    <pi/>
+                  </mul>
+                </sin>
+                <sin>
+                  <adf/>
+                </sin>
+              </add>
+            </add>
+          </cos>
+          <add>
+            <add>
+              <add>
+                <add>
+                  <cos>
+                    <time/>
+                  </cos>
+                  <add>
+                    <add>
+                      <cos>
+                        <const value="0.6243693716398335"/>
+                      </cos>
+                      <add>
+                        <cos>
+                          <const value="0.6243693716398335"/>
+                        </cos>
+                        <add>
+                          <adf/>
+                          <mul>
+                            <cos>
+                              <const value="0.5012203620113118"/>
+                            </cos>
+                            <pi/>
+                          </mul>
+                        </add>
+                      </add>
+                    </add>
+                    <mul>
+                      <pi/>
+                      <const value="1.8399068597408592"/>
+                    </mul>
+                  </add>
+                </add>
+                <mul>
+                  <cos>
+                    <sin>
+                      <adf/>
+                    </sin>
+                  </cos>
+                  <pi/>
+                </mul>
+              </add>
+              <mul>
+                <adf/>
+                <const value="0.2805037923028457"/>
+              </mul>
+            </add>
+            <mul>
+              <segment/>
+              <const value="1.8399068597408592"/>
+            </mul>
+          </add>
+        </add>
+        <mul>
+          <pi/>
+          <pi/>
+        </mul>
+      </add>
+    </mul>
+  </vertical>
+</genotype>

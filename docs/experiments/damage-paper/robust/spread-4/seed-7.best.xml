@@ -1,0 +1,89 @@
+<genotype version="1" fitness="145.47907413739625" generation="27" gait="sidewinding" sidewinding_index="0.9924">
+  <horizontal>
+    <cos>
+      <add>
+        <mul>
+          <pi/>
+          <time/>
+        </mul>
+        <add>
+          <mul>
+            <segment/>
+            <const value="0.8598244837080347"/>
+          </mul>
+          <time/>
+        </add>
+      </add>
+    </cos>
+  </horizontal>
+  <vertical>
+    <mul>
+      <adf/>
+      <add>
+        <add>
+          <sub>
+            <const value="0.13184876428084769"/>
+            <pi/>
+          </sub>
+          <cos>
+            <cos>
+              <add>
+                <sin>
+                  <sub>
+                    <div>
+                      <sin>
+                        <sub>
+                          <div>
+                            <sin>
+                              <mul>
+                                <adf/>
+                                <pi/>
+                              </mul>
+                            </sin>
+                            <mul>
+                              <pi/>
+                              <time/>
+                            </mul>
+                          </div>
+                          <mul>
+                            <adf/>
+                            <pi/>
+                          </mul>
+                        </sub>
+                      </sin>
+                      <mul>
+                        <const value="1.7242359698152563"/>
+                        <adf/>
+                      </mul>
+                    </div>
+                    <mul>
+                      <cos>
+                        <const value="0.6059371848986641"/>
+                      </cos>
+                      <add>
+                        <sub>
+                          <const value="1.0040425308292185"/>
+                          <segment/>
+                        </sub>
+                        <cos>
+                          <const value="0.6059371848986641"/>
+                        </cos>
+                      </add>
+                    </mul>
+                  </sub>
+                </sin>
+                <sin>
+                  <adf/>
+                </sin>
+              </add>
+            </cos>
+          </cos>
+        </add>
+        <mul>
+          <pi/>
+          <pi/>
+        </mul>
+      </add>
+    </mul>
+  </vertical>
+</genotype>

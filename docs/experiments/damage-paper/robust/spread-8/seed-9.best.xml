@@ -1,0 +1,56 @@
+<genotype version="1" fitness="96.47761877676798" generation="28" gait="rolling" sidewinding_index="0.9941">
+  <horizontal>
+    <sin>
+      <cos>
+        <add>
+          <mul>
+            <time/>
+            <pi/>
+          </mul>
+          <add>
+            <time/>
+            <pi/>
+          </add>
+        </add>
+      </cos>
+    </sin>
+  </horizontal>
+  <vertical>
+    <sub>
+      <mul>
+        <adf/>
+        <add>
+          <add>
+            <cos>
+              <const value="0.6243693716398335"/>
+            </cos>
+            <add>
+              <sin>
+                <sub>
+                  <div>
+                    <adf/>
+                    <cos>
+                      <const value="0.6243693716398335"/>
+                    </cos>
+                  </div>
+                  <mul>
+                    <pi/>
+                    <pi/>
+                  </mul>
+                </sub>
+              </sin>
+              <sin>
+                <adf/>
+              </sin>
+            </add>
+          </add>
+          <mul>
+            <pi/>
+            <pi/>
+          </mul>
+        </add>
+      </mul>
+      <adf/>
+    </sub>
+  </vertical>
+</genotype>
