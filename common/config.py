@@ -78,7 +78,7 @@ SIM_BOUNDS: Mapping[str, tuple[float, float]] = types.MappingProxyType({
     "no_load_speed": (0.0, 1e4), "friction": (0.0, 10.0),
     "timestep": (1e-5, 0.1), "control_dt": (1e-5, 1.0), "duration": (0.001, 3600.0),
     "kv": (0.001, 1e4), "env_seed": (0, 2**32 - 1), "pen_height_quarters": (0, 64),
-    "field_scale": (0.1, 10.0), "corridor_length": (0.5, 100.0),
+    "field_scale": (0.1, 10.0), "corridor_length": (0.5, 100.0), "corridor_width": (1.0, 40.0),
     "max_com_speed": (0.001, 1e4), "max_com_height": (0.001, 1e3),
 })
 
@@ -139,6 +139,12 @@ class SimConfig(Settings):
             grows with the area, so the density stays the same.
         corridor_length: Metres of the ``corridor`` ahead of the start to clear (fitness
             120); its walls, large obstacles and small boxes are laid out along it.
+        corridor_width: Width of the ``corridor`` between its walls, in segment diameters
+            (5 = the layout of the 2012 paper's runs here; a body length is 15). Its large
+            obstacles reach from a wall to the midline whatever the width, and its small
+            boxes keep their density (their number grows with the width).
+        corridor_blocks: The corridor's large obstacles are there.
+        corridor_boxes: The corridor's small boxes are there.
         damage: Damage of this trial (see common/damage.py), "" = intact.
         max_com_speed: Centre-of-mass speed in m/s above which the state counts as diverged.
         max_com_height: Centre-of-mass height in metres above which it counts as diverged.
@@ -173,6 +179,9 @@ class SimConfig(Settings):
     pen_height_quarters: int = 1
     field_scale: float = 1.0
     corridor_length: float = 3.0
+    corridor_width: float = 5.0
+    corridor_blocks: bool = True
+    corridor_boxes: bool = True
     damage: str = ""
     max_com_speed: float = 10.0
     max_com_height: float = 1.0
@@ -253,16 +262,21 @@ class SimConfig(Settings):
 
 
 BLOAT_CONTROLS = ("none", "parsimony")
+# The readings of the papers' Table 1 ratios (docs/gp.md, "Our reading of the papers'
+# ratios"); each option's first value is today's reading.
+REPRODUCTION_MEANS = ("crossover", "copy")
+MUTATION_PER = ("child", "node")
 
 
 @dataclasses.dataclass(frozen=True)
 class GPConfig:
     """The genetic-programming engine (the papers' Table 1 as defaults).
 
-    How the papers' ratios are read (see docs/gp.md): after the elites, each child is a
-    crossover of two binary-tournament winners with probability ``reproduction_ratio``,
-    else (``selection_ratio``) a tournament winner copied unchanged; every child is then
-    mutated with probability ``mutation_ratio``.
+    How the papers' ratios are read (see docs/gp.md): by default, after the elites, each
+    child is a crossover of two binary-tournament winners with probability
+    ``reproduction_ratio``, else (``selection_ratio``) a tournament winner copied unchanged;
+    every child is then mutated with probability ``mutation_ratio``. ``reproduction_means``
+    and ``mutation_per`` choose the other readings.
 
     Attributes:
         population: Individuals per generation.
@@ -280,9 +294,22 @@ class GPConfig:
         const_max: Upper bound of random constants.
         tournament_size: Contestants per tournament (2 = binary).
         elites: Best individuals copied unchanged into the next generation.
-        selection_ratio: Share of children that are copies of tournament winners.
-        reproduction_ratio: Share of children made by crossover.
-        mutation_ratio: Probability that a child is mutated.
+        selection_ratio: Probability that a breeding draw copies a tournament winner
+            (``1 - reproduction_ratio``; with ``reproduction_means = "copy"``: the share of
+            the non-elite places bred by crossover).
+        reproduction_ratio: Probability that a breeding draw is a crossover, whose two
+            children both enter (so about 95% of the children at 0.9); with
+            ``reproduction_means = "copy"``: the share of the non-elite places filled by
+            copies of tournament winners, Koza's reproduction.
+        reproduction_means: What the papers' "reproduction ratio" counts: ``crossover``
+            (this project's reading since its start) or ``copy`` (Koza's term: the share of
+            the next population copied unchanged; the rest is bred by crossover).
+        mutation_ratio: Probability that a child is mutated (with ``mutation_per =
+            "node"``: that each of its nodes is a mutation point).
+        mutation_per: What ``mutation_ratio`` is a probability of: ``child`` (a child
+            gets one subtree mutation) or ``node`` (a child gets one single-point mutation
+            per node drawn at that rate: Binomial(its nodes, rate) of them, one after
+            another).
         internal_node_prob: Probability that a crossover or mutation point is a function
             node rather than a terminal (Koza's 90/10), where the branch has one.
         mutation_max_depth: Deepest subtree that mutation grows.
@@ -309,7 +336,9 @@ class GPConfig:
     elites: int = 4
     selection_ratio: float = 0.1
     reproduction_ratio: float = 0.9
+    reproduction_means: str = "crossover"
     mutation_ratio: float = 0.01
+    mutation_per: str = "child"
     internal_node_prob: float = 0.9
     mutation_max_depth: int = 4
     max_depth: int = 17
@@ -335,12 +364,17 @@ class GPConfig:
             _require(0.0 <= value <= 1.0, f"gp.{name} must be in [0, 1]")
         _require(abs(self.selection_ratio + self.reproduction_ratio - 1.0) < 1e-9,
                  "gp.selection_ratio + gp.reproduction_ratio must be 1")
+        _require(self.reproduction_means in REPRODUCTION_MEANS,
+                 f"gp.reproduction_means must be one of {', '.join(REPRODUCTION_MEANS)}")
+        _require(self.mutation_per in MUTATION_PER,
+                 f"gp.mutation_per must be one of {', '.join(MUTATION_PER)}")
         _require(self.mutation_max_depth >= 1, "gp.mutation_max_depth must be >= 1")
         _require(self.max_nodes >= 2, "gp.max_nodes must be >= 2")
         _require(self.duplicate_retries >= 0, "gp.duplicate_retries must be >= 0")
         _require(self.bloat_control in BLOAT_CONTROLS,
                  f"gp.bloat_control must be one of {', '.join(BLOAT_CONTROLS)}")
         _require(self.parsimony_coefficient >= 0, "gp.parsimony_coefficient must be >= 0")
+
 
 
 @dataclasses.dataclass(frozen=True)

@@ -196,20 +196,22 @@ def _high_pen(world: etree._Element, sim: SimConfig, rng: np.random.Generator) -
 
 def _corridor(world: etree._Element, sim: SimConfig, rng: np.random.Generator) -> None:
     d, t, half_height = sim.diameter, 0.025, CORRIDOR_WALL_HEIGHT / 2
-    half_width, length = 2.5 * d, sim.corridor_length
+    half_width, length = sim.corridor_width * d / 2, sim.corridor_length
     for side in (1, -1):  # from 1.5 m behind the start to 1.5 m past the line
         _fixed_box(world, f"corridor{'l' if side > 0 else 'r'}",
                    (length / 2, side * (half_width + t), half_height),
                    (length / 2 + 1.5, t, half_height), rgba=".6 .6 .65 1")
-    blocks = np.arange(1.2, length - 0.2 + 1e-9, 0.8)  # 1.2, 2.0, 2.8 m for 3 m
-    for index, x in enumerate(blocks):  # large obstacles, alternating sides
-        side = 1 if index % 2 == 0 else -1
-        _fixed_box(world, f"block{index}", (float(x), side * 1.25 * d, half_height),
-                   (d, 1.25 * d, half_height))
-    for index in range(round(20 * (length + 0.1) / 3.1)):  # 20 small boxes for 3 m
-        x = rng.uniform(0.9, length + 1.0)
-        y = rng.uniform(-half_width + 0.01, half_width - 0.01)
-        _fixed_box(world, f"pebble{index}", (x, y, 0.1 * d), (0.15 * d, 0.15 * d, 0.1 * d))
+    if sim.corridor_blocks:  # large obstacles, alternating sides, each from a wall to the midline
+        for index, x in enumerate(np.arange(1.2, length - 0.2 + 1e-9, 0.8)):  # 1.2, 2.0, 2.8 m
+            side = 1 if index % 2 == 0 else -1
+            _fixed_box(world, f"block{index}", (float(x), side * half_width / 2, half_height),
+                       (d, half_width / 2, half_height))
+    if sim.corridor_boxes:  # 20 small boxes for 3 m x 5 D, the density kept
+        count = round(20 * (length + 0.1) / 3.1 * sim.corridor_width / 5)
+        for index in range(count):
+            x = rng.uniform(0.9, length + 1.0)
+            y = rng.uniform(-half_width + 0.01, half_width - 0.01)
+            _fixed_box(world, f"pebble{index}", (x, y, 0.1 * d), (0.15 * d, 0.15 * d, 0.1 * d))
 
 
 def _pile(world: etree._Element, sim: SimConfig, rng: np.random.Generator) -> None:
@@ -247,8 +249,9 @@ _CATALOGUE = (
     World("pen", "four walls around the robot (a 2.4 m square), pen_height_quarters / 4 D "
                  "high; they rise as programs get out", _pen, displacement_fitness,
           pen_facts, ("left_pen", "wall_quarters")),
-    World("corridor", "a corridor 5 D wide along +x with 3 large obstacles and 20 small "
-                      "boxes (for corridor_length 3 m); fitness 120 = its length cleared",
+    World("corridor", "a corridor 5 D wide (corridor_width) along +x with 3 large obstacles "
+                      "and 20 small boxes (for corridor_length 3 m); fitness 120 = its "
+                      "length cleared",
           _corridor, corridor_fitness,
           camera_elevation_deg=-80.0),
     World("pile", "2 layers of loose boxes along both sides of the robot", _pile,

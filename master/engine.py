@@ -21,7 +21,7 @@ from typing import Any, Generic, TypeVar
 import numpy as np
 
 from snakebot.common.config import GPConfig
-from snakebot.common.genotype import Genotype
+from snakebot.common.genotype import SENSOR_BOUNDS, Genotype, size
 from snakebot.master.operators import crossover, mutate
 from snakebot.master.seeding import initial_population
 from snakebot.master.selection import WORST, elite_indices, selection_score, tournament
@@ -104,8 +104,11 @@ def ask(state: GPState, gp: GPConfig, rng: np.random.Generator) -> list[Genotype
 
     Generation 0 (of a run or of a stage) is ramped half-and-half or seeded (see
     :mod:`snakebot.master.seeding`); later generations are the elites, then children
-    of binary tournaments: crossover with probability ``reproduction_ratio``, else a copy
-    of a winner, each child then mutated with probability ``mutation_ratio``; a child that
+    of binary tournaments. Under the default reading (``reproduction_means =
+    "crossover"``) each draw is a crossover with probability ``reproduction_ratio`` (both
+    children enter), else a copy of a winner; under ``"copy"`` (Koza's reproduction) the
+    first ``round(reproduction_ratio x places)`` children are copies of winners and the
+    rest crossover children. Each child is then mutated (:func:`mutated`); a child that
     duplicates one already chosen is mutated again (up to ``duplicate_retries`` times).
 
     Args:
@@ -122,8 +125,13 @@ def ask(state: GPState, gp: GPConfig, rng: np.random.Generator) -> list[Genotype
     scores = [p.score for p in parents]
     children = [parents[i].genotype for i in elite_indices(scores, gp.elites)]
     seen = set(children)
+    copies = (round(gp.reproduction_ratio * (gp.population - len(children)))
+              if gp.reproduction_means == "copy" else 0)
     while len(children) < gp.population:
-        if rng.random() < gp.reproduction_ratio:
+        if copies:
+            copies -= 1
+            offspring = [parents[tournament(rng, scores, gp.tournament_size)].genotype]
+        elif gp.reproduction_means == "copy" or rng.random() < gp.reproduction_ratio:
             mother = parents[tournament(rng, scores, gp.tournament_size)].genotype
             father = parents[tournament(rng, scores, gp.tournament_size)].genotype
             offspring = list(crossover(rng, mother, father, gp))
@@ -132,8 +140,7 @@ def ask(state: GPState, gp: GPConfig, rng: np.random.Generator) -> list[Genotype
         for child in offspring:
             if len(children) == gp.population:
                 break
-            if rng.random() < gp.mutation_ratio:
-                child = mutate(rng, child, gp)
+            child = mutated(rng, child, gp)
             for _ in range(gp.duplicate_retries):
                 if child not in seen:
                     break
@@ -141,6 +148,19 @@ def ask(state: GPState, gp: GPConfig, rng: np.random.Generator) -> list[Genotype
             seen.add(child)
             children.append(child)
     return children
+
+
+def mutated(rng: np.random.Generator, child: Genotype, gp: GPConfig) -> Genotype:
+    """A new child after mutation: with ``mutation_per = "child"`` one subtree mutation
+    with probability ``mutation_ratio``; with ``"node"`` Binomial(nodes, ``mutation_ratio``)
+    single-point mutations one after another (a range-finder chromosome's three alleles
+    count as nodes)."""
+    if gp.mutation_per == "child":
+        return mutate(rng, child, gp) if rng.random() < gp.mutation_ratio else child
+    points = size(child) + (len(SENSOR_BOUNDS) if child.sensor is not None else 0)
+    for _ in range(int(rng.binomial(points, gp.mutation_ratio))):
+        child = mutate(rng, child, gp)
+    return child
 
 
 def tell(state: GPState, gp: GPConfig, population: Sequence[Genotype],

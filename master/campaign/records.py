@@ -20,7 +20,8 @@ FORMAT = 1
 CURRICULUM_COLUMNS = tuple(field for rule in CURRICULA.values() for field in rule.log_fields)
 CURRICULUM_SUMMARY = tuple(key for rule in CURRICULA.values() for key in rule.summarise([]))
 LOG_COLUMNS = ("best", "mean", "best_so_far", "best_gait", "best_sidewinding_index",
-               "best_nodes", "mean_nodes", "evaluations", "cache_hits", "failures", "wall_s")
+               "best_nodes", "mean_nodes", "distinct", "evaluations", "cache_hits", "failures",
+               "wall_s")
 
 
 def success_generation(record: Mapping[str, Any], line: float, gait: str) -> int | None:

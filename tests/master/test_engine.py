@@ -76,3 +76,45 @@ def test_gp_finds_a_known_target_expression_within_a_bounded_number_of_generatio
         state = engine.tell(state, gp, population, [regression_fitness(g) for g in population])
     assert engine.reached_target(state, gp), f"best {state.best.fitness} after {state.generation}"
     assert state.generation <= 30
+
+
+# -- the readings of Table 1's ratios (docs/gp.md) ------------------------------------------
+
+
+def _children_of_random_parents(gp: GPConfig, seed: int = 3) -> tuple[list, list]:
+    """One generation bred from a random population of distinct programs (all fitness 1)."""
+    rng = np.random.default_rng(seed)
+    parents = engine.ask(engine.init(gp), gp, rng)
+    state = engine.tell(engine.init(gp), gp, parents, [1.0] * len(parents))
+    return parents, engine.ask(state, gp, rng)[gp.elites:]
+
+
+def test_each_reading_of_the_ratios_loads_from_a_config_and_a_wrong_one_is_refused():
+    from snakebot.common.config import ConfigError, config_from_mapping
+    config = config_from_mapping({"gp": {"reproduction_means": "copy", "mutation_per": "node"}})
+    assert config.gp.reproduction_means == "copy" and config.gp.mutation_per == "node"
+    with pytest.raises(ConfigError, match="reproduction_means must be one of crossover, copy"):
+        config_from_mapping({"gp": {"reproduction_means": "clone"}})
+    with pytest.raises(ConfigError, match="mutation_per must be one of child, node"):
+        config_from_mapping({"gp": {"mutation_per": "gene"}})
+
+
+def test_the_copy_reading_copies_nine_children_in_ten_and_crosses_one():
+    plain = GPConfig(population=200, mutation_ratio=0.0, duplicate_retries=0)
+    copy = dataclasses.replace(plain, reproduction_means="copy")
+    shares = {}
+    for gp in (plain, copy):
+        parents, children = _children_of_random_parents(gp)
+        shares[gp.reproduction_means] = sum(c in set(parents) for c in children) / len(children)
+    assert shares["copy"] > 0.9 > 0.6 > shares["crossover"], shares
+
+
+def test_mutation_per_node_mutates_most_children_where_per_child_mutates_few():
+    copies = GPConfig(population=200, selection_ratio=1.0, reproduction_ratio=0.0,
+                      mutation_ratio=0.05, duplicate_retries=0)  # every child a copy
+    changed = {}
+    for unit in ("child", "node"):
+        gp = dataclasses.replace(copies, mutation_per=unit)
+        parents, children = _children_of_random_parents(gp)
+        changed[unit] = sum(c not in set(parents) for c in children) / len(children)
+    assert changed["child"] < 0.15 < 0.3 < changed["node"], changed

@@ -94,6 +94,28 @@ def test_a_longer_corridor_needs_more_ground_for_120():
     assert wall.geom_pos[left][0] + wall.geom_size[left][0] == pytest.approx(8.5)
 
 
+def test_a_wider_corridor_moves_its_walls_and_blocks_and_keeps_its_box_density():
+    five, twenty = SimConfig(env="corridor"), SimConfig(env="corridor", corridor_width=20.0)
+    for sim in (five, twenty):
+        model = build_model(sim).model
+        left = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, "corridorl")
+        inner = model.geom_pos[left][1] - model.geom_size[left][1]
+        assert inner == pytest.approx(sim.corridor_width * sim.diameter / 2)
+        for block in _boxes(sim, "block"):  # from the midline to a wall
+            assert abs(block[1]) == pytest.approx(inner / 2)
+    assert len(_boxes(twenty, "pebble")) == 4 * len(_boxes(five, "pebble")) == 80
+    assert max(abs(b[1]) for b in _boxes(twenty, "pebble")) > 2.5 * five.diameter
+
+
+def test_the_corridor_can_lose_its_blocks_or_its_boxes():
+    no_blocks = SimConfig(env="corridor", corridor_blocks=False)
+    no_boxes = SimConfig(env="corridor", corridor_boxes=False)
+    assert not _boxes(no_blocks, "block") and len(_boxes(no_blocks, "pebble")) == 20
+    assert not _boxes(no_boxes, "pebble") and len(_boxes(no_boxes, "block")) == 3
+    with pytest.raises(ConfigError, match="corridor_width"):
+        SimConfig(env="corridor", corridor_width=0.5)
+
+
 def test_sidewinder_is_slower_among_obstacles_than_on_flat_ground(sim, models):
     flat = evaluate_xml(example("sidewinder"), sim, models)
     obstacles = evaluate_xml(example("sidewinder"), dataclasses.replace(sim, env="obstacles"),
