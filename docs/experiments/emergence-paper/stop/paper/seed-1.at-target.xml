@@ -1,0 +1,47 @@
+<genotype version="1" fitness="115.94425167680788" generation="21" gait="rolling" sidewinding_index="0.9979">
+  <horizontal>
+    <div>
+      <sin>
+        <mul>
+          <sin>
+            <mul>
+              <sub>
+                <time/>
+                <div>
+                  <pi/>
+                  <time/>
+                </div>
+              </sub>
+              <add>
+                <sub>
+                  <pi/>
+                  <time/>
+                </sub>
+                <sin>
+                  <const value="1.2832862050824163"/>
+                </sin>
+              </add>
+            </mul>
+          </sin>
+          <div>
+            <div>
+              <pi/>
+              <pi/>
+            </div>
+            <div>
+              <pi/>
+              <segment/>
+            </div>
+          </div>
+        </mul>
+      </sin>
+      <segment/>
+    </div>
+  </horizontal>
+  <vertical>
+    <mul>
+      <adf/>
+      <const value="0.7727211075953195"/>
+    </mul>
+  </vertical>
+</genotype>

@@ -1,0 +1,22 @@
+<genotype version="1" fitness="110.53804666622568" generation="20" gait="sidewinding" sidewinding_index="0.9946">
+  <horizontal>
+    <cos>
+      <add>
+        <mul>
+          <time/>
+          <pi/>
+        </mul>
+        <sub>
+          <segment/>
+          <time/>
+        </sub>
+      </add>
+    </cos>
+  </horizontal>
+  <vertical>
+    <mul>
+      <adf/>
+      <pi/>
+    </mul>
+  </vertical>
+</genotype>

@@ -1,0 +1,36 @@
+<genotype version="1" fitness="117.56447257143684" generation="13" gait="sidewinding" sidewinding_index="0.9385">
+  <horizontal>
+    <mul>
+      <sin>
+        <mul>
+          <cos>
+            <const value="0.8878590428552087"/>
+          </cos>
+          <add>
+            <time/>
+            <add>
+              <time/>
+              <add>
+                <time/>
+                <add>
+                  <time/>
+                  <segment/>
+                </add>
+              </add>
+            </add>
+          </add>
+        </mul>
+      </sin>
+      <sin>
+        <time/>
+      </sin>
+    </mul>
+  </horizontal>
+  <vertical>
+    <sin>
+      <sin>
+        <adf/>
+      </sin>
+    </sin>
+  </vertical>
+</genotype>

@@ -1,0 +1,24 @@
+<genotype version="1" fitness="131.0495947182457" generation="22" gait="rolling" sidewinding_index="0.9781">
+  <horizontal>
+    <cos>
+      <add>
+        <mul>
+          <time/>
+          <time/>
+        </mul>
+        <sin>
+          <add>
+            <time/>
+            <segment/>
+          </add>
+        </sin>
+      </add>
+    </cos>
+  </horizontal>
+  <vertical>
+    <div>
+      <adf/>
+      <time/>
+    </div>
+  </vertical>
+</genotype>

@@ -1,0 +1,168 @@
+"""The corridor map (issue 51): how far the 2012 paper's stage-2 seeds travel in corridors
+of several widths, and P(clear) against width for two cells of its Table 2.
+
+``table`` simulates the 12 stage-2 seeds (the 6 best of each calibrated stage-1 pool,
+``docs/experiments/bloat-transposition-paper/stage1``) for 16 s on open ground and in the
+corridor at each width, with and without its large blocks and its small boxes, and writes
+``docs/experiments/corridor-map/seeds.md`` (one table: distance along the corridor, metres,
+and the fitness it gives): what slows them. The widths of the campaign
+(``experiments/campaigns/corridor-map.toml``) were chosen from that table before any run.
+``page`` reads the committed summaries of the 5 D corridor (Table 2's runs) and of the
+corridor-map campaign and writes ``docs/experiments/corridor-map.md`` with the figure
+``docs/experiments/corridor-map/p-clear.png``: P(clear) against width per cell, with 95%
+Clopper-Pearson intervals and the paper's counts marked.
+
+Usage (from the repository's root)::
+
+    python experiments/corridor_map.py table
+    python experiments/corridor_map.py page
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import statistics
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+
+from snakebot.common.config import SimConfig
+from snakebot.common.files import write_atomic
+from snakebot.common.genotype import Genotype
+from snakebot.master.campaign import load_campaign
+from snakebot.master.pool import choose_seeds
+from snakebot.worker.evaluate import evaluate_genotype
+from snakebot.worker.model import ModelCache
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from pages import CAMPAIGNS, EXPERIMENTS
+
+STAGE2 = CAMPAIGNS / "bloat-transposition-paper-stage2.toml"
+POOLS = {"pbc": "canonical-pbc", "nobc": "transposition-nobc"}  # a case seeded from each pool
+WIDTHS_D = (5, 10, 15, 20, 30)
+LAYOUTS = {  # name: (blocks, boxes)
+    "walls only": (False, False),
+    "walls + blocks": (True, False),
+    "walls + boxes": (False, True),
+    "all (the paper's)": (True, True),
+}
+FOLDER = EXPERIMENTS / "corridor-map"
+
+
+@dataclasses.dataclass(frozen=True)
+class Seed:
+    """One stage-2 seed: its pool, rank there and program."""
+
+    pool: str
+    rank: int
+    genotype: Genotype
+
+
+def stage2_seeds() -> tuple[list[Seed], SimConfig]:
+    """The 6 seeds of each pool, as stage 2 chooses them, and stage 2's corridor settings."""
+    campaign = load_campaign(STAGE2)
+    cases = {case.name: case for case in campaign.cases}
+    seeds = []
+    for pool, case_name in POOLS.items():
+        config = cases[case_name].config
+        seeds += [Seed(pool, rank, s.genotype)
+                  for rank, s in enumerate(choose_seeds(config.seeding), start=1)]
+    return seeds, cases[POOLS["pbc"]].config.sim
+
+
+def along(genotype: Genotype, sim: SimConfig, models: ModelCache) -> tuple[float, float]:
+    """Metres travelled along +x in the trial and the fitness, 0 where the trial failed."""
+    result = evaluate_genotype(genotype, sim, models)
+    if not result.ok or result.com_path is None:
+        return 0.0, 0.0
+    return float(result.com_path[-1, 0] - result.com_path[0, 0]), result.fitness
+
+
+def open_ground(genotype: Genotype, sim: SimConfig, models: ModelCache
+                ) -> tuple[float, float, float]:
+    """On flat ground: metres from start to end in any direction, metres along +x (the
+    corridor's axis, along the starting body) and the heading of travel against the
+    starting head direction, degrees (0 where the trial failed)."""
+    result = evaluate_genotype(genotype, dataclasses.replace(sim, env="flat"), models)
+    if not result.ok or result.com_path is None:
+        return 0.0, 0.0, 0.0
+    dx = float(result.com_path[-1, 0] - result.com_path[0, 0])
+    return result.displacement_m, dx, result.heading_deg
+
+
+def _cell(values: Sequence[float]) -> str:
+    return f"{statistics.fmean(values):.2f} ({min(values):.2f}-{max(values):.2f})"
+
+
+def table_command(args: argparse.Namespace) -> int:
+    """Measure the seeds in every width and layout; write seeds.md."""
+    seeds, sim = stage2_seeds()
+    models = ModelCache()
+    ground = [open_ground(s.genotype, sim, models) for s in seeds]
+    flat = [g[0] for g in ground]
+    flat_x = [g[1] for g in ground]
+    print(f"{len(seeds)} seeds; open ground {_cell(flat)} m", file=sys.stderr)
+    rows = [f"| no walls (open ground) | - | {_cell(flat_x)} | "
+            f"{max(flat_x) / sim.corridor_length:.0%} | "
+            f"{sum(1 for x in flat_x if x >= sim.corridor_length)} of {len(seeds)} |"]
+    per_seed = {}
+    for width in WIDTHS_D:
+        for name, (blocks, boxes) in LAYOUTS.items():
+            world = dataclasses.replace(sim, corridor_width=float(width),
+                                        corridor_blocks=blocks, corridor_boxes=boxes)
+            measured = [along(s.genotype, world, models) for s in seeds]
+            metres = [m for m, _ in measured]
+            cleared = sum(1 for _, f in measured if f >= 120.0)
+            per_seed[(width, name)] = metres
+            rows.append(f"| {width} D ({width * sim.diameter:.1f} m) | {name} | {_cell(metres)} | "
+                        f"{max(metres) / sim.corridor_length:.0%} | {cleared} of {len(seeds)} |")
+            print(rows[-1], file=sys.stderr)
+    lines = [
+        "# The stage-2 seeds in corridors of several widths",
+        "",
+        "Written by `python experiments/corridor_map.py table` (issue 51). The 12 seeds of the "
+        "2012 paper's stage 2 on the calibrated robot (`configs/paper.toml`): the 6 best "
+        "best-of-run programs of each stage-1 pool (`docs/experiments/bloat-transposition-"
+        "paper/stage1/pbc` and `nobc`), sensorless, simulated once each for 16 s. Open "
+        f"ground: {_cell(flat)} m from start to end in any direction (mean, min-max). In "
+        f"the corridor ({sim.corridor_length:g} m to clear, fitness 120 = cleared; walls "
+        "0.5 m tall; the large blocks reach from a wall to the midline, alternating sides, "
+        "every 0.8 m from 1.2 m; small boxes 20 per 3.1 m x 5 D, their density kept) the "
+        "distance is along the corridor (+x). A body length is 15 D (1.5 m): below 15 D the "
+        "body cannot lie across the corridor, which a sidewinder moving along it needs. "
+        "The first row is the same distance along +x on open ground, with no corridor.",
+        "",
+        "| width | layout | metres along the corridor in 16 s, mean (min-max) | best, "
+        "share of the corridor | seeds that clear it |",
+        "|---|---|---|---|---|",
+        *rows,
+        "",
+        "Per seed (pool, rank in it: metres along the corridor, all obstacles):",
+        "",
+        "| seed | open ground: m, any direction | heading to the head direction, deg | "
+        "open ground: m along +x | " + " | ".join(f"{w} D" for w in WIDTHS_D) + " |",
+        "|---|---|---|---|" + "---|" * len(WIDTHS_D),
+        *(f"| {s.pool} {s.rank} | {flat[i]:.2f} | {ground[i][2]:.0f} | {flat_x[i]:.2f} | "
+          + " | ".join(
+            f"{per_seed[(w, 'all (the paper' + chr(39) + 's)')][i]:.2f}" for w in WIDTHS_D) + " |"
+          for i, s in enumerate(seeds)),
+        "",
+    ]
+    FOLDER.mkdir(parents=True, exist_ok=True)
+    write_atomic(FOLDER / "seeds.md", "\n".join(lines))
+    print(f"wrote {FOLDER / 'seeds.md'}")
+    return 0
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    commands = parser.add_subparsers(dest="command", required=True)
+    commands.add_parser("table", help="the seeds in every width and layout").set_defaults(
+        handler=table_command)
+    args = parser.parse_args()
+    return args.handler(args)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
