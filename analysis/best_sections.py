@@ -36,7 +36,12 @@ def snakebot_best(best_run: RunData, out: Path) -> tuple[list[tuple[str, str]], 
     measures = gait.measures.to_dict() if gait.measures else {}
     title = (f"Best gait ({best_run.name}): fitness {summary['fitness']:.1f}, "
              f"{measures.get('gait', gait.status.value)}")
-    figure = (plots.top_view(gait, out / "gait-top.png", title).name, "Best gait from above")
+    figures = [(plots.top_view(gait, out / "gait-top.png", title).name, "Best gait from above")]
+    if gait.measures is not None:
+        traces = plots.ground_traces(gait, best_run.config.sim.control_dt,
+                                     out / "ground-traces.png", title)
+        figures.append((traces.name, "Its ground-contact traces (dark: at rest; the 2006 "
+                                     "paper's Fig. 5b)"))
     gen_h, gen_v = formulas(genotype)
     text = (f"<h2>Best program</h2><p>{html.escape(best_run.name)}, generation "
             f"{html.escape(metadata.get('generation', '?'))}, fitness "
@@ -44,7 +49,7 @@ def snakebot_best(best_run: RunData, out: Path) -> tuple[list[tuple[str, str]], 
             f"displacement {summary['displacement_m']:.2f} m</p>"
             f"{_measures_table(measures)}"
             f"<pre>GenH = {html.escape(gen_h)}\nGenV = {html.escape(gen_v)}</pre>")
-    return [figure], text
+    return figures, text
 
 
 def mjcf_best(best_run: RunData, out: Path) -> tuple[list[tuple[str, str]], str]:

@@ -4,6 +4,7 @@ the camera looks (``snakebot replay`` renders it)."""
 from __future__ import annotations
 
 import dataclasses
+from pathlib import Path
 
 import mujoco
 import numpy as np
@@ -48,6 +49,23 @@ def snakebot_motion(genotype_xml: str, sim: SimConfig) -> Motion:
     snake = build_model(sim, markers=True)  # the same bodies and joints, with back stripes
     return Motion(snake.model, gait.qpos_path, gait.com_path, 2.0,
                   WORLDS[sim.env].camera_elevation_deg)
+
+
+def snakebot_traces(genotype_xml: str, sim: SimConfig, out: Path, title: str) -> Path:
+    """Draw the ground-contact traces of the Snakebot's trial of a ``<genotype>`` document
+    (the 2006 paper's Fig. 5b; :func:`snakebot.analysis.plots.ground_traces`) to ``out``.
+
+    Raises:
+        ValueError: When the trial did not end ``ok`` (nothing to trace).
+    """
+    from snakebot.analysis.plots import ground_traces  # matplotlib only when drawing
+
+    gait = record_gait(parse(genotype_xml), sim, ModelCache())
+    if gait.measures is None:
+        raise ValueError(f"the trial ended {gait.status.value}: no ground traces to draw")
+    return ground_traces(gait, sim.control_dt, out,
+                         f"{title}: {gait.measures.gait}, sidewinding index "
+                         f"{gait.measures.sidewinding_index:.2f}")
 
 
 def mjcf_motion(genotype_xml: str, settings: MjcfConfig) -> Motion:

@@ -145,6 +145,45 @@ def top_view(gait: Gait, path: Path, title: str) -> Path:
     return _save_map(figure, axis, path, title, "x (m)  [head points +x at the start]")
 
 
+REST_FRACTION = 0.2  # a contact rests while its segment moves under this share of the body's speed
+
+
+def resting_contacts(gait: Gait, control_dt: float) -> np.ndarray:
+    """Per row and segment: whether the segment touches the ground at rest, its centre's
+    horizontal speed under ``REST_FRACTION`` of the centre of mass's mean speed (a
+    sidewinder lays each track down while that part of the body rests; a rolling or sliding
+    segment moves while it touches). Shape (rows, segments)."""
+    xy = gait.segment_paths[:, :, :2]
+    speed = np.zeros(xy.shape[:2])
+    speed[1:-1] = np.linalg.norm(xy[2:] - xy[:-2], axis=-1) / (2 * control_dt)
+    speed[0], speed[-1] = speed[1], speed[-2]
+    duration = control_dt * (len(xy) - 1)
+    body_speed = np.linalg.norm(gait.com_path[-1, :2] - gait.com_path[0, :2]) / duration
+    return gait.contacts & (speed < REST_FRACTION * max(body_speed, 0.01))
+
+
+def ground_traces(gait: Gait, control_dt: float, path: Path, title: str) -> Path:
+    """The 2006 paper's picture of sidewinding (Fig. 5b): the traces of the body's ground
+    contacts seen from above. A contact at rest (:func:`resting_contacts`) is a dark dot
+    coloured by time, a moving one (rolling, sliding) a light grey dot: a sidewinder
+    leaves separate parallel tracks of dark dots, a roller broad smears of grey."""
+    figure, axis = plt.subplots(figsize=(6.5, 6.5))
+    resting = resting_contacts(gait, control_dt)
+    moving = gait.contacts & ~resting
+    xy = gait.segment_paths[:, :, :2]
+    rows = np.broadcast_to(gait.times[:, None], resting.shape)
+    axis.plot(xy[moving][:, 0], xy[moving][:, 1], ".", ms=2, color="0.75",
+              label="moving contact")
+    dots = axis.scatter(xy[resting][:, 0], xy[resting][:, 1], s=4, c=rows[resting],
+                        cmap="viridis", label="contact at rest")
+    figure.colorbar(dots, ax=axis, shrink=0.7, label="time (s)")
+    axis.plot(gait.com_path[:, 0], gait.com_path[:, 1], color="crimson", lw=1,
+              label="centre of mass")
+    axis.plot(xy[0, :, 0], xy[0, :, 1], "k-", lw=2, alpha=0.6, label="body at start")
+    share = resting.sum() / max(gait.contacts.sum(), 1)
+    return _save_map(figure, axis, path, f"{title}\n{share:.0%} of the contacts at rest")
+
+
 def root_path(path_xyz: np.ndarray, out: Path, title: str) -> Path:
     """A user robot's trial from above: its root body's path over the ground."""
     figure, axis = plt.subplots(figsize=(6.5, 6.5))

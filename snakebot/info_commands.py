@@ -9,9 +9,9 @@ import subprocess
 import sys
 from pathlib import Path
 
-from snakebot.common.config import ConfigError
+from snakebot.common.config import Config, ConfigError
 from snakebot.common.genotype import GenotypeError
-from snakebot.common.problems import PROBLEMS, problem_of_document
+from snakebot.common.problems import PROBLEMS, Problem, problem_of_document
 from snakebot.common.settings import Settings
 from snakebot.evaluate_command import gait_lines
 from snakebot.options import (
@@ -84,6 +84,10 @@ def add_parsers(commands: argparse._SubParsersAction) -> None:
     replay.add_argument("--fps", type=float, default=12.5, help="frames per second of video")
     replay.add_argument("--width", type=int, default=480)
     replay.add_argument("--height", type=int, default=360)
+    replay.add_argument("--traces", action="store_true",
+                        help="draw the ground-contact traces seen from above to OUT.png "
+                             "instead (the 2006 paper's Fig. 5b: a sidewinder leaves "
+                             "separate parallel tracks, each laid while that part rests)")
     add_config_options(replay)
     replay.set_defaults(run=_run_replay)
     model = commands.add_parser("model", help="print the MJCF model of the robot")
@@ -190,6 +194,8 @@ def _run_replay(args: argparse.Namespace) -> int:
     if why := output_file_problem(args.out):
         print(f"snakebot replay: cannot write --out: {why}", file=sys.stderr)
         return 2
+    if args.traces:
+        return _write_traces(args, text, problem, config)
     if args.out.suffix.lower() not in (".gif", ".mp4", ".png"):
         print(f"snakebot replay: cannot write {args.out.name}: use .gif, .mp4 or .png",
               file=sys.stderr)
@@ -210,6 +216,27 @@ def _run_replay(args: argparse.Namespace) -> int:
     except KeyboardInterrupt:  # the renderer got the same Ctrl-C and stops quietly too
         print("snakebot replay: interrupted", file=sys.stderr)
         return 130
+
+
+def _write_traces(args: argparse.Namespace, text: bytes, problem: Problem,
+                  config: Config) -> int:
+    """``replay --traces``: the ground-contact traces of the trial, as a PNG."""
+    from snakebot.analysis.problems import VIEWS
+
+    draw = VIEWS[problem.name].traces
+    if draw is None:
+        print(f"snakebot replay: --traces draws a Snakebot's ground contacts; a {problem.name} "
+              f"program has none to draw", file=sys.stderr)
+        return 2
+    if args.out.suffix.lower() != ".png":
+        print(f"snakebot replay: --traces writes a .png, not {args.out.name}", file=sys.stderr)
+        return 2
+    try:
+        draw(text.decode("utf-8"), problem.settings(config), args.out, args.file.name)
+    except ValueError as exc:
+        print(f"snakebot replay: {exc}", file=sys.stderr)
+        return 1
+    return _print(f"wrote {args.out} (ground-contact traces)")
 
 
 def _run_model(args: argparse.Namespace) -> int:

@@ -139,3 +139,30 @@ def test_the_robot_shows_between_the_corridor_walls(backend, tmp_path):
     assert proc.returncode == 0, proc.stderr
     with Image.open(out) as image:
         assert head_pixels(image) > 20  # the walls, taller than the robot, hide it from 45°
+
+
+def test_ground_traces_are_drawn_without_a_renderer_and_refused_as_a_gif(tmp_path):
+    out = tmp_path / "traces.png"
+    proc = replay("--traces", "--out", str(out), "--set", "sim.duration=2.0",
+                  env={**os.environ, "MUJOCO_GL": "disable"})
+    assert proc.returncode == 0, proc.stderr
+    with Image.open(out) as image:
+        pixels = np.asarray(image.convert("L"))
+        assert image.size[0] > 300 and pixels.min() < 100 < 200 < pixels.max()
+    proc = replay("--traces", "--out", str(tmp_path / "traces.gif"))
+    assert proc.returncode == 2 and "writes a .png" in proc.stderr
+
+
+def test_a_sidewinder_rests_on_its_tracks_and_a_roller_does_not():
+    import dataclasses
+
+    from snakebot.analysis.gait import record_gait
+    from snakebot.analysis.plots import resting_contacts
+    from snakebot.common.config import SimConfig
+    from snakebot.common.genotype import parse
+    sim = dataclasses.replace(SimConfig(), duration=4.0)
+    shares = {}
+    for name in ("sidewinder", "coil"):
+        gait = record_gait(parse((EXAMPLES / f"{name}.xml").read_text()), sim)
+        shares[name] = resting_contacts(gait, sim.control_dt).sum() / gait.contacts.sum()
+    assert shares["sidewinder"] > 0.3 > shares["coil"], shares

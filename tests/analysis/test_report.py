@@ -36,7 +36,8 @@ def test_report_of_several_runs_writes_the_figures_and_an_html_page_that_shows_t
     assert proc.returncode == 0, proc.stderr
     page = lxml_html.parse(str(out / "index.html")).getroot()
     sources = [img.get("src") for img in page.iter("img")]
-    assert {"fitness.png", "size.png", "success.png", "gait-top.png"} <= set(sources)
+    assert {"fitness.png", "size.png", "success.png", "gait-top.png",
+            "ground-traces.png"} <= set(sources)
     for source in sources:
         image = out / source
         assert image.exists() and image.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
