@@ -14,6 +14,7 @@ from matplotlib.ticker import MaxNLocator
 
 from snakebot.analysis.gait import Gait
 from snakebot.analysis.runs import RunData, best_so_far
+from snakebot.worker import gait as worker_gait
 
 DPI = 110
 
@@ -145,21 +146,11 @@ def top_view(gait: Gait, path: Path, title: str) -> Path:
     return _save_map(figure, axis, path, title, "x (m)  [head points +x at the start]")
 
 
-REST_FRACTION = 0.2  # a contact rests while its segment moves under this share of the body's speed
-
-
 def resting_contacts(gait: Gait, control_dt: float) -> np.ndarray:
-    """Per row and segment: whether the segment touches the ground at rest, its centre's
-    horizontal speed under ``REST_FRACTION`` of the centre of mass's mean speed (a
-    sidewinder lays each track down while that part of the body rests; a rolling or sliding
-    segment moves while it touches). Shape (rows, segments)."""
-    xy = gait.segment_paths[:, :, :2]
-    speed = np.zeros(xy.shape[:2])
-    speed[1:-1] = np.linalg.norm(xy[2:] - xy[:-2], axis=-1) / (2 * control_dt)
-    speed[0], speed[-1] = speed[1], speed[-2]
-    duration = control_dt * (len(xy) - 1)
-    body_speed = np.linalg.norm(gait.com_path[-1, :2] - gait.com_path[0, :2]) / duration
-    return gait.contacts & (speed < REST_FRACTION * max(body_speed, 0.01))
+    """Per row and segment: whether the segment touched the ground at rest (see
+    :func:`snakebot.worker.gait.resting_contacts`, what the classifier counts)."""
+    return worker_gait.resting_contacts(gait.segment_paths, gait.contacts, gait.com_path,
+                                        control_dt)
 
 
 def ground_traces(gait: Gait, control_dt: float, path: Path, title: str) -> Path:

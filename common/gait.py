@@ -6,12 +6,21 @@ is decided from the measures alone, by :func:`classify`, in this order:
 
 1. ``still``: it moved less than ``STILL_BODY_LENGTHS`` body lengths;
 2. ``tumbling``: airborne (no segment on the ground) more than ``AIRBORNE_SHARE`` of the
-   time, or elongated less than ``ELONGATED_SHARE`` of the time (curled up or tangled);
+   time, or touching itself (two segments that are not neighbours in contact) more than
+   ``SELF_TOUCH_SHARE`` of the time: knotted, coiled or tangled;
 3. ``rolling``: its segments turned over, on average, at least ``ROLL_TURNS`` full turns
    about the horizontal axis across its path (a rolling body or a wheel);
-4. ``sidewinding``: sidewinding index at least ``SIDEWINDING_INDEX``: it moves across its
-   own body's axis;
-5. ``undulation``: anything else that moves (along its body: undulation, caterpillar).
+4. ``sidewinding``: sidewinding index at least ``SIDEWINDING_INDEX`` (it moves across its
+   own body's axis) and at least ``RESTING_SHARE`` of its ground contacts at rest: the
+   2006 paper's picture of sidewinding (Fig. 5b), separate tracks, each laid down while
+   that part of the body rests;
+5. ``sliding``: across its body too, but its contacts slide or skid instead of resting;
+6. ``undulation``: anything else that moves (along its body: undulation, caterpillar).
+
+Until issue 51 (2026-12-24) rule 2 was "elongated less than half the time" and rules 4 and
+5 were one (the index alone); 39 programs watched by eye disagreed with that classifier in
+11 (docs/experiments/gait-check/), most of them compact sidewinders called tumbling and
+skidding bodies called sidewinding.
 
 The sidewinding index: over 1 s windows, the angle between the window's centre-of-mass
 displacement and the body's principal axis (PCA of the window's segment positions, each
@@ -28,16 +37,21 @@ import math
 from collections.abc import Mapping
 from typing import Any
 
-GAIT_CLASSES = ("sidewinding", "undulation", "rolling", "tumbling", "still")
+GAIT_CLASSES = ("sidewinding", "sliding", "undulation", "rolling", "tumbling", "still")
 
 STILL_BODY_LENGTHS = 0.2
 AIRBORNE_SHARE = 0.1
-ELONGATED_SHARE = 0.5
+SELF_TOUCH_SHARE = 0.05
 ROLL_TURNS = 1.0
 SIDEWINDING_INDEX = 0.7
+RESTING_SHARE = 0.06
+REST_SPEED_FRACTION = 0.2  # a contact rests while its segment moves under this share of the
+#                            body's mean speed
+TOUCH_GAP_FRACTION = 0.05  # segments closer than (1 + this) diameters touch
 
 _NUMBERS = ("sidewinding_index", "elongation", "elongated_share", "airborne_share",
             "ground_contacts", "max_lift_m", "self_overlap", "roll_turns", "power_w")
+_SINCE_ISSUE_51 = ("self_touch", "resting_share")  # absent from earlier records
 
 
 @dataclasses.dataclass(frozen=True)
@@ -58,6 +72,12 @@ class GaitMeasures:
         roll_turns: Mean net turns of the segments' cross-sections about the horizontal
             axis across the displacement (a rolling body turns over; a sidewinder's
             segments tilt back and forth without turning over).
+        self_touch: Share of the instants (every 0.2 s) at which two segments that are not
+            neighbours touch (their centres closer than 1.05 diameters); ``None`` in
+            records made before it was measured.
+        resting_share: Share of the ground contacts (segment and control step) at which
+            that segment rests: its centre moves under ``REST_SPEED_FRACTION`` of the
+            body's mean speed; ``None`` in records made before it was measured.
         power_w: Mean mechanical power of all servos, sum of |torque x joint speed|, W.
         cost_of_transport: Energy over weight times displacement (power_w x duration /
             (m g d)); ``None`` when the robot did not move.
@@ -75,6 +95,8 @@ class GaitMeasures:
     power_w: float
     cost_of_transport: float | None
     gait: str
+    self_touch: float | None = None
+    resting_share: float | None = None
 
     def to_dict(self) -> dict[str, Any]:
         """A JSON- and msgpack-ready dict (numbers rounded to 6 significant digits)."""
@@ -82,6 +104,9 @@ class GaitMeasures:
         data["cost_of_transport"] = (None if self.cost_of_transport is None
                                      else float(f"{self.cost_of_transport:.6g}"))
         data["gait"] = self.gait
+        for name in _SINCE_ISSUE_51:
+            value = getattr(self, name)
+            data[name] = None if value is None else float(f"{value:.6g}")
         return data
 
     @classmethod
@@ -103,6 +128,9 @@ class GaitMeasures:
         if gait not in GAIT_CLASSES:
             raise ValueError(f"unknown gait class {gait!r} (known: {', '.join(GAIT_CLASSES)})")
         values["gait"] = gait
+        for name in _SINCE_ISSUE_51:
+            value = data.get(name)
+            values[name] = None if value is None else _finite(value, name)
         return cls(**values)
 
 
@@ -113,26 +141,27 @@ def _finite(value: Any, name: str) -> float:
     return float(value)
 
 
-def classify(displacement_body_lengths: float, airborne_share: float, elongated_share: float,
-             roll_turns: float, sidewinding_index: float) -> str:
+def classify(displacement_body_lengths: float, airborne_share: float, self_touch: float,
+             roll_turns: float, sidewinding_index: float, resting_share: float) -> str:
     """The gait class of a trial's measures (see the module docstring for the order).
 
     Args:
         displacement_body_lengths: Net displacement in body lengths.
         airborne_share: Share of the time with no ground contact.
-        elongated_share: Share of the windows that were elongated and overlap-free.
+        self_touch: Share of the time two segments that are not neighbours touched.
         roll_turns: Mean net turns of the segments across the path.
         sidewinding_index: The sidewinding index.
+        resting_share: Share of the ground contacts made at rest.
 
     Returns:
         One of :data:`GAIT_CLASSES`.
     """
     if displacement_body_lengths < STILL_BODY_LENGTHS:
         return "still"
-    if airborne_share > AIRBORNE_SHARE or elongated_share < ELONGATED_SHARE:
+    if airborne_share > AIRBORNE_SHARE or self_touch > SELF_TOUCH_SHARE:
         return "tumbling"
     if roll_turns >= ROLL_TURNS:
         return "rolling"
     if sidewinding_index >= SIDEWINDING_INDEX:
-        return "sidewinding"
+        return "sidewinding" if resting_share >= RESTING_SHARE else "sliding"
     return "undulation"

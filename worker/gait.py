@@ -13,7 +13,12 @@ import math
 import numpy as np
 
 from snakebot.common.config import SimConfig
-from snakebot.common.gait import GaitMeasures, classify
+from snakebot.common.gait import (
+    REST_SPEED_FRACTION,
+    TOUCH_GAP_FRACTION,
+    GaitMeasures,
+    classify,
+)
 from snakebot.worker.model import SnakeModel
 
 GRAVITY = 9.81
@@ -65,13 +70,36 @@ def roll_turns(quaternions: np.ndarray, direction: np.ndarray) -> float:
     return float(np.abs(net).max(axis=0).mean() / (2 * math.pi))
 
 
-def _overlaps(positions: np.ndarray, diameter: float) -> np.ndarray:
-    """Per row: whether two segments that are not neighbours overlap (beyond tolerance)."""
+def _closest_pairs(positions: np.ndarray) -> np.ndarray:
+    """Per row: the smallest distance between two segments that are not neighbours."""
     count = positions.shape[1]
     first, second = np.triu_indices(count, k=2)  # every pair but neighbours
     difference = positions[:, first] - positions[:, second]
-    squared = np.einsum("rpk,rpk->rp", difference, difference)
-    return (squared < (diameter * (1.0 - OVERLAP_FRACTION)) ** 2).any(axis=1)
+    return np.sqrt(np.einsum("rpk,rpk->rp", difference, difference).min(axis=1))
+
+
+def resting_contacts(positions: np.ndarray, contacts: np.ndarray, com: np.ndarray,
+                     control_dt: float) -> np.ndarray:
+    """Per row and segment: whether the segment touches the ground at rest, its centre's
+    horizontal speed under ``REST_SPEED_FRACTION`` of the body's mean speed (net
+    displacement over the trial's duration, at least 1 cm/s). A sidewinder lays each track
+    down while that part of the body rests; a rolling, sliding or skidding segment moves
+    while it touches.
+
+    Args:
+        positions: Segment centres per row, (rows, segments, 3).
+        contacts: Per row and segment, whether it touches the ground or a fixed obstacle.
+        com: Centre of mass per row, (rows, 3).
+        control_dt: Seconds between rows.
+    """
+    xy = positions[:, :, :2]
+    speed = np.zeros(xy.shape[:2])
+    if len(xy) > 2:
+        speed[1:-1] = np.linalg.norm(xy[2:] - xy[:-2], axis=-1) / (2 * control_dt)
+        speed[0], speed[-1] = speed[1], speed[-2]
+    duration = control_dt * max(len(xy) - 1, 1)
+    body_speed = float(np.linalg.norm(com[-1, :2] - com[0, :2])) / duration
+    return contacts & (speed < REST_SPEED_FRACTION * max(body_speed, 0.01))
 
 
 def sidewinding_index(com: np.ndarray, positions: np.ndarray, overlap: np.ndarray,
@@ -140,7 +168,11 @@ def measure_gait(com: np.ndarray, sensor_path: np.ndarray, snake: SnakeModel,
     # cost of every row.
     stride = max(1, round(SAMPLE_S / sim.control_dt))
     sampled = slice(0, rows, stride)
-    overlap = _overlaps(positions[sampled], sim.diameter)
+    closest = _closest_pairs(positions[sampled])
+    overlap = closest < sim.diameter * (1.0 - OVERLAP_FRACTION)
+    touching = float((closest < sim.diameter * (1.0 + TOUCH_GAP_FRACTION)).mean())
+    resting = resting_contacts(positions, contacts, com, sim.control_dt)
+    resting_share = float(resting.sum() / contacts.sum()) if contacts.any() else 0.0
     displacement = com[-1, :2] - com[0, :2]
     distance = float(np.linalg.norm(displacement))
     if distance > 1e-9:
@@ -167,5 +199,8 @@ def measure_gait(com: np.ndarray, sensor_path: np.ndarray, snake: SnakeModel,
         roll_turns=turns,
         power_w=mean_power,
         cost_of_transport=cost,
-        gait=classify(distance / sim.body_length, airborne, elongated, turns, index),
+        gait=classify(distance / sim.body_length, airborne, touching, turns, index,
+                      resting_share),
+        self_touch=touching,
+        resting_share=resting_share,
     )

@@ -73,13 +73,28 @@ def test_a_wheel_turns_and_a_tilting_segment_does_not():
 
 
 def test_classes_follow_the_documented_order():
-    assert classify(0.1, 0.5, 0.0, 5.0, 1.0) == "still"
-    assert classify(3.0, 0.2, 1.0, 0.0, 1.0) == "tumbling"
-    assert classify(3.0, 0.0, 0.3, 0.0, 1.0) == "tumbling"
-    assert classify(3.0, 0.0, 1.0, 2.0, 1.0) == "rolling"
-    assert classify(3.0, 0.0, 1.0, 0.2, 0.8) == "sidewinding"
-    assert classify(3.0, 0.0, 1.0, 0.2, 0.3) == "undulation"
-    assert set(GAIT_CLASSES) == {"sidewinding", "undulation", "rolling", "tumbling", "still"}
+    # (body lengths, airborne, touching itself, turns, index, contacts at rest)
+    assert classify(0.1, 0.5, 0.5, 5.0, 1.0, 0.5) == "still"
+    assert classify(3.0, 0.2, 0.0, 0.0, 1.0, 0.5) == "tumbling"
+    assert classify(3.0, 0.0, 0.3, 0.0, 1.0, 0.5) == "tumbling"  # knotted
+    assert classify(3.0, 0.0, 0.0, 2.0, 1.0, 0.5) == "rolling"
+    assert classify(3.0, 0.0, 0.0, 0.2, 0.8, 0.3) == "sidewinding"
+    assert classify(3.0, 0.0, 0.0, 0.2, 0.8, 0.02) == "sliding"  # across, but skidding
+    assert classify(3.0, 0.0, 0.0, 0.2, 0.3, 0.3) == "undulation"
+    assert set(GAIT_CLASSES) == {"sidewinding", "sliding", "undulation", "rolling", "tumbling",
+                                 "still"}
+
+
+def test_a_compact_sidewinder_on_its_tracks_is_no_tumbler(models):
+    # The 3 N m emergence run 5's best: a C/S-shaped body elongated in 6% of the windows
+    # (the classifier before issue 51 called it tumbling), that touches nothing of itself
+    # and lays separate tracks at rest (docs/experiments/gait-check/, #31).
+    from tests.conftest import ROOT
+
+    text = (ROOT / "docs" / "experiments" / "emergence" / "seed-5.xml").read_text()
+    gait = evaluate_xml(text, SimConfig(), models).gait
+    assert gait.elongated_share < 0.5 and gait.self_touch < 0.05
+    assert gait.resting_share > 0.3 and gait.gait == "sidewinding"
 
 
 def test_measures_round_trip_and_bad_ones_are_refused(models):
@@ -87,6 +102,10 @@ def test_measures_round_trip_and_bad_ones_are_refused(models):
     again = GaitMeasures.from_dict(measures.to_dict())
     assert again.gait == measures.gait
     assert again.sidewinding_index == pytest.approx(measures.sidewinding_index, rel=1e-5)
+    assert again.resting_share == pytest.approx(measures.resting_share, rel=1e-5)
+    earlier = {k: v for k, v in measures.to_dict().items()
+               if k not in ("self_touch", "resting_share")}  # a record made before issue 51
+    assert GaitMeasures.from_dict(earlier).resting_share is None
     for bad in ({**measures.to_dict(), "gait": "flying"},
                 {**measures.to_dict(), "power_w": float("nan")},
                 {k: v for k, v in measures.to_dict().items() if k != "elongation"}):
