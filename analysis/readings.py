@@ -54,6 +54,12 @@ class RunHistory:
             raise ValueError(f"run {self.seed}: the per-generation columns must be "
                              f"non-empty and of one length")
 
+    def with_classes(self, classes: Mapping[int, str]) -> RunHistory:
+        """The history with the gait class of some generations' bests replaced (their
+        programs re-measured by today's classifier; the others as recorded)."""
+        return dataclasses.replace(self, gait=tuple(classes.get(g, c)
+                                                    for g, c in enumerate(self.gait)))
+
     @classmethod
     def from_emergence_record(cls, data: Mapping[str, Any]) -> RunHistory:
         """From a record of ``experiments/emergence.py`` (``best_per_generation``)."""

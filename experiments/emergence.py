@@ -50,6 +50,9 @@ from snakebot.master.campaign import top_programs
 from snakebot.worker.evaluate import evaluate_genotype
 from snakebot.worker.model import ModelCache
 
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from pages import reclassified
+
 # The checkout this script belongs to (configs, run directories, records). The snakebot it
 # runs is the one installed for the interpreter, so a long campaign can run on a frozen
 # install while the checkout changes (see docs/experiments/emergence.md).
@@ -211,10 +214,13 @@ def report(args: argparse.Namespace) -> int:
     for data, xml in records:
         genotype, _meta = parse_document(xml)
         gait = evaluate_genotype(genotype, config.sim, models).gait
-        strong.append(RunHistory.from_emergence_record(data))
+        strong.append(reclassified(RunHistory.from_emergence_record(data), RECORDS,
+                                   config.sim, models))
         strong_finals.append({**dataclasses.asdict(gait), "nodes": size(genotype)})
     calibrated_data = _calibrated_records()
-    calibrated = [RunHistory.from_campaign_record(d) for d in calibrated_data]
+    paper_sim = load_config([CONFIG, ROOT / "configs" / "paper.toml"]).sim
+    calibrated = [reclassified(RunHistory.from_campaign_record(d), CALIBRATED, paper_sim, models)
+                  for d in calibrated_data]
     calibrated_finals = [{**d["best"]["gait"], "nodes": d["best"]["nodes"]}
                          for d in calibrated_data]
     _figure([("the 3 N m robot", [d["curve"] for d, _xml in records]),
@@ -233,10 +239,15 @@ def report(args: argparse.Namespace) -> int:
         "that stops at 100 is their prefix, so each run gives two readings (analysis/"
         "readings.py): **the paper's**, the best of the first generation whose best reached "
         f"{line:g} (of the last generation where none did), and **ours**, the extension, the "
-        "best of generation 79. Each read best is judged sidewinding by the sidewinding index "
-        "(measured only while the body is elongated, so that it has a long axis; 0.7 or more "
-        "= 45 degrees or more to it) and by the gait class (docs/gaits.md), from the classes "
-        "and indices the workers measured during the runs. Koza's effort (z = 0.99) counts a "
+        "best of generation 79. Each read best is judged sidewinding by its gait class "
+        "(docs/gaits.md), re-measured by today's classifier (mended in issue 51 after 51 "
+        "programs were watched) where the run kept the read best's program (both readings "
+        "of the calibrated robot's runs; the 3 N m robot's kept only generation 79's), and, "
+        "beside it, by the sidewinding index alone (measured only while the body is "
+        "elongated; 0.7 or more = 45 degrees or more to its long axis), which says little: "
+        "it is passed by 98% of the 800 generation bests of the calibrated robot's runs and "
+        "91% of the 3 N m robot's, rollers and knots among them. Every other generation's best keeps the class recorded "
+        "during the run (Koza's effort reads those). Koza's effort (z = 0.99) counts a "
         f"success at a generation's best of fitness {line:g} or more classed sidewinding; "
         "under the paper's protocol the run stops at its first best over the line, so only "
         "that best can succeed.", "",

@@ -6,8 +6,15 @@ import dataclasses
 import sys
 from pathlib import Path
 
+from snakebot.analysis.readings import RunHistory
 from snakebot.analysis.stats import clopper_pearson
+from snakebot.common.config import SimConfig
 from snakebot.common.files import write_atomic
+from snakebot.common.genotype import parse_document
+from snakebot.common.problems import PROBLEMS
+from snakebot.master.pool import read_programs
+from snakebot.worker.evaluate import evaluate_genotype
+from snakebot.worker.model import ModelCache
 
 ROOT = Path(__file__).resolve().parent.parent
 CAMPAIGNS = ROOT / "experiments" / "campaigns"
@@ -18,6 +25,38 @@ def success_interval(successes: int, runs: int) -> str:
     """``k/n (low-high)``: successes with their 95% Clopper-Pearson interval."""
     low, high = clopper_pearson(successes, runs)
     return f"{successes}/{runs} ({low:.2f}-{high:.2f})"
+
+
+def reclassified(history: RunHistory, folder: Path, sim: SimConfig,
+                 models: ModelCache) -> RunHistory:
+    """A run's history with its two read bests' classes re-measured by today's classifier
+    (docs/gaits.md; mended in issue 51), where the run's folder keeps their programs: the
+    paper's read best (``seed-N.at-target.xml``, at its generation) and ours (the best of
+    the final population, the first of ``seed-N.top.xml``, at the last generation). Every
+    other generation's best keeps the class recorded during the run.
+
+    Raises:
+        ValueError: When a program re-simulated does not give its recorded fitness (the
+            settings are not the run's).
+    """
+    classes: dict[int, str] = {}
+    at_target = folder / f"seed-{history.seed}.at-target.xml"
+    top = folder / f"seed-{history.seed}.top.xml"
+    kept = []
+    if at_target.exists():
+        genotype, metadata = parse_document(at_target.read_bytes())
+        kept.append((int(metadata["generation"]), genotype, float(metadata["fitness"])))
+    if top.exists():
+        final = read_programs(top, PROBLEMS["snakebot"])[0]
+        kept.append((len(history.best) - 1, final.genotype, final.fitness))
+    for generation, genotype, recorded in kept:
+        result = evaluate_genotype(genotype, sim, models)
+        if recorded is not None and abs(result.fitness - recorded) > 1e-6 * max(recorded, 1):
+            raise ValueError(f"{folder.name} seed {history.seed}: generation {generation}'s "
+                             f"best gives {result.fitness:.4f} here, recorded {recorded:.4f}")
+        if result.gait is not None:
+            classes[generation] = result.gait.gait
+    return history.with_classes(classes)
 
 
 def discussion(name: str) -> list[str]:

@@ -22,6 +22,7 @@ import json
 import math
 import platform
 import statistics
+import sys
 from pathlib import Path
 from typing import NamedTuple
 
@@ -39,6 +40,9 @@ from snakebot.worker.control import controller_for
 from snakebot.worker.evaluate import evaluate_xml
 from snakebot.worker.model import ModelCache
 from snakebot.worker.trial import joint_motion, run_trial
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from pages import reclassified
 
 ROOT = Path(__file__).resolve().parent.parent
 EXPERIMENTS = ROOT / "docs" / "experiments"
@@ -72,9 +76,13 @@ class Level(NamedTuple):
     torque: float = 3.0
 
     def sim(self) -> SimConfig:
-        """The robot of this level."""
+        """The robot of this level: its runs' own resolved settings where the results keep
+        them (to the bit: the 30 rev/min runs' no-load speed is pi, 30 x 2 pi / 60 is one
+        unit in the last place from it, and the trial is chaotic)."""
         if self.emergence_records:
             return SimConfig()
+        if (self.folder / "config.toml").exists():
+            return load_config(self.folder / "config.toml").sim
         paper = load_config(PAPER_ROBOT).sim
         return dataclasses.replace(paper, no_load_speed=self.rpm * 2 * math.pi / 60,
                                    torque_limit=self.torque)
@@ -84,13 +92,15 @@ class Level(NamedTuple):
         name = f"seed-{seed}.xml" if self.emergence_records else f"seed-{seed}.best.xml"
         return (self.folder / name).read_text(encoding="utf-8")
 
-    def histories(self) -> list[RunHistory]:
-        """The finished runs of this level, by seed."""
+    def histories(self, models: ModelCache) -> list[RunHistory]:
+        """The finished runs of this level, by seed, their read bests' classes re-measured
+        by today's classifier (:func:`pages.reclassified`)."""
         paths = sorted(self.folder.glob("seed-*.json"),
                        key=lambda p: int(p.name.split(".")[0].split("-")[1]))
         parse = (RunHistory.from_emergence_record if self.emergence_records
                  else RunHistory.from_campaign_record)
-        return [parse(json.loads(p.read_text())) for p in paths]
+        return [reclassified(parse(json.loads(p.read_text())), self.folder, self.sim(), models)
+                for p in paths]
 
 
 CAMPAIGN = "snakebot campaign experiments/campaigns/"
@@ -317,7 +327,7 @@ def main() -> int:
     sidewinder = (ROOT / "examples" / "sidewinder.xml").read_text()
     summaries, references, finished = [], [], {}
     for level in LEVELS:
-        histories = level.histories()
+        histories = level.histories(models)
         finished[level.label] = histories
         summaries.append({r: summarise(histories, r, POPULATION, LINE) if histories else None
                           for r in READINGS})
@@ -333,8 +343,11 @@ def main() -> int:
         "the calibration found the torque the other setting that changes gaits). Each run is read "
         "twice (analysis/readings.py): the paper's protocol, the best of the first generation "
         "whose best reached 100; ours, the best of generation 79; each read best judged "
-        "sidewinding by its gait class and by its sidewinding index (0.7 or more, measured "
-        "while the body is elongated). The effort is Koza's (z = 0.99) for a generation's "
+        "sidewinding by its gait class, re-measured by today's classifier where the run "
+        "kept its program (docs/gaits.md: mended in issue 51; the 3 N m robot's runs kept "
+        "only their generation-79 programs), and, for comparison, by its sidewinding index "
+        "(0.7 or more, measured while the body is elongated), which 96% of the 2,400 "
+        "generation bests of the 20, 30 and 45 rev/min runs pass. The effort is Koza's (z = 0.99) for a generation's "
         "best of fitness 100 or more classed sidewinding. `python "
         f"experiments/sidewinding_map.py --page`; {platform.machine()}, 2 local workers.", "",
         *table(summaries, references), "",
