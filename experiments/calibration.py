@@ -206,7 +206,8 @@ def servo_check(texts: dict[str, str], robots: Sequence[tuple[str, SimConfig]],
     """How fast the joints turn and how hard the servos push, per robot, for two programs."""
     lines = ["| robot | program | no-load speed (rad/s) | joint speed, 99th percentile "
              "(rad/s) | fastest joint (rad/s) | joint samples over the no-load speed | "
-             "peak servo torque (N m) | mean power (W) |",
+             "peak servo torque (N m) | sum of \\|torque x joint speed\\| over the 28 servos, "
+             "mean (W) |",
              "| --- | --- | --- | --- | --- | --- | --- | --- |"]
     for label, sim in robots:
         snake = models.get(sim)
@@ -219,7 +220,13 @@ def servo_check(texts: dict[str, str], robots: Sequence[tuple[str, SimConfig]],
             lines.append(f"| {label} | {name} | {limit:.2f} | {np.percentile(speeds, 99):.2f} "
                          f"| {speeds.max():.2f} | {(speeds > limit).mean():.1%} | "
                          f"{forces.max():.2f} | {result.gait.power_w:.0f} |")
-    return lines
+    return [*lines, "", POWER_NOTE]
+
+
+POWER_NOTE = ("The last column is not the power a servo delivers: it adds |torque x joint "
+              "speed| of all 28 servos, every term counted positive, the work a servo does "
+              "against its own damping included; the datasheet powers below are one servo's "
+              "peak mechanical power.")
 
 
 def _figure(candidates: Sequence[Candidate], scans: Sequence[Sequence[ScanRow]],
