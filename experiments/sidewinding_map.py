@@ -347,8 +347,8 @@ def main() -> int:
         "kept its program (docs/gaits.md: mended in issue 51; the 3 N m robot's runs kept "
         "only their generation-79 programs), and, for comparison, by its sidewinding index "
         "(0.7 or more, measured while the body is elongated), which 96% of the 2,400 "
-        "generation bests of the 20, 30 and 45 rev/min runs pass. The effort is Koza's (z = 0.99) for a generation's "
-        "best of fitness 100 or more classed sidewinding. `python "
+        "generation bests of the 20, 30 and 45 rev/min runs pass. The effort is Koza's "
+        "(z = 0.99) for a generation's best of fitness 100 or more classed sidewinding. `python "
         f"experiments/sidewinding_map.py --page`; {platform.machine()}, 2 local workers.", "",
         *table(summaries, references), "",
         "The paper (Tanev, Ray and Shimohara 2006): sidewinding \"emerged in all 10 "
