@@ -247,7 +247,8 @@ def report(args: argparse.Namespace) -> int:
         "elongated; 0.7 or more = 45 degrees or more to its long axis), which says little: "
         "it is passed by 98% of the 800 generation bests of the calibrated robot's runs and "
         "91% of the 3 N m robot's, rollers and knots among them. Every other generation's "
-        "best keeps the class recorded during the run (Koza's effort reads those). Koza's effort (z = 0.99) counts a "
+        "best keeps the class recorded during the run (Koza's effort reads those). Koza's "
+        "effort (z = 0.99) counts a "
         f"success at a generation's best of fitness {line:g} or more classed sidewinding; "
         "under the paper's protocol the run stops at its first best over the line, so only "
         "that best can succeed.", "",
