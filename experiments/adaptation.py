@@ -52,7 +52,13 @@ UNSEEN = ("pile", "burial", "high-pen")
 CENTRAL_SEGMENT = 7  # of 0..14
 
 
-CURRENT = "The calibrated robot, the paper's seeds and line"
+CURRENT = "The calibrated robot, the paper's seeds: programs at its stop, and their line"
+CEILING = "The calibrated robot, seeds from the end of the emergence runs (the earlier seeding)"
+CEILING_NOTE = ("Kept as a record (issue 51): these seeds are the best sidewinders of the "
+                "emergence runs' final populations (generation 79), so their line is the "
+                "robot's flat-ground ceiling, not the paper's kind of seed: the paper's runs "
+                "stop at 100, and it seeds with \"20 best-of-run genetic programs\" of such "
+                "runs.")
 EARLIER = "Earlier: the 3 N m robot, mixed seeds and the pool's line (superseded)"
 TERRAIN_HALF_EXTENT_M = 3.0  # the rocks lie within 3 m of the start (x field_scale)
 
@@ -155,7 +161,8 @@ def _against_paper(successes: int, runs: int, reached: list[int | None]) -> str:
     if successes and all(g == 0 for g in reached if g is not None):
         return ""
     p = fisher_exact(successes, runs, 9, 10)
-    return f"; against the paper's 9/10, Fisher's exact p = {p:.3f}"
+    return f"; against the paper's 9/10, Fisher's exact p = {p:.3f}" if p >= 0.001 else (
+        f"; against the paper's 9/10, Fisher's exact p = {p:.1g}")
 
 
 def _mean(values: Sequence[float], spec: str = ".1f") -> str:
@@ -168,9 +175,14 @@ def _first_generation(curve: Sequence[float], line: float) -> int | None:
     return next((g for g, value in enumerate(curve) if value >= line), None)
 
 
-def _gait_counts(case: CaseResults) -> str:
-    counts = Counter(((run.get("best") or {}).get("gait") or {}).get("gait", "-")
-                     for run in case.runs)
+def _gait_counts(results: Path, case: CaseResults, sim: SimConfig, models: ModelCache) -> str:
+    """The best-of-run programs' gait classes, each re-simulated in its run's own settings
+    and classed by today's classifier (docs/gaits.md; the summaries keep the class of the
+    classifier that ran, which issue 51 mended)."""
+    counts = Counter()
+    for genotype in _best_programs(results, case):
+        result = evaluate_genotype(genotype, sim, models)
+        counts[result.gait.gait if result.gait is not None else result.status.value] += 1
     return ", ".join(f"{name} {count}" for name, count in counts.most_common())
 
 
@@ -244,6 +256,10 @@ def _terrain_section(campaign_file: Path, out: Path, setup: str,
             f"{_mean([s.fitness[w] for s in after])} |" for w in worlds]
     seeds_flat = statistics.fmean(s.fitness["flat"] for s in before)
     seeds_terrain = statistics.fmean(s.fitness["terrain"] for s in before)
+    fastest = max(s.fitness["flat"] for s in before)
+    to_fastest = [_first_generation(c, fastest) for c in curves]
+    f20 = sum(1 for g in to_fastest if g is not None and g <= 20)
+    f_all = sum(1 for g in to_fastest if g is not None)
     report = out.relative_to(EXPERIMENTS)
     lines = [
         setup.format(n=n, line=line),
@@ -259,6 +275,12 @@ def _terrain_section(campaign_file: Path, out: Path, setup: str,
         f"| P(success) by generation 20 | 0.9 (of 10 runs) | {_success_cell(k20, n, reached)}"
         f"{_against_paper(k20, n, reached)} |",
         f"| P(success) by generation {generations} | - | {_success_cell(k_all, n, reached)} |",
+        f"| ours: the fastest seed's flat level, {fastest:.1f}, as the line: best at "
+        f"generation 0 | - | {statistics.fmean(start) / fastest:.0%} of it |",
+        f"| ours: P(the fastest seed's level) by generation 20 | - | "
+        f"{_success_cell(f20, n, to_fastest)}{_against_paper(f20, n, to_fastest)} |",
+        f"| ours: P(the fastest seed's level) by generation {generations} | - | "
+        f"{_success_cell(f_all, n, to_fastest)} |",
         "| elevation of the central segment, adapted / before | about 2 | "
         f"{_mean([s.elevation_m for s in after], '.3f')} / "
         f"{_mean([s.elevation_m for s in before], '.3f')} m "
@@ -271,7 +293,8 @@ def _terrain_section(campaign_file: Path, out: Path, setup: str,
         "",
         f"P(success) by generation (every 5): "
         f"{', '.join(f'{g}: {p:.2f}' for g, p in enumerate(probability) if g % 5 == 0)}.",
-        f"Gait classes of the best-of-run programs: {_gait_counts(case)}.",
+        "Gait classes of the best-of-run programs (re-simulated, today's classifier): "
+        f"{_gait_counts(results, case, sim, models)}.",
         "",
         *_run_rows(case, reached),
         "",
@@ -299,14 +322,37 @@ def _terrain_section(campaign_file: Path, out: Path, setup: str,
     return lines, n
 
 
+def _seed_classes(campaign_file: Path) -> str:
+    """How many of a campaign's seeds were recorded as each gait class."""
+    config = load_campaign(campaign_file).cases[0].config
+    counts = Counter(seed.gait or "-" for seed in choose_seeds(config.seeding))
+    return ", ".join(f"{count} {name}" for name, count in counts.most_common())
+
+
 def terrain_page(args: argparse.Namespace) -> int:
     """Write docs/experiments/terrain-adaptation.md from the committed summaries: the
-    calibrated robot's runs (terrain-paper.toml), then the earlier 3 N m robot's."""
+    calibrated robot's runs from the paper's-stop seeds (terrain-stop.toml), from the
+    earlier seeding (terrain-paper.toml), then the 3 N m robot's."""
+    stop_setup = (
+        "**n = {n} runs** of 10 planned (`snakebot campaign experiments/campaigns/"
+        "terrain-stop.toml`; this page: `python experiments/adaptation.py terrain`), **on "
+        "the calibrated robot** (`configs/paper.toml`). Population 200 = the paper's kind of "
+        "seeds, programs at its stop: the 2 best distinct programs of the population at the "
+        "first generation whose best reached 100 of each of the 10 calibrated emergence runs "
+        "(`experiments/campaigns/emergence-paper-stop.toml`, which stops those runs there; "
+        "each retraced its committed run to that generation, its at-target program byte for "
+        "byte), 20 in all, sidewinders or not (recorded classes: "
+        + _seed_classes(CAMPAIGNS / "terrain-stop.toml") + ") + 180 random, 40 generations on "
+        "the `terrain` world of the earlier seeding (40 small rocks in 6 x 6 m, a wall 0.5 D "
+        "high, 3 stairs of 0.33 D, its field of rocks 3.5 times as wide, `sim.field_scale = "
+        "3.5`); fitness in any direction. Success, as the paper counts it: the seeds' own "
+        "flat-ground level, their mean intact flat fitness **{line:.1f}** (the paper's: "
+        "100), reached on the terrain.")
     paper_setup = (
         "**n = {n} runs** of 10 planned (`snakebot campaign experiments/campaigns/"
         "terrain-paper.toml`; this page: `python experiments/adaptation.py terrain`), **on "
         "the calibrated robot** (`configs/paper.toml`; docs/experiments/calibration.md). "
-        "Population 200 = the paper's kind of seeds, sidewinders: the 20 best distinct "
+        "Population 200 = seeds of the gait the paper names, sidewinders: the 20 best distinct "
         "sidewinders of the calibrated emergence runs' final populations, at most 3 a run "
         "(only 7 of those 10 best-of-run programs sidewind, fewer than the paper's 20; "
         "the campaign file lists where each comes from) + 180 random, 40 generations on the "
@@ -324,21 +370,25 @@ def terrain_page(args: argparse.Namespace) -> int:
         "sidewinders) + 180 random, 40 generations on the `terrain` world at its first size "
         "(rocks within 3 m of the start), fitness in any direction. Success: the seeds' mean "
         "intact flat-ground fitness, **{line:.1f}**, reached on the terrain.")
+    stop, n_stop = _terrain_section(CAMPAIGNS / "terrain-stop.toml",
+                                    EXPERIMENTS / "terrain-stop", stop_setup, "###")
     paper, n_paper = _terrain_section(CAMPAIGNS / "terrain-paper.toml",
                                       EXPERIMENTS / "terrain-paper", paper_setup, "###")
     earlier, n_earlier = _terrain_section(CAMPAIGNS / "terrain-adaptation.toml",
                                   EXPERIMENTS / "terrain-adaptation", earlier_setup, "###")
     return write_robot_sections(
         "terrain-adaptation", "Adaptation to challenging terrain",
-        Section(CURRENT, paper, n_paper, "terrain-paper"),
+        Section(CURRENT, stop, n_stop, "terrain-stop"),
         Section(EARLIER, earlier, n_earlier, "terrain-adaptation"),
-        missing="campaign (`experiments/campaigns/terrain-paper.toml`) has",
-        superseded="its seeds, line and field are")
+        missing="campaign (`experiments/campaigns/terrain-stop.toml`) has",
+        superseded="its seeds, line and field are",
+        records=[Section(CEILING, paper, n_paper, "terrain-paper", CEILING_NOTE)])
 
 
 def _damage_rows(results: Path, cases: list[CaseResults], line: float, fastest: float,
-                 paper: dict[str, str]) -> list[str]:
+                 paper: dict[str, str], campaign_file: Path, models: ModelCache) -> list[str]:
     rows = []
+    settings = {case.name: case.config.sim for case in load_campaign(campaign_file).cases}
     for case in cases:
         n = len(case.runs)
         curves = [run["per_generation"]["best_so_far"] for run in case.runs]
@@ -348,13 +398,16 @@ def _damage_rows(results: Path, cases: list[CaseResults], line: float, fastest: 
         recovered = _first_generation(list(mean_curve), line)
         reached = [_first_generation(c, line) for c in curves]
         k = sum(1 for g in reached if g is not None)
+        to_fastest = [_first_generation(c, fastest) for c in curves]
+        k_fastest = sum(1 for g in to_fastest if g is not None)
         rows.append(
             f"| {results.name}/{case.name} | {n} | {100 * statistics.fmean(start) / line:.0f}% "
             f"({100 * statistics.fmean(start) / fastest:.0f}%) "
             f"| {100 * statistics.fmean(final) / line:.0f}% "
             f"({100 * statistics.fmean(final) / fastest:.0f}%) | {paper.get(case.name, '-')} | "
             f"{'-' if recovered is None else recovered} | {_success_cell(k, n, reached)} | "
-            f"{_gait_counts(case)} |")
+            f"{_success_cell(k_fastest, n, to_fastest)} | "
+            f"{_gait_counts(results, case, settings[case.name], models)} |")
     return rows
 
 
@@ -394,7 +447,8 @@ def _damage_section(files: tuple[str, str], out: Path, setup: str,
         return [], 0
     line = _success_line(CAMPAIGNS / flat_file)
     seeds, sim = campaign_seeds(CAMPAIGNS / flat_file)
-    fastest = max(intact_fitness(seeds, sim, ModelCache()))
+    models = ModelCache()
+    fastest = max(intact_fitness(seeds, sim, models))
     rows, figures, summaries = [], [], []
     finals: dict[str, dict[str, list[float]]] = {}
     for file, label in ((flat_file, "flat-evolved seeds"), (robust_file, "terrain-adapted seeds")):
@@ -402,7 +456,8 @@ def _damage_section(files: tuple[str, str], out: Path, setup: str,
         if not any(results.glob("*/seed-*.json")):
             continue  # that campaign has no finished run yet
         cases = _report(results, out / f"report-{results.name}")
-        rows += _damage_rows(results, cases, line, fastest, PAPER_DAMAGE)
+        rows += _damage_rows(results, cases, line, fastest, PAPER_DAMAGE, CAMPAIGNS / file,
+                             models)
         finals[file] = {case.name: [run["per_generation"]["best_so_far"][-1]
                                     for run in case.runs] for case in cases}
         figures += [f"![Fitness convergence, {label}]({out.relative_to(EXPERIMENTS)}/"
@@ -415,8 +470,9 @@ def _damage_section(files: tuple[str, str], out: Path, setup: str,
         "",
         "| results/case | n | generation 0 (damaged seeds) | generation 30 (mean best) | "
         "paper, recovered | generation the mean best reaches 100% | P(success) by 30 | "
-        "best-of-run gaits |",
-        "|---|---|---|---|---|---|---|---|",
+        "ours: P(the fastest seed's intact level) by 30 | best-of-run gaits (re-simulated, "
+        "today's classifier) |",
+        "|---|---|---|---|---|---|---|---|---|",
         *rows,
         "",
         "The paper (Fig. 14) recovers 100, 100, 92 and 72% of the intact speed for 1, 2, 4 "
@@ -437,20 +493,43 @@ def _damage_section(files: tuple[str, str], out: Path, setup: str,
 
 def damage_page(args: argparse.Namespace) -> int:
     """Write docs/experiments/damage.md from the committed summaries: the calibrated
-    robot's runs (damage-paper.toml, damage-robust-paper.toml), then the 3 N m robot's."""
+    robot's runs from the paper's-stop seeds (damage-stop.toml, damage-robust-stop.toml),
+    from the earlier seeding (damage-paper.toml, damage-robust-paper.toml), then the 3 N m
+    robot's."""
     common = ("1, 2, 4 or 8 of the 15 segments, evenly spread, lose both actuators of their "
-              "joint (`sim.damage = \"spread:K\"`); 30 generations on flat ground. ")
+              "joint (`sim.damage = \"spread:K\"`: the joint is not frozen, it swings free); "
+              "30 generations on flat ground. ")
+    placement = ("The placement is `spread:K` of common/damage.py, the paper's \"The damaged "
+                 "segments are evenly distributed along the body\" read as the K joints spaced "
+                 "evenly over 0-13, ends included where K > 1: one is the central joint (7), "
+                 "two the end joints (0, 13), four 0, 4, 9, 13, eight 0, 2, 4, 6, 7, 9, 11, "
+                 "13. It is the earlier seeding's, so the two seedings compare case for "
+                 "case; the paper does not say where it put one or two.")
+    stop_setup = (
+        "**n = {n} runs** in all (10 planned per case; per case below). Commands: `snakebot "
+        "campaign experiments/campaigns/damage-stop.toml` (then `damage-robust-stop.toml`, "
+        "after terrain-stop.toml); this page: `python experiments/adaptation.py damage`; "
+        "**on the calibrated robot** (`configs/paper.toml`). " + common + placement + " "
+        "Population 200 = the paper's kind of seeds, those of terrain-stop.toml (the 2 best "
+        "distinct programs of each calibrated emergence run's population at its first "
+        "generation over 100) + 180 random; the robust seeding: the 2 best distinct programs "
+        "of each terrain-stop run's final population, the best-of-run first, 20 in all. "
+        "Success, as the paper counts it (\"attaining its previous velocity\"): the seeds' "
+        "own intact flat-ground level, their mean **{line:.1f}** (the paper's: 100), reached "
+        "again with the damage; in brackets, fractions of the fastest seed's intact fitness, "
+        "**{fastest:.1f}**.")
     paper_setup = (
         "**n = {n} runs** in all (10 planned per case; per case below). Commands: `snakebot "
         "campaign experiments/campaigns/damage-paper.toml` (then `damage-robust-paper.toml`, "
         "after terrain-paper.toml); this page: `python experiments/adaptation.py damage`; "
         "**on the calibrated robot** (`configs/paper.toml`; docs/experiments/calibration.md). "
         + common +
-        "Population 200 = the paper's kind of seeds: the 20 best distinct sidewinders of the "
-        "calibrated emergence runs' final populations (those of terrain-paper.toml) + 180 "
-        "random. Success, as the paper counts it: the seeds' own intact flat-ground level, "
-        "their mean **{line:.1f}**, reached again with the damage; in brackets, fractions of "
-        "the fastest seed's intact fitness, **{fastest:.1f}**.")
+        "Population 200 = seeds of the gait the paper names: the 20 best distinct "
+        "sidewinders of the calibrated emergence runs' final populations (those of "
+        "terrain-paper.toml) + 180 random. Success, as the paper counts it: the seeds' own "
+        "intact flat-ground level, their mean **{line:.1f}**, reached again with the "
+        "damage; in brackets, fractions of the fastest seed's intact fitness, "
+        "**{fastest:.1f}**.")
     earlier_setup = (
         "**n = {n} runs** in all. Commands: `snakebot campaign experiments/campaigns/"
         "damage.toml` (then `damage-robust.toml`); **on the 3 N m robot** (`configs/3nm.toml`; "
@@ -460,16 +539,19 @@ def damage_page(args: argparse.Namespace) -> int:
         "random. Speeds are fractions of the seeds' mean intact fitness, **{line:.1f}**, and "
         "in brackets of the fastest seed's, **{fastest:.1f}**; success is reaching the mean "
         "again with the damage.")
+    stop, n_stop = _damage_section(("damage-stop.toml", "damage-robust-stop.toml"),
+                                   EXPERIMENTS / "damage-stop", stop_setup, "####")
     paper, n_paper = _damage_section(("damage-paper.toml", "damage-robust-paper.toml"),
                                      EXPERIMENTS / "damage-paper", paper_setup, "####")
     earlier, n_earlier = _damage_section(("damage.toml", "damage-robust.toml"),
                                  EXPERIMENTS / "damage", earlier_setup, "####")
     return write_robot_sections(
         "damage", "Adaptation to partial damage",
-        Section(CURRENT, paper, n_paper, "damage-paper"),
+        Section(CURRENT, stop, n_stop, "damage-stop"),
         Section(EARLIER, earlier, n_earlier, "damage"),
-        missing="campaigns (`experiments/campaigns/damage-paper.toml`, "
-        "`damage-robust-paper.toml`) have", superseded="its seeds and line are")
+        missing="campaigns (`experiments/campaigns/damage-stop.toml`, "
+        "`damage-robust-stop.toml`) have", superseded="its seeds and line are",
+        records=[Section(CEILING, paper, n_paper, "damage-paper", CEILING_NOTE)])
 
 
 def main() -> int:

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import dataclasses
 import sys
+from collections.abc import Sequence
 from pathlib import Path
 
 from snakebot.analysis.readings import RunHistory
@@ -86,16 +87,18 @@ class Section:
         lines: Its lines (set-up, tables, figures).
         runs: Its number of finished runs (0: nothing to show).
         discussion: The folder under docs/experiments whose discussion.md follows it.
+        note: Said under its heading (a record's: why it is kept).
     """
 
     heading: str
     lines: list[str]
     runs: int
     discussion: str
+    note: str = ""
 
 
 def write_robot_sections(name: str, title: str, current: Section, earlier: Section, *,
-                         missing: str, superseded: str) -> int:
+                         missing: str, superseded: str, records: Sequence[Section] = ()) -> int:
     """Write docs/experiments/<name>.md: the calibrated robot's section with its discussion,
     then the 3 N m robot's kept below as a record (its discussion's headings one level
     down).
@@ -108,6 +111,8 @@ def write_robot_sections(name: str, title: str, current: Section, earlier: Secti
         missing: What has no run yet, said when ``current`` has none
             ("campaign (`...`) has").
         superseded: What of the earlier runs did not test what the paper tested.
+        records: Sections between the two (earlier runs of the calibrated robot), each
+            with its note; the ones without runs are left out.
 
     Returns:
         The exit status (0; 1 if neither section has a run).
@@ -118,11 +123,17 @@ def write_robot_sections(name: str, title: str, current: Section, earlier: Secti
                  *_discussion_text(current.discussion).splitlines(), ""]
     else:
         page += [f"The calibrated robot's {missing} no finished run yet.", ""]
+    for record in (r for r in records if r.runs):
+        page += [f"## {record.heading}", "", *([record.note, ""] if record.note else []),
+                 *record.lines,
+                 *_discussion_text(record.discussion).replace("\n## ", "\n### ").splitlines(),
+                 ""]
     page += [f"## {earlier.heading}", "",
              f"Kept as a record; {superseded} those issue 35 found not to test what the "
              "paper tested.", "", *earlier.lines,
              *_discussion_text(earlier.discussion).replace("\n## ", "\n### ").splitlines()]
-    return publish(EXPERIMENTS / f"{name}.md", page, current.runs + earlier.runs, write=True)
+    runs = current.runs + earlier.runs + sum(r.runs for r in records)
+    return publish(EXPERIMENTS / f"{name}.md", page, runs, write=True)
 
 
 def _discussion_text(name: str) -> str:

@@ -1,0 +1,80 @@
+<genotype version="1" fitness="177.06098716174674" generation="18" gait="sidewinding" sidewinding_index="0.9766">
+  <horizontal>
+    <sin>
+      <add>
+        <sub>
+          <sub>
+            <pi/>
+            <segment/>
+          </sub>
+          <div>
+            <time/>
+            <cos>
+              <const value="1.3532737594188071"/>
+            </cos>
+          </div>
+        </sub>
+        <div>
+          <cos>
+            <cos>
+              <segment/>
+            </cos>
+          </cos>
+          <sin>
+            <div>
+              <pi/>
+              <pi/>
+            </div>
+          </sin>
+        </div>
+      </add>
+    </sin>
+  </horizontal>
+  <vertical>
+    <sub>
+      <sub>
+        <div>
+          <add>
+            <cos>
+              <const value="0.5012203620113118"/>
+            </cos>
+            <const value="0.11371548866827363"/>
+          </add>
+          <sub>
+            <time/>
+            <adf/>
+          </sub>
+        </div>
+        <mul>
+          <adf/>
+          <pi/>
+        </mul>
+      </sub>
+      <cos>
+        <sub>
+          <add>
+            <sub>
+              <time/>
+              <time/>
+            </sub>
+            <sin>
+              <segment/>
+            </sin>
+          </add>
+          <sub>
+            <add>
+              <const value="1.6644673168191522"/>
+              <segment/>
+            </add>
+            <sin>
+              <sub>
+                <segment/>
+                <const value="1.3924319933403109"/>
+              </sub>
+            </sin>
+          </sub>
+        </sub>
+      </cos>
+    </sub>
+  </vertical>
+</genotype>

@@ -1,0 +1,77 @@
+<genotype version="1" fitness="224.0419316605" generation="26" gait="tumbling" sidewinding_index="0.9899">
+  <horizontal>
+    <cos>
+      <mul>
+        <sub>
+          <add>
+            <sub>
+              <add>
+                <time/>
+                <add>
+                  <time/>
+                  <segment/>
+                </add>
+              </add>
+              <mul>
+                <mul>
+                  <const value="0.5733234249649499"/>
+                  <segment/>
+                </mul>
+                <cos>
+                  <cos>
+                    <pi/>
+                  </cos>
+                </cos>
+              </mul>
+            </sub>
+            <div>
+              <cos>
+                <const value="1.1961570131872994"/>
+              </cos>
+              <sin>
+                <div>
+                  <cos>
+                    <pi/>
+                  </cos>
+                  <time/>
+                </div>
+              </sin>
+            </div>
+          </add>
+          <sub>
+            <sub>
+              <sub>
+                <cos>
+                  <pi/>
+                </cos>
+                <time/>
+              </sub>
+              <time/>
+            </sub>
+            <time/>
+          </sub>
+        </sub>
+        <cos>
+          <mul>
+            <const value="1.3532737594188071"/>
+            <const value="0.28470312052972946"/>
+          </mul>
+        </cos>
+      </mul>
+    </cos>
+  </horizontal>
+  <vertical>
+    <sin>
+      <add>
+        <adf/>
+        <sub>
+          <time/>
+          <sub>
+            <time/>
+            <adf/>
+          </sub>
+        </sub>
+      </add>
+    </sin>
+  </vertical>
+</genotype>

@@ -1,0 +1,153 @@
+"""The page of Table 1's readings test (issue 51): the GP's ratios read three ways, each on
+the emergence protocol and on the terrain protocol of the paper's-stop seeds.
+
+Readings (docs/gp.md, "The other readings"): ``today`` (a draw is a crossover with
+probability 0.9, a child mutated with probability 0.01), ``copy`` (Koza's reproduction: 90%
+of the non-elite places copied, 10% crossover children) and ``node`` (mutation at 0.01 per
+node). Campaigns: ``experiments/campaigns/readings-emergence.toml`` (all three readings;
+its ``today`` case retraces emergence-paper.toml's runs with the distinct programs logged)
+and ``readings-terrain.toml`` (``copy``, ``node``; today's reading is terrain-stop.toml's
+runs). Per protocol and reading: n, success with its 95% Clopper-Pearson interval (the
+campaign's own rule), the generations to the line, the final best and the distinct programs
+per generation, each reading against today's by Fisher's exact test (success) and the exact
+two-sided Mann-Whitney test (the rest).
+
+Usage (from the repository's root)::
+
+    python experiments/readings.py        # writes docs/experiments/readings.md
+"""
+
+from __future__ import annotations
+
+import statistics
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+
+from snakebot.analysis.campaign_report import CaseResults, load_results
+from snakebot.analysis.stats import fisher_exact, mann_whitney
+from snakebot.master.campaign import load_campaign
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from pages import CAMPAIGNS, EXPERIMENTS, ROOT, discussion, publish, success_interval
+
+PAGE = EXPERIMENTS / "readings.md"
+READINGS = ("today", "copy", "node")
+PROTOCOLS = {  # protocol: (campaign of the other readings, where today's runs are)
+    "emergence": ("readings-emergence.toml", ("readings-emergence.toml", "today")),
+    "terrain": ("readings-terrain.toml", ("terrain-stop.toml", "terrain")),
+}
+
+
+def _cases(file: str) -> dict[str, CaseResults]:
+    results = ROOT / load_campaign(CAMPAIGNS / file).spec.results
+    if not any(results.glob("*/seed-*.json")):
+        return {}
+    return {case.name: case for case in load_results(results)}
+
+
+def _runs(protocol: str) -> dict[str, CaseResults]:
+    """Each reading's finished runs on one protocol (readings without runs left out)."""
+    others, (today_file, today_case) = PROTOCOLS[protocol]
+    found = {name: case for name, case in _cases(others).items() if name != "today"}
+    today = _cases(today_file).get(today_case)
+    return {name: case for name, case in (("today", today), *found.items())
+            if case is not None and case.runs}
+
+
+def _line(protocol: str) -> float:
+    spec = load_campaign(CAMPAIGNS / PROTOCOLS[protocol][0]).spec
+    return float(spec.success_fitness or 0.0)
+
+
+def _reached(run: dict, line: float) -> int | None:
+    return next((g for g, f in enumerate(run["per_generation"]["best"])
+                 if f is not None and f >= line), None)
+
+
+def _distinct(run: dict) -> list[float]:
+    return [float(d) for d in run["per_generation"].get("distinct") or [] if d is not None]
+
+
+def _median(values: Sequence[float]) -> str:
+    return f"{statistics.median(values):.1f}" if values else "-"
+
+
+def _p(values: Sequence[float], reference: Sequence[float]) -> str:
+    if not values or not reference:
+        return "-"
+    return f"{mann_whitney(list(values), list(reference))[1]:.3f}"
+
+
+def protocol_lines(protocol: str) -> tuple[list[str], int]:
+    """The table of one protocol and its number of runs."""
+    runs = _runs(protocol)
+    if not runs:
+        return [f"No run of the {protocol} protocol has finished yet.", ""], 0
+    line = _line(protocol)
+    today = runs.get("today")
+    rows = [f"| reading | n | success (95% CI) | p (Fisher) against today's | generations to "
+            f"{line:g}, median (reached) | p | final best, median | p | distinct programs "
+            "per generation, mean over the run, median | p | at the last generation, "
+            "median |", "|---|---|---|---|---|---|---|---|---|---|---|"]
+    for name in READINGS:
+        case = runs.get(name)
+        if case is None:
+            rows.append(f"| {name} | 0 | not run yet | | | | | | | | |")
+            continue
+        successes = sum(1 for r in case.runs if r.get("success_generation") is not None)
+        reached = [g for g in (_reached(r, line) for r in case.runs) if g is not None]
+        final = [r["per_generation"]["best_so_far"][-1] for r in case.runs]
+        diversity = [statistics.fmean(d) for d in map(_distinct, case.runs) if d]
+        last = [d[-1] for d in map(_distinct, case.runs) if d]
+        ref = today.runs if today is not None else []
+        ref_successes = sum(1 for r in ref if r.get("success_generation") is not None)
+        fisher = (f"{fisher_exact(successes, len(case.runs), ref_successes, len(ref)):.3f}"
+                  if ref and name != "today" else "-")
+        ref_reached = [g for g in (_reached(r, line) for r in ref) if g is not None]
+        ref_final = [r["per_generation"]["best_so_far"][-1] for r in ref]
+        ref_diversity = [statistics.fmean(d) for d in map(_distinct, ref) if d]
+        other = name != "today"
+        rows.append(
+            f"| {name} | {len(case.runs)} | {success_interval(successes, len(case.runs))} | "
+            f"{fisher} | {_median(reached)} ({len(reached)} of {len(case.runs)}) | "
+            f"{_p(reached, ref_reached) if other else '-'} | {_median(final)} | "
+            f"{_p(final, ref_final) if other else '-'} | {_median(diversity)} | "
+            f"{_p(diversity, ref_diversity) if other else '-'} | {_median(last)} |")
+    return [*rows, ""], sum(len(case.runs) for case in runs.values())
+
+
+def main() -> int:
+    emergence, n_emergence = protocol_lines("emergence")
+    terrain, n_terrain = protocol_lines("terrain")
+    lines = [
+        "# Table 1's readings tested (issue 51)", "",
+        "The papers' Table 1 gives \"Binary Selection ratio: 0.1, Reproduction ratio: 0.9\" "
+        "and a mutation rate of 0.01 (\"Random, single point, ratio: 0.01\" in Mukosaka et "
+        "al.) and defines none of them. Three readings (docs/gp.md): **today** (this "
+        "project's: a breeding draw is a crossover with probability 0.9, else a copy; a "
+        "child is mutated with probability 0.01), **copy** (Koza's reproduction: 90% of the "
+        "non-elite places are tournament winners copied, 10% crossover children) and "
+        "**node** (mutation at 0.01 per node of the child). Each on two protocols, 10 runs a "
+        "reading, on the calibrated robot (`configs/paper.toml`):", "",
+        "- **emergence** (`snakebot campaign experiments/campaigns/readings-emergence.toml`): "
+        "the emergence protocol of emergence-paper.toml, 80 generations on flat ground, no "
+        "stop; success = a generation's best of 100 or more classed sidewinding (the class "
+        "the workers recorded during the run); today's runs are emergence-paper.toml's again "
+        "(they retrace them) with the distinct programs logged;",
+        "- **terrain** (`snakebot campaign experiments/campaigns/readings-terrain.toml`): "
+        "the terrain protocol of terrain-stop.toml (the 20 paper's-stop seeds + 180 random, "
+        "40 generations on the terrain; success = the seeds' flat mean reached); today's "
+        "runs are terrain-stop.toml's.", "",
+        "This page: `python experiments/readings.py`. p: Fisher's exact test (success) or "
+        "the exact two-sided Mann-Whitney test, each reading against today's; the "
+        "generations to the line count only the runs that reached it.", "",
+        "## Emergence", "", *emergence,
+        "## Terrain (the paper's-stop seeds)", "", *terrain,
+        *discussion("readings"),
+    ]
+    return publish(PAGE, lines, n_emergence + n_terrain, write=True)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
