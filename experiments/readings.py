@@ -56,8 +56,26 @@ def _runs(protocol: str) -> dict[str, CaseResults]:
 
 
 def _line(protocol: str) -> float:
+    """The line a run must reach: the emergence protocol's 100; on the terrain, the fastest
+    seed's intact flat fitness (the seeds' mean, the campaign's own line, is passed at
+    generation 0 by the fastest seed in every run: docs/experiments/terrain-adaptation.md)."""
+    if protocol == "terrain":
+        from adaptation import campaign_seeds, intact_fitness
+
+        from snakebot.worker.model import ModelCache
+
+        seeds, sim = campaign_seeds(CAMPAIGNS / PROTOCOLS[protocol][0])
+        return max(intact_fitness(seeds, sim, ModelCache()))
     spec = load_campaign(CAMPAIGNS / PROTOCOLS[protocol][0]).spec
     return float(spec.success_fitness or 0.0)
+
+
+def _succeeded(protocol: str, run: dict, line: float) -> bool:
+    """Emergence: the campaign's rule (a best over 100 classed sidewinding, as recorded);
+    terrain: the line reached."""
+    if protocol == "terrain":
+        return _reached(run, line) is not None
+    return run.get("success_generation") is not None
 
 
 def _reached(run: dict, line: float) -> int | None:
@@ -67,6 +85,13 @@ def _reached(run: dict, line: float) -> int | None:
 
 def _distinct(run: dict) -> list[float]:
     return [float(d) for d in run["per_generation"].get("distinct") or [] if d is not None]
+
+
+def _new(run: dict) -> float:
+    """Programs simulated per generation after the first, on average: the ones never seen
+    before in the run (the fitness cache answers for the others)."""
+    simulated = [e for e in run["per_generation"]["evaluations"][1:] if e is not None]
+    return statistics.fmean(simulated) if simulated else 0.0
 
 
 def _median(values: Sequence[float]) -> str:
@@ -87,33 +112,33 @@ def protocol_lines(protocol: str) -> tuple[list[str], int]:
     line = _line(protocol)
     today = runs.get("today")
     rows = [f"| reading | n | success (95% CI) | p (Fisher) against today's | generations to "
-            f"{line:g}, median (reached) | p | final best, median | p | distinct programs "
-            "per generation, mean over the run, median | p | at the last generation, "
+            f"{line:.1f}, median (reached) | p | final best, median | p | new programs "
+            "simulated per generation, median | p | distinct programs per generation, "
             "median |", "|---|---|---|---|---|---|---|---|---|---|---|"]
     for name in READINGS:
         case = runs.get(name)
         if case is None:
             rows.append(f"| {name} | 0 | not run yet | | | | | | | | |")
             continue
-        successes = sum(1 for r in case.runs if r.get("success_generation") is not None)
+        successes = sum(1 for r in case.runs if _succeeded(protocol, r, line))
         reached = [g for g in (_reached(r, line) for r in case.runs) if g is not None]
         final = [r["per_generation"]["best_so_far"][-1] for r in case.runs]
-        diversity = [statistics.fmean(d) for d in map(_distinct, case.runs) if d]
-        last = [d[-1] for d in map(_distinct, case.runs) if d]
+        diversity = [_new(r) for r in case.runs]
+        distinct = [statistics.fmean(d) for d in map(_distinct, case.runs) if d]
         ref = today.runs if today is not None else []
-        ref_successes = sum(1 for r in ref if r.get("success_generation") is not None)
+        ref_successes = sum(1 for r in ref if _succeeded(protocol, r, line))
         fisher = (f"{fisher_exact(successes, len(case.runs), ref_successes, len(ref)):.3f}"
                   if ref and name != "today" else "-")
         ref_reached = [g for g in (_reached(r, line) for r in ref) if g is not None]
         ref_final = [r["per_generation"]["best_so_far"][-1] for r in ref]
-        ref_diversity = [statistics.fmean(d) for d in map(_distinct, ref) if d]
+        ref_diversity = [_new(r) for r in ref]
         other = name != "today"
         rows.append(
             f"| {name} | {len(case.runs)} | {success_interval(successes, len(case.runs))} | "
             f"{fisher} | {_median(reached)} ({len(reached)} of {len(case.runs)}) | "
             f"{_p(reached, ref_reached) if other else '-'} | {_median(final)} | "
             f"{_p(final, ref_final) if other else '-'} | {_median(diversity)} | "
-            f"{_p(diversity, ref_diversity) if other else '-'} | {_median(last)} |")
+            f"{_p(diversity, ref_diversity) if other else '-'} | {_median(distinct)} |")
     return [*rows, ""], sum(len(case.runs) for case in runs.values())
 
 
@@ -137,11 +162,16 @@ def main() -> int:
         "(they retrace them) with the distinct programs logged;",
         "- **terrain** (`snakebot campaign experiments/campaigns/readings-terrain.toml`): "
         "the terrain protocol of terrain-stop.toml (the 20 paper's-stop seeds + 180 random, "
-        "40 generations on the terrain; success = the seeds' flat mean reached); today's "
-        "runs are terrain-stop.toml's.", "",
+        "40 generations on the terrain); success = the fastest seed's intact flat level "
+        "reached (the seeds' mean, that campaign's line, is passed at generation 0 in every "
+        "run); today's runs are terrain-stop.toml's.", "",
         "This page: `python experiments/readings.py`. p: Fisher's exact test (success) or "
         "the exact two-sided Mann-Whitney test, each reading against today's; the "
-        "generations to the line count only the runs that reached it.", "",
+        "generations to the line count only the runs that reached it. Diversity: the "
+        "distinct programs of a generation are nearly always all 200 (a child equal to one "
+        "already chosen is mutated until it is new, `gp.duplicate_retries`), so the "
+        "exploration is read from the programs never simulated before in the run, per "
+        "generation after the first (the fitness cache answers for the rest).", "",
         "## Emergence", "", *emergence,
         "## Terrain (the paper's-stop seeds)", "", *terrain,
         *discussion("readings"),
