@@ -35,7 +35,7 @@ from snakebot.analysis.plots import generation_axis
 from snakebot.analysis.stats import clopper_pearson, computational_effort
 from snakebot.common import runfolder
 from snakebot.common.config import load_config
-from snakebot.master.problems import search_of
+from snakebot.master.search import search_of
 
 BOOTSTRAP_SAMPLES = 2000
 

@@ -6,10 +6,10 @@ import dataclasses
 
 import numpy as np
 
-from snakebot.common.config import SimConfig
 from snakebot.common.gait import GaitMeasures
 from snakebot.common.genotype import Genotype
 from snakebot.common.result import Status
+from snakebot.common.sim_config import SimConfig
 from snakebot.worker.control import controller_for
 from snakebot.worker.gait import measure_gait
 from snakebot.worker.model import ModelCache

@@ -10,13 +10,13 @@ import mujoco
 import numpy as np
 
 from snakebot.analysis.gait import record_gait
-from snakebot.common.config import SimConfig
 from snakebot.common.cpg import decode
 from snakebot.common.cpg import parse as parse_cpg
 from snakebot.common.genotype import parse
 from snakebot.common.hexapod_config import HexapodConfig
 from snakebot.common.mjcf_config import MjcfConfig
 from snakebot.common.result import Status
+from snakebot.common.sim_config import SimConfig
 from snakebot.common.worlds import WORLDS
 from snakebot.worker.hexapod.model import HexapodModels
 from snakebot.worker.hexapod.trial import walk

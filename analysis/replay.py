@@ -16,11 +16,10 @@ import mujoco
 import numpy as np
 
 from snakebot.analysis.motion import Motion
-from snakebot.analysis.problems import VIEWS
 from snakebot.common.config import section_from_mapping
-from snakebot.common.problems import DEFAULT as DEFAULT_PROBLEM
-from snakebot.common.problems import PROBLEMS
 from snakebot.common.settings import Settings
+from snakebot.problems import DEFAULT as DEFAULT_PROBLEM
+from snakebot.problems import PROBLEMS
 
 
 def frames(motion: Motion, indices: np.ndarray, width: int, height: int) -> list[np.ndarray]:
@@ -102,7 +101,10 @@ def main(argv: list[str] | None = None) -> int:
         problem = PROBLEMS[args.problem]
         settings: Settings = section_from_mapping(
             problem.settings_type, json.loads(args.settings), problem.settings_section)
-        motion, control_dt = VIEWS[problem.name].motion(text, settings), settings.control_dt
+        draw = problem.views().motion
+        if draw is None:
+            raise ValueError(f"a {problem.name} program has no motion to render")
+        motion, control_dt = draw(text, settings), settings.control_dt
     except ValueError as exc:
         print(f"snakebot replay: {exc}", file=sys.stderr)
         return 1

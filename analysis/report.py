@@ -8,11 +8,11 @@ from collections.abc import Callable, Sequence
 from pathlib import Path
 
 from snakebot.analysis import plots
-from snakebot.analysis.problems import VIEWS
 from snakebot.analysis.runs import RunData, best_so_far, load_runs
 from snakebot.analysis.stats import computational_effort, effort_at, success_probability
 from snakebot.common import runfolder
-from snakebot.master.problems import search_of
+from snakebot.master.search import search_of
+from snakebot.problems import problem_of
 
 
 def _best_of(groups: Sequence[Sequence[RunData]]) -> RunData | None:
@@ -55,7 +55,7 @@ def build_report(paths: Sequence[Path], out: Path, target: float | None = None,
     groups = load_runs(paths, notify)
     out.mkdir(parents=True, exist_ok=True)
     params = search_of(groups[0][0].config).params(groups[0][0].config)
-    views = VIEWS[groups[0][0].config.problem.name]
+    views = problem_of(groups[0][0].config).views()
     target = target if target is not None else params.target_fitness
     figures: list[tuple[str, str]] = [
         (plots.fitness_convergence(groups, out / "fitness.png", views.fitness_label).name,

@@ -12,8 +12,8 @@ from __future__ import annotations
 import multiprocessing
 import time
 
-from snakebot.common.config import SimConfig
 from snakebot.common.genotype import GenotypeLimits
+from snakebot.common.sim_config import SimConfig
 from snakebot.master import pool_process
 
 

@@ -28,8 +28,9 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
 from bench.genotypes import benchmark_documents  # noqa: E402
-from snakebot.common.config import SimConfig, TransportConfig  # noqa: E402
+from snakebot.common.config import TransportConfig  # noqa: E402
 from snakebot.common.result import EvalResult, Status  # noqa: E402
+from snakebot.common.sim_config import SimConfig  # noqa: E402
 from snakebot.common.transport import (  # noqa: E402
     client_config,
     free_loopback_endpoint,
@@ -38,6 +39,9 @@ from snakebot.common.transport import (  # noqa: E402
 from snakebot.master.cluster import snakebot_command  # noqa: E402
 from snakebot.master.dispatch import ZenohEvaluator  # noqa: E402
 from snakebot.master.dispatch_core import DispatchCore, RetryPolicy  # noqa: E402
+from snakebot.problems import PROBLEMS  # noqa: E402
+
+SNAKEBOT = PROBLEMS["snakebot"]
 
 WORKERS = (1, 10, 100, 1000)
 PROTOCOLS = (1, 2, 3)
@@ -81,7 +85,7 @@ def one_setting(count: int, protocol: int, documents: Sequence[str], rounds: int
     versions = ",".join(map(str, range(1, max(protocol, 2) + 1)))
     with fake_deployment(count, versions) as (endpoint, prefix), open_session(
             client_config(TransportConfig(key_prefix=prefix), [endpoint]), "bench") as session, \
-            ZenohEvaluator(session, SimConfig(), prefix=prefix, notify=lambda line: None,
+            ZenohEvaluator(session, SNAKEBOT, SimConfig(), prefix=prefix, notify=lambda line: None,
                            batches=batches) as evaluator:
         if not evaluator.wait_for_workers(count, 300.0):
             raise RuntimeError(f"only {len(evaluator.live_workers)} of {count} fakes live")

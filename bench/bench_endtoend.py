@@ -42,9 +42,10 @@ import numpy as np
 from mujoco import rollout
 
 from snakebot.common.compiler import compile_genotype
-from snakebot.common.config import GPConfig, SimConfig
 from snakebot.common.files import read_jsonl
 from snakebot.common.genotype import GenotypeLimits, parse, serialise
+from snakebot.common.gp_config import GPConfig
+from snakebot.common.sim_config import SimConfig
 from snakebot.master import pool_process
 from snakebot.master.cluster import snakebot_command
 from snakebot.master.operators import crossover, mutate, ramped_half_and_half

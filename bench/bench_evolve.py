@@ -37,14 +37,14 @@ sys.path.insert(0, str(ROOT))
 
 from bench.genotypes import benchmark_documents  # noqa: E402
 from snakebot.common.config import (  # noqa: E402
-    GPConfig,
-    SimConfig,
     TransportConfig,
     load_config,
     parse_override,
 )
 from snakebot.common.genotype import parse, serialise  # noqa: E402
+from snakebot.common.gp_config import GPConfig  # noqa: E402
 from snakebot.common.result import EvalResult  # noqa: E402
+from snakebot.common.sim_config import SimConfig  # noqa: E402
 from snakebot.common.transport import client_config, open_session  # noqa: E402
 from snakebot.master import engine  # noqa: E402
 from snakebot.master.cluster import LocalCluster  # noqa: E402
@@ -52,8 +52,11 @@ from snakebot.master.dispatch import ZenohEvaluator  # noqa: E402
 from snakebot.master.evaluators import InProcessEvaluator, LocalPoolEvaluator  # noqa: E402
 from snakebot.master.evolve import evolve  # noqa: E402
 from snakebot.master.rundir import RunDirectory  # noqa: E402
+from snakebot.problems import PROBLEMS  # noqa: E402
 from snakebot.worker.evaluate import evaluate_xml  # noqa: E402
 from snakebot.worker.model import ModelCache  # noqa: E402
+
+SNAKEBOT = PROBLEMS["snakebot"]
 
 LONG_RUN_GENERATIONS = 80
 
@@ -65,7 +68,7 @@ def zenoh_evaluator(stack: contextlib.ExitStack, sim: SimConfig,
     cluster = stack.enter_context(LocalCluster(workers, prefix=prefix))
     session = stack.enter_context(open_session(
         client_config(TransportConfig(key_prefix=prefix), [cluster.endpoint]), "bench"))
-    evaluator = stack.enter_context(ZenohEvaluator(session, sim, prefix=prefix,
+    evaluator = stack.enter_context(ZenohEvaluator(session, SNAKEBOT, sim, prefix=prefix,
                                                    notify=lambda line: None))
     if not evaluator.wait_for_workers(workers, 120.0):
         raise RuntimeError("the benchmark's workers did not start")
@@ -121,7 +124,7 @@ def master_cpu_in_a_long_run(count: int, generations: int = LONG_RUN_GENERATIONS
         last[0] = now
 
     with tempfile.TemporaryDirectory() as scratch:
-        with RunDirectory(Path(scratch) / "run", config=config) as run_dir:
+        with RunDirectory(Path(scratch) / "run", SNAKEBOT, config=config) as run_dir:
             evolve(config, InstantEvaluator(template), run_dir, progress=progress)
         files = [Path(scratch) / "run" / name for name in ("checkpoint.json", "cache.jsonl")]
         checkpoint_mb = sum(f.stat().st_size for f in files if f.exists()) / 1e6
@@ -147,12 +150,12 @@ def measure(count: int = 200, rounds: int = 3) -> dict:
     n = len(documents)
     best: dict[str, tuple[float, float]] = {}
     with contextlib.ExitStack() as stack:
-        evaluators = {"in process": stack.enter_context(InProcessEvaluator(sim))}
+        evaluators = {"in process": stack.enter_context(InProcessEvaluator(SNAKEBOT, sim))}
         clusters: dict[str, LocalCluster] = {}
         for workers in (1, 2):
             label = f"{workers} worker{'s' * (workers > 1)}"
             evaluators[f"local pool, {label}"] = stack.enter_context(
-                LocalPoolEvaluator(sim, workers))
+                LocalPoolEvaluator(SNAKEBOT, sim, workers))
             evaluators[f"zenoh, {label}"], clusters[f"zenoh, {label}"] = zenoh_evaluator(
                 stack, sim, workers)
         for evaluator in evaluators.values():

@@ -11,9 +11,12 @@ import numpy as np
 
 from bench.genotypes import benchmark_documents
 from snakebot.common import cpg
-from snakebot.common.config import SimConfig
 from snakebot.common.hexapod_config import HexapodConfig
-from snakebot.worker.problems import WorkerModels, evaluate_document
+from snakebot.common.sim_config import SimConfig
+from snakebot.problems import PROBLEMS
+from snakebot.worker.side import WorkerModels, evaluate_document
+
+HEXAPOD_PROBLEM = PROBLEMS["hexapod"]
 
 
 def random_cpg_documents(count: int, seed: int = 0) -> list[str]:
@@ -31,22 +34,24 @@ def measure(count: int = 30) -> dict:
     tripod = cpg.serialise(cpg.encode({"W01": -5, "W10": 5, "T0": -3, "T1": 2, "A": -2,
                                        "B": -2, "C": -2, "D": -2}))
     jobs = {
-        "hexapod phase 1 (oscillator score)": (random_cpg_documents(count), oscillator),
+        "hexapod phase 1 (oscillator score)": (random_cpg_documents(count), oscillator,
+                                               HEXAPOD_PROBLEM),
         "hexapod phase 2 (10 s walk)": ([*random_cpg_documents(count, 1)[:-1], tripod],
-                                        walking),
-        "snakebot (16 s trial)": (benchmark_documents(200)[:count], snakebot),
+                                        walking, HEXAPOD_PROBLEM),
+        "snakebot (16 s trial)": (benchmark_documents(200)[:count], snakebot,
+                                  PROBLEMS["snakebot"]),
     }
     models = WorkerModels()
-    for documents, settings in jobs.values():
-        evaluate_document(documents[0], settings, models)  # compile every model first
+    for documents, settings, problem in jobs.values():
+        evaluate_document(documents[0], problem, settings, models)  # compile every model first
     names = list(jobs)
     spent = dict.fromkeys(names, 0.0)
     for index in range(count):
         shift = index % len(names)
         for name in names[shift:] + names[:shift]:
-            documents, settings = jobs[name]
+            documents, settings, problem = jobs[name]
             started = time.process_time()
-            evaluate_document(documents[index], settings, models)
+            evaluate_document(documents[index], problem, settings, models)
             spent[name] += time.process_time() - started
     walk = spent["hexapod phase 2 (10 s walk)"]
     return {"genotypes": count,

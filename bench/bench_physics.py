@@ -27,7 +27,7 @@ import mujoco
 import numpy as np
 
 from bench.genotypes import benchmark_documents
-from snakebot.common.config import SimConfig
+from snakebot.common.sim_config import SimConfig
 from snakebot.worker.evaluate import evaluate_xml
 from snakebot.worker.model import ModelCache
 

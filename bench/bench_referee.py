@@ -14,7 +14,9 @@ from __future__ import annotations
 import dataclasses
 import time
 
-from snakebot.common.config import Config, GPConfig, RunConfig, SimConfig, TransportConfig
+from snakebot.common.config import Config, RunConfig, TransportConfig
+from snakebot.common.gp_config import GPConfig
+from snakebot.common.sim_config import SimConfig
 from snakebot.master.evaluation import open_evaluator
 from snakebot.master.evolve import evolve
 
@@ -22,7 +24,7 @@ POPULATION, GENERATIONS, WORKERS, SEED = 60, 10, 2, 1
 
 
 def _run(referee: bool) -> tuple[float, int, int, list[float]]:
-    config = Config(sim=SimConfig(), gp=GPConfig(population=POPULATION,
+    config = Config.of(sim=SimConfig(), gp=GPConfig(population=POPULATION,
                                                  generations=GENERATIONS,
                                                  target_fitness=1e9),
                     run=RunConfig(seed=SEED, workers=WORKERS),

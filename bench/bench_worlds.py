@@ -14,8 +14,8 @@ from __future__ import annotations
 import time
 
 from bench.genotypes import benchmark_documents
-from snakebot.common.config import SimConfig
 from snakebot.common.genotype import Node, Sensor, call, const, parse, serialise, terminal
+from snakebot.common.sim_config import SimConfig
 from snakebot.common.worlds import WORLDS
 from snakebot.worker.evaluate import evaluate_xml
 from snakebot.worker.model import ModelCache

@@ -30,8 +30,12 @@ from bench.genotypes import benchmark_documents  # noqa: E402
 # evaluates the documents once per evaluator.
 PROBE = r'''
 import contextlib, json, sys, time
+from snakebot.problems import PROBLEMS  # noqa: E402
+
+SNAKEBOT = PROBLEMS["snakebot"]
 if sys.argv[2] == "namespace":
-    from snakebot.common.config import SimConfig, TransportConfig
+    from snakebot.common.config import TransportConfig
+    from snakebot.common.sim_config import SimConfig
     from snakebot.common.transport import client_config, open_session
     from snakebot.master.cluster import LocalCluster
     from snakebot.master.dispatch import ZenohEvaluator
@@ -45,7 +49,7 @@ else:
 documents = json.load(open(sys.argv[1]))
 sim = SimConfig()
 rates = {}
-with InProcessEvaluator(sim) as local:
+with InProcessEvaluator(SNAKEBOT, sim) as local:
     local.evaluate(documents[:2])
     started = time.perf_counter()
     local.evaluate(documents)
@@ -56,7 +60,7 @@ for workers in (1, 2):
         cluster = stack.enter_context(LocalCluster(workers, prefix=prefix))
         session = stack.enter_context(open_session(
             client_config(TransportConfig(key_prefix=prefix), [cluster.endpoint]), "cmp"))
-        zenoh = stack.enter_context(ZenohEvaluator(session, sim, prefix=prefix,
+        zenoh = stack.enter_context(ZenohEvaluator(session, SNAKEBOT, sim, prefix=prefix,
                                                    notify=lambda line: None))
         assert zenoh.wait_for_workers(workers, 120.0)
         zenoh.evaluate(documents[:4])

@@ -10,8 +10,8 @@ from pathlib import Path
 
 import numpy as np
 
-from snakebot.common.config import GPConfig
 from snakebot.common.genotype import serialise
+from snakebot.common.gp_config import GPConfig
 from snakebot.master import engine
 
 ROOT = Path(__file__).resolve().parent.parent

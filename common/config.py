@@ -7,17 +7,17 @@ in a config file never passes silently. Overrides are typed :class:`Override` tr
 where a value is read from text. The resolved config is written back as TOML by ``tomli-w``
 (:func:`config_to_toml`), and reads back to an equal config.
 
-The simulation settings travel under four names, one per form: ``sim`` (a
-:class:`SimConfig`), ``sim_map`` (its plain mapping of ``[sim]`` keys, as a request carries
-it), ``sim_key`` (the canonical text the fitness cache keys on) and ``sim_digest`` (a short
-hash of that text, which migrant documents carry).
+The shared sections are here; every problem's own sections (its evaluation settings and
+its search engine's parameters) come from its module in ``snakebot.problems``, whose
+registry is the one list of them: the Snakebot's ``[sim]`` is ``common/sim_config.py``, the
+GP's ``[gp]`` ``common/gp_config.py``, the hexapod's ``common/hexapod_config.py``, a user
+robot's ``common/mjcf_config.py``.
 """
 
 from __future__ import annotations
 
 import dataclasses
 import functools
-import math
 import tomllib
 import types
 import typing
@@ -27,19 +27,10 @@ from typing import Any, NamedTuple, TypeVar
 
 import tomli_w
 
-from snakebot.common.damage import DamageError, parse_damage
 from snakebot.common.genotype import GenotypeLimits
-from snakebot.common.hexapod_config import GAConfig, HexapodConfig, ProblemConfig
-from snakebot.common.mjcf_config import MjcfConfig
+from snakebot.common.problem_config import ProblemConfig
 from snakebot.common.protocol import PREFIX, valid_key_chunk
-from snakebot.common.settings import (
-    MAX_BODY_STEPS,
-    MAX_CONTROL_STEPS,
-    MAX_PHYSICS_STEPS,
-    Settings,
-    check_bounds,
-    require,
-)
+from snakebot.common.settings import ConfigError, require
 from snakebot.common.stages import (
     STAGE_SECTIONS,
     SeedingConfig,
@@ -47,334 +38,8 @@ from snakebot.common.stages import (
     stage_from_mapping,
     stage_to_mapping,
 )
-from snakebot.common.worlds import WORLDS
 
 T = TypeVar("T")
-
-
-class ConfigError(ValueError):
-    """A config file or override that cannot be applied."""
-
-
-# The open readings of the papers, as [sim] choices (docs/simulation.md): the first of
-# each is the default.
-READINGS: Mapping[str, tuple[str, ...]] = types.MappingProxyType({
-    "genh_drives": ("pitch", "yaw"),
-    "hinge_order": ("yaw-pitch", "pitch-yaw"),
-    "servo": ("position", "velocity"),
-    "time_unit": ("seconds", "control-steps"),
-    "segment_index": ("joint", "turned-segment", "from-tail"),
-    "angle_unit": ("radian", "degree", "limit"),
-})
-
-
-# Bounds of every numeric [sim] setting (docs/protocol.md): checked before anything is
-# computed from the values, so that an untrusted request cannot overflow, hang or build a
-# huge model.
-SIM_BOUNDS: Mapping[str, tuple[float, float]] = types.MappingProxyType({
-    "segments": (2, 64), "diameter": (0.01, 1.0), "segment_mass": (0.001, 100.0),
-    "joint_limit_deg": (0.01, 180.0), "kp": (0.001, 1e5), "torque_limit": (0.001, 1e4),
-    "armature": (0.0, 100.0), "damping": (0.0, 1e4),
-    "no_load_speed": (0.0, 1e4), "friction": (0.0, 10.0),
-    "timestep": (1e-5, 0.1), "control_dt": (1e-5, 1.0), "duration": (0.001, 3600.0),
-    "kv": (0.001, 1e4), "env_seed": (0, 2**32 - 1), "pen_height_quarters": (0, 64),
-    "field_scale": (0.1, 10.0), "corridor_length": (0.5, 100.0), "corridor_width": (1.0, 40.0),
-    "max_com_speed": (0.001, 1e4), "max_com_height": (0.001, 1e3),
-})
-
-
-@dataclasses.dataclass(frozen=True)
-class SimConfig(Settings):
-    """The Snakebot model and its trial.
-
-    Defaults are the brief's measured ones (MuJoCo, 8 ms step, middle-rooted chain).
-
-    Attributes:
-        segments: Number of spherical segments (joints = segments - 1).
-        diameter: Segment diameter in metres.
-        segment_mass: Mass of one segment in kg.
-        joint_limit_deg: Symmetric limit of every hinge, in degrees.
-        kp: Position-servo gain in N m/rad.
-        torque_limit: Servo torque limit in N m.
-        armature: Joint armature (reflected rotor inertia) in kg m^2.
-        damping: Joint damping in N m s/rad (gear friction and, unless ``no_load_speed``
-            is set, the servo's back-EMF: a servo saturating at ``torque_limit`` turns at
-            most at ``torque_limit / damping``, 6 rad/s at the defaults).
-        no_load_speed: The servos' no-load speed in rad/s, as a servo's datasheet gives it
-            (0 = not set). Set, every driven joint's damping becomes ``torque_limit /
-            no_load_speed`` in place of ``damping``: at saturation a servo's torque falls
-            linearly from ``torque_limit`` at rest to zero at this speed, the torque-speed
-            line of a DC motor at full voltage (docs/simulation.md). The joints of dead
-            actuators keep ``damping``.
-        friction: Sliding friction coefficient of every contact.
-        timestep: Physics step in seconds.
-        control_dt: Controller period in seconds (a multiple of ``timestep``).
-        duration: Trial length in simulated seconds.
-        integrator: MuJoCo integrator name.
-        solver: MuJoCo constraint solver name.
-        self_collision: Segments that are not neighbours collide with each other (a solid
-            robot); off, the body may pass through itself.
-        genh_drives: The hinge that GenH (``<horizontal>``) drives: ``pitch``, the papers'
-            horizontal actuator (a horizontal axis, turning the next segment in the
-            vertical plane), or ``yaw`` (the reading of this project before 2026-12-13).
-            GenV (``<vertical>``) drives the other hinge.
-        hinge_order: Which hinge of a universal joint comes first from segment i:
-            ``yaw-pitch`` (R = Rz(yaw) Ry(pitch)) or ``pitch-yaw``.
-        servo: ``position`` (the program's value is a target angle) or ``velocity`` (a
-            target angular velocity, rad/s, an alternative reading of the papers).
-        kv: Velocity-servo gain in N m s/rad (``servo = "velocity"`` only).
-        time_unit: What the ``time`` terminal counts: ``seconds`` or ``control-steps``.
-        segment_index: What the ``segment`` terminal counts: ``joint`` (0..J-1 from the
-            head), ``turned-segment`` (1..J: the segment the joint turns) or ``from-tail``
-            (0..J-1 from the tail).
-        angle_unit: The unit of the program's value: ``radian``, ``degree``, or ``limit``
-            (1 = the joint limit).
-        forward_only: Fitness counts displacement along the head direction only.
-        env: The world, a name of :data:`snakebot.common.worlds.WORLDS` (see
-            docs/environments.md).
-        env_seed: Seed of the environment's layout (the same seed, the same world).
-        pen_height_quarters: Height of the ``pen`` walls in quarter segment diameters.
-        field_scale: Size of the ``terrain`` and ``obstacles`` fields of boxes against
-            their papers' layouts here (6 x 6 m and 8 x 8 m at 1); the number of boxes
-            grows with the area, so the density stays the same.
-        corridor_length: Metres of the ``corridor`` ahead of the start to clear (fitness
-            120); its walls, large obstacles and small boxes are laid out along it.
-        corridor_width: Width of the ``corridor`` between its walls, in segment diameters
-            (5 = the layout of the 2012 paper's runs here; a body length is 15). Its large
-            obstacles reach from a wall to the midline whatever the width, and its small
-            boxes keep their density (their number grows with the width).
-        corridor_blocks: The corridor's large obstacles are there.
-        corridor_boxes: The corridor's small boxes are there.
-        damage: Damage of this trial (see common/damage.py), "" = intact.
-        max_com_speed: Centre-of-mass speed in m/s above which the state counts as diverged.
-        max_com_height: Centre-of-mass height in metres above which it counts as diverged.
-    """
-
-    segments: int = 15
-    diameter: float = 0.1
-    segment_mass: float = 0.5
-    joint_limit_deg: float = 45.0
-    kp: float = 50.0
-    torque_limit: float = 3.0
-    armature: float = 0.05
-    damping: float = 0.5
-    no_load_speed: float = 0.0
-    friction: float = 1.0
-    timestep: float = 0.008
-    control_dt: float = 0.04
-    duration: float = 16.0
-    integrator: str = "implicitfast"
-    solver: str = "Newton"
-    self_collision: bool = True
-    genh_drives: str = "pitch"
-    hinge_order: str = "yaw-pitch"
-    servo: str = "position"
-    kv: float = 5.0
-    time_unit: str = "seconds"
-    segment_index: str = "joint"
-    angle_unit: str = "radian"
-    forward_only: bool = False
-    env: str = "flat"
-    env_seed: int = 0
-    pen_height_quarters: int = 1
-    field_scale: float = 1.0
-    corridor_length: float = 3.0
-    corridor_width: float = 5.0
-    corridor_blocks: bool = True
-    corridor_boxes: bool = True
-    damage: str = ""
-    max_com_speed: float = 10.0
-    max_com_height: float = 1.0
-
-    def __post_init__(self) -> None:
-        try:
-            check_bounds(self, "sim", SIM_BOUNDS)
-        except ValueError as exc:
-            raise ConfigError(str(exc)) from None
-        _require(self.segments >= 2, "sim.segments must be at least 2")
-        for name in ("diameter", "segment_mass", "kp", "kv", "torque_limit", "timestep",
-                     "control_dt", "duration", "max_com_speed", "max_com_height"):
-            value = getattr(self, name)
-            _require(math.isfinite(value) and value > 0, f"sim.{name} must be a positive number")
-        for name in ("armature", "damping", "no_load_speed", "friction"):
-            value = getattr(self, name)
-            _require(math.isfinite(value) and value >= 0, f"sim.{name} must be >= 0")
-        _require(0 < self.joint_limit_deg <= 180, "sim.joint_limit_deg must be in (0, 180]")
-        ratio = self.control_dt / self.timestep
-        _require(abs(ratio - round(ratio)) < 1e-9 and round(ratio) >= 1,
-                 "sim.control_dt must be a whole multiple of sim.timestep")
-        steps = self.duration / self.control_dt
-        _require(abs(steps - round(steps)) < 1e-9,
-                 "sim.duration must be a whole multiple of sim.control_dt")
-        _require(self.integrator in ("Euler", "implicit", "implicitfast", "RK4"),
-                 "sim.integrator must be one of Euler, implicit, implicitfast, RK4")
-        _require(self.solver in ("Newton", "CG", "PGS"), "sim.solver must be Newton, CG or PGS")
-        for name, options in READINGS.items():
-            _require(getattr(self, name) in options,
-                     f"sim.{name} must be one of {', '.join(options)}")
-        _require(self.env in WORLDS,
-                 f"sim.env {self.env!r} is unknown (known: {', '.join(WORLDS)})")
-        _require(self.pen_height_quarters >= 0, "sim.pen_height_quarters must be >= 0")
-        try:
-            parse_damage(self.damage, self.segments)
-        except DamageError as exc:
-            raise ConfigError(f"sim.damage: {exc}") from None
-        physics_steps = self.control_steps * self.substeps
-        _require(physics_steps <= MAX_PHYSICS_STEPS,
-                 f"a trial of {physics_steps:,} physics steps is over the bound of "
-                 f"{MAX_PHYSICS_STEPS:,}")
-        _require(self.control_steps <= MAX_CONTROL_STEPS,
-                 f"a trial of {self.control_steps:,} control steps is over the bound of "
-                 f"{MAX_CONTROL_STEPS:,}")
-        _require(physics_steps * self.segments <= MAX_BODY_STEPS,
-                 f"a trial of {physics_steps:,} physics steps of {self.segments} segments "
-                 f"is over the bound of {MAX_BODY_STEPS:,} segment-steps")
-
-    @property
-    def joints(self) -> int:
-        """Number of universal joints (neighbour pairs)."""
-        return self.segments - 1
-
-    @property
-    def body_length(self) -> float:
-        """Length of the straight robot in metres."""
-        return self.segments * self.diameter
-
-    @property
-    def joint_limit(self) -> float:
-        """Joint limit in radians."""
-        return math.radians(self.joint_limit_deg)
-
-    @property
-    def servo_damping(self) -> float:
-        """Damping of a driven joint in N m s/rad: ``torque_limit / no_load_speed`` where
-        the no-load speed is set, else ``damping``."""
-        if self.no_load_speed > 0:
-            return self.torque_limit / self.no_load_speed
-        return self.damping
-
-    @property
-    def servo_top_speed(self) -> float:
-        """The fastest a saturated servo turns its joint, in rad/s: ``torque_limit /
-        servo_damping`` (``no_load_speed`` where that is set)."""
-        return self.torque_limit / self.servo_damping
-
-
-
-BLOAT_CONTROLS = ("none", "parsimony")
-# The readings of the papers' Table 1 ratios (docs/gp.md, "Our reading of the papers'
-# ratios"); each option's first value is today's reading.
-REPRODUCTION_MEANS = ("crossover", "copy")
-MUTATION_PER = ("child", "node")
-
-
-@dataclasses.dataclass(frozen=True)
-class GPConfig:
-    """The genetic-programming engine (the papers' Table 1 as defaults).
-
-    How the papers' ratios are read (see docs/gp.md): by default, after the elites, each
-    child is a crossover of two binary-tournament winners with probability
-    ``reproduction_ratio``, else (``selection_ratio``) a tournament winner copied unchanged;
-    every child is then mutated with probability ``mutation_ratio``. ``reproduction_means``
-    and ``mutation_per`` choose the other readings.
-
-    Attributes:
-        population: Individuals per generation.
-        generations: Generation budget: generations evaluated, the initial one included.
-        target_fitness: The fitness that counts as success: the run stops when an ``ok``
-            individual's raw fitness reaches it (unless ``stop_at_target`` is off), and
-            reports measure the probability of success against it. The default, 300, is
-            a gait faster than the hand-written sidewinder (261 with the default model);
-            random programs of a first generation stay far below it.
-        stop_at_target: Stop the run at the target; off, the whole generation budget runs
-            (an emergence experiment must not stop at the first program over a line).
-        init_min_depth: Shallowest tree of ramped half-and-half initialisation.
-        init_max_depth: Deepest tree of ramped half-and-half initialisation.
-        const_min: Lower bound of random constants.
-        const_max: Upper bound of random constants.
-        tournament_size: Contestants per tournament (2 = binary).
-        elites: Best individuals copied unchanged into the next generation.
-        selection_ratio: Probability that a breeding draw copies a tournament winner
-            (``1 - reproduction_ratio``; with ``reproduction_means = "copy"``: the share of
-            the non-elite places bred by crossover).
-        reproduction_ratio: Probability that a breeding draw is a crossover, whose two
-            children both enter (so about 95% of the children at 0.9); with
-            ``reproduction_means = "copy"``: the share of the non-elite places filled by
-            copies of tournament winners, Koza's reproduction.
-        reproduction_means: What the papers' "reproduction ratio" counts: ``crossover``
-            (this project's reading since its start) or ``copy`` (Koza's term: the share of
-            the next population copied unchanged; the rest is bred by crossover).
-        mutation_ratio: Probability that a child is mutated (with ``mutation_per =
-            "node"``: that each of its nodes is a mutation point).
-        mutation_per: What ``mutation_ratio`` is a probability of: ``child`` (a child
-            gets one subtree mutation) or ``node`` (a child gets one single-point mutation
-            per node drawn at that rate: Binomial(its nodes, rate) of them, one after
-            another).
-        internal_node_prob: Probability that a crossover or mutation point is a function
-            node rather than a terminal (Koza's 90/10), where the branch has one.
-        mutation_max_depth: Deepest subtree that mutation grows.
-        max_depth: Deepest tree a child may have; a larger child is replaced by its parent.
-        max_nodes: Most nodes (both branches) a child may have.
-        sensing: Breed sensing robots: programs may read ``lrf`` and carry a range-finder
-            chromosome, which crossover and mutation also work on.
-        duplicate_retries: A non-elite child equal to one already in the next population is
-            mutated up to this many times until it is new (0 = keep duplicates, the papers'
-            plain scheme); this keeps small populations from collapsing onto one program.
-        bloat_control: ``none`` or ``parsimony``.
-        parsimony_coefficient: Selection score = fitness - coefficient x nodes (parsimony).
-    """
-
-    population: int = 200
-    generations: int = 80
-    target_fitness: float = 300.0
-    stop_at_target: bool = True
-    init_min_depth: int = 2
-    init_max_depth: int = 6
-    const_min: float = 0.0
-    const_max: float = 2.0
-    tournament_size: int = 2
-    elites: int = 4
-    selection_ratio: float = 0.1
-    reproduction_ratio: float = 0.9
-    reproduction_means: str = "crossover"
-    mutation_ratio: float = 0.01
-    mutation_per: str = "child"
-    internal_node_prob: float = 0.9
-    mutation_max_depth: int = 4
-    max_depth: int = 17
-    max_nodes: int = 1000
-    duplicate_retries: int = 3
-    sensing: bool = False
-    bloat_control: str = "none"
-    parsimony_coefficient: float = 0.1
-
-    def __post_init__(self) -> None:
-        _require(self.population >= 2, "gp.population must be at least 2")
-        _require(self.generations >= 1, "gp.generations must be >= 1")
-        _require(1 <= self.init_min_depth <= self.init_max_depth,
-                 "gp.init_min_depth must be in 1..gp.init_max_depth")
-        _require(self.init_max_depth <= self.max_depth, "gp.init_max_depth must be <= gp.max_depth")
-        _require(math.isfinite(self.const_min) and math.isfinite(self.const_max)
-                 and self.const_min <= self.const_max, "gp.const_min must be <= gp.const_max")
-        _require(self.tournament_size >= 1, "gp.tournament_size must be >= 1")
-        _require(0 <= self.elites < self.population, "gp.elites must be in 0..population-1")
-        for name in ("selection_ratio", "reproduction_ratio", "mutation_ratio",
-                     "internal_node_prob"):
-            value = getattr(self, name)
-            _require(0.0 <= value <= 1.0, f"gp.{name} must be in [0, 1]")
-        _require(abs(self.selection_ratio + self.reproduction_ratio - 1.0) < 1e-9,
-                 "gp.selection_ratio + gp.reproduction_ratio must be 1")
-        _require(self.reproduction_means in REPRODUCTION_MEANS,
-                 f"gp.reproduction_means must be one of {', '.join(REPRODUCTION_MEANS)}")
-        _require(self.mutation_per in MUTATION_PER,
-                 f"gp.mutation_per must be one of {', '.join(MUTATION_PER)}")
-        _require(self.mutation_max_depth >= 1, "gp.mutation_max_depth must be >= 1")
-        _require(self.max_nodes >= 2, "gp.max_nodes must be >= 2")
-        _require(self.duplicate_retries >= 0, "gp.duplicate_retries must be >= 0")
-        _require(self.bloat_control in BLOAT_CONTROLS,
-                 f"gp.bloat_control must be one of {', '.join(BLOAT_CONTROLS)}")
-        _require(self.parsimony_coefficient >= 0, "gp.parsimony_coefficient must be >= 0")
-
 
 
 @dataclasses.dataclass(frozen=True)
@@ -500,13 +165,22 @@ class IslandsConfig:
                  f"islands.emigrants must be one of {', '.join(EMIGRANT_POLICIES)}")
 
 
+def _default_sections() -> dict[str, Any]:
+    """Every registered problem's sections, at their defaults."""
+    from snakebot.problems import SECTIONS
+
+    return {name: kind() for name, kind in SECTIONS.items()}
+
+
 @dataclasses.dataclass(frozen=True)
 class Config:
-    """A whole resolved configuration: one attribute per section.
+    """A whole resolved configuration: one attribute per shared section, and the sections
+    of every registered problem (``snakebot.problems``) in ``sections``.
 
-    ``problem`` says what the run evolves: the Snakebot (``sim``, ``gp``, ``seeding``,
-    ``stages``), the hexapod (``hexapod``, ``ga``) or a user's MuJoCo robot (``mjcf``,
-    ``gp``); the other problems' sections are ignored. ``island_overrides`` holds
+    ``problem`` says what the run evolves; its problem reads its own sections (the
+    Snakebot ``[sim]`` and ``[gp]``, the hexapod ``[hexapod]`` and ``[ga]``, a user's
+    robot ``[mjcf]`` and ``[gp]``), and the other problems' sections are ignored. A
+    problem section reads as an attribute too (``config.sim``). ``island_overrides`` holds
     per-island overrides, ``{name: {section: {key: value}}}``, read from
     ``[island.NAME.SECTION]`` tables; :func:`for_island` applies them. ``stages``
     (``[[stages]]`` tables) split a run into stages; :func:`for_stage` resolves one, and a
@@ -514,12 +188,7 @@ class Config:
     """
 
     problem: ProblemConfig = dataclasses.field(default_factory=ProblemConfig)
-    sim: SimConfig = dataclasses.field(default_factory=SimConfig)
-    hexapod: HexapodConfig = dataclasses.field(default_factory=HexapodConfig)
-    mjcf: MjcfConfig = dataclasses.field(default_factory=MjcfConfig)
-    ga: GAConfig = dataclasses.field(default_factory=GAConfig)
     genotype: GenotypeLimits = dataclasses.field(default_factory=GenotypeLimits)
-    gp: GPConfig = dataclasses.field(default_factory=GPConfig)
     run: RunConfig = dataclasses.field(default_factory=RunConfig)
     transport: TransportConfig = dataclasses.field(default_factory=TransportConfig)
     islands: IslandsConfig = dataclasses.field(default_factory=IslandsConfig)
@@ -527,12 +196,52 @@ class Config:
     stages: tuple[StageConfig, ...] = ()
     island_overrides: Mapping[str, Mapping[str, Mapping[str, Any]]] = dataclasses.field(
         default_factory=dict)
+    sections: Mapping[str, Any] = dataclasses.field(default_factory=_default_sections)
+
+    def __getattr__(self, name: str) -> Any:
+        sections = self.__dict__.get("sections")  # not there while unpickling
+        if sections is not None and name in sections:
+            return sections[name]
+        raise AttributeError(f"a config has no section {name!r}")
+
+    def section(self, name: str) -> Any:
+        """A problem section (``sim``, ``gp``...).
+
+        Raises:
+            KeyError: For a section no registered problem has.
+        """
+        return self.sections[name]
+
+    def with_section(self, name: str, value: Any) -> Config:
+        """The config with one problem section replaced."""
+        return self.replaced(**{name: value})
+
+    def replaced(self, **changes: Any) -> Config:
+        """The config with some shared sections and problem sections replaced, by name
+        (``config.replaced(sim=..., run=...)``).
+
+        Raises:
+            KeyError: For a name that is no section.
+        """
+        shared = {k: v for k, v in changes.items() if k not in self.sections}
+        unknown = sorted(set(shared) - set(_SECTIONS))
+        if unknown:
+            raise KeyError(f"no config section {', '.join(unknown)}")
+        sections = {k: v for k, v in changes.items() if k in self.sections}
+        return dataclasses.replace(self, **shared, sections={**self.sections, **sections})
+
+    @classmethod
+    def of(cls, **sections: Any) -> Config:
+        """A config of the defaults with some sections given, shared or a problem's
+        (``Config.of(sim=SimConfig(duration=1.0), run=RunConfig(seed=5))``)."""
+        return cls().replaced(**sections)
 
 
-# The TOML table of each Config attribute (the same name, but for the island overrides).
+# The TOML table of each Config attribute (the same name, but for the island overrides);
+# the problem sections are tables of their own, between [problem] and [genotype].
 _TABLE_OF = {"island_overrides": "island"}
 _ATTRIBUTE_OF = {table: attribute for attribute, table in _TABLE_OF.items()}
-_SECTIONS = tuple(f.name for f in dataclasses.fields(Config))
+_SECTIONS = tuple(f.name for f in dataclasses.fields(Config) if f.name != "sections")
 
 
 class Override(NamedTuple):
@@ -680,19 +389,30 @@ def merge_overrides(data: Mapping[str, Any], overrides: Iterable[Override]) -> d
     return merged
 
 
+def _tables() -> list[str]:
+    """Every TOML table a config may have, in the order it is written."""
+    from snakebot.problems import SECTIONS
+
+    shared = [_TABLE_OF.get(name, name) for name in _SECTIONS]
+    return [shared[0], *SECTIONS, *shared[1:]]
+
+
 def config_from_mapping(data: Mapping[str, Any]) -> Config:
     """Build a :class:`Config` from parsed TOML data.
 
     Raises:
         ConfigError: On an unknown section or key, or a value that fails its checks.
     """
-    tables = [_TABLE_OF.get(name, name) for name in _SECTIONS]
+    from snakebot.problems import PROBLEMS, SECTIONS
+
+    tables = _tables()
     unknown = sorted(set(data) - set(tables))
     if unknown:
         raise ConfigError(f"unknown config section(s): {', '.join(unknown)} "
                           f"(known: {', '.join(tables)})")
     hints = _type_hints(Config)
     built: dict[str, Any] = {}
+    sections = _default_sections()
     for table, value in data.items():
         if not isinstance(value, Mapping) and table != "stages":
             raise ConfigError(f"[{table}] must be a table of keys")
@@ -701,39 +421,24 @@ def config_from_mapping(data: Mapping[str, Any]) -> Config:
             built[attribute] = _island_overrides(value)
         elif attribute == "stages":
             built[attribute] = _stages(value)
+        elif attribute in SECTIONS:
+            sections[attribute] = section_from_mapping(SECTIONS[attribute], value, table)
         else:
             built[attribute] = section_from_mapping(hints[attribute], value, table)
-    config = _with_model_file(Config(**built))
+    config = Config(**built, sections=sections)
+    problem = PROBLEMS[config.problem.name]
+    if config.problem.model and not problem.uses_model_file:
+        raise ConfigError(f"problem.model names a robot's model file, which problem "
+                          f"{problem.name} does not read (the mjcf problem does: "
+                          f"--problem mjcf)")
+    config = problem.resolve(config)
     if config.stages:  # a staged run's budget is its stages'
         total = sum(stage.generations for stage in config.stages)
-        config = dataclasses.replace(config, gp=dataclasses.replace(config.gp,
-                                                                    generations=total))
+        config = config.with_section("gp", dataclasses.replace(config.gp, generations=total))
     for island in config.island_overrides:
         for_island(config, island)  # refuse a bad per-island override now, not mid-run
     for index in range(len(config.stages)):
         for_stage(config, index)  # and a bad stage
-    return config
-
-
-def _with_model_file(config: Config) -> Config:
-    """The config with ``problem.model``'s text read into ``mjcf.model_xml`` (where that is
-    still empty), so that a run's ``config.toml`` holds the model it ran, not its path
-    (``snakebot.common.problems.check_ready`` then compiles it, before a run starts).
-
-    Raises:
-        ConfigError: When the file cannot be read, or the model is refused.
-    """
-    if config.problem.model and not config.mjcf.model_xml:
-        path = Path(config.problem.model)
-        try:
-            text = path.read_text(encoding="utf-8")
-        except (OSError, UnicodeDecodeError) as exc:
-            raise ConfigError(f"cannot read the model {path}: {exc}") from None
-        try:
-            config = dataclasses.replace(config, mjcf=dataclasses.replace(config.mjcf,
-                                                                          model_xml=text))
-        except ValueError as exc:
-            raise ConfigError(f"the model {path}: {exc}") from None
     return config
 
 
@@ -866,17 +571,21 @@ def config_to_dict(config: Config) -> dict[str, Any]:
     """The config as the plain nested mapping of its TOML tables (``island`` included only
     when there are per-island overrides)."""
     data: dict[str, Any] = {}
-    for name in _SECTIONS:
-        value = getattr(config, name)
-        if name == "island_overrides":
+    for table in _tables():
+        attribute = _ATTRIBUTE_OF.get(table, table)
+        if attribute in config.sections:
+            data[table] = dataclasses.asdict(config.sections[attribute])
+            continue
+        value = getattr(config, attribute)
+        if attribute == "island_overrides":
             if value:
-                data[_TABLE_OF[name]] = {island: {s: dict(v) for s, v in sections.items()}
-                                         for island, sections in value.items()}
-        elif name == "stages":
+                data[table] = {island: {s: dict(v) for s, v in sections.items()}
+                               for island, sections in value.items()}
+        elif attribute == "stages":
             if value:
-                data[name] = [stage_to_mapping(stage) for stage in value]
+                data[table] = [stage_to_mapping(stage) for stage in value]
         else:
-            data[name] = dataclasses.asdict(value)
+            data[table] = dataclasses.asdict(value)
     return data
 
 

@@ -1,8 +1,5 @@
-"""Config sections of the hexapod problem: ``[problem]``, ``[hexapod]`` and ``[ga]``.
-
-``[problem] name`` chooses what a run evolves: ``snakebot`` (the GP of the Snakebot papers,
-``[sim]`` and ``[gp]``) or ``hexapod`` (the Lewis-Fagg-Bekey CPG, ``[hexapod]`` and
-``[ga]``). See docs/hexapod.md for the model and the GA.
+"""Config sections of the hexapod problem: ``[hexapod]`` (the robot and its trial) and
+``[ga]`` (the GA that breeds its oscillators). See docs/hexapod.md for the model and the GA.
 """
 
 from __future__ import annotations
@@ -20,29 +17,8 @@ from snakebot.common.settings import (
     require,
 )
 
-PROBLEM_NAMES = ("snakebot", "hexapod", "mjcf")
 INCH = 0.0254
 HEXAPOD_GAITS = ("tripod", "wave", "ripple", "other", "still")  # docs/hexapod.md
-
-
-@dataclasses.dataclass(frozen=True)
-class ProblemConfig:
-    """What a run evolves.
-
-    Attributes:
-        name: ``snakebot``, ``hexapod`` or ``mjcf`` (a user's MuJoCo robot).
-        model: For ``mjcf``, the robot's MJCF file; its text is read into
-            ``mjcf.model_xml`` when the config is loaded (where that holds none yet), so
-            that the run's own config holds the model.
-    """
-
-    name: str = "snakebot"
-    model: str = ""
-
-    def __post_init__(self) -> None:
-        require(self.name in PROBLEM_NAMES,
-                 f"problem.name must be one of {', '.join(PROBLEM_NAMES)}")
-
 
 # Bounds of every numeric [hexapod] setting (docs/hexapod.md), checked first.
 HEXAPOD_BOUNDS: Mapping[str, tuple[float, float]] = types.MappingProxyType({

@@ -23,6 +23,10 @@ MAX_BODY_STEPS = 15_000_000  # physics steps x moving bodies (15 segments x 1e6 
 MAX_CONTROL_STEPS = 100_000  # controller updates of one trial (each costs Python time)
 
 
+class ConfigError(ValueError):
+    """A config file, override or settings value that cannot be applied."""
+
+
 def require(condition: bool, message: str, error: type[Exception] = ValueError) -> None:
     """Raise ``error(message)`` unless ``condition``: the settings sections' checks."""
     if not condition:

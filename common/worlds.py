@@ -26,7 +26,7 @@ from lxml import etree
 from snakebot.common.mjcf import numbers
 
 if TYPE_CHECKING:  # the config validates names against this catalogue
-    from snakebot.common.config import SimConfig
+    from snakebot.common.sim_config import SimConfig
 
 OBSTACLE_GROUP = 2
 PEN_HALF_SIZE = 1.2  # metres from the centre to each pen wall (its midline)

@@ -37,9 +37,9 @@ import numpy as np
 from snakebot.analysis.campaign_report import CaseResults, build_campaign_report, load_results
 from snakebot.analysis.gait import record_gait
 from snakebot.analysis.stats import fisher_exact, mann_whitney
-from snakebot.common.config import SimConfig
 from snakebot.common.files import write_atomic
 from snakebot.common.genotype import Genotype, parse
+from snakebot.common.sim_config import SimConfig
 from snakebot.master.campaign import load_campaign
 from snakebot.master.pool import choose_seeds
 from snakebot.worker.evaluate import evaluate_genotype

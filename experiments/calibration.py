@@ -29,10 +29,11 @@ from typing import NamedTuple
 
 import numpy as np
 
-from snakebot.common.config import SimConfig, load_config
+from snakebot.common.config import load_config
 from snakebot.common.files import write_atomic
 from snakebot.common.genotype import parse, parse_document, serialise
 from snakebot.common.result import EvalResult
+from snakebot.common.sim_config import SimConfig
 from snakebot.worker.control import controller_for
 from snakebot.worker.evaluate import evaluate_xml
 from snakebot.worker.model import ModelCache

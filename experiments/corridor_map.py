@@ -27,9 +27,9 @@ import sys
 from collections.abc import Sequence
 from pathlib import Path
 
-from snakebot.common.config import SimConfig
 from snakebot.common.files import write_atomic
 from snakebot.common.genotype import Genotype
+from snakebot.common.sim_config import SimConfig
 from snakebot.master.campaign import load_campaign
 from snakebot.master.pool import choose_seeds
 from snakebot.worker.evaluate import evaluate_genotype

@@ -45,8 +45,8 @@ from snakebot.common import runfolder
 from snakebot.common.config import load_config
 from snakebot.common.files import read_jsonl, write_atomic
 from snakebot.common.genotype import parse_document, size
-from snakebot.common.problems import PROBLEMS
 from snakebot.master.campaign import top_programs
+from snakebot.problems import PROBLEMS
 from snakebot.worker.evaluate import evaluate_genotype
 from snakebot.worker.model import ModelCache
 

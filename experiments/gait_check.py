@@ -36,12 +36,13 @@ import numpy as np
 
 from snakebot.analysis import plots
 from snakebot.analysis.gait import record_gait
-from snakebot.common.config import Config, SimConfig, config_from_mapping, merge_tables, read_toml
+from snakebot.common.config import Config, config_from_mapping, merge_tables, read_toml
 from snakebot.common.files import write_atomic
 from snakebot.common.gait import GAIT_CLASSES, GaitMeasures
 from snakebot.common.genotype import Genotype
-from snakebot.common.problems import PROBLEMS
+from snakebot.common.sim_config import SimConfig
 from snakebot.master.pool import read_programs
+from snakebot.problems import PROBLEMS
 from snakebot.worker.model import ModelCache
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))

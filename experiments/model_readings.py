@@ -26,8 +26,8 @@ from pathlib import Path
 
 import numpy as np
 
-from snakebot.common.config import READINGS, SimConfig
 from snakebot.common.genotype import parse_document, serialise
+from snakebot.common.sim_config import READINGS, SimConfig
 from snakebot.worker.evaluate import evaluate_xml
 from snakebot.worker.model import ModelCache
 

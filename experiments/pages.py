@@ -9,11 +9,11 @@ from pathlib import Path
 
 from snakebot.analysis.readings import RunHistory
 from snakebot.analysis.stats import clopper_pearson
-from snakebot.common.config import SimConfig
 from snakebot.common.files import write_atomic
 from snakebot.common.genotype import parse_document
-from snakebot.common.problems import PROBLEMS
+from snakebot.common.sim_config import SimConfig
 from snakebot.master.pool import read_programs
+from snakebot.problems import PROBLEMS
 from snakebot.worker.evaluate import evaluate_genotype
 from snakebot.worker.model import ModelCache
 

@@ -28,13 +28,14 @@ from pathlib import Path
 
 from snakebot.analysis.campaign_report import CaseResults, case_table, load_results, write_report
 from snakebot.analysis.stats import fisher_exact
-from snakebot.common.config import SimConfig, load_config
+from snakebot.common.config import load_config
 from snakebot.common.genotype import Genotype, Node, const, parse, serialise
-from snakebot.common.problems import DEFAULT as DEFAULT_PROBLEM
-from snakebot.common.problems import PROBLEMS
 from snakebot.common.result import EvalResult
+from snakebot.common.sim_config import SimConfig
 from snakebot.master.campaign import load_campaign
 from snakebot.master.pool import read_programs
+from snakebot.problems import DEFAULT as DEFAULT_PROBLEM
+from snakebot.problems import PROBLEMS
 from snakebot.worker.evaluate import evaluate_xml
 from snakebot.worker.model import ModelCache
 

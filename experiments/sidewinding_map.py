@@ -34,8 +34,9 @@ from snakebot.analysis.stats import (
     fisher_exact,
     stratified_rank_correlation_test,
 )
-from snakebot.common.config import SimConfig, load_config
+from snakebot.common.config import load_config
 from snakebot.common.genotype import parse
+from snakebot.common.sim_config import SimConfig
 from snakebot.worker.control import controller_for
 from snakebot.worker.evaluate import evaluate_xml
 from snakebot.worker.model import ModelCache

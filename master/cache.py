@@ -76,30 +76,30 @@ class BatchEvaluation:
     Args:
         evaluator: Simulates what the cache does not hold.
         cache: The run's fitness cache.
-        sim: The settings evaluations run under (a curriculum may change them).
+        settings: The settings evaluations run under (a curriculum may change them).
 
     Attributes:
-        sim: The settings evaluations run under.
+        settings: The settings evaluations run under.
         on_start: Optional hook called with the number of simulations a batch will run,
             before it runs them (progress displays).
     """
 
-    def __init__(self, evaluator: Evaluator, cache: FitnessCache, sim: Settings) -> None:
+    def __init__(self, evaluator: Evaluator, cache: FitnessCache, settings: Settings) -> None:
         self._evaluator, self._cache = evaluator, cache
-        self.sim = sim
+        self.settings = settings
         self.on_start: Callable[[int], None] | None = None
 
     def remember(self, document: str, result: EvalResult) -> None:
         """Put a result in the cache under the current settings."""
-        self._cache.put(document, self.sim.key, result)
+        self._cache.put(document, self.settings.key, result)
 
     def recall(self, document: str) -> EvalResult | None:
         """The cached result of a document under the current settings (not counted)."""
-        return self._cache.peek(document, self.sim.key)
+        return self._cache.peek(document, self.settings.key)
 
     def __call__(self, documents: Sequence[str]) -> tuple[list[EvalResult], int, int]:
         """Results in order, the number of simulations run and the number of cache hits."""
-        sim_key = self.sim.key
+        sim_key = self.settings.key
         found: dict[str, EvalResult] = {}
         hits = 0
         for document in documents:
@@ -113,7 +113,7 @@ class BatchEvaluation:
         missing = [d for d in dict.fromkeys(documents) if d not in found]
         if self.on_start is not None:
             self.on_start(len(missing))
-        results = self._evaluator.evaluate(missing, self.sim) if missing else []
+        results = self._evaluator.evaluate(missing, self.settings) if missing else []
         for document, result in zip(missing, results, strict=True):
             found[document] = result
             self._cache.put(document, sim_key, result)

@@ -35,12 +35,12 @@ from lxml import etree
 from snakebot.common import runfolder
 from snakebot.common.files import FileWriteError, append_text, write_atomic
 from snakebot.common.genotype import GenotypeLimits, parse_untrusted_xml
-from snakebot.common.problems import DEFAULT as DEFAULT_PROBLEM
-from snakebot.common.problems import PROBLEMS, Problem
 from snakebot.common.provenance import software_versions
 from snakebot.common.result import EvalResult
 from snakebot.master.cache import FitnessCache
-from snakebot.master.engine import GPState, Individual
+from snakebot.master.engine import Individual, SearchState
+from snakebot.problems import DEFAULT as DEFAULT_PROBLEM
+from snakebot.problems import PROBLEMS, Problem
 
 FORMAT = 2
 READABLE_FORMATS = (1, 2)
@@ -68,7 +68,7 @@ class Checkpoint:
             before they were kept).
     """
 
-    state: GPState
+    state: SearchState
     rng_state: dict[str, Any]
     cache: FitnessCache
     stage: int = 0
@@ -127,7 +127,7 @@ class CheckpointWriter:
         self._written: int | None = None  # journal lines this writer has put on disk
         self._versions = software_versions()
 
-    def save(self, state: GPState, rng: np.random.Generator, cache: FitnessCache,
+    def save(self, state: SearchState, rng: np.random.Generator, cache: FitnessCache,
              stage: int = 0, stage_start: int = 0, problem: str = DEFAULT_PROBLEM,
              stage_summaries: Mapping[int, Mapping[str, Any]] | None = None) -> None:
         """Append the cache's new results to the journal (synced), then write the
@@ -220,7 +220,7 @@ def load(path: Path, limits: GenotypeLimits = GenotypeLimits()) -> Checkpoint:
     if codec is None:
         raise CheckpointError(f"{path} is of an unknown problem {data.get('problem')!r}")
     best = _individuals_from_xml(data["best"], limits, codec)[0] if data["best"] else None
-    state = GPState(generation=int(data["generation"]),
+    state = SearchState(generation=int(data["generation"]),
                     parents=_individuals_from_xml(data["parents"], limits, codec), best=best,
                     phase=int(data.get("phase", 0)))
     cache = FitnessCache()

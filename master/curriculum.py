@@ -16,8 +16,8 @@ import dataclasses
 from collections.abc import Mapping, Sequence
 from typing import Any, Protocol
 
-from snakebot.common.config import SimConfig
 from snakebot.common.result import EvalResult
+from snakebot.common.sim_config import SimConfig
 
 
 class Curriculum(Protocol):

@@ -22,8 +22,6 @@ from typing import Any
 
 import zenoh
 
-from snakebot.common.config import SimConfig
-from snakebot.common.problems import problem_of_settings
 from snakebot.common.protocol import (
     BATCH_VERSION,
     GROUP_VERSION,
@@ -50,6 +48,7 @@ from snakebot.master.dispatch_core import (
 )
 from snakebot.master.evaluators import EvaluationStopped
 from snakebot.master.verification import VerifyPolicy, agree, settle, to_check
+from snakebot.problems.base import Problem
 
 NO_WORKER_NOTICE_S = 10.0
 
@@ -86,7 +85,9 @@ class ZenohEvaluator:
 
     Args:
         session: An open session (the caller closes it, after this evaluator).
-        sim: Simulation settings sent with every request (unless a batch names its own).
+        problem: The problem the requests name (its workers evaluate its documents).
+        settings: Its evaluation settings, sent with every request (unless a batch names
+            its own).
         policy: Query timeout, retries and back-off.
         prefix: First key chunk.
         name: This master's name in query tags (default: a random one).
@@ -107,7 +108,7 @@ class ZenohEvaluator:
             thread as each result arrives (progress displays, tests).
     """
 
-    def __init__(self, session: zenoh.Session, sim: SimConfig,
+    def __init__(self, session: zenoh.Session, problem: Problem, settings: Settings,
                  policy: RetryPolicy = RetryPolicy(), prefix: str = PREFIX, name: str = "",
                  notify: Callable[[str], None] | None = None,
                  verify: VerifyPolicy = VerifyPolicy(), no_worker_timeout_s: float = 0.0,
@@ -118,7 +119,7 @@ class ZenohEvaluator:
         self._referee = referee
         self._confirmed: dict[str, float] = {}  # settings key -> best fitness confirmed
         self._no_worker_timeout_s = no_worker_timeout_s
-        self._sim = sim
+        self._problem, self._settings = problem, settings
         self._prefix = prefix
         self._engine = simulator()  # a worker simulating otherwise is refused
         self._notify = notify or (lambda line: print(line, file=sys.stderr, flush=True))
@@ -261,13 +262,13 @@ class ZenohEvaluator:
         return True
 
     def evaluate(self, documents: Sequence[str],
-                 sim: Settings | None = None) -> list[EvalResult]:
+                 settings: Settings | None = None) -> list[EvalResult]:
         """Evaluate every document on the live workers; results in input order.
 
         Blocks while no worker is live (with a notice every 10 s). With a verification
         policy, some results are checked on a second worker (``master/verification.py``).
         """
-        settings = sim or self._sim
+        settings = settings or self._settings
         results, workers = self._run_batch(documents, settings)
         if self._verify.active:
             results = self._verified(documents, settings, results, workers)
@@ -318,7 +319,7 @@ class ZenohEvaluator:
                    avoid: list[set[str]] | None = None) -> tuple[list[EvalResult], list[str]]:
         """One batch through the core: the results and who gave each ("" = a failure)."""
         core = self._core
-        sim_map, problem = settings.to_map(), problem_of_settings(settings).name
+        sim_map, problem = settings.to_map(), self._problem.name
         self._drain()
         core.start_batch(len(documents), avoid, [len(d) for d in documents])
         workers = [""] * len(documents)

@@ -20,8 +20,8 @@ from typing import Any, Generic, TypeVar
 
 import numpy as np
 
-from snakebot.common.config import GPConfig
 from snakebot.common.genotype import SENSOR_BOUNDS, Genotype, size
+from snakebot.common.gp_config import GPConfig
 from snakebot.master.operators import crossover, mutate
 from snakebot.master.seeding import initial_population
 from snakebot.master.selection import WORST, elite_indices, selection_score, tournament
@@ -47,7 +47,7 @@ class Individual(Generic[G]):
 
 
 @dataclasses.dataclass(frozen=True)
-class GPState(Generic[G]):
+class SearchState(Generic[G]):
     """Where a run stands (the GP's, and of any engine over individuals of ``G``).
 
     Attributes:
@@ -70,7 +70,7 @@ class GPState(Generic[G]):
     phase: int = 0
 
 
-def init(gp: GPConfig, seeds: Sequence[Genotype] = (), seeding: str = "canonical") -> GPState:
+def init(gp: GPConfig, seeds: Sequence[Genotype] = (), seeding: str = "canonical") -> SearchState:
     """The state of a new run (the first :func:`ask` draws the initial population).
 
     Args:
@@ -83,23 +83,24 @@ def init(gp: GPConfig, seeds: Sequence[Genotype] = (), seeding: str = "canonical
     """
     if len(seeds) > gp.population:
         raise ValueError(f"{len(seeds)} seeds for a population of {gp.population}")
-    return GPState(seeds=tuple(seeds), seeding=seeding)
+    return SearchState(seeds=tuple(seeds), seeding=seeding)
 
 
-def restart(state: GPState, seeds: Sequence[Genotype], seeding: str = "canonical") -> GPState:
+def restart(state: SearchState, seeds: Sequence[Genotype],
+            seeding: str = "canonical") -> SearchState:
     """The state at the start of a new stage: the generation count goes on, the next
     population is drawn anew from ``seeds`` (the previous stage's best, or all of it)."""
-    return GPState(generation=state.generation, seeds=tuple(seeds), seeding=seeding)
+    return SearchState(generation=state.generation, seeds=tuple(seeds), seeding=seeding)
 
 
-def best_of(state: GPState, count: int) -> list[Individual]:
+def best_of(state: SearchState, count: int) -> list[Individual]:
     """The ``count`` best individuals of the last population by score, failures excluded."""
     candidates = [p for p in state.parents if p.score > WORST]
     order = elite_indices([p.score for p in candidates], count)
     return [candidates[i] for i in order]
 
 
-def ask(state: GPState, gp: GPConfig, rng: np.random.Generator) -> list[Genotype]:
+def ask(state: SearchState, gp: GPConfig, rng: np.random.Generator) -> list[Genotype]:
     """The next population to evaluate.
 
     Generation 0 (of a run or of a stage) is ramped half-and-half or seeded (see
@@ -163,8 +164,8 @@ def mutated(rng: np.random.Generator, child: Genotype, gp: GPConfig) -> Genotype
     return child
 
 
-def tell(state: GPState, gp: GPConfig, population: Sequence[Genotype],
-         fitness: Sequence[float | None]) -> GPState:
+def tell(state: SearchState, gp: GPConfig, population: Sequence[Genotype],
+         fitness: Sequence[float | None]) -> SearchState:
     """Record the evaluated population and move to the next generation.
 
     Args:
@@ -185,9 +186,9 @@ def tell(state: GPState, gp: GPConfig, population: Sequence[Genotype],
                      lambda value, genotype: selection_score(value, genotype, gp))
 
 
-def evaluated(state: GPState, population: Sequence[Any], fitness: Sequence[float | None],
-              score: Callable[[float | None, Any], float]) -> GPState:
-    """The state after a generation's evaluation, for any engine over :class:`GPState`: the
+def evaluated(state: SearchState, population: Sequence[Any], fitness: Sequence[float | None],
+              score: Callable[[float | None, Any], float]) -> SearchState:
+    """The state after a generation's evaluation, for any engine over :class:`SearchState`: the
     population as the next parents, each with its ``score(fitness, genotype)``, the best kept
     (failed evaluations, scored ``WORST``, never become it), the phase unchanged."""
     individuals = tuple(
@@ -197,22 +198,22 @@ def evaluated(state: GPState, population: Sequence[Any], fitness: Sequence[float
     for individual in individuals:
         if individual.score > WORST and (best is None or individual.score > best.score):
             best = individual
-    return GPState(generation=state.generation + 1, parents=individuals, best=best,
+    return SearchState(generation=state.generation + 1, parents=individuals, best=best,
                    phase=state.phase)
 
 
-def reached_target(state: GPState, gp: GPConfig) -> bool:
+def reached_target(state: SearchState, gp: GPConfig) -> bool:
     """Whether an individual of the last generation reached the target raw fitness."""
     return any(p.fitness is not None and p.fitness >= gp.target_fitness for p in state.parents)
 
 
-def done(state: GPState, gp: GPConfig) -> bool:
+def done(state: SearchState, gp: GPConfig) -> bool:
     """Whether the run should stop: budget spent or target reached."""
     return state.generation >= gp.generations or (gp.stop_at_target
                                                    and reached_target(state, gp))
 
 
-def emigrants(state: GPState, gp: GPConfig, count: int, policy: str,
+def emigrants(state: SearchState, gp: GPConfig, count: int, policy: str,
               rng: np.random.Generator) -> list[Individual]:
     """Individuals to send to other islands: the ``count`` best, or tournament winners.
 
@@ -238,8 +239,8 @@ def emigrants(state: GPState, gp: GPConfig, count: int, policy: str,
             for _ in range(min(count, len(candidates)))]
 
 
-def replace_worst(state: GPState, gp: GPConfig,
-                  immigrants: Sequence[Individual]) -> GPState:
+def replace_worst(state: SearchState, gp: GPConfig,
+                  immigrants: Sequence[Individual]) -> SearchState:
     """The state with immigrants in place of the worst individuals, never the elites.
 
     Args:

@@ -15,6 +15,7 @@ from snakebot.master.cluster import LocalCluster
 from snakebot.master.dispatch import RetryPolicy, ZenohEvaluator
 from snakebot.master.evaluators import Evaluator, InProcessEvaluator, LocalPoolEvaluator
 from snakebot.master.verification import VerifyPolicy
+from snakebot.problems import problem_of
 
 WORKER_START_PATIENCE_S = 120.0
 
@@ -46,13 +47,16 @@ def open_evaluator(config: Config, log_dir: Path | None = None, name: str = "",
         TransportError: When no router can be reached.
     """
     run, transport = config.run, config.transport
+    problem = problem_of(config)
+    settings = problem.settings(config)
     if not transport.connect and run.workers == 0:
-        with InProcessEvaluator(config.sim, config.genotype, run.eval_wall_limit_s) as local:
+        with InProcessEvaluator(problem, settings, config.genotype,
+                                run.eval_wall_limit_s) as local:
             yield local
         return
     if not transport.connect and run.evaluator == "pool":
-        with LocalPoolEvaluator(config.sim, run.workers, config.genotype, run.eval_wall_limit_s,
-                                run.eval_retries) as pool:
+        with LocalPoolEvaluator(problem, settings, run.workers, config.genotype,
+                                run.eval_wall_limit_s, run.eval_retries) as pool:
             yield pool
         return
     with contextlib.ExitStack() as stack:
@@ -66,12 +70,12 @@ def open_evaluator(config: Config, log_dir: Path | None = None, name: str = "",
                                                    transport.connect_patience_s))
         referee = None
         if transport.referee:  # the master's own trial: the one evaluation the run trusts
-            own = stack.enter_context(InProcessEvaluator(config.sim, config.genotype))
+            own = stack.enter_context(InProcessEvaluator(problem, settings, config.genotype))
 
             def referee(document: str, settings: Any) -> EvalResult:
                 return own.evaluate([document], settings)[0]
         evaluator = stack.enter_context(ZenohEvaluator(
-            session, config.sim, RetryPolicy(transport.query_timeout_s, run.eval_retries),
+            session, problem, settings, RetryPolicy(transport.query_timeout_s, run.eval_retries),
             transport.key_prefix, name=name, notify=notify,
             verify=VerifyPolicy(transport.verify_fraction, transport.verify_best,
                                 transport.verify_tolerance),

@@ -17,10 +17,10 @@ from collections.abc import Callable, Sequence
 from concurrent.futures.process import BrokenProcessPool
 from typing import Protocol
 
-from snakebot.common.config import SimConfig
 from snakebot.common.genotype import GenotypeLimits
 from snakebot.common.result import EvalResult, Status
 from snakebot.common.settings import Settings
+from snakebot.problems.base import Problem
 
 ResultHook = Callable[[int, EvalResult, str], None]
 
@@ -39,7 +39,7 @@ class EvaluationStopped(Exception):
 
 
 class Evaluator(Protocol):
-    """Evaluates batches of genotype XML documents under one simulation setting.
+    """Evaluates batches of genotype documents of one problem under its settings.
 
     Attributes:
         on_result: Optional ``(job index, result, worker)`` hook, called on the evaluating
@@ -49,9 +49,9 @@ class Evaluator(Protocol):
     on_result: ResultHook | None
 
     def evaluate(self, documents: Sequence[str],
-                 sim: Settings | None = None) -> list[EvalResult]:
-        """One result per document, in the same order, under ``sim`` (default: the
-        evaluator's own settings)."""
+                 settings: Settings | None = None) -> list[EvalResult]:
+        """One result per document, in the same order, under ``settings`` (default: the
+        evaluator's own)."""
         ...
 
     def close(self) -> None:
@@ -62,24 +62,27 @@ class Evaluator(Protocol):
 class InProcessEvaluator:
     """Evaluates in the calling process, one genotype after another."""
 
-    def __init__(self, sim: SimConfig, limits: GenotypeLimits = GenotypeLimits(),
+    def __init__(self, problem: Problem, settings: Settings,
+                 limits: GenotypeLimits = GenotypeLimits(),
                  wall_limit_s: float | None = None) -> None:
         from snakebot.master import pool_process
-        from snakebot.worker.problems import WorkerModels, evaluate_document
+        from snakebot.worker.side import WorkerModels, evaluate_document
 
-        self._sim, self._limits, self._wall_limit_s = sim, limits, wall_limit_s
+        self._problem, self._settings = problem, settings
+        self._limits, self._wall_limit_s = limits, wall_limit_s
         self._models = WorkerModels()
         self._evaluate_document, self._without_path = (evaluate_document,
                                                        pool_process.without_path)
         self.on_result: ResultHook | None = None
 
     def evaluate(self, documents: Sequence[str],
-                 sim: Settings | None = None) -> list[EvalResult]:
+                 settings: Settings | None = None) -> list[EvalResult]:
         """Evaluate every document (paths dropped: the GP needs only the numbers)."""
         results = []
         for index, document in enumerate(documents):
             results.append(self._without_path(self._evaluate_document(
-                document, sim or self._sim, self._models, self._limits, self._wall_limit_s)))
+                document, self._problem, settings or self._settings, self._models,
+                self._limits, self._wall_limit_s)))
             if self.on_result is not None:
                 self.on_result(index, results[-1], "in-process")
         return results
@@ -101,14 +104,15 @@ class LocalPoolEvaluator:
     did not come back are resubmitted, up to ``retries`` times, then reported as ``error``.
     """
 
-    def __init__(self, sim: SimConfig, workers: int, limits: GenotypeLimits = GenotypeLimits(),
+    def __init__(self, problem: Problem, settings: Settings, workers: int,
+                 limits: GenotypeLimits = GenotypeLimits(),
                  wall_limit_s: float | None = None, retries: int = 2) -> None:
         if workers < 1:
             raise ValueError("a local pool needs at least one worker")
         from snakebot.master import pool_process
 
         self._process = pool_process  # what the pool's processes run
-        self._init_args = (sim, limits, wall_limit_s)
+        self._init_args = (problem.name, settings, limits, wall_limit_s)
         self._workers = workers
         self._retries = retries
         self._pool = self._start()
@@ -120,25 +124,25 @@ class LocalPoolEvaluator:
             initializer=self._process.initialise, initargs=self._init_args)
 
     def evaluate(self, documents: Sequence[str],
-                 sim: Settings | None = None) -> list[EvalResult]:
+                 settings: Settings | None = None) -> list[EvalResult]:
         """Evaluate every document on the pool; results in input order."""
         results: list[EvalResult | None] = [None] * len(documents)
         pending = list(range(len(documents)))
         for _attempt in range(self._retries + 1):
             if not pending:
                 break
-            pending = self._run_once(documents, pending, results, sim)
+            pending = self._run_once(documents, pending, results, settings)
         for index in pending:
             results[index] = EvalResult.failure(
                 Status.ERROR, f"worker process died {self._retries + 1} times on this genotype")
         return [r for r in results if r is not None]
 
     def _run_once(self, documents: Sequence[str], pending: list[int],
-                  results: list[EvalResult | None], sim: Settings | None) -> list[int]:
+                  results: list[EvalResult | None], settings: Settings | None) -> list[int]:
         """Submit the pending jobs once; return those lost to a dead process."""
         lost: list[int] = []
         try:
-            futures = {self._pool.submit(self._process.evaluate, documents[i], sim): i
+            futures = {self._pool.submit(self._process.evaluate, documents[i], settings): i
                        for i in pending}
             for future in concurrent.futures.as_completed(futures):
                 try:

@@ -28,8 +28,8 @@ from snakebot.master.evaluators import EvaluationStopped, Evaluator
 from snakebot.master.islands.migration import IslandMigration
 from snakebot.master.pool import choose_seeds, read_pool
 from snakebot.master.prefixes import first_stage, save_snapshot
-from snakebot.master.problems import Search, search_of
 from snakebot.master.rundir import AT_TARGET_FILE, SEEDS_FILE, RunDirectory
+from snakebot.master.search import Search, search_of
 from snakebot.master.staging import (
     Stage,
     carried,
@@ -61,7 +61,7 @@ class RunOutcome:
 
 
 def generation_record(generation: int, population: Sequence[Any],
-                      results: Sequence[EvalResult], state: engine.GPState,
+                      results: Sequence[EvalResult], state: engine.SearchState,
                       simulated: int, hits: int, wall: float, search: Search) -> dict[str, Any]:
     """The ``log.jsonl`` line of one generation (the problem adds its own columns)."""
     ok = [r.fitness for r in results if r.ok]
@@ -159,8 +159,9 @@ class Evolution:
         self.config, self.run_dir, self.migration = config, run_dir, migration
         self.search = search = search_of(config)
         self.problem = search.problem
-        if run_dir is not None:
-            run_dir.problem = self.problem
+        if run_dir is not None and run_dir.problem is not self.problem:
+            raise ValueError(f"the run directory {run_dir.path} is for problem "
+                             f"{run_dir.problem.name}, the config evolves {self.problem.name}")
         self.stages = (stages_of(config) if search.seeded
                        else stages_of(dataclasses.replace(config, stages=()),
                                       search.params(config).generations))
@@ -176,7 +177,7 @@ class Evolution:
         self.cache = cache
         self.batch = BatchEvaluation(evaluator, cache, self.problem.settings(self.stage.config))
         self.batch.on_start = on_batch_start
-        self.curriculum = curriculum_for(self.batch.sim)
+        self.curriculum = curriculum_for(self.batch.settings)
         self.records: list[dict[str, Any]] = []
         self.checkpoints = None if run_dir is None else checkpoint.CheckpointWriter(run_dir.path)
         if run_dir is not None:
@@ -209,7 +210,7 @@ class Evolution:
             return
         self.records = run_dir.keep_log(self.state.generation)
         if self.curriculum is not None:
-            self.batch.sim = self.curriculum.restore(self.batch.sim, [
+            self.batch.settings = self.curriculum.restore(self.batch.settings, [
                 r for r in self.records if r.get("stage_index", 0) == self.index])
 
     def run(self, progress: Callable[[dict[str, Any]], None] | None = None,
@@ -251,8 +252,8 @@ class Evolution:
                 starters, state.generation - 1, runfolder.stage_seeds_file(self.index),
                 [self.batch.recall(self.problem.serialise(s.genotype)) for s in starters])
         self.state = enter(state, self.stage)
-        self.batch.sim = self.problem.settings(self.stage.config)
-        self.curriculum, self.reached_at = curriculum_for(self.batch.sim), None
+        self.batch.settings = self.problem.settings(self.stage.config)
+        self.curriculum, self.reached_at = curriculum_for(self.batch.settings), None
         self.target = self.search.params(self.stage.config).target_fitness
         self.best_result = None
 
@@ -267,7 +268,7 @@ class Evolution:
         program and the checkpoint (``None``: the evaluation stopped, nothing recorded)."""
         search, problem, batch = self.search, self.problem, self.batch
         started = time.monotonic()
-        batch.sim = search.adjust(batch.sim, self.state)  # the hexapod's phase
+        batch.settings = search.adjust(batch.settings, self.state)  # the hexapod's phase
         population = search.ask(self.state, gp, self.rng)
         try:
             results, simulated, hits = batch([problem.serialise(g) for g in population])
@@ -284,7 +285,7 @@ class Evolution:
         if self.migration is not None:
             self.state, counts = self.migration.step(
                 self.state, gp, generation, self.rng, batch, recall=batch.recall,
-                sim_digest=batch.sim.digest)
+                sim_digest=batch.settings.digest)
         record = generation_record(generation, population, results, self.state, simulated,
                                    hits, time.monotonic() - started, search)
         if self.stage.spec is not None:
@@ -292,7 +293,7 @@ class Evolution:
         record.update(counts)
         self._follow_best(phase_before)
         if self.curriculum is not None:
-            batch.sim, fields = self.curriculum.advance(batch.sim, results)
+            batch.settings, fields = self.curriculum.advance(batch.settings, results)
             record.update(fields)
         if search.reached_target(self.state, gp) and self.reached_at is None:
             self.reached_at = generation

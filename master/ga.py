@@ -1,6 +1,6 @@
 """The hexapod's genetic algorithm: a pure ask/tell core, staged like the paper's.
 
-The same state as the GP engine (:class:`snakebot.master.engine.GPState`: the generation
+The same state as the GP engine (:class:`snakebot.master.engine.SearchState`: the generation
 count, the last evaluated population, the best) with its ``phase``: 1 while the leg
 oscillator evolves (Table 1 scores), 2 once it walks (Table 2). Every random choice comes
 from the run's one generator, inside :func:`ask`.
@@ -25,7 +25,7 @@ import numpy as np
 
 from snakebot.common.cpg import GENOME_BITS, CpgGenotype, with_zero_coupling
 from snakebot.common.hexapod_config import GAConfig
-from snakebot.master.engine import GPState, Individual, evaluated
+from snakebot.master.engine import Individual, SearchState, evaluated
 from snakebot.master.selection import WORST, elite_indices, tournament
 
 OSCILLATOR, WALKING = 1, 2
@@ -36,10 +36,10 @@ def score(fitness: float | None) -> float:
     return WORST if fitness is None else float(fitness)
 
 
-def init(ga: GAConfig) -> GPState:
+def init(ga: GAConfig) -> SearchState:
     """The state of a new run, in the oscillator phase."""
     del ga
-    return GPState(phase=OSCILLATOR)
+    return SearchState(phase=OSCILLATOR)
 
 
 def _random(rng: np.random.Generator) -> CpgGenotype:
@@ -51,7 +51,7 @@ def _mutated(rng: np.random.Generator, bits: tuple[int, ...], rate: float) -> Cp
     return CpgGenotype(tuple(b ^ int(f) for b, f in zip(bits, flips, strict=True)))
 
 
-def ask(state: GPState, ga: GAConfig, rng: np.random.Generator) -> list[CpgGenotype]:
+def ask(state: SearchState, ga: GAConfig, rng: np.random.Generator) -> list[CpgGenotype]:
     """The next population to evaluate (see the module docstring)."""
     if not state.parents:
         return [_random(rng) for _ in range(ga.population)]
@@ -70,8 +70,8 @@ def ask(state: GPState, ga: GAConfig, rng: np.random.Generator) -> list[CpgGenot
     return children
 
 
-def tell(state: GPState, ga: GAConfig, population: Sequence[CpgGenotype],
-         fitness: Sequence[float | None]) -> GPState:
+def tell(state: SearchState, ga: GAConfig, population: Sequence[CpgGenotype],
+         fitness: Sequence[float | None]) -> SearchState:
     """Record the evaluated population; enter the walking phase when the oscillator is ready.
 
     Raises:
@@ -86,7 +86,7 @@ def tell(state: GPState, ga: GAConfig, population: Sequence[CpgGenotype],
         # are no walking fitness (fitness None), so no target is reached by them.
         zeroed = tuple(dataclasses.replace(i, genotype=with_zero_coupling(i.genotype),
                                            fitness=None) for i in individuals)
-        new = GPState(generation=new.generation, parents=zeroed, best=None, phase=WALKING)
+        new = SearchState(generation=new.generation, parents=zeroed, best=None, phase=WALKING)
     return new
 
 
@@ -95,13 +95,13 @@ def _oscillator_ready(individuals: Sequence[Individual], ga: GAConfig) -> bool:
     return ready >= ga.oscillator_share * len(individuals)
 
 
-def reached_target(state: GPState, ga: GAConfig) -> bool:
+def reached_target(state: SearchState, ga: GAConfig) -> bool:
     """Whether a walker of the last generation reached the target fitness."""
     return state.phase == WALKING and any(
         p.fitness is not None and p.fitness >= ga.target_fitness for p in state.parents)
 
 
-def done(state: GPState, ga: GAConfig) -> bool:
+def done(state: SearchState, ga: GAConfig) -> bool:
     """Budget spent, or target reached (when the run stops at targets)."""
     return state.generation >= ga.generations or (ga.stop_at_target
                                                   and reached_target(state, ga))

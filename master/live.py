@@ -15,8 +15,8 @@ from typing import Any
 import zenoh
 
 from snakebot.common import live
-from snakebot.common.problems import formulas_of_document, problem_named
 from snakebot.common.transport import direct_callback
+from snakebot.problems import formulas_of_document, problem_named
 
 
 class LivePublisher:

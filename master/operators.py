@@ -13,8 +13,8 @@ import dataclasses
 
 import numpy as np
 
-from snakebot.common.config import GPConfig
 from snakebot.common.genotype import SENSOR_BOUNDS, Genotype, Node, Sensor, depth, size
+from snakebot.common.gp_config import GPConfig
 from snakebot.common.grammar import ARITY, BRANCHES, FUNCTIONS, terminals_for
 from snakebot.master.trees import Path, positions, replace_at
 

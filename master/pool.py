@@ -34,10 +34,10 @@ from snakebot.common.genotype import (
     GenotypeLimits,
     parse_untrusted_xml,
 )
-from snakebot.common.problems import DEFAULT as DEFAULT_PROBLEM
-from snakebot.common.problems import PROBLEMS, Problem
 from snakebot.common.stages import SeedingConfig
 from snakebot.master.rundir import AT_TARGET_FILE
+from snakebot.problems import DEFAULT as DEFAULT_PROBLEM
+from snakebot.problems import PROBLEMS, Problem
 
 MAX_POOL_FILE_BYTES = 64_000_000
 

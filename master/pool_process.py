@@ -8,17 +8,19 @@ from __future__ import annotations
 
 import dataclasses
 import signal
+from typing import Any
 
-from snakebot.common.config import SimConfig
 from snakebot.common.genotype import GenotypeLimits
 from snakebot.common.result import EvalResult
-from snakebot.common.settings import Settings
-from snakebot.worker.problems import WorkerModels, evaluate_document
+from snakebot.problems import problem_named
+from snakebot.problems.base import Problem
+from snakebot.worker.side import WorkerModels, evaluate_document
 
 
 @dataclasses.dataclass(frozen=True)
 class _WorkerContext:
-    sim: SimConfig
+    problem: Problem
+    settings: Any
     limits: GenotypeLimits
     wall_limit_s: float | None
     models: WorkerModels
@@ -27,11 +29,14 @@ class _WorkerContext:
 _context: list[_WorkerContext] = []  # one entry, set once per pool process
 
 
-def initialise(sim: SimConfig, limits: GenotypeLimits, wall_limit_s: float | None) -> None:
-    """Set up a pool process: its settings and model cache; Ctrl-C is the master's to handle."""
+def initialise(problem: str, settings: Any, limits: GenotypeLimits,
+               wall_limit_s: float | None) -> None:
+    """Set up a pool process: its problem, settings and model cache; Ctrl-C is the
+    master's to handle."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     _context.clear()
-    _context.append(_WorkerContext(sim, limits, wall_limit_s, WorkerModels()))
+    _context.append(_WorkerContext(problem_named(problem), settings, limits, wall_limit_s,
+                                   WorkerModels()))
 
 
 def without_path(result: EvalResult) -> EvalResult:
@@ -39,8 +44,10 @@ def without_path(result: EvalResult) -> EvalResult:
     return dataclasses.replace(result, com_path=None)
 
 
-def evaluate(document: str, sim: Settings | None = None) -> EvalResult:
-    """Evaluate one genotype document in this pool process (under ``sim`` if given)."""
+def evaluate(document: str, settings: Any = None) -> EvalResult:
+    """Evaluate one genotype document in this pool process (under ``settings`` if given,
+    else the pool's own)."""
     context = _context[0]
-    return without_path(evaluate_document(document, sim or context.sim, context.models,
-                                     context.limits, context.wall_limit_s))
+    return without_path(evaluate_document(document, context.problem,
+                                          settings or context.settings, context.models,
+                                          context.limits, context.wall_limit_s))

@@ -24,9 +24,9 @@ from lxml import etree
 from snakebot.common import runfolder
 from snakebot.common.config import Config, config_to_toml
 from snakebot.common.files import FileWriteError, append_text, read_jsonl, write_atomic
-from snakebot.common.problems import PROBLEMS, Problem
 from snakebot.common.result import EvalResult
 from snakebot.master.engine import Individual
+from snakebot.problems import Problem
 
 SEEDS_FILE = runfolder.SEEDS
 BEST_FILE = runfolder.BEST
@@ -55,6 +55,7 @@ class RunDirectory:
 
     Args:
         path: The directory.
+        problem: What the run evolves (its genotype codec writes the programs).
         resume: Continue the run already there (it must hold a ``config.toml``).
         config: Write this resolved config as ``config.toml`` before anything else, so
             that a run killed at any moment after can be resumed with ``--resume``.
@@ -64,9 +65,10 @@ class RunDirectory:
             holds no ``config.toml``), or cannot be created.
     """
 
-    def __init__(self, path: Path, resume: bool = False, config: Config | None = None
-                 ) -> None:
+    def __init__(self, path: Path, problem: Problem, resume: bool = False,
+                 config: Config | None = None) -> None:
         self.path = Path(path)
+        self.problem = problem
         if resume:
             if not (self.path / runfolder.CONFIG).exists():
                 raise RunDirectoryError(f"{self.path} is not a run directory (no config.toml)")
@@ -80,7 +82,6 @@ class RunDirectory:
         if config is not None and not resume:
             self.write_config(config)
         self._log = self._open_log()
-        self.problem: Problem = PROBLEMS["snakebot"]  # the evolution loop sets the run's
 
     def _open_log(self) -> TextIO:
         path = self.path / runfolder.LOG

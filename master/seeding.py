@@ -43,8 +43,8 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from snakebot.common.config import GPConfig
 from snakebot.common.genotype import Genotype, Node
+from snakebot.common.gp_config import GPConfig
 from snakebot.common.grammar import BRANCHES
 from snakebot.master.operators import fits, ramped_half_and_half, random_sensor, random_tree
 from snakebot.master.trees import positions, replace_at

@@ -7,8 +7,8 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from snakebot.common.config import GPConfig
 from snakebot.common.genotype import Genotype, size
+from snakebot.common.gp_config import GPConfig
 
 WORST = -math.inf
 

@@ -22,7 +22,6 @@ from snakebot.analysis.runs import RunData, load_run
 from snakebot.common.compiler import compile_genotype
 from snakebot.common.config import (
     Config,
-    SimConfig,
     config_from_mapping,
     config_to_dict,
     load_config,
@@ -30,11 +29,12 @@ from snakebot.common.config import (
     section_from_mapping,
 )
 from snakebot.common.genotype import Genotype, parse, serialise
-from snakebot.common.problems import PROBLEMS, problem_of_settings
 from snakebot.common.result import EvalResult
 from snakebot.common.settings import Settings
+from snakebot.common.sim_config import SimConfig
+from snakebot.problems import Problem, problem_of, problem_of_settings
 from snakebot.worker.control import control_table
-from snakebot.worker.problems import WorkerModels, evaluate_document
+from snakebot.worker.side import WorkerModels, evaluate_document
 
 __all__ = ["Config", "EvalResult", "Gait", "RunData", "campaign_records", "config",
            "evaluate", "evolve", "gait", "joint_angles", "load_run", "render",
@@ -69,7 +69,7 @@ def config(path: str | Path | None = None, overrides: Iterable[str] = (),
 
 def _sim(settings: Config | SimConfig | None, fields: Mapping[str, Any]) -> SimConfig:
     """The Snakebot's settings (``gait`` and ``joint_angles`` record its segments)."""
-    chosen = _settings(Config() if settings is None else settings, fields)
+    _problem, chosen = _settings(settings, fields)
     if not isinstance(chosen, SimConfig):
         raise TypeError(f"this function records the Snakebot's segments: it takes a config "
                         f"of the snakebot problem or a SimConfig, not "
@@ -106,20 +106,22 @@ def evaluate(genotype: str | Path | Genotype, settings: Config | Settings | None
         ConfigError: For a bad field.
         OSError: When a path cannot be read.
     """
-    return evaluate_document(_text(genotype), _settings(settings, fields), WorkerModels())
+    problem, chosen = _settings(settings, fields)
+    return evaluate_document(_text(genotype), problem, chosen, WorkerModels())
 
 
-def _settings(settings: Config | Settings | None, fields: Mapping[str, Any]) -> Settings:
-    """Any problem's evaluation settings: a config's (its problem's section) or the given
-    section, with ``fields`` over them."""
+def _settings(settings: Config | Settings | None,
+              fields: Mapping[str, Any]) -> tuple[Problem, Settings]:
+    """Any problem's evaluation settings and that problem: a config's (its problem's
+    section) or the given section, with ``fields`` over them."""
     chosen = Config() if settings is None else settings
-    problem = (PROBLEMS[chosen.problem.name] if isinstance(chosen, Config)
+    problem = (problem_of(chosen) if isinstance(chosen, Config)
                else problem_of_settings(chosen))
     base = problem.settings(chosen) if isinstance(chosen, Config) else chosen
     if not fields:
-        return base
-    return section_from_mapping(problem.settings_type, {**base.to_map(), **fields},
-                                problem.settings_section)
+        return problem, base
+    return problem, section_from_mapping(problem.settings_type, {**base.to_map(), **fields},
+                                         problem.settings_section)
 
 
 def gait(genotype: str | Path | Genotype, settings: Config | SimConfig | None = None,
@@ -211,7 +213,7 @@ def evolve(settings: Config | str | Path | None = None, *, out: str | Path | Non
     with contextlib.ExitStack() as stack:
         run_dir = None
         if out is not None:
-            run_dir = stack.enter_context(RunDirectory(Path(out)))
+            run_dir = stack.enter_context(RunDirectory(Path(out), problem_of(chosen)))
         evaluator = stack.enter_context(open_evaluator(
             chosen, None if run_dir is None else run_dir.path / "logs", notify=lambda _: None))
         outcome = run_gp(chosen, evaluator, run_dir, on_generation)
@@ -258,7 +260,8 @@ def render(genotype: str | Path | Genotype, out: str | Path,
     with tempfile.TemporaryDirectory() as scratch:
         program, config_file = Path(scratch) / "program.xml", Path(scratch) / "config.toml"
         program.write_text(_text(genotype), encoding="utf-8")
-        config_file.write_text(config_to_toml(Config(sim=sim)), encoding="utf-8")
+        config_file.write_text(config_to_toml(Config().with_section("sim", sim)),
+                               encoding="utf-8")
         done = subprocess.run(snakebot_command("replay", str(program), "--config",
                                                str(config_file), "--out", str(out)),
                               capture_output=True, text=True)

@@ -13,7 +13,6 @@ import numpy as np
 
 from snakebot.common.config import ConfigError
 from snakebot.common.gait import GaitMeasures
-from snakebot.common.problems import PROBLEMS, problem_named, problem_of_document
 from snakebot.common.result import EvalResult
 from snakebot.common.worlds import WORLDS
 from snakebot.options import (
@@ -22,7 +21,8 @@ from snakebot.options import (
     config_from_args,
     output_file_problem,
 )
-from snakebot.worker.problems import WorkerModels, evaluate_document
+from snakebot.problems import PROBLEMS, problem_named, problem_of_document
+from snakebot.worker.side import WorkerModels, evaluate_document
 
 EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT = 0, 1, 2
 
@@ -149,7 +149,7 @@ def run(args: argparse.Namespace) -> int:
     problem = (problem_named(args.problem) if args.problem
                else problem_of_document(text, config.problem.name))
     settings = problem.settings(config)
-    result = evaluate_document(text, settings, WorkerModels(), config.genotype)
+    result = evaluate_document(text, problem, settings, WorkerModels(), config.genotype)
     if args.trajectory is not None and result.com_path is not None:
         write_trajectory(args.trajectory, result, settings.control_dt)
     if args.json:

@@ -18,12 +18,10 @@ from snakebot.common.config import (
     Override,
     config_to_toml,
     for_island,
-    load_config,
 )
 from snakebot.common.files import EXIT_WRITE_FAILED, FileWriteError
 from snakebot.common.live import run_label
 from snakebot.common.proctitle import set_process_name
-from snakebot.common.provenance import deciding_changes, software_versions
 from snakebot.common.shutdown import GracefulStop
 from snakebot.common.transport import TransportError, client_config, open_session
 from snakebot.dashboard_command import (
@@ -40,9 +38,11 @@ from snakebot.master.islands.link import IslandLink
 from snakebot.master.islands.migration import IslandMigration, MigrationLog
 from snakebot.master.live import LivePublisher
 from snakebot.master.pool import PoolError, choose_seeds
-from snakebot.master.problems import SEARCHES, search_of
+from snakebot.master.resume import ResumeError, prepare_resume
 from snakebot.master.rundir import RunDirectory, RunDirectoryError, require_unused
+from snakebot.master.search import search_of
 from snakebot.options import add_config_options, config_from_args
+from snakebot.problems import PROBLEMS, problem_of
 from snakebot.progress import Progress
 
 EXIT_OK, EXIT_BAD_INPUT, EXIT_NO_ROUTER, EXIT_INTERRUPTED = 0, 2, 3, 130
@@ -90,9 +90,9 @@ def add_parser(commands: argparse._SubParsersAction) -> None:
 def _add_run_options(parser: argparse.ArgumentParser) -> None:
     add_config_options(parser)
     add_port_options(parser, flag=True)
-    parser.add_argument("--problem", choices=list(SEARCHES), default="",
+    parser.add_argument("--problem", choices=list(PROBLEMS), default="",
                         help="what to evolve (problem.name): " + "; ".join(
-                            f"{name}, {search.summary}" for name, search in SEARCHES.items()))
+                            f"{name}, {problem.summary}" for name, problem in PROBLEMS.items()))
     parser.add_argument("--seed", type=int, help="seed of the run (run.seed)")
     parser.add_argument("--generations", type=int, help="generation budget (gp.generations)")
     parser.add_argument("--population", type=int, help="population size (gp.population)")
@@ -111,7 +111,7 @@ def _add_run_options(parser: argparse.ArgumentParser) -> None:
 
 def _engine_section(problem: str) -> str:
     """The config section holding a problem's population and generation budget."""
-    return SEARCHES[problem].section
+    return PROBLEMS[problem].params_section
 
 
 def _shorthand_overrides(args: argparse.Namespace, engine: str = "gp") -> list[Override]:
@@ -191,34 +191,17 @@ def _resume(args: argparse.Namespace) -> int:
               f"{', '.join(refused)} cannot change it (only --generations, --workers, "
               f"--connect and --zenoh-config may be given)", file=sys.stderr)
         return EXIT_BAD_INPUT
-    run_dir_path = args.resume
-    overrides = [Override("run", "out", str(run_dir_path))]
-    if args.generations is not None:
-        engine = _engine_section(load_config(run_dir_path / runfolder.CONFIG).problem.name)
-        overrides.append(Override(engine, "generations", args.generations))
-    if args.workers is not None:  # resources may change on resume; the science may not
-        overrides.append(Override("run", "workers", args.workers))
-    if args.connect:  # and so may the router (a campaign's embedded one has a new port)
-        overrides.append(Override("transport", "connect", list(args.connect)))
-    if getattr(args, "zenoh_config", ""):
-        overrides.append(Override("transport", "zenoh_config", args.zenoh_config))
-    run_dir = RunDirectory(run_dir_path, resume=True)
-    config = load_config(run_dir_path / runfolder.CONFIG, overrides)
     try:
-        saved = checkpoint.load(run_dir.path / checkpoint.NAME, config.genotype)
-    except checkpoint.CheckpointError as exc:
-        print(f"snakebot {args.role}: {exc}; starting the run again from generation 0",
-              file=sys.stderr)
-        saved = None
-    changed = deciding_changes(saved.versions, software_versions()) if saved else []
-    if changed:
-        run_dir.close()
-        print(f"snakebot {args.role}: {run_dir.path} was computed with other software "
-              f"({'; '.join(changed)}), and resuming would mix two simulators' trials in "
-              f"one run; install the versions its checkpoint.json records under "
-              f"'versions', or start the run again in a new directory", file=sys.stderr)
+        resumption = prepare_resume(args.resume, generations=args.generations,
+                                    workers=args.workers, connect=args.connect,
+                                    zenoh_config=getattr(args, "zenoh_config", ""))
+        run_dir = RunDirectory(resumption.path, problem_of(resumption.config), resume=True)
+    except (ResumeError, RunDirectoryError) as exc:
+        print(f"snakebot {args.role}: {exc}", file=sys.stderr)
         return EXIT_BAD_INPUT
-    done = saved.state.generation if saved else 0
+    for notice in resumption.notices:
+        print(f"snakebot {args.role}: {notice}", file=sys.stderr)
+    config, saved, done = resumption.config, resumption.saved, resumption.generations_done
     print(f"snakebot {args.role}: resuming {run_dir.path} at generation {done} ({done} of "
           f"{search_of(config).params(config).generations} done)", flush=True)
     if saved is None:
@@ -292,7 +275,8 @@ def _run(args: argparse.Namespace) -> int:
             choose_seeds(config.seeding, config.genotype)  # a bad pool: refused before a run
         if config.transport.connect or config.transport.zenoh_config:
             client_config(config.transport)  # a bad Zenoh config: refused before a run
-        run_dir = RunDirectory(default_run_dir(config, run_id, island), config=config)
+        run_dir = RunDirectory(default_run_dir(config, run_id, island), problem_of(config),
+                               config=config)
     except (ConfigError, RunDirectoryError, PoolError, TransportError) as exc:
         print(f"snakebot {args.role}: {exc}", file=sys.stderr)
         return EXIT_BAD_INPUT

@@ -11,7 +11,6 @@ from pathlib import Path
 
 from snakebot.common.config import Config, ConfigError
 from snakebot.common.genotype import GenotypeError
-from snakebot.common.problems import PROBLEMS, Problem, problem_of_document
 from snakebot.common.settings import Settings
 from snakebot.evaluate_command import gait_lines
 from snakebot.options import (
@@ -20,7 +19,8 @@ from snakebot.options import (
     output_file_problem,
     output_folder_problem,
 )
-from snakebot.worker.problems import WORKER_PROBLEMS, WorkerModels, evaluate_document
+from snakebot.problems import PROBLEMS, Problem, problem_of_document
+from snakebot.worker.side import WorkerModels, evaluate_document
 
 
 def _at_least_one(text: str) -> int:
@@ -122,9 +122,9 @@ def _run_show(args: argparse.Namespace) -> int:
         except ConfigError as exc:
             print(f"snakebot show: {exc}", file=sys.stderr)
             return 2
-        lines.extend(_measured(text, problem.settings(config)))
+        lines.extend(_measured(text, problem, problem.settings(config)))
     if args.angles is not None:
-        if problem.formulas is None:
+        if not problem.has_formulas:
             print(f"snakebot show: --angles writes the servo targets of a program of "
                   f"formulas, which a {problem.name} genotype is not (a hexapod's come from "
                   f"its oscillators: see docs/hexapod.md)", file=sys.stderr)
@@ -139,9 +139,9 @@ def _run_show(args: argparse.Namespace) -> int:
     return _print("\n".join(lines))
 
 
-def _measured(text: bytes, settings: Settings) -> list[str]:
+def _measured(text: bytes, problem: Problem, settings: Settings) -> list[str]:
     """``show --measure``: one trial's outcome and gait, as lines."""
-    result = evaluate_document(text, settings, WorkerModels())
+    result = evaluate_document(text, problem, settings, WorkerModels())
     if not result.ok:
         return [f"trial: {result.status.value} ({result.error})"]
     lines = [f"trial: fitness {result.fitness:.2f}, displacement "
@@ -221,9 +221,7 @@ def _run_replay(args: argparse.Namespace) -> int:
 def _write_traces(args: argparse.Namespace, text: bytes, problem: Problem,
                   config: Config) -> int:
     """``replay --traces``: the ground-contact traces of the trial, as a PNG."""
-    from snakebot.analysis.problems import VIEWS
-
-    draw = VIEWS[problem.name].traces
+    draw = problem.views().traces
     if draw is None:
         print(f"snakebot replay: --traces draws a Snakebot's ground contacts; a {problem.name} "
               f"program has none to draw", file=sys.stderr)
@@ -246,4 +244,4 @@ def _run_model(args: argparse.Namespace) -> int:
         print(f"snakebot model: {exc}", file=sys.stderr)
         return 2
     problem = PROBLEMS[args.problem or config.problem.name]
-    return _print(WORKER_PROBLEMS[problem.name].mjcf(problem.settings(config)))
+    return _print(problem.worker().mjcf(problem.settings(config)))

@@ -6,7 +6,7 @@ import argparse
 from pathlib import Path
 
 from snakebot.common.config import Config, ConfigError, Override, load_config, parse_override
-from snakebot.common.problems import check_ready
+from snakebot.problems import check_ready
 
 
 def add_config_options(parser: argparse.ArgumentParser) -> None:
@@ -30,7 +30,7 @@ def config_from_args(args: argparse.Namespace, extra: list[Override] | None = No
 
     Raises:
         ConfigError: When the file or an override is refused, or the problem's settings
-            cannot start a run (``snakebot.common.problems.check_ready``).
+            cannot start a run (``snakebot.problems.check_ready``).
     """
     overrides = [parse_override(text) for text in args.overrides]
     return check_ready(load_config(args.config or None, [*overrides, *(extra or [])]))

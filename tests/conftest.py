@@ -7,7 +7,7 @@ from pathlib import Path
 
 import pytest
 
-from snakebot.common.config import SimConfig
+from snakebot.common.sim_config import SimConfig
 from snakebot.worker.model import ModelCache
 
 pytest_plugins = ["tests.zenoh_fixtures"]  # the `deployment` fixture: router + workers

@@ -23,8 +23,8 @@ from pathlib import Path
 import msgpack
 import numpy as np
 
-from snakebot.common.config import SimConfig
 from snakebot.common.hexapod_config import HexapodConfig
+from snakebot.common.sim_config import SimConfig
 
 ROOT = Path(__file__).resolve().parent.parent
 SIDEWINDER = (ROOT / "examples" / "sidewinder.xml").read_text(encoding="utf-8")

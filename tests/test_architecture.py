@@ -1,4 +1,5 @@
-"""The layering that docs/architecture.md states: common knows no role, worker no master."""
+"""The layering that docs/architecture.md states: common knows no role, worker no master,
+and a problem's module reaches a role's side only when that role asks for it."""
 
 from __future__ import annotations
 
@@ -8,12 +9,14 @@ import pytest
 
 from tests.conftest import ROOT
 
-# Which of our packages each package may import (besides itself).
+# Which of our packages each package may import (besides itself). Every layer may read the
+# registry of problems; a problem's module holds each role's side of it.
 ALLOWED = {
-    "common": set(),
-    "worker": {"common"},
-    "master": {"common", "worker"},
-    "analysis": {"common", "worker", "master"},
+    "common": {"problems"},
+    "worker": {"common", "problems"},
+    "master": {"common", "worker", "problems"},
+    "analysis": {"common", "worker", "master", "problems"},
+    "problems": {"common", "worker", "master", "analysis"},
 }
 # The master reaches the worker only to evaluate in its own processes.
 MASTER_USES_WORKER_IN = {"evaluators.py", "pool_process.py"}
@@ -40,3 +43,22 @@ def test_each_package_imports_only_the_layers_below_it(package):
             assert imported in ALLOWED[package], f"{path.relative_to(ROOT)} imports {imported}"
             if package == "master" and imported == "worker":
                 assert path.name in MASTER_USES_WORKER_IN, f"{path.relative_to(ROOT)}"
+
+
+def _top_level_imports(path):
+    """Our packages a module imports when it is imported (not inside its functions)."""
+    tree = ast.parse(path.read_text(encoding="utf-8"))
+    for node in tree.body:
+        if isinstance(node, ast.ImportFrom) and node.module:
+            parts = node.module.split(".")
+            if parts[0] == "snakebot" and len(parts) > 1:
+                yield parts[1]
+
+
+def test_a_problem_module_loads_only_common_code_until_a_role_asks_for_its_side():
+    modules = sorted((ROOT / "problems").glob("*.py"))
+    assert {p.stem for p in modules} >= {"__init__", "base", "snakebot", "hexapod", "mjcf"}
+    for path in modules:
+        for imported in _top_level_imports(path):
+            assert imported in ("common", "problems"), f"{path.relative_to(ROOT)} imports " \
+                                                         f"{imported} when it is imported"

@@ -15,10 +15,14 @@ from collections.abc import Iterator
 
 import pytest
 
-from snakebot.common.config import SimConfig, TransportConfig, toml_value
+from snakebot.common.config import TransportConfig, toml_value
+from snakebot.common.sim_config import SimConfig
 from snakebot.common.transport import client_config, free_loopback_endpoint, open_session
 from snakebot.master.cluster import snakebot_command
 from snakebot.master.dispatch import RetryPolicy, ZenohEvaluator
+from snakebot.problems import PROBLEMS
+
+SNAKEBOT = PROBLEMS["snakebot"]
 
 
 class Deployment:
@@ -50,7 +54,7 @@ class Deployment:
 
     def evaluator(self, session, sim: SimConfig, query_timeout_s: float = 60.0,
                   retries: int = 2, **kwargs) -> ZenohEvaluator:
-        return ZenohEvaluator(session, sim, RetryPolicy(query_timeout_s, retries),
+        return ZenohEvaluator(session, SNAKEBOT, sim, RetryPolicy(query_timeout_s, retries),
                               prefix=self.prefix, notify=lambda line: None, **kwargs)
 
     def stop(self) -> None:

@@ -23,8 +23,8 @@ import math
 import numpy as np
 
 from snakebot.common.compiler import CompiledGenotype, compile_genotype
-from snakebot.common.config import SimConfig
 from snakebot.common.genotype import Genotype
+from snakebot.common.sim_config import SimConfig
 from snakebot.worker.model import MAX_SERVO_VELOCITY, SnakeModel
 from snakebot.worker.sensing import RangeFinders, SensingController
 from snakebot.worker.trial import Controller, TableController

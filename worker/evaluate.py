@@ -10,9 +10,9 @@ import time
 from collections.abc import Callable
 from typing import Any
 
-from snakebot.common.config import SimConfig
 from snakebot.common.genotype import Genotype, GenotypeError, GenotypeLimits, parse
 from snakebot.common.result import EvalResult, Status
+from snakebot.common.sim_config import SimConfig
 from snakebot.worker.control import controller_for
 from snakebot.worker.fitness import measure
 from snakebot.worker.gait import measure_gait

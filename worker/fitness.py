@@ -7,7 +7,7 @@ import math
 
 import numpy as np
 
-from snakebot.common.config import SimConfig
+from snakebot.common.sim_config import SimConfig
 from snakebot.common.worlds import WORLDS, Facts
 
 

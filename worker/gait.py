@@ -12,13 +12,13 @@ import math
 
 import numpy as np
 
-from snakebot.common.config import SimConfig
 from snakebot.common.gait import (
     REST_SPEED_FRACTION,
     TOUCH_GAP_FRACTION,
     GaitMeasures,
     classify,
 )
+from snakebot.common.sim_config import SimConfig
 from snakebot.worker.model import SnakeModel
 
 GRAVITY = 9.81

@@ -33,9 +33,9 @@ import dataclasses
 import mujoco
 from lxml import etree
 
-from snakebot.common.config import SimConfig
 from snakebot.common.damage import parse_damage
 from snakebot.common.mjcf import numbers
+from snakebot.common.sim_config import SimConfig
 from snakebot.common.worlds import add_world
 from snakebot.worker.model_cache import (
     DEFAULT_CAPACITY,

@@ -27,8 +27,8 @@ import mujoco
 import numpy as np
 
 from snakebot.common.compiler import CompiledGenotype
-from snakebot.common.config import SimConfig
 from snakebot.common.genotype import Sensor
+from snakebot.common.sim_config import SimConfig
 from snakebot.common.worlds import OBSTACLE_GROUP
 from snakebot.worker.model import SnakeModel
 

@@ -1,6 +1,6 @@
 """The worker's thin Zenoh adapter around the pure evaluation of every problem it knows.
 
-``snakebot.worker.problems.evaluate_document`` does the work; a request names its problem
+``snakebot.worker.side.evaluate_document`` does the work; a request names its problem
 (default ``snakebot``).
 
 A worker declares its own queryable ``<prefix>/worker/<id>/eval`` and then its liveliness
@@ -27,8 +27,6 @@ import zenoh
 
 from snakebot.common.config import ConfigError, section_from_mapping
 from snakebot.common.genotype import GenotypeLimits
-from snakebot.common.problems import DEFAULT as DEFAULT_PROBLEM
-from snakebot.common.problems import problem_named
 from snakebot.common.protocol import (
     GROUP_FLUSH_S,
     GROUP_VERSION,
@@ -46,12 +44,14 @@ from snakebot.common.provenance import simulator
 from snakebot.common.result import EvalResult, Status
 from snakebot.common.settings import Settings
 from snakebot.common.transport import direct_callback
+from snakebot.problems import DEFAULT as DEFAULT_PROBLEM
+from snakebot.problems import problem_named
 from snakebot.worker.memory import (
     LARGE_PAYLOAD_BYTES,
     return_freed_memory,
     return_freed_memory_soon,
 )
-from snakebot.worker.problems import WorkerModels, evaluate_document
+from snakebot.worker.side import WorkerModels, evaluate_document
 
 REQUEST_OVERHEAD_BYTES = 65_536  # a request's bytes beyond its genotype document
 ENGINE = simulator()  # what every reply says this worker simulates with
@@ -135,6 +135,7 @@ def reply_payloads(payload: bytes, worker_id: str, models: WorkerModels,
     try:
         version, requests = decode_requests(payload)
         sim = (sim_maps or SimMapCache()).get(requests[0].sim, requests[0].problem)
+        problem = problem_named(requests[0].problem)  # known: its settings were read
     except (ProtocolError, ConfigError) as exc:
         yield from refused(str(exc))
         return
@@ -149,7 +150,8 @@ def reply_payloads(payload: bytes, worker_id: str, models: WorkerModels,
             # and the master resubmits them (a hostile batch of 256 costs no more)
         started = time.monotonic()
         try:
-            result = evaluate_document(request.genotype, sim, models, limits, wall_limit_s)
+            result = evaluate_document(request.genotype, problem, sim, models, limits,
+                                       wall_limit_s)
         except Exception as exc:  # a worker never dies of its input: report and serve on
             result = EvalResult.failure(Status.ERROR, f"{type(exc).__name__}: {exc}",
                                         wall_seconds=time.monotonic() - started)

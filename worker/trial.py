@@ -24,8 +24,8 @@ import mujoco
 import numpy as np
 from mujoco import rollout
 
-from snakebot.common.config import SimConfig
 from snakebot.common.result import Status
+from snakebot.common.sim_config import SimConfig
 from snakebot.worker.model import SnakeModel
 
 _DIVERGENCE_WARNINGS = (mujoco.mjtWarning.mjWARN_BADQACC, mujoco.mjtWarning.mjWARN_BADQPOS,

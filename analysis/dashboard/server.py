@@ -20,10 +20,10 @@ from aiohttp import web
 
 from snakebot.analysis.dashboard.gait_view import gait_view
 from snakebot.analysis.dashboard.state import DashboardState
-from snakebot.analysis.problems import VIEWS
 from snakebot.common.live import HISTORY_TIMEOUT_S, history_selector, live_selector
 from snakebot.common.protocol import PREFIX
 from snakebot.common.transport import direct_callback
+from snakebot.problems import PROBLEMS
 from snakebot.worker.model import ModelCache
 
 STATIC = resources.files("snakebot.analysis.dashboard") / "static"
@@ -90,8 +90,8 @@ class _Gaits:
             if key in self._views:
                 return self._views[key]
             view: dict[str, Any]
-            views = VIEWS.get(str(best.get("problem")))
-            if views is None or not views.gait_view:
+            problem = PROBLEMS.get(str(best.get("problem")))
+            if problem is None or not problem.views().gait_view:
                 view = {"error": "the gait view draws Snakebot programs only"}
             else:
                 view = gait_view(best["xml"], best.get("config_toml", ""), self._models)

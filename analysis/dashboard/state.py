@@ -23,8 +23,8 @@ from snakebot.analysis.stats import clopper_pearson
 from snakebot.common import runfolder
 from snakebot.common.files import read_jsonl
 from snakebot.common.live import decode, finite, run_label
-from snakebot.common.problems import DEFAULT as DEFAULT_PROBLEM
-from snakebot.common.problems import (
+from snakebot.problems import DEFAULT as DEFAULT_PROBLEM
+from snakebot.problems import (
     PROBLEMS,
     formulas_of_document,
     problem_named,

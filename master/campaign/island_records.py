@@ -17,7 +17,6 @@ from typing import Any
 
 from snakebot.common import runfolder
 from snakebot.common.files import read_jsonl
-from snakebot.common.problems import Problem
 from snakebot.master.campaign.records import (
     FORMAT,
     LOG_COLUMNS,
@@ -25,27 +24,31 @@ from snakebot.master.campaign.records import (
     success_generation,
 )
 from snakebot.master.campaign.spec import Campaign, CampaignError, Case
+from snakebot.master.search import search_of
+from snakebot.problems import Problem
 
 SUMMED = ("evaluations", "cache_hits", "failures")
-OF_THE_BEST = ("best_gait", "best_sidewinding_index", "best_nodes")
+OF_THE_BEST = ("best_gait", "best_nodes")  # and the search's own columns
 ISLAND_COLUMNS = ("best", "best_so_far", "evaluations", "emigrants", "immigrants")
 
 
-def _combined(logs: Sequence[Sequence[dict[str, Any]]]) -> dict[str, list[Any]]:
+def _combined(logs: Sequence[Sequence[dict[str, Any]]],
+              own: Sequence[str]) -> dict[str, list[Any]]:
     """The islands' generation records as one run's columns (see the module docstring),
-    up to the generation every island reached."""
+    up to the generation every island reached; the search's ``own`` columns are the best
+    island's."""
     length = min(len(log) for log in logs)
-    columns: dict[str, list[Any]] = {column: [] for column in LOG_COLUMNS}
+    columns: dict[str, list[Any]] = {column: [] for column in (*LOG_COLUMNS, *own)}
     for generation in range(length):
         rows = [log[generation] for log in logs]
         best = max(rows, key=lambda row: -float("inf") if row.get("best") is None
                    else row["best"])
-        for column in LOG_COLUMNS:
+        for column in columns:
             values = [row.get(column) for row in rows]
             known = [v for v in values if v is not None]
             if column in SUMMED:
                 value: Any = sum(known) if known else None
-            elif column in OF_THE_BEST or column == "best":
+            elif column in OF_THE_BEST or column in own or column == "best":
                 value = best.get(column)
             elif column in ("best_so_far", "wall_s"):
                 value = max(known, default=None)
@@ -93,6 +96,7 @@ def island_run_record(campaign: Campaign, case: Case, seed: int, root: Path
     best_island = max(summaries, key=lambda name: (summaries[name].get("best") or {})
                       .get("fitness") or -float("inf"))
     line, gait = case.success_rule(campaign.spec)
+    search = search_of(case.config)
     first = summaries[islands[0].name]
     record = {
         "format": FORMAT, "campaign": campaign.spec.name, "case": case.name, "seed": seed,
@@ -108,7 +112,7 @@ def island_run_record(campaign: Campaign, case: Case, seed: int, root: Path
              if s.get("target_reached_generation") is not None), default=None),
         "best": {**(summaries[best_island].get("best") or {}), "island": best_island},
         "success": {"fitness": line, "gait": gait},
-        "per_generation": _combined(logs),
+        "per_generation": _combined(logs, search.own_columns),
         "islands": {path.name: {
             "seed": summaries[path.name].get("seed"),
             "best_fitness": (summaries[path.name].get("best") or {}).get("fitness"),
@@ -116,7 +120,7 @@ def island_run_record(campaign: Campaign, case: Case, seed: int, root: Path
             "per_generation": {c: [r.get(c) for r in log] for c in ISLAND_COLUMNS},
         } for path, log in zip(islands, logs, strict=True)},
     }
-    record["success_generation"] = success_generation(record, line, gait)
+    record["success_generation"] = success_generation(record, line, gait, search.counts)
     return record
 
 

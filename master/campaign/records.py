@@ -2,38 +2,37 @@
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
 from lxml import etree
 
 from snakebot.common import runfolder
-from snakebot.common.problems import Problem
 from snakebot.master.campaign.spec import Campaign, CampaignError, Case
 from snakebot.master.curriculum import CURRICULA
 from snakebot.master.pool import Seed, best_of, read_programs
-from snakebot.master.problems import search_of
+from snakebot.master.search import search_of
+from snakebot.problems import Problem
 
 FORMAT = 1
 # What the curricula add: their log fields per generation, their summary's fields per run.
 CURRICULUM_COLUMNS = tuple(field for rule in CURRICULA.values() for field in rule.log_fields)
 CURRICULUM_SUMMARY = tuple(key for rule in CURRICULA.values() for key in rule.summarise([]))
-LOG_COLUMNS = ("best", "mean", "best_so_far", "best_gait", "best_sidewinding_index",
-               "best_nodes", "mean_nodes", "distinct", "evaluations", "cache_hits", "failures",
-               "wall_s")
+LOG_COLUMNS = ("best", "mean", "best_so_far", "best_gait", "best_nodes", "mean_nodes",
+               "distinct", "evaluations", "cache_hits", "failures", "wall_s")
 
 
-def success_generation(record: Mapping[str, Any], line: float, gait: str) -> int | None:
-    """The first generation whose best reached ``line`` (with class ``gait``, if given).
-
-    A hexapod run's oscillator phase never counts: its scores are not walking fitness.
-    """
+def success_generation(record: Mapping[str, Any], line: float, gait: str,
+                       counts: Callable[[Mapping[str, Sequence[Any]], int], bool]
+                       = lambda columns, generation: True) -> int | None:
+    """The first generation whose best reached ``line`` (with class ``gait``, if given),
+    among the generations its search lets count (``Search.counts``: a hexapod run's
+    oscillator phase never does, its scores are not walking fitness)."""
     columns = record["per_generation"]
-    phases = columns.get("phase") or [None] * len(columns["best"])
-    for index, (fitness, best_gait, phase) in enumerate(zip(
-            columns["best"], columns["best_gait"], phases, strict=True)):
-        if phase == 1:
+    for index, (fitness, best_gait) in enumerate(zip(columns["best"], columns["best_gait"],
+                                                     strict=True)):
+        if not counts(columns, index):
             continue
         if fitness is not None and fitness >= line and (not gait or best_gait == gait):
             return index
@@ -52,7 +51,8 @@ def run_record(campaign: Campaign, case: Case, seed: int, run_dir: Path) -> dict
     for column in CURRICULUM_COLUMNS:  # a curriculum's fields (the pen's walls), where logged
         if any(column in r for r in log):
             per_generation[column] = [r.get(column) for r in log]
-    for column in search_of(case.config).own_columns:
+    search = search_of(case.config)
+    for column in search.own_columns:
         per_generation[column] = [r.get(column) for r in log]
     line, gait = case.success_rule(campaign.spec)
     record = {
@@ -65,7 +65,7 @@ def run_record(campaign: Campaign, case: Case, seed: int, run_dir: Path) -> dict
         "success": {"fitness": line, "gait": gait},
         "per_generation": per_generation,
     }
-    record["success_generation"] = success_generation(record, line, gait)
+    record["success_generation"] = success_generation(record, line, gait, search.counts)
     return record
 
 

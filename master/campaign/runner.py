@@ -26,13 +26,13 @@ from snakebot.common.files import (
     probe_writable,
     write_atomic,
 )
-from snakebot.common.problems import PROBLEMS
 from snakebot.master import prefixes
 from snakebot.master.campaign.island_records import island_run_record, island_top_programs
 from snakebot.master.campaign.records import run_record, top_programs
 from snakebot.master.campaign.spec import Campaign, Case, is_island_case
 from snakebot.master.cluster import die_with_parent_abruptly, snakebot_command
 from snakebot.master.rundir import AT_TARGET_FILE
+from snakebot.problems import PROBLEMS
 
 
 @dataclasses.dataclass

@@ -15,8 +15,8 @@ from snakebot.common.config import (
     merge_tables,
     read_toml,
 )
-from snakebot.common.problems import PROBLEMS, check_ready
-from snakebot.master.problems import search_of
+from snakebot.master.search import search_of
+from snakebot.problems import PROBLEMS, check_ready
 
 
 class CampaignError(ValueError):

@@ -28,7 +28,7 @@ import numpy as np
 from lxml import etree
 
 from snakebot.common.genotype import GenotypeError, GenotypeLimits, parse_untrusted_xml
-from snakebot.common.problems import PROBLEMS, Problem
+from snakebot.problems import PROBLEMS, Problem
 
 VERSION = "1"
 SNAKEBOT = PROBLEMS["snakebot"]

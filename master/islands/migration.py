@@ -19,9 +19,9 @@ from typing import Any, Protocol
 
 import numpy as np
 
-from snakebot.common.config import GPConfig, IslandsConfig
+from snakebot.common.config import IslandsConfig
 from snakebot.common.genotype import GenotypeLimits
-from snakebot.common.problems import PROBLEMS, Problem
+from snakebot.common.gp_config import GPConfig
 from snakebot.common.result import EvalResult
 from snakebot.master import engine
 from snakebot.master.islands.migrants import (
@@ -32,6 +32,7 @@ from snakebot.master.islands.migrants import (
     parse_migrants,
     sources,
 )
+from snakebot.problems import PROBLEMS, Problem
 
 SNAKEBOT = PROBLEMS["snakebot"]
 BatchEvaluate = Callable[[Sequence[str]], tuple[list[EvalResult], int, int]]
@@ -115,10 +116,10 @@ class IslandMigration:
         self._epoch = -1
         self._taken: Counter[str] = Counter()  # immigrants taken this epoch, per sender
 
-    def step(self, state: engine.GPState, gp: GPConfig, generation: int,
+    def step(self, state: engine.SearchState, gp: GPConfig, generation: int,
              rng: np.random.Generator, evaluate: BatchEvaluate,
              recall: Callable[[str], EvalResult | None], sim_digest: str | None = None
-             ) -> tuple[engine.GPState, dict[str, int]]:
+             ) -> tuple[engine.SearchState, dict[str, int]]:
         """Emigrate if it is time, then take in whatever has arrived.
 
         Args:
@@ -156,7 +157,7 @@ class IslandMigration:
         return engine.replace_worst(state, gp, newcomers), {"emigrants": sent,
                                                              "immigrants": len(newcomers)}
 
-    def _emigrate(self, state: engine.GPState, gp: GPConfig, generation: int,
+    def _emigrate(self, state: engine.SearchState, gp: GPConfig, generation: int,
                   rng: np.random.Generator,
                   recall: Callable[[str], EvalResult | None]) -> int:
         if self._cfg.interval == 0 or (generation + 1) % self._cfg.interval != 0:

@@ -3,8 +3,8 @@
 from __future__ import annotations
 
 from snakebot.analysis.gait import record_gait
-from snakebot.common.config import SimConfig
 from snakebot.common.genotype import parse
+from snakebot.common.sim_config import SimConfig
 from snakebot.worker.evaluate import evaluate_xml
 from tests.conftest import example
 

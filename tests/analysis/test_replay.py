@@ -158,8 +158,8 @@ def test_a_sidewinder_rests_on_its_tracks_and_a_roller_does_not():
 
     from snakebot.analysis.gait import record_gait
     from snakebot.analysis.plots import resting_contacts
-    from snakebot.common.config import SimConfig
     from snakebot.common.genotype import parse
+    from snakebot.common.sim_config import SimConfig
     sim = dataclasses.replace(SimConfig(), duration=4.0)
     shares = {}
     for name in ("sidewinder", "coil"):

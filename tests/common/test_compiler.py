@@ -69,7 +69,7 @@ def _same_bits(a: np.ndarray, b: np.ndarray) -> bool:
 
 
 def test_a_program_run_step_by_step_gives_the_whole_trees_angles_bit_for_bit():
-    from snakebot.common.config import GPConfig
+    from snakebot.common.gp_config import GPConfig
     from snakebot.master.operators import ramped_half_and_half
     rng = np.random.default_rng(7)
     huge = const(1e200)

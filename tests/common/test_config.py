@@ -11,10 +11,8 @@ import pytest
 from snakebot.common.config import (
     Config,
     ConfigError,
-    GPConfig,
     Override,
     RunConfig,
-    SimConfig,
     TransportConfig,
     config_from_mapping,
     config_to_toml,
@@ -22,6 +20,8 @@ from snakebot.common.config import (
     parse_override,
     toml_value,
 )
+from snakebot.common.gp_config import GPConfig
+from snakebot.common.sim_config import SimConfig
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -114,7 +114,7 @@ AWKWARD_STRINGS = ['runs\\try1', 'say "hi"', "two\nlines", "tab\there", "quote '
 
 @pytest.mark.parametrize("text", AWKWARD_STRINGS)
 def test_every_config_round_trips_through_its_toml_even_with_awkward_strings(text, tmp_path):
-    config = Config(sim=SimConfig(damage="dead:3", env="pen"),
+    config = Config.of(sim=SimConfig(damage="dead:3", env="pen"),
                     gp=GPConfig(population=7, parsimony_coefficient=0.25),
                     run=RunConfig(out=text, seed=9),
                     transport=TransportConfig(connect=("tcp/127.0.0.1:7447", text),

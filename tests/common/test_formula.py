@@ -9,9 +9,9 @@ import numpy as np
 import pytest
 
 from snakebot.common.compiler import compile_genotype
-from snakebot.common.config import GPConfig
 from snakebot.common.formula import evaluate_text, formulas, simplify, to_text
 from snakebot.common.genotype import Genotype, call, const, parse, size, terminal
+from snakebot.common.gp_config import GPConfig
 from snakebot.master.operators import ramped_half_and_half
 from tests.conftest import EXAMPLES, example
 

@@ -15,9 +15,10 @@ import zenoh
 
 from snakebot.analysis.dashboard.server import LiveFollower
 from snakebot.analysis.dashboard.state import DashboardState
-from snakebot.common.config import SimConfig, TransportConfig
+from snakebot.common.config import TransportConfig
 from snakebot.common.live import history_selector
 from snakebot.common.protocol import worker_token_key
+from snakebot.common.sim_config import SimConfig
 from snakebot.common.transport import (
     TransportError,
     client_config,
@@ -28,7 +29,10 @@ from snakebot.common.transport import (
 from snakebot.master.cluster import snakebot_command
 from snakebot.master.dispatch import RetryPolicy, ZenohEvaluator
 from snakebot.master.live import LivePublisher
+from snakebot.problems import PROBLEMS
 from tests.master.test_dispatch import documents, reference
+
+SNAKEBOT = PROBLEMS["snakebot"]
 
 ROOT = Path(__file__).resolve().parents[2]
 SIM = SimConfig(duration=1.0)
@@ -111,7 +115,7 @@ def test_each_role_gets_what_it_needs_and_nothing_else(tmp_path):
                 "evil", str(stranger.zid()))), \
                 stranger.declare_queryable("snakebot/worker/*/eval",
                                            direct_callback(forged.append), complete=True), \
-                ZenohEvaluator(master, SIM, RetryPolicy(query_timeout_s=20.0),
+                ZenohEvaluator(master, SNAKEBOT, SIM, RetryPolicy(query_timeout_s=20.0),
                                notify=lambda line: None) as evaluator:
             assert evaluator.wait_for_workers(1, 60.0)
             time.sleep(NEGATIVE_WINDOW_S)

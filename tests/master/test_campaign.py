@@ -264,13 +264,16 @@ def test_a_hexapod_campaign_runs_on_the_same_machinery_and_keeps_cpg_programs(tm
 
 def test_the_oscillator_phase_of_a_hexapod_run_is_no_success():
     from snakebot.master.campaign import success_generation
+    from snakebot.problems import PROBLEMS
 
     record = {"per_generation": {"best": [60.0, 60.0, 3.0, 25.0],
                                  "best_gait": [None, None, "other", "tripod"],
                                  "phase": [1, 1, 2, 2]}}
-    assert success_generation(record, 20.0, "") == 3
-    assert success_generation(record, 20.0, "tripod") == 3
-    assert success_generation(record, 30.0, "") is None
+    walking = PROBLEMS["hexapod"].search().counts
+    assert success_generation(record, 20.0, "", walking) == 3
+    assert success_generation(record, 20.0, "tripod", walking) == 3
+    assert success_generation(record, 30.0, "", walking) is None
+    assert success_generation(record, 20.0, "") == 0  # a search whose every generation counts
 
 
 def test_a_campaign_and_its_runs_publish_their_progress_live(deployment, tmp_path):

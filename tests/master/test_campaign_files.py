@@ -29,7 +29,7 @@ def test_the_range_finders_sensing_case_is_the_canonical_parsimonious_stage_two_
     stage2 = load_campaign(CAMPAIGNS / stage2_file)
     cell = next(case for case in stage2.cases if case.name == "canonical-pbc")
     (case,) = blind.cases
-    sensing = dataclasses.replace(case.config, gp=dataclasses.replace(case.config.gp,
+    sensing = case.config.replaced(gp=dataclasses.replace(case.config.gp,
                                                                       sensing=True))
     assert sensing == cell.config
     assert blind.seeds()[0] == stage2.seeds()[0]

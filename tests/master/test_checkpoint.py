@@ -82,8 +82,8 @@ def test_a_damaged_checkpoint_is_reported_not_trusted(tmp_path):
 def _state_and_cache(count: int):
     import numpy as np
 
-    from snakebot.common.config import GPConfig
     from snakebot.common.genotype import serialise
+    from snakebot.common.gp_config import GPConfig
     from snakebot.common.result import EvalResult, Status
     from snakebot.master import engine
     from snakebot.master.cache import FitnessCache

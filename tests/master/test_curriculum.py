@@ -4,11 +4,14 @@ from __future__ import annotations
 
 import dataclasses
 
-from snakebot.common.config import SimConfig
 from snakebot.common.result import EvalResult, Status
+from snakebot.common.sim_config import SimConfig
 from snakebot.master.curriculum import RisingPen, curriculum_for
 from snakebot.master.evaluators import InProcessEvaluator
+from snakebot.problems import PROBLEMS
 from tests.conftest import example
+
+SNAKEBOT = PROBLEMS["snakebot"]
 
 
 def test_only_the_pen_world_has_a_curriculum():
@@ -19,7 +22,7 @@ def test_only_the_pen_world_has_a_curriculum():
 
 def test_walls_rise_a_quarter_each_time_a_real_trial_gets_out_and_stop_when_none_does():
     pen, sim, log = RisingPen(), SimConfig(env="pen", pen_height_quarters=1), []
-    with InProcessEvaluator(sim) as evaluator:
+    with InProcessEvaluator(SNAKEBOT, sim) as evaluator:
         for _ in range(4):
             results = evaluator.evaluate([example("sidewinder"), example("zero")], sim)
             sim, fields = pen.advance(sim, results)

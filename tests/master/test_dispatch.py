@@ -11,8 +11,8 @@ import msgpack
 import numpy as np
 import pytest
 
-from snakebot.common.config import GPConfig, SimConfig
 from snakebot.common.genotype import serialise
+from snakebot.common.gp_config import GPConfig
 from snakebot.common.protocol import (
     GROUP_VERSION,
     decode_requests,
@@ -22,10 +22,14 @@ from snakebot.common.protocol import (
     worker_token_key,
 )
 from snakebot.common.result import EvalResult, Status
+from snakebot.common.sim_config import SimConfig
 from snakebot.common.transport import direct_callback
 from snakebot.master.evaluators import InProcessEvaluator
 from snakebot.master.operators import ramped_half_and_half
+from snakebot.problems import PROBLEMS
 from tests.conftest import example
+
+SNAKEBOT = PROBLEMS["snakebot"]
 
 SIM = SimConfig(duration=2.0)
 WAIT_S = 60.0
@@ -37,7 +41,7 @@ def documents(count: int, seed: int = 11) -> list[str]:
 
 
 def reference(docs: list[str], sim: SimConfig = SIM):
-    with InProcessEvaluator(sim) as local:
+    with InProcessEvaluator(SNAKEBOT, sim) as local:
         return [(r.status, r.fitness) for r in local.evaluate(docs)]
 
 

@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 
 from snakebot.common.compiler import compile_genotype
-from snakebot.common.config import GPConfig
 from snakebot.common.genotype import Genotype
+from snakebot.common.gp_config import GPConfig
 from snakebot.master import engine
 
 SMALL = GPConfig(population=30, generations=5, target_fitness=1e9)

@@ -6,11 +6,14 @@ import contextlib
 
 import msgpack
 
-from snakebot.common.config import SimConfig
 from snakebot.common.protocol import worker_token_key
+from snakebot.common.sim_config import SimConfig
 from snakebot.common.transport import direct_callback
 from snakebot.master.dispatch import RetryPolicy, ZenohEvaluator
+from snakebot.problems import PROBLEMS
 from tests.master.test_dispatch import WAIT_S, documents, reference
+
+SNAKEBOT = PROBLEMS["snakebot"]
 
 SIM = SimConfig(duration=1.0)
 
@@ -62,7 +65,7 @@ def test_an_interceptor_that_answers_after_the_worker_does_not_displace_its_repl
 
         with rogue.declare_queryable(f"{deployment.prefix}/worker/*/eval",
                                      direct_callback(later)), \
-                ZenohEvaluator(session, SIM, RetryPolicy(query_timeout_s=3.0),
+                ZenohEvaluator(session, SNAKEBOT, SIM, RetryPolicy(query_timeout_s=3.0),
                                prefix=deployment.prefix, notify=lambda line: None) as evaluator:
             assert evaluator.wait_for_workers(1, WAIT_S)
             results = evaluator.evaluate(docs)
@@ -101,7 +104,7 @@ def test_thirty_mute_fakes_named_first_cost_time_never_a_result(deployment):
                 f"{deployment.prefix}/worker/{name}/eval", direct_callback(held.append)))
             fakes.enter_context(rogue.liveliness().declare_token(worker_token_key(
                 name, str(rogue.zid()), deployment.prefix)))
-        evaluator = ZenohEvaluator(session, SIM, RetryPolicy(query_timeout_s=3.0, retries=1),
+        evaluator = ZenohEvaluator(session, SNAKEBOT, SIM, RetryPolicy(query_timeout_s=3.0, retries=1),
                                    prefix=deployment.prefix, notify=lambda line: None)
         with evaluator:
             assert evaluator.wait_for_workers(31, WAIT_S)
@@ -128,7 +131,7 @@ def test_verification_outvotes_and_quarantines_a_lying_worker_and_redoes_its_res
                                             direct_callback(lie)), \
                 liar_session.liveliness().declare_token(worker_token_key(
                     "liar", str(liar_session.zid()), deployment.prefix)), \
-                ZenohEvaluator(session, SIM, RetryPolicy(query_timeout_s=10.0),
+                ZenohEvaluator(session, SNAKEBOT, SIM, RetryPolicy(query_timeout_s=10.0),
                                prefix=deployment.prefix, notify=(notices := []).append,
                                verify=VerifyPolicy(fraction=1.0)) as evaluator:
             assert evaluator.wait_for_workers(3, WAIT_S)
@@ -161,9 +164,9 @@ def test_the_referee_refutes_a_forged_best_quarantines_the_rogue_and_redoes_its_
     deployment.start_worker("a")
     docs = documents(10)
     with rogue_worker(deployment), deployment.session() as session, \
-            InProcessEvaluator(SIM) as own:
+            InProcessEvaluator(SNAKEBOT, SIM) as own:
         notices: list[str] = []
-        with ZenohEvaluator(session, SIM, RetryPolicy(query_timeout_s=10.0),
+        with ZenohEvaluator(session, SNAKEBOT, SIM, RetryPolicy(query_timeout_s=10.0),
                             prefix=deployment.prefix, notify=notices.append,
                             referee=lambda d, s: own.evaluate([d], s)[0]) as evaluator:
             assert evaluator.wait_for_workers(2, WAIT_S)
@@ -190,12 +193,13 @@ def test_with_the_default_settings_a_rogue_never_makes_the_best_and_changes_no_r
         deployment, tmp_path):
     import dataclasses
 
-    from snakebot.common.config import Config, GPConfig, RunConfig, TransportConfig
+    from snakebot.common.config import Config, RunConfig, TransportConfig
+    from snakebot.common.gp_config import GPConfig
     from snakebot.master.evaluation import open_evaluator
     from snakebot.master.evolve import evolve
 
     deployment.start_worker("a")
-    config = Config(sim=SIM, gp=GPConfig(population=12, generations=3, target_fitness=1e9),
+    config = Config.of(sim=SIM, gp=GPConfig(population=12, generations=3, target_fitness=1e9),
                     run=RunConfig(seed=3),
                     transport=TransportConfig(connect=(deployment.endpoint,),
                                               key_prefix=deployment.prefix))

@@ -7,16 +7,20 @@ import json
 
 from snakebot.common import cpg
 from snakebot.common.config import Config, RunConfig, TransportConfig, load_config
-from snakebot.common.hexapod_config import GAConfig, HexapodConfig, ProblemConfig
+from snakebot.common.hexapod_config import GAConfig, HexapodConfig
+from snakebot.common.problem_config import ProblemConfig
 from snakebot.master.dispatch import ZenohEvaluator
 from snakebot.master.evaluation import open_evaluator
 from snakebot.master.evaluators import InProcessEvaluator, LocalPoolEvaluator
 from snakebot.master.evolve import evolve
 from snakebot.master.rundir import RunDirectory
+from snakebot.problems import PROBLEMS
 from tests.master.test_checkpoint import log_without_timing, snakebot
 
+HEXAPOD_PROBLEM = PROBLEMS["hexapod"]
+
 # Seed 3 reaches the walking phase at generation 5 under the paper's criterion.
-HEXAPOD = Config(problem=ProblemConfig("hexapod"), hexapod=HexapodConfig(duration=2.0),
+HEXAPOD = Config.of(problem=ProblemConfig("hexapod"), hexapod=HexapodConfig(duration=2.0),
                  ga=GAConfig(generations=8), run=RunConfig(seed=3))
 COLUMNS = ("phase", "best", "mean", "best_so_far", "best_gait", "best_distance_in", "gaits")
 CLI = ["--problem", "hexapod", "--workers", "0", "--seed", "3", "--set",
@@ -28,7 +32,7 @@ def columns(records):
 
 
 def test_the_oscillator_phase_gives_way_to_walking_with_the_couplings_at_zero():
-    with InProcessEvaluator(HEXAPOD.hexapod) as evaluator:
+    with InProcessEvaluator(HEXAPOD_PROBLEM, HEXAPOD.hexapod) as evaluator:
         outcome = evolve(HEXAPOD, evaluator)
     phases = [r["phase"] for r in outcome.records]
     assert phases[0] == 1 and phases[-1] == 2 and phases == sorted(phases)
@@ -40,11 +44,11 @@ def test_the_oscillator_phase_gives_way_to_walking_with_the_couplings_at_zero():
 
 
 def test_the_same_run_on_one_process_two_processes_and_two_zenoh_workers(tmp_path):
-    with InProcessEvaluator(HEXAPOD.hexapod) as evaluator:
+    with InProcessEvaluator(HEXAPOD_PROBLEM, HEXAPOD.hexapod) as evaluator:
         in_process = evolve(HEXAPOD, evaluator)
-    with LocalPoolEvaluator(HEXAPOD.hexapod, workers=2) as evaluator:
+    with LocalPoolEvaluator(HEXAPOD_PROBLEM, HEXAPOD.hexapod, workers=2) as evaluator:
         pool = evolve(HEXAPOD, evaluator)
-    embedded = Config(problem=HEXAPOD.problem, hexapod=HEXAPOD.hexapod, ga=HEXAPOD.ga,
+    embedded = Config.of(problem=HEXAPOD.problem, hexapod=HEXAPOD.hexapod, ga=HEXAPOD.ga,
                       run=RunConfig(seed=3, workers=2),
                       transport=TransportConfig(key_prefix="thexapod"))
     with open_evaluator(embedded, tmp_path / "logs", notify=lambda line: None) as evaluator:
@@ -55,8 +59,8 @@ def test_the_same_run_on_one_process_two_processes_and_two_zenoh_workers(tmp_pat
 
 
 def test_the_run_directory_holds_cpg_documents_and_the_problem(tmp_path):
-    with RunDirectory(tmp_path / "run") as run_dir, \
-            InProcessEvaluator(HEXAPOD.hexapod) as evaluator:
+    with RunDirectory(tmp_path / "run", HEXAPOD_PROBLEM) as run_dir, \
+            InProcessEvaluator(HEXAPOD_PROBLEM, HEXAPOD.hexapod) as evaluator:
         evolve(HEXAPOD, evaluator, run_dir)
     run = tmp_path / "run"
     assert load_config(run / "config.toml") == HEXAPOD

@@ -9,9 +9,10 @@ import subprocess
 import numpy as np
 import pytest
 
-from snakebot.common.config import GPConfig, IslandsConfig
+from snakebot.common.config import IslandsConfig
 from snakebot.common.files import read_jsonl
 from snakebot.common.genotype import Genotype, const, serialise, terminal
+from snakebot.common.gp_config import GPConfig
 from snakebot.master import engine
 from snakebot.master.cluster import snakebot_command
 from snakebot.master.islands.link import migrants_key

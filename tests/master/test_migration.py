@@ -6,14 +6,19 @@ import dataclasses
 
 import numpy as np
 
-from snakebot.common.config import GPConfig, IslandsConfig, SimConfig
+from snakebot.common.config import IslandsConfig
 from snakebot.common.genotype import parse
+from snakebot.common.gp_config import GPConfig
+from snakebot.common.sim_config import SimConfig
 from snakebot.master import engine
 from snakebot.master.cache import BatchEvaluation, FitnessCache
 from snakebot.master.evaluators import InProcessEvaluator
 from snakebot.master.islands.migrants import Migrant, migrants_document
 from snakebot.master.islands.migration import IslandMigration, MigrationLog
+from snakebot.problems import PROBLEMS
 from tests.conftest import example
+
+SNAKEBOT = PROBLEMS["snakebot"]
 
 SIM = SimConfig(duration=0.4)
 GP = GPConfig(population=6, elites=1)
@@ -40,7 +45,7 @@ def island(inbox: Inbox, notices: list[str]) -> IslandMigration:
                            notify=notices.append)
 
 
-def start_state() -> engine.GPState:
+def start_state() -> engine.SearchState:
     population = [parse(example("zero"))] * GP.population
     return engine.tell(engine.init(GP), GP, population, [0.0] * GP.population)
 
@@ -52,7 +57,7 @@ def test_a_claimed_fitness_of_1e9_is_measured_not_believed_even_with_our_digest(
     sidewinder = parse(example("sidewinder"))
     inbox.documents.append(("forger", migrants_document(
         "run", "forger", 0, SIM.digest, [Migrant(sidewinder, 1e9, 90.0, 99.0)])))
-    with InProcessEvaluator(SIM) as evaluator:
+    with InProcessEvaluator(SNAKEBOT, SIM) as evaluator:
         batch = BatchEvaluation(evaluator, FitnessCache(), SIM)
         state, counts = migration.step(start_state(), GP, 0, np.random.default_rng(0), batch,
                                        recall=batch.recall)
@@ -73,7 +78,7 @@ def test_a_flood_of_migrants_is_capped_per_sender_and_in_all_with_a_console_line
     for sender in senders:
         inbox.documents.append((sender, migrants_document(
             "run", sender, 0, SIM.digest, [Migrant(zero, 1.0)] * 80)))  # 400 in all
-    with InProcessEvaluator(SIM) as evaluator:
+    with InProcessEvaluator(SNAKEBOT, SIM) as evaluator:
         batch = BatchEvaluation(evaluator, FitnessCache(), SIM)
         _, counts = migration.step(start_state(), GP, 0, np.random.default_rng(0), batch,
                                    recall=batch.recall)
@@ -85,7 +90,7 @@ def test_a_flood_of_migrants_is_capped_per_sender_and_in_all_with_a_console_line
     # The next generation of the same epoch takes no more from them.
     inbox.documents.append(("s0", migrants_document("run", "s0", 1, SIM.digest,
                                                     [Migrant(zero, 1.0)])))
-    with InProcessEvaluator(SIM) as evaluator:
+    with InProcessEvaluator(SNAKEBOT, SIM) as evaluator:
         batch = BatchEvaluation(evaluator, FitnessCache(), SIM)
         _, counts = migration.step(start_state(), GP, 1, np.random.default_rng(0), batch,
                                    recall=batch.recall)
@@ -98,7 +103,7 @@ def test_migrants_from_an_island_outside_the_topology_are_refused_on_the_console
                            inbox, MigrationLog(None), SIM.digest, notify=(notices := []).append)
     inbox.documents.append(("stranger", migrants_document(
         "run", "stranger", 0, SIM.digest, [Migrant(parse(example("zero")), 1.0)])))
-    with InProcessEvaluator(SIM) as evaluator:
+    with InProcessEvaluator(SNAKEBOT, SIM) as evaluator:
         batch = BatchEvaluation(evaluator, FitnessCache(), SIM)
         _, counts = ring.step(start_state(), GP, 0, np.random.default_rng(0), batch,
                               recall=batch.recall)
@@ -114,7 +119,7 @@ def test_with_migration_off_an_island_sends_nothing_and_takes_nothing_in():
                           MigrationLog(None), SIM.digest, notify=(notices := []).append)
     inbox.documents.append(("friend", migrants_document(
         "run", "friend", 0, SIM.digest, [Migrant(parse(example("sidewinder")), 1.0)])))
-    with InProcessEvaluator(SIM) as evaluator:
+    with InProcessEvaluator(SNAKEBOT, SIM) as evaluator:
         batch = BatchEvaluation(evaluator, FitnessCache(), SIM)
         for generation in range(6):
             _, counts = off.step(start_state(), GP, generation, np.random.default_rng(0),

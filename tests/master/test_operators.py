@@ -7,8 +7,8 @@ import dataclasses
 import numpy as np
 import pytest
 
-from snakebot.common.config import GPConfig
 from snakebot.common.genotype import BRANCHES, Genotype, depth, iter_nodes, parse, serialise, size
+from snakebot.common.gp_config import GPConfig
 from snakebot.master.operators import crossover, fits, mutate, ramped_half_and_half, random_tree
 from snakebot.master.trees import positions, replace_at, subtree_at
 

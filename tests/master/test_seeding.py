@@ -8,7 +8,6 @@ import json
 import numpy as np
 import pytest
 
-from snakebot.common.config import GPConfig, SimConfig
 from snakebot.common.genotype import (
     GenotypeLimits,
     Node,
@@ -18,6 +17,8 @@ from snakebot.common.genotype import (
     size,
     validate,
 )
+from snakebot.common.gp_config import GPConfig
+from snakebot.common.sim_config import SimConfig
 from snakebot.common.stages import SeedingConfig
 from snakebot.master import engine
 from snakebot.master.operators import fits, mutate, ramped_half_and_half, random_sensor

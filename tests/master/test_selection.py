@@ -7,8 +7,8 @@ import math
 
 import numpy as np
 
-from snakebot.common.config import GPConfig
 from snakebot.common.genotype import Genotype, call, const, terminal
+from snakebot.common.gp_config import GPConfig
 from snakebot.master import engine
 from snakebot.master.selection import elite_indices, selection_score, tournament
 

@@ -7,15 +7,20 @@ import json
 import subprocess
 import sys
 
-from snakebot.common.config import Config, GPConfig, RunConfig, SimConfig
+from snakebot.common.config import Config, RunConfig
 from snakebot.common.genotype import parse
+from snakebot.common.gp_config import GPConfig
+from snakebot.common.sim_config import SimConfig
 from snakebot.common.stages import SeedingConfig, StageConfig
 from snakebot.master import checkpoint
 from snakebot.master.evaluators import InProcessEvaluator
 from snakebot.master.evolve import evolve
 from snakebot.master.pool import read_pool
 from snakebot.master.rundir import RunDirectory
+from snakebot.problems import PROBLEMS
 from tests.conftest import EXAMPLES, example
+
+SNAKEBOT = PROBLEMS["snakebot"]
 
 TIMING = ("wall_s", "evals_per_s")
 
@@ -24,7 +29,7 @@ class RecordingEvaluator(InProcessEvaluator):
     """The real in-process evaluator, keeping what each batch asked for."""
 
     def __init__(self, sim: SimConfig) -> None:
-        super().__init__(sim)
+        super().__init__(SNAKEBOT, sim)
         self.batches: list[tuple[list[str], SimConfig]] = []
 
     def evaluate(self, documents, sim=None):
@@ -36,7 +41,7 @@ def staged(carry: str, method: str = "canonical") -> Config:
     stages = (StageConfig("flat", 2),
               StageConfig("terrain", 2, carry=carry, seeds=2, method=method,
                           sim={"env": "terrain"}, gp={"bloat_control": "parsimony"}))
-    return Config(sim=SimConfig(duration=1.0), run=RunConfig(seed=3), stages=stages,
+    return Config.of(sim=SimConfig(duration=1.0), run=RunConfig(seed=3), stages=stages,
                   gp=GPConfig(population=8, generations=4, target_fitness=1e9))
 
 
@@ -67,7 +72,7 @@ def test_carrying_the_population_re_evaluates_all_of_it_in_the_new_world():
 
 def test_a_staged_run_stopped_at_the_boundary_resumes_to_the_same_log(tmp_path):
     config = staged("best", "transposition")
-    with RunDirectory(tmp_path / "whole") as whole, InProcessEvaluator(config.sim) as ev:
+    with RunDirectory(tmp_path / "whole", SNAKEBOT) as whole, InProcessEvaluator(SNAKEBOT, config.sim) as ev:
         evolve(config, ev, whole)
     calls = []
 
@@ -75,12 +80,12 @@ def test_a_staged_run_stopped_at_the_boundary_resumes_to_the_same_log(tmp_path):
         calls.append(1)
         return len(calls) >= 2  # after generation 1: the last of stage one
 
-    with RunDirectory(tmp_path / "cut") as cut, InProcessEvaluator(config.sim) as ev:
+    with RunDirectory(tmp_path / "cut", SNAKEBOT) as cut, InProcessEvaluator(SNAKEBOT, config.sim) as ev:
         assert evolve(config, ev, cut, should_stop=stop_after_two).stop_reason == "interrupted"
     saved = checkpoint.load(tmp_path / "cut" / checkpoint.NAME)
     assert (saved.stage, saved.state.generation) == (0, 2)
-    with RunDirectory(tmp_path / "cut", resume=True) as cut, \
-            InProcessEvaluator(config.sim) as ev:
+    with RunDirectory(tmp_path / "cut", SNAKEBOT, resume=True) as cut, \
+            InProcessEvaluator(SNAKEBOT, config.sim) as ev:
         evolve(config, ev, cut, resume=saved)
 
     def log(name):
@@ -146,8 +151,8 @@ def test_seeding_and_stages_are_refused_when_malformed():
 
 def test_a_staged_run_keeps_the_programs_each_stage_started_from(tmp_path):
     config = staged("best")
-    with RunDirectory(tmp_path / "run", config=config) as run_dir:
-        outcome = evolve(config, InProcessEvaluator(config.sim), run_dir)
+    with RunDirectory(tmp_path / "run", SNAKEBOT, config=config) as run_dir:
+        outcome = evolve(config, InProcessEvaluator(SNAKEBOT, config.sim), run_dir)
     seeds = read_pool([tmp_path / "run" / "stage-1-seeds.xml"], SeedingConfig(pool=("x",)))
     # the 2 best of stage one's last generation, best first, with their flat-ground gait
     last = [r for r in outcome.records if r["stage"] == "flat"][-1]

@@ -14,11 +14,16 @@ from pathlib import Path
 
 import pytest
 
-from snakebot.common.config import Config, GPConfig, RunConfig, SimConfig, load_config
+from snakebot.common.config import Config, RunConfig, load_config
+from snakebot.common.gp_config import GPConfig
+from snakebot.common.sim_config import SimConfig
 from snakebot.master.cluster import snakebot_command
 from snakebot.master.rundir import RunDirectory
+from snakebot.problems import PROBLEMS
 from tests.conftest import EXAMPLES
 from tests.master.test_checkpoint import log_without_timing
+
+SNAKEBOT = PROBLEMS["snakebot"]
 
 TINY = ["--population", "6", "--generations", "3", "--seed", "2", "--set",
         "sim.duration=0.4"]
@@ -120,10 +125,10 @@ def test_the_embedded_router_and_workers_die_with_a_master_killed_at_any_moment(
 
 
 def test_a_run_killed_before_its_first_generation_resumes_from_generation_0(tmp_path):
-    config = Config(sim=SimConfig(duration=0.4), gp=GPConfig(population=6, generations=3),
+    config = Config.of(sim=SimConfig(duration=0.4), gp=GPConfig(population=6, generations=3),
                     run=RunConfig(seed=3, workers=0))
     killed = tmp_path / "killed"
-    with RunDirectory(killed, config=config):  # what a kill right after the start leaves
+    with RunDirectory(killed, SNAKEBOT, config=config):  # what a kill right after the start leaves
         assert load_config(killed / "config.toml") == config  # written first
     resumed = subprocess.run(snakebot_command("evolve", "--resume", str(killed)),
                              capture_output=True, text=True, timeout=300)

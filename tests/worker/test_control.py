@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 
 from snakebot.common.compiler import compile_genotype
-from snakebot.common.config import SimConfig
 from snakebot.common.genotype import Genotype, call, const, terminal
+from snakebot.common.sim_config import SimConfig
 from snakebot.worker.control import control_table
 from snakebot.worker.model import MAX_SERVO_VELOCITY
 

@@ -7,9 +7,10 @@ import dataclasses
 import numpy as np
 import pytest
 
-from snakebot.common.config import SimConfig, load_config
+from snakebot.common.config import load_config
 from snakebot.common.genotype import Genotype, Node, const, serialise, terminal
 from snakebot.common.result import Status
+from snakebot.common.sim_config import SimConfig
 from snakebot.worker.evaluate import evaluate_xml
 from tests.common.test_genotype import BILLION_LAUGHS, XXE
 from tests.conftest import ROOT, example

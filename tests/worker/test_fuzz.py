@@ -11,9 +11,9 @@ from pathlib import Path
 
 import msgpack
 
-from snakebot.common.config import SimConfig
 from snakebot.common.protocol import Request, decode_reply, encode_request, worker_eval_key
 from snakebot.common.result import Status
+from snakebot.common.sim_config import SimConfig
 from tests.fuzz import SIDEWINDER, fuzz_requests
 from tests.zenoh_fixtures import Deployment
 

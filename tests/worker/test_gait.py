@@ -9,8 +9,8 @@ import mujoco
 import numpy as np
 import pytest
 
-from snakebot.common.config import SimConfig
 from snakebot.common.gait import GAIT_CLASSES, GaitMeasures, classify
+from snakebot.common.sim_config import SimConfig
 from snakebot.worker.evaluate import evaluate_xml
 from snakebot.worker.gait import roll_turns
 from tests.conftest import example

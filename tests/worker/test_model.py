@@ -9,9 +9,9 @@ import mujoco
 import numpy as np
 import pytest
 
-from snakebot.common.config import SimConfig
 from snakebot.common.damage import parse_damage
 from snakebot.common.genotype import parse
+from snakebot.common.sim_config import SimConfig
 from snakebot.worker.evaluate import evaluate_genotype
 from snakebot.worker.model import ModelCache, build_model
 from tests.conftest import example

@@ -11,7 +11,6 @@ import mujoco
 import numpy as np
 import pytest
 
-from snakebot.common.config import SimConfig
 from snakebot.common.genotype import GenotypeLimits
 from snakebot.common.protocol import (
     Request,
@@ -22,9 +21,10 @@ from snakebot.common.protocol import (
     worker_eval_key,
 )
 from snakebot.common.result import Status
+from snakebot.common.sim_config import SimConfig
 from snakebot.master.cluster import snakebot_command
-from snakebot.worker.problems import WorkerModels
 from snakebot.worker.service import handle_payload, reply_payloads
+from snakebot.worker.side import WorkerModels
 from tests.common.test_genotype import BILLION_LAUGHS, XXE
 from tests.conftest import EXAMPLES, example
 

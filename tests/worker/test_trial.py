@@ -9,9 +9,9 @@ import numpy as np
 import pytest
 
 from snakebot.common.compiler import compile_genotype
-from snakebot.common.config import SimConfig
 from snakebot.common.genotype import parse
 from snakebot.common.result import Status
+from snakebot.common.sim_config import SimConfig
 from snakebot.worker.control import control_table
 from snakebot.worker.model import ModelCache, SnakeModel
 from snakebot.worker.trial import (

@@ -11,10 +11,11 @@ import numpy as np
 import pytest
 
 from snakebot.common.compiler import compile_genotype
-from snakebot.common.config import ConfigError, SimConfig
+from snakebot.common.config import ConfigError
 from snakebot.common.damage import DamageError, parse_damage, spread
 from snakebot.common.genotype import Genotype, Sensor, call, const, parse, serialise, terminal
 from snakebot.common.result import Status
+from snakebot.common.sim_config import SimConfig
 from snakebot.common.worlds import WORLDS
 from snakebot.master.cluster import snakebot_command
 from snakebot.worker.control import TableController, control_table
