@@ -56,7 +56,7 @@ def test_the_config_holds_every_problem_section_and_reads_back_to_itself():
 def test_a_model_file_for_a_problem_that_reads_none_is_refused():
     from snakebot.common.config import ConfigError
 
-    with pytest.raises(ConfigError, match="problem.model .* does not read"):
+    with pytest.raises(ConfigError, match=r"problem\.model .* does not read"):
         config_from_mapping({"problem": {"name": "snakebot", "model": "robot.xml"}})
 
 
