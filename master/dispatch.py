@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import contextlib
 import dataclasses
-import math
 import queue
 import sys
 import time
@@ -47,7 +46,6 @@ from snakebot.master.dispatch_core import (
     RetryPolicy,
 )
 from snakebot.master.evaluators import EvaluationStopped
-from snakebot.master.verification import VerifyPolicy, agree, settle, to_check
 from snakebot.problems.base import Problem
 
 NO_WORKER_NOTICE_S = 10.0
@@ -92,12 +90,6 @@ class ZenohEvaluator:
         prefix: First key chunk.
         name: This master's name in query tags (default: a random one).
         notify: Called with a line of text for notable events (no workers, timeouts).
-        verify: Which results to check on a second worker (none by default).
-        referee: The trusted evaluation of one document under given settings (the
-            master's own trial), or ``None``: every result that would raise the best
-            fitness seen under those settings is accepted only once the referee agrees
-            (within ``verify.tolerance``); one that does not is replaced by the referee's,
-            its worker quarantined and that worker's other results of the batch redone.
         no_worker_timeout_s: Give a batch up (``EvaluationStopped``) after this long with
             no live worker (0 = wait for ever).
         batches: Whether several genotypes may go in one query to workers that serve
@@ -111,13 +103,8 @@ class ZenohEvaluator:
     def __init__(self, session: zenoh.Session, problem: Problem, settings: Settings,
                  policy: RetryPolicy = RetryPolicy(), prefix: str = PREFIX, name: str = "",
                  notify: Callable[[str], None] | None = None,
-                 verify: VerifyPolicy = VerifyPolicy(), no_worker_timeout_s: float = 0.0,
-                 batches: bool = True,
-                 referee: Callable[[str, Any], EvalResult] | None = None) -> None:
+                 no_worker_timeout_s: float = 0.0, batches: bool = True) -> None:
         self._session = session
-        self._verify = verify
-        self._referee = referee
-        self._confirmed: dict[str, float] = {}  # settings key -> best fitness confirmed
         self._no_worker_timeout_s = no_worker_timeout_s
         self._problem, self._settings = problem, settings
         self._prefix = prefix
@@ -265,55 +252,22 @@ class ZenohEvaluator:
                  settings: Settings | None = None) -> list[EvalResult]:
         """Evaluate every document on the live workers; results in input order.
 
-        Blocks while no worker is live (with a notice every 10 s). With a verification
-        policy, some results are checked on a second worker (``master/verification.py``).
+        Blocks while no worker is live (with a notice every 10 s). Checks on a second
+        worker and the referee are a wrapper's (``master/verifying.py``), which
+        ``open_evaluator`` puts around every evaluator.
         """
-        settings = settings or self._settings
-        results, workers = self._run_batch(documents, settings)
-        if self._verify.active:
-            results = self._verified(documents, settings, results, workers)
-        if self._referee is not None:
-            results = self._refereed(documents, settings, results, workers)
-        return results
+        return self.evaluate_attributed(documents, settings)[0]
 
-    def _refereed(self, documents: Sequence[str], settings: Any, results: list[EvalResult],
-                  workers: list[str]) -> list[EvalResult]:
-        """Confirm every would-be new best with the referee, best first, until one holds.
+    def evaluate_attributed(self, documents: Sequence[str], settings: Settings | None = None,
+                            avoid: list[set[str]] | None = None
+                            ) -> tuple[list[EvalResult], list[str]]:
+        """Results in input order and the worker that gave each (``""``: a failure), each
+        job kept off the workers of its ``avoid`` set."""
+        return self._run_batch(documents, settings or self._settings, avoid)
 
-        A refuted result gives way to the referee's own; its worker is quarantined and its
-        other results of the batch are redone on the others (which may bring a new
-        candidate, checked in turn).
-        """
-        referee = self._referee
-        if referee is None:
-            return results
-        core, key = self._core, settings.key
-        results, workers = list(results), list(workers)
-        best = self._confirmed.get(key, -math.inf)
-        while True:
-            candidates = [i for i, r in enumerate(results)
-                          if workers[i] and r.ok and r.fitness > best]
-            if not candidates:
-                return results
-            i = max(candidates, key=lambda j: results[j].fitness)
-            trusted = referee(documents[i], settings)
-            core.stats.refereed += 1
-            if agree(results[i], trusted, self._verify.tolerance):
-                self._confirmed[key] = results[i].fitness
-                return results
-            culprit = workers[i]
-            core.stats.refuted += 1
-            core.quarantine(culprit, f"its fitness {results[i].fitness:.6g} for a new best "
-                                     f"is not what the master's own trial gives "
-                                     f"({trusted.fitness:.6g}); its results of this batch "
-                                     f"are redone")
-            results[i], workers[i] = trusted, ""
-            redo = [j for j, worker in enumerate(workers) if worker == culprit]
-            if redo:
-                again, others = self._run_batch([documents[j] for j in redo], settings,
-                                                [{culprit} for _ in redo])
-                for j, result, worker in zip(redo, again, others, strict=True):
-                    results[j], workers[j] = result, worker
+    def quarantine(self, worker: str, reason: str) -> None:
+        """Give ``worker`` no more work, and say why."""
+        self._core.quarantine(worker, reason)
 
     def _run_batch(self, documents: Sequence[str], settings: Any,
                    avoid: list[set[str]] | None = None) -> tuple[list[EvalResult], list[str]]:
@@ -373,47 +327,6 @@ class ZenohEvaluator:
             return f"waiting for workers: none live on {worker_tokens_selector(self._prefix)}"
         return (f"waiting for workers: {len(live)} live but none available (resting after "
                 f"failed queries, or refused)")
-
-    def _verified(self, documents: Sequence[str], settings: Any, results: list[EvalResult],
-                  workers: list[str]) -> list[EvalResult]:
-        """Check the chosen results on a second worker; settle disputes by a third."""
-        policy, core = self._verify, self._core
-        chosen = to_check(documents, results, workers, policy)
-        if not chosen:
-            return results
-        core.stats.verified += len(chosen)
-        second, second_workers = self._run_batch(
-            [documents[i] for i in chosen], settings, [{workers[i]} for i in chosen])
-        disputed = [(i, second[k], second_workers[k]) for k, i in enumerate(chosen)
-                    if second_workers[k] and second_workers[k] != workers[i]
-                    and not agree(results[i], second[k], policy.tolerance)]
-        if not disputed:
-            return results
-        core.stats.disputes += len(disputed)
-        third, third_workers = self._run_batch(
-            [documents[i] for i, _, _ in disputed], settings,
-            [{workers[i], other} for i, _, other in disputed])
-        results = list(results)
-        culprits: set[str] = set()
-        for k, (i, result, other) in enumerate(disputed):
-            independent = third_workers[k] not in ("", workers[i], other)
-            verdict = settle(results[i], workers[i], result, other,
-                             third[k] if independent else None, policy.tolerance)
-            results[i] = verdict.result
-            if verdict.culprit:
-                culprits.add(verdict.culprit)
-            else:
-                self._notify(f"workers {workers[i]} and {other} disagree on a result and no "
-                             f"third worker could settle it: the worse result is kept")
-        for culprit in culprits:
-            core.quarantine(culprit, "its result was outvoted 2 to 1 by other workers")
-        redo = [i for i, worker in enumerate(workers) if worker in culprits]
-        if redo:
-            again, _ = self._run_batch([documents[i] for i in redo], settings,
-                                       [set(culprits) for _ in redo])
-            for i, result in zip(redo, again, strict=True):
-                results[i] = result
-        return results
 
     def close(self) -> None:
         """Stop watching worker tokens."""

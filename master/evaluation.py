@@ -10,12 +10,14 @@ from typing import Any
 
 from snakebot.common.config import Config
 from snakebot.common.result import EvalResult
+from snakebot.common.settings import Settings
 from snakebot.common.transport import client_config, open_session
 from snakebot.master.cluster import LocalCluster
 from snakebot.master.dispatch import RetryPolicy, ZenohEvaluator
 from snakebot.master.evaluators import Evaluator, InProcessEvaluator, LocalPoolEvaluator
 from snakebot.master.verification import VerifyPolicy
-from snakebot.problems import problem_of
+from snakebot.master.verifying import Attributing, VerifyingEvaluator
+from snakebot.problems import Problem, problem_of
 
 WORKER_START_PATIENCE_S = 120.0
 
@@ -40,6 +42,10 @@ def open_evaluator(config: Config, log_dir: Path | None = None, name: str = "",
         name: This master's name in query tags.
         notify: Receives notable events as text.
 
+    Every evaluator comes wrapped in a :class:`VerifyingEvaluator`: the checks of
+    ``transport.verify_*`` and the referee (``transport.referee``) are the same whatever
+    evaluates.
+
     Yields:
         The evaluator.
 
@@ -49,16 +55,36 @@ def open_evaluator(config: Config, log_dir: Path | None = None, name: str = "",
     run, transport = config.run, config.transport
     problem = problem_of(config)
     settings = problem.settings(config)
-    if not transport.connect and run.workers == 0:
-        with InProcessEvaluator(problem, settings, config.genotype,
-                                run.eval_wall_limit_s) as local:
-            yield local
-        return
-    if not transport.connect and run.evaluator == "pool":
-        with LocalPoolEvaluator(problem, settings, run.workers, config.genotype,
-                                run.eval_wall_limit_s, run.eval_retries) as pool:
-            yield pool
-        return
+    policy = VerifyPolicy(transport.verify_fraction, transport.verify_best,
+                          transport.verify_tolerance)
+    with contextlib.ExitStack() as stack:
+        inner: Attributing
+        if not transport.connect and run.workers == 0:
+            inner = stack.enter_context(InProcessEvaluator(
+                problem, settings, config.genotype, run.eval_wall_limit_s))
+        elif not transport.connect and run.evaluator == "pool":
+            inner = stack.enter_context(LocalPoolEvaluator(
+                problem, settings, run.workers, config.genotype, run.eval_wall_limit_s,
+                run.eval_retries))
+        else:
+            inner = stack.enter_context(_zenoh_evaluator(config, problem, settings, log_dir,
+                                                         name, notify))
+        referee = None
+        if transport.referee:  # the master's own trial: the one evaluation the run trusts
+            own = stack.enter_context(InProcessEvaluator(problem, settings, config.genotype))
+
+            def referee(document: str, chosen: Any) -> EvalResult:
+                return own.evaluate([document], chosen)[0]
+        yield VerifyingEvaluator(inner, settings, policy, referee, notify)
+
+
+@contextlib.contextmanager
+def _zenoh_evaluator(config: Config, problem: Problem, settings: Settings,
+                     log_dir: Path | None, name: str,
+                     notify: Callable[[str], None]) -> Iterator[ZenohEvaluator]:
+    """A Zenoh evaluator on the config's router, or on an embedded router and
+    ``run.workers`` local workers it starts."""
+    run, transport = config.run, config.transport
     with contextlib.ExitStack() as stack:
         endpoints = list(transport.connect)
         if not endpoints:
@@ -68,18 +94,11 @@ def open_evaluator(config: Config, log_dir: Path | None = None, name: str = "",
         session = stack.enter_context(open_session(client_config(transport, endpoints),
                                                    f"master {name}".strip(),
                                                    transport.connect_patience_s))
-        referee = None
-        if transport.referee:  # the master's own trial: the one evaluation the run trusts
-            own = stack.enter_context(InProcessEvaluator(problem, settings, config.genotype))
-
-            def referee(document: str, settings: Any) -> EvalResult:
-                return own.evaluate([document], settings)[0]
         evaluator = stack.enter_context(ZenohEvaluator(
-            session, problem, settings, RetryPolicy(transport.query_timeout_s, run.eval_retries),
+            session, problem, settings, RetryPolicy(transport.query_timeout_s,
+                                                    run.eval_retries),
             transport.key_prefix, name=name, notify=notify,
-            verify=VerifyPolicy(transport.verify_fraction, transport.verify_best,
-                                transport.verify_tolerance),
-            no_worker_timeout_s=run.no_worker_timeout_s, referee=referee))
+            no_worker_timeout_s=run.no_worker_timeout_s))
         if not transport.connect and not evaluator.wait_for_workers(
                 run.workers, WORKER_START_PATIENCE_S):
             notify(f"only {len(evaluator.live_workers)} of {run.workers} local workers "

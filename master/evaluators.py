@@ -62,6 +62,8 @@ class Evaluator(Protocol):
 class InProcessEvaluator:
     """Evaluates in the calling process, one genotype after another."""
 
+    WORKER = "in-process"
+
     def __init__(self, problem: Problem, settings: Settings,
                  limits: GenotypeLimits = GenotypeLimits(),
                  wall_limit_s: float | None = None) -> None:
@@ -84,8 +86,17 @@ class InProcessEvaluator:
                 document, self._problem, settings or self._settings, self._models,
                 self._limits, self._wall_limit_s)))
             if self.on_result is not None:
-                self.on_result(index, results[-1], "in-process")
+                self.on_result(index, results[-1], self.WORKER)
         return results
+
+    def evaluate_attributed(self, documents: Sequence[str], settings: Settings | None = None,
+                            avoid: list[set[str]] | None = None
+                            ) -> tuple[list[EvalResult], list[str]]:
+        """:meth:`evaluate`, every result this process's (there is no other to avoid)."""
+        return self.evaluate(documents, settings), [self.WORKER] * len(documents)
+
+    def quarantine(self, worker: str, reason: str) -> None:
+        """Nothing to quarantine: the results are this process's own."""
 
     def close(self) -> None:
         """Nothing to release."""
@@ -103,6 +114,8 @@ class LocalPoolEvaluator:
     A process that dies mid-batch breaks the pool; the pool is restarted and the jobs that
     did not come back are resubmitted, up to ``retries`` times, then reported as ``error``.
     """
+
+    WORKER = "pool"
 
     def __init__(self, problem: Problem, settings: Settings, workers: int,
                  limits: GenotypeLimits = GenotypeLimits(),
@@ -152,13 +165,23 @@ class LocalPoolEvaluator:
                     continue
                 results[futures[future]] = result
                 if self.on_result is not None:
-                    self.on_result(futures[future], result, "pool")
+                    self.on_result(futures[future], result, self.WORKER)
         except BrokenProcessPool:  # a process died between batches: nothing was submitted
             lost = [i for i in pending if results[i] is None]
         if lost:
             self._pool.shutdown(wait=True, cancel_futures=True)
             self._pool = self._start()
         return sorted(lost)
+
+    def evaluate_attributed(self, documents: Sequence[str], settings: Settings | None = None,
+                            avoid: list[set[str]] | None = None
+                            ) -> tuple[list[EvalResult], list[str]]:
+        """:meth:`evaluate`, the results named for the pool (its processes are anonymous:
+        none can be avoided)."""
+        return self.evaluate(documents, settings), [self.WORKER] * len(documents)
+
+    def quarantine(self, worker: str, reason: str) -> None:
+        """Nothing to quarantine: the pool's processes are the master's own children."""
 
     def close(self) -> None:
         """Stop the worker processes."""

@@ -45,10 +45,10 @@ def test_embedded_zenoh_run_equals_the_in_process_run(tmp_path):
                     run=RunConfig(seed=9, workers=2),
                     transport=TransportConfig(key_prefix="tembedded"))
     with open_evaluator(config, tmp_path / "logs", notify=lambda line: None) as evaluator:
-        assert isinstance(evaluator, ZenohEvaluator)
+        assert isinstance(evaluator.inner, ZenohEvaluator)
         zenoh_run = evolve(config, evaluator)
     local = dataclasses.replace(config, run=dataclasses.replace(config.run, workers=0))
     with open_evaluator(local) as evaluator:
-        assert isinstance(evaluator, InProcessEvaluator)
+        assert isinstance(evaluator.inner, InProcessEvaluator)
         in_process = evolve(local, evaluator)
     assert columns(zenoh_run.records) == columns(in_process.records)

@@ -3,13 +3,16 @@
 from __future__ import annotations
 
 import contextlib
+import dataclasses
 
 import msgpack
+import pytest
 
 from snakebot.common.protocol import worker_token_key
 from snakebot.common.sim_config import SimConfig
 from snakebot.common.transport import direct_callback
 from snakebot.master.dispatch import RetryPolicy, ZenohEvaluator
+from snakebot.master.verifying import VerifyingEvaluator
 from snakebot.problems import PROBLEMS
 from tests.master.test_dispatch import WAIT_S, documents, reference
 
@@ -131,9 +134,10 @@ def test_verification_outvotes_and_quarantines_a_lying_worker_and_redoes_its_res
                                             direct_callback(lie)), \
                 liar_session.liveliness().declare_token(worker_token_key(
                     "liar", str(liar_session.zid()), deployment.prefix)), \
-                ZenohEvaluator(session, SNAKEBOT, SIM, RetryPolicy(query_timeout_s=10.0),
-                               prefix=deployment.prefix, notify=(notices := []).append,
-                               verify=VerifyPolicy(fraction=1.0)) as evaluator:
+                VerifyingEvaluator(ZenohEvaluator(
+                    session, SNAKEBOT, SIM, RetryPolicy(query_timeout_s=10.0),
+                    prefix=deployment.prefix, notify=(notices := []).append), SIM,
+                    VerifyPolicy(fraction=1.0), notify=notices.append) as evaluator:
             assert evaluator.wait_for_workers(3, WAIT_S)
             results = evaluator.evaluate(docs)
             stats = evaluator.stats
@@ -166,9 +170,10 @@ def test_the_referee_refutes_a_forged_best_quarantines_the_rogue_and_redoes_its_
     with rogue_worker(deployment), deployment.session() as session, \
             InProcessEvaluator(SNAKEBOT, SIM) as own:
         notices: list[str] = []
-        with ZenohEvaluator(session, SNAKEBOT, SIM, RetryPolicy(query_timeout_s=10.0),
-                            prefix=deployment.prefix, notify=notices.append,
-                            referee=lambda d, s: own.evaluate([d], s)[0]) as evaluator:
+        with VerifyingEvaluator(ZenohEvaluator(
+                session, SNAKEBOT, SIM, RetryPolicy(query_timeout_s=10.0),
+                prefix=deployment.prefix, notify=notices.append), SIM,
+                referee=lambda d, s: own.evaluate([d], s)[0]) as evaluator:
             assert evaluator.wait_for_workers(2, WAIT_S)
             results = evaluator.evaluate(docs)
             stats = evaluator.stats
@@ -224,3 +229,50 @@ def test_with_the_default_settings_a_rogue_never_makes_the_best_and_changes_no_r
              for o in (honest, attacked)]
     assert strip[0] == strip[1]
     assert any("quarantining worker rogue" in n for n in notices)
+
+
+class Forging:
+    """Any evaluator, one of whose results a "rogue" worker forges: the first result of
+    the first batch it is not kept away from."""
+
+    def __init__(self, inner) -> None:
+        self.inner, self.on_result, self.forged, self.quarantined = inner, None, False, []
+
+    def evaluate_attributed(self, documents, settings=None, avoid=None):
+        results, workers = self.inner.evaluate_attributed(documents, settings, avoid)
+        if not self.forged and not any("rogue" in kept_off for kept_off in avoid or []):
+            self.forged = True
+            results[0] = dataclasses.replace(results[0], fitness=1e9)
+            workers[0] = "rogue"
+        return results, workers
+
+    def quarantine(self, worker, reason):
+        self.quarantined.append(worker)
+
+    def close(self):
+        self.inner.close()
+
+
+@pytest.mark.parametrize("kind", ["in-process", "pool", "zenoh"])
+def test_the_referee_refutes_a_forged_best_whatever_evaluates(kind, deployment):
+    from snakebot.master.evaluators import InProcessEvaluator, LocalPoolEvaluator
+
+    docs = documents(6)
+    with contextlib.ExitStack() as stack:
+        if kind == "in-process":
+            inner = stack.enter_context(InProcessEvaluator(SNAKEBOT, SIM))
+        elif kind == "pool":
+            inner = stack.enter_context(LocalPoolEvaluator(SNAKEBOT, SIM, workers=1))
+        else:
+            deployment.start_worker("a")
+            inner = stack.enter_context(deployment.evaluator(
+                stack.enter_context(deployment.session()), SIM))
+            assert inner.wait_for_workers(1, WAIT_S)
+        own = stack.enter_context(InProcessEvaluator(SNAKEBOT, SIM))
+        forging = Forging(inner)
+        evaluator = VerifyingEvaluator(forging, SIM,
+                                       referee=lambda d, s: own.evaluate([d], s)[0])
+        results = evaluator.evaluate(docs)
+    assert forging.forged and forging.quarantined == ["rogue"]
+    assert [(r.status, r.fitness) for r in results] == reference(docs, SIM)
+    assert evaluator.stats.refuted == 1 and evaluator.stats.refereed == 2

@@ -52,7 +52,7 @@ def test_the_same_run_on_one_process_two_processes_and_two_zenoh_workers(tmp_pat
                       run=RunConfig(seed=3, workers=2),
                       transport=TransportConfig(key_prefix="thexapod"))
     with open_evaluator(embedded, tmp_path / "logs", notify=lambda line: None) as evaluator:
-        assert isinstance(evaluator, ZenohEvaluator)
+        assert isinstance(evaluator.inner, ZenohEvaluator)
         zenoh = evolve(embedded, evaluator)
     assert columns(in_process.records) == columns(pool.records) == columns(zenoh.records)
     assert in_process.best.genotype == zenoh.best.genotype
