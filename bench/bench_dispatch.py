@@ -36,7 +36,7 @@ from snakebot.common.transport import (  # noqa: E402
     free_loopback_endpoint,
     open_session,
 )
-from snakebot.master.cluster import snakebot_command  # noqa: E402
+from snakebot.entry import snakebot_command  # noqa: E402
 from snakebot.master.dispatch import ZenohEvaluator  # noqa: E402
 from snakebot.master.dispatch_core import DispatchCore, RetryPolicy  # noqa: E402
 from snakebot.problems import PROBLEMS  # noqa: E402

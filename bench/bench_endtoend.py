@@ -46,8 +46,8 @@ from snakebot.common.files import read_jsonl
 from snakebot.common.genotype import GenotypeLimits, parse, serialise
 from snakebot.common.gp_config import GPConfig
 from snakebot.common.sim_config import SimConfig
+from snakebot.entry import snakebot_command
 from snakebot.master import pool_process
-from snakebot.master.cluster import snakebot_command
 from snakebot.master.operators import crossover, mutate, ramped_half_and_half
 from snakebot.worker.control import control_table
 from snakebot.worker.model import ModelCache

@@ -560,11 +560,31 @@ def load_config(path: Path | Sequence[Path] | None = None,
     Raises:
         ConfigError: When a file cannot be read or parsed, or a value is refused.
     """
+    return config_from_mapping(merge_overrides(read_tomls(path), overrides))
+
+
+def read_tomls(path: Path | Sequence[Path] | None = None) -> dict[str, Any]:
+    """The parsed TOML of one config file or several, each one's keys over the ones
+    before (``{}`` for none).
+
+    Raises:
+        ConfigError: When a file cannot be read or parsed.
+    """
     paths = [] if path is None else [path] if isinstance(path, (str, Path)) else list(path)
     data: dict[str, Any] = {}
     for each in paths:
         data = merge_tables(data, read_toml(Path(each)))
-    return config_from_mapping(merge_overrides(data, overrides))
+    return data
+
+
+def problem_name_of(data: Mapping[str, Any]) -> str:
+    """The ``problem.name`` of parsed TOML data (the default where it names none), before
+    the config is built: which engine section a command's own flags go to."""
+    from snakebot.problems import DEFAULT
+
+    problem = data.get("problem")
+    name = problem.get("name", DEFAULT) if isinstance(problem, Mapping) else DEFAULT
+    return str(name)
 
 
 def config_to_dict(config: Config) -> dict[str, Any]:

@@ -1,9 +1,11 @@
 """The embedded local default: a Zenoh router and N workers as child processes of the master.
 
-Children are separate ``snakebot router`` / ``snakebot worker`` commands (so ``ps`` shows
-each role), in their own session so that a Ctrl-C at the terminal reaches only the master,
-which then stops them in order: workers first (each finishes its evaluation), the router
-last. On Linux each child also gets SIGTERM if the master dies, so none is left behind.
+Children are the module entries of their roles, ``python -m snakebot.common.router`` and
+``python -m snakebot.worker.process`` (what ``snakebot router`` / ``snakebot worker`` run;
+each names its process for ``ps`` and ``top``), in their own session so that a Ctrl-C at
+the terminal reaches only the master, which then stops them in order: workers first (each
+finishes its evaluation), the router last. On Linux each child also gets SIGTERM if the
+master dies, so none is left behind.
 """
 
 from __future__ import annotations
@@ -50,9 +52,14 @@ def die_with_parent_abruptly() -> None:
     _die_with_parent(signal.SIGKILL)
 
 
-def snakebot_command(*args: str) -> list[str]:
-    """The command line that runs ``snakebot ARGS`` with this interpreter."""
-    return [sys.executable, "-m", "snakebot", *args]
+ROUTER_ENTRY = "snakebot.common.router"
+WORKER_ENTRY = "snakebot.worker.process"
+MASTER_ENTRY = "snakebot.master.process"
+
+
+def module_command(module: str, *args: str) -> list[str]:
+    """The command line that runs a role's module entry with this interpreter."""
+    return [sys.executable, "-m", module, *args]
 
 
 class LocalCluster:
@@ -82,7 +89,7 @@ class LocalCluster:
         self.workers: dict[str, subprocess.Popen] = {}
         self._logs: list = []
 
-    def _spawn(self, name: str, args: list[str]) -> subprocess.Popen:
+    def _spawn(self, name: str, module: str, args: list[str]) -> subprocess.Popen:
         out: Any = subprocess.DEVNULL
         if self._log_dir is not None:
             path = self._log_dir / f"{name}.log"
@@ -92,18 +99,19 @@ class LocalCluster:
             except OSError as exc:
                 raise FileWriteError(path, exc) from exc
             self._logs.append(out)
-        return subprocess.Popen(snakebot_command(*args), stdout=out, stderr=subprocess.STDOUT,
+        return subprocess.Popen(module_command(module, *args), stdout=out,
+                                stderr=subprocess.STDOUT,
                                 stdin=subprocess.DEVNULL, start_new_session=True,
                                 preexec_fn=die_with_parent_abruptly)
 
     def start_router(self) -> None:
         """Start (or restart) the router on the cluster's endpoint."""
-        self.router = self._spawn("router", ["router", "--listen", self.endpoint])
+        self.router = self._spawn("router", ROUTER_ENTRY, ["--listen", self.endpoint])
 
     def start_worker(self, worker_id: str) -> subprocess.Popen:
         """Start one worker connected to the cluster's router."""
-        process = self._spawn(f"worker-{worker_id}", [
-            "worker", "--id", worker_id, "--connect", self.endpoint,
+        process = self._spawn(f"worker-{worker_id}", WORKER_ENTRY, [
+            "--id", worker_id, "--connect", self.endpoint,
             "--wall-limit", repr(self._wall_limit_s), "--set",
             f"transport.key_prefix={toml_value(self._prefix)}"])
         self.workers[worker_id] = process

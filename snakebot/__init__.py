@@ -13,7 +13,7 @@ from __future__ import annotations
 from typing import Any
 
 _API = ("Config", "EvalResult", "Gait", "RunData", "campaign_records", "config", "evaluate",
-        "evolve", "gait", "joint_angles", "load_run", "render", "run_records",
+        "evolve", "gait", "joint_angles", "load_run", "render", "resume", "run_records",
         "write_joint_angles")
 __all__ = list(_API)
 

@@ -220,6 +220,40 @@ def evolve(settings: Config | str | Path | None = None, *, out: str | Path | Non
     return outcome if out is None else load_run(Path(out))
 
 
+def resume(run_dir: str | Path, *, workers: int = 0, generations: int | None = None,
+           on_generation: Callable[[dict[str, Any]], None] | None = None) -> RunData:
+    """Go on with a run that was stopped or killed, from its checkpoint, to the same log an
+    uninterrupted run gives (the master's own operation, ``master/resume.py``).
+
+    Args:
+        run_dir: The run directory (it holds the run's ``config.toml``).
+        workers: 0 evaluates in this process; K starts the embedded default for the rest.
+        generations: A new generation budget (to extend a finished run).
+        on_generation: Called with each further generation's record.
+
+    Returns:
+        The run read back, whole.
+
+    Raises:
+        ResumeError: When the folder is no run, or its checkpoint was computed with other
+            software.
+        TransportError: When the embedded router cannot be reached.
+    """
+    from snakebot.master.evaluation import open_evaluator
+    from snakebot.master.evolve import evolve as run_gp
+    from snakebot.master.resume import prepare_resume
+    from snakebot.master.rundir import RunDirectory
+
+    resumption = prepare_resume(run_dir, generations=generations, workers=workers)
+    config = resumption.config
+    with RunDirectory(resumption.path, problem_of(config), resume=True) as folder, \
+            open_evaluator(config, folder.path / "logs", notify=lambda _: None) as evaluator:
+        if resumption.saved is None:
+            folder.keep_log(0)
+        run_gp(config, evaluator, folder, on_generation, resume=resumption.saved)
+    return load_run(resumption.path)
+
+
 def run_records(path: str | Path) -> list[dict[str, Any]]:
     """A run's generations as flat records (``pandas.DataFrame(run_records(path))``).
 
@@ -254,7 +288,7 @@ def render(genotype: str | Path | Genotype, out: str | Path,
     import tempfile
 
     from snakebot.common.config import config_to_toml
-    from snakebot.master.cluster import snakebot_command
+    from snakebot.entry import snakebot_command
 
     sim = _sim(settings, sim_fields)
     with tempfile.TemporaryDirectory() as scratch:

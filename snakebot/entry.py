@@ -23,6 +23,12 @@ BACKENDS = ("egl", "osmesa", "glfw")  # MuJoCo's values of MUJOCO_GL on Linux
 NO_BACKEND = "disable"  # MuJoCo's value for no OpenGL at all
 
 
+def snakebot_command(*args: str) -> list[str]:
+    """The command line that runs ``snakebot ARGS`` with this interpreter (the CLI's own
+    children: ``replay`` renders in one)."""
+    return [sys.executable, "-m", "snakebot", *args]
+
+
 def command_named(argv: Sequence[str]) -> str:
     """The subcommand named on the command line ("" when none is)."""
     return next((word for word in argv if not word.startswith("-")), "")

@@ -4,61 +4,30 @@ from __future__ import annotations
 
 import argparse
 import contextlib
-import datetime
-import json
 import sys
-from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import Any
 
-from snakebot.common import runfolder
-from snakebot.common.config import (
-    Config,
-    ConfigError,
-    Override,
-    config_to_toml,
-    for_island,
-)
+from snakebot.common.config import Config, ConfigError, Override
 from snakebot.common.files import EXIT_WRITE_FAILED, FileWriteError
-from snakebot.common.live import run_label
 from snakebot.common.proctitle import set_process_name
-from snakebot.common.shutdown import GracefulStop
-from snakebot.common.transport import TransportError, client_config, open_session
 from snakebot.dashboard_command import (
     DashboardError,
     add_port_options,
     dashboard_beside,
     dashboard_on_router,
 )
-from snakebot.master import checkpoint
-from snakebot.master.evaluation import open_evaluator
-from snakebot.master.evolve import evolve
-from snakebot.master.islands.archipelago import run_archipelago
-from snakebot.master.islands.link import IslandLink
-from snakebot.master.islands.migration import IslandMigration, MigrationLog
-from snakebot.master.live import LivePublisher
-from snakebot.master.pool import PoolError, choose_seeds
-from snakebot.master.resume import ResumeError, prepare_resume
-from snakebot.master.rundir import RunDirectory, RunDirectoryError, require_unused
-from snakebot.master.search import search_of
+from snakebot.master.process import (
+    Beside,
+    archipelago,
+    resumed,
+    started,
+    write_failure,
+)
 from snakebot.options import add_config_options, config_from_args
-from snakebot.problems import PROBLEMS, problem_of
-from snakebot.progress import Progress
+from snakebot.problems import PROBLEMS
 
 EXIT_OK, EXIT_BAD_INPUT, EXIT_NO_ROUTER, EXIT_INTERRUPTED = 0, 2, 3, 130
-
-
-def next_steps(run_dir: Path) -> str:
-    """What a person can do with a finished run, as commands to copy."""
-    command = Path(sys.argv[0]).name if sys.argv and sys.argv[0] else "snakebot"
-    command = "snakebot" if command in ("__main__.py", "-m", "-c") else sys.argv[0]
-    return "\n".join([
-        "next:",
-        f"  {command} show {run_dir}/best.xml       (the best program as formulas)",
-        f"  {command} replay {run_dir}/best.xml --config {run_dir}/config.toml "
-        f"--out best.gif   (watch it)",
-        f"  {command} report {run_dir} --out {run_dir}/report       (curves and tables)",
-        f"  {command} dashboard {run_dir}       (the curves and the gait in the browser)"])
 
 
 def add_parser(commands: argparse._SubParsersAction) -> None:
@@ -130,48 +99,6 @@ def _shorthand_overrides(args: argparse.Namespace, engine: str = "gp") -> list[O
     return [Override(section, key, value) for section, key, value in flags if value is not None]
 
 
-def default_run_dir(config: Config, run_id: str = "", island: str = "") -> Path:
-    """``runs/<date>-<time>-seed<seed>`` (``runs/<run>/<island>`` for an island) unless
-    ``run.out`` names one."""
-    if config.run.out:
-        return Path(config.run.out)
-    if run_id:
-        return Path("runs") / run_id / island
-    stamp = datetime.datetime.now().strftime("%Y%m%d-%H%M%S")
-    return Path("runs") / f"{stamp}-seed{config.run.seed}"
-
-
-@contextlib.contextmanager
-def island_migration(config: Config, island: str, run_id: str,
-                     run_dir: Path) -> Iterator[IslandMigration | None]:
-    """This island's migration for the length of a run (``None`` without a run id)."""
-    if not run_id:
-        yield None
-        return
-    session_config = client_config(config.transport)
-    with open_session(session_config, f"island {island}",
-                      config.transport.connect_patience_s) as session, \
-            IslandLink(session, run_id, island, config.transport.key_prefix) as link:
-        log = MigrationLog(run_dir / runfolder.MIGRATIONS)
-        try:
-            search = search_of(config)
-            yield IslandMigration(island, run_id, config.islands, link, log,
-                                  search.problem.settings(config).digest, config.genotype,
-                                  search.problem, search.score,
-                                  notify=lambda line: print(line, flush=True))
-        finally:
-            log.close()
-
-
-def progress_line(generations: int, label: str = "", evaluator: Any = None) -> Progress:
-    """The per-generation progress display (live workers shown where the evaluator knows)."""
-    def live() -> int | None:
-        workers = getattr(evaluator, "live_workers", None)
-        return None if workers is None else len(workers)
-
-    return Progress(generations, label, live)
-
-
 # Options that would change the science of a run being resumed: refused, not ignored.
 FIXED_ON_RESUME = (("population", "--population"), ("seed", "--seed"), ("out", "--out"),
                    ("config", "--config"), ("overrides", "--set"), ("problem", "--problem"),
@@ -191,22 +118,28 @@ def _resume(args: argparse.Namespace) -> int:
               f"{', '.join(refused)} cannot change it (only --generations, --workers, "
               f"--connect and --zenoh-config may be given)", file=sys.stderr)
         return EXIT_BAD_INPUT
-    try:
-        resumption = prepare_resume(args.resume, generations=args.generations,
-                                    workers=args.workers, connect=args.connect,
-                                    zenoh_config=getattr(args, "zenoh_config", ""))
-        run_dir = RunDirectory(resumption.path, problem_of(resumption.config), resume=True)
-    except (ResumeError, RunDirectoryError) as exc:
-        print(f"snakebot {args.role}: {exc}", file=sys.stderr)
-        return EXIT_BAD_INPUT
-    for notice in resumption.notices:
-        print(f"snakebot {args.role}: {notice}", file=sys.stderr)
-    config, saved, done = resumption.config, resumption.saved, resumption.generations_done
-    print(f"snakebot {args.role}: resuming {run_dir.path} at generation {done} ({done} of "
-          f"{search_of(config).params(config).generations} done)", flush=True)
-    if saved is None:
-        run_dir.keep_log(0)
-    return _evolve_in(args, config, run_dir, "", "", saved)
+    return resumed(args.resume, args.role, _dashboard(args), _after(args),
+                   generations=args.generations, workers=args.workers,
+                   connect=args.connect, zenoh_config=getattr(args, "zenoh_config", ""))
+
+
+def _dashboard(args: argparse.Namespace) -> Beside | None:
+    """The ``--dashboard`` beside a run (``None`` without the option)."""
+    if not getattr(args, "dashboard", False):
+        return None
+
+    def beside(session: Any, config: Config,
+               run_dir: Path) -> contextlib.AbstractContextManager[Any]:
+        return dashboard_beside(args, config, session, (run_dir,))
+    return beside
+
+
+def _after(args: argparse.Namespace) -> list[str]:
+    """What the command says once its run is over."""
+    if not getattr(args, "dashboard", False):
+        return []
+    return ["(the dashboard stopped with the run; `snakebot dashboard RUN_DIR` shows it "
+            "again)"]
 
 
 def run(args: argparse.Namespace) -> int:
@@ -221,28 +154,6 @@ def run(args: argparse.Namespace) -> int:
         return EXIT_WRITE_FAILED
 
 
-def write_failure(role: str, exc: FileWriteError, islands: bool = False) -> str:
-    """What a stopped run says of a failed write: the file, the cause, what is kept and how
-    to go on (an island run is not resumed: its islands migrate asynchronously, so a
-    resumed one would not be the run it was)."""
-    if islands:
-        return (f"snakebot {role}: {exc}; the island run stopped at once, each island's "
-                f"checkpoint and log whole. An island run cannot be resumed (its migrations "
-                f"are asynchronous, docs/islands.md): once the cause is gone, start it "
-                f"again in a new folder")
-    run_dir = next((folder for folder in (exc.path.parent, *exc.path.parent.parents)
-                    if (folder / runfolder.CONFIG).is_file()), None)
-    if run_dir is None:
-        return f"snakebot {role}: {exc}; stopped"
-    kept = ""
-    with contextlib.suppress(OSError, ValueError, KeyError, TypeError):
-        data = json.loads((run_dir / checkpoint.NAME).read_text(encoding="utf-8"))
-        kept = f" (generations 0 to {int(data['generation']) - 1})"
-    return (f"snakebot {role}: {exc}; the run stopped at once. Its last complete checkpoint"
-            f"{kept} and log lines are kept: free space on the disk (or make the folder "
-            f"writable again) and go on with `snakebot {role} --resume {run_dir}`")
-
-
 def _run(args: argparse.Namespace) -> int:
     island = getattr(args, "island", "")
     run_id = getattr(args, "run_id", "")
@@ -250,10 +161,8 @@ def _run(args: argparse.Namespace) -> int:
     try:
         if args.resume is not None:
             return _resume(args)
-        problem = args.problem or config_from_args(args).problem.name
-        config = config_from_args(args, _shorthand_overrides(args, _engine_section(problem)))
-        if island:
-            config = for_island(config, island)
+        config = config_from_args(args, extra_for=lambda named: _shorthand_overrides(
+            args, _engine_section(args.problem or named)))
         if args.role == "master" and not config.transport.connect:
             raise ConfigError("snakebot master needs --connect ENDPOINT (or "
                               "transport.connect); for a local run use snakebot evolve")
@@ -261,121 +170,16 @@ def _run(args: argparse.Namespace) -> int:
             if not config.transport.connect and config.run.workers < 1:
                 raise ConfigError("--islands needs embedded workers for its masters to "
                                   "share: give --workers N with N >= 1 (run.workers)")
-            stamp = datetime.datetime.now().strftime("%Y%m%d-%H%M%S")
-            run_id = f"{stamp}-seed{config.run.seed}"
-            root = Path(config.run.out) if config.run.out else Path("runs") / run_id
-            require_unused(root)
-            try:
-                return run_archipelago(config, root, run_id, beside=lambda endpoint:
-                                       dashboard_on_router(args, config, endpoint))
-            except DashboardError as exc:
-                print(f"snakebot {args.role}: {exc}", file=sys.stderr)
-                return EXIT_BAD_INPUT
-        if config.seeding.active:
-            choose_seeds(config.seeding, config.genotype)  # a bad pool: refused before a run
-        if config.transport.connect or config.transport.zenoh_config:
-            client_config(config.transport)  # a bad Zenoh config: refused before a run
-        run_dir = RunDirectory(default_run_dir(config, run_id, island), problem_of(config),
-                               config=config)
-    except (ConfigError, RunDirectoryError, PoolError, TransportError) as exc:
+            return archipelago(config, args.role, beside=lambda endpoint:
+                               dashboard_on_router(args, config, endpoint))
+    except ConfigError as exc:
         print(f"snakebot {args.role}: {exc}", file=sys.stderr)
         return EXIT_BAD_INPUT
-    return _evolve_in(args, config, run_dir, island, run_id, None)
-
-
-@contextlib.contextmanager
-def _announced(line: str) -> Iterator[None]:
-    """Print the run's first line once the stop signals are handled (a signal from then on
-    stops the run cleanly)."""
-    print(line, flush=True)
-    yield
-
-
-@contextlib.contextmanager
-def live_updates(config: Config, evaluator: Any, run_dir: Path) -> Iterator[LivePublisher | None]:
-    """The run's live publisher on the evaluator's session (``None`` where there is no
-    Zenoh session or ``transport.live`` is off)."""
-    session = getattr(evaluator, "session", None)
-    if session is None or not config.transport.live:
-        yield None
-        return
-    label = run_label(run_dir.parent.name, run_dir.name)
-    with LivePublisher(session, label, config_to_toml(config), config.problem.name,
-                       config.transport.key_prefix) as publisher:
-        yield publisher
-
-
-def _with_workers(advance: Callable[..., None], publisher: LivePublisher | None,
-                  evaluator: Any) -> Callable[..., None]:
-    if publisher is None:
-        return advance
-
-    def on_result(*args: Any) -> None:
-        advance(*args)
-        publisher.workers(evaluator)
-    return on_result
-
-
-def _with_generation(progress: Callable[[dict[str, Any]], None],
-                     publisher: LivePublisher | None,
-                     best_xml: Path) -> Callable[[dict[str, Any]], None]:
-    if publisher is None:
-        return progress
-
-    def on_generation(record: dict[str, Any]) -> None:
-        progress(record)
-        publisher.generation(record, best_xml)
-    return on_generation
-
-
-def _evolve_in(args: argparse.Namespace, config: Config, run_dir: RunDirectory, island: str,
-               run_id: str, resume: checkpoint.Checkpoint | None) -> int:
-    """Run (or continue) the GP in ``run_dir`` and report the outcome."""
-    params = search_of(config).params(config)
-    where = (f"workers on {', '.join(config.transport.connect)}" if config.transport.connect
-             else f"{config.run.workers} local workers")
-    try:
-        with run_dir, GracefulStop() as stop, \
-                _announced(f"snakebot {args.role}: run directory {run_dir.path}  "
-                           f"({config.problem.name}, population {params.population}, "
-                           f"{params.generations} generations, {where}, "
-                           f"seed {config.run.seed})"), \
-                open_evaluator(config, run_dir.path / runfolder.LOGS, name=island) as evaluator, \
-                island_migration(config, island, run_id, run_dir.path) as migration, \
-                progress_line(params.generations, island if run_id else "",
-                              evaluator) as progress, \
-                live_updates(config, evaluator, run_dir.path) as publisher, \
-                dashboard_beside(args, config, getattr(evaluator, "session", None),
-                                 (run_dir.path,)):
-            evaluator.on_result = _with_workers(progress.advance, publisher, evaluator)
-            if hasattr(evaluator, "cancel"):  # a stop request ends a wait for workers
-                stop.on_request(evaluator.cancel)
-            outcome = evolve(config, evaluator, run_dir,
-                             _with_generation(progress, publisher, run_dir.path / runfolder.BEST),
-                             should_stop=lambda: stop.requested, migration=migration,
-                             resume=resume, on_batch_start=progress.start_generation)
-    except TransportError as exc:
-        print(f"snakebot {args.role}: {exc}", file=sys.stderr)
-        return EXIT_NO_ROUTER
     except DashboardError as exc:
         print(f"snakebot {args.role}: {exc}", file=sys.stderr)
         return EXIT_BAD_INPUT
-    best = outcome.best_result
-    if best is not None:
-        print(f"best of run: fitness {best.fitness:.2f}, heading {best.heading_deg:.1f} deg, "
-              f"displacement {best.displacement_m:.2f} m (generation "
-              f"{outcome.best.generation if outcome.best else '-'}); stopped: "
-              f"{outcome.stop_reason}")
-    if outcome.stop_message:
-        print(f"snakebot {args.role}: {outcome.stop_message}; stopped with generations 0 to "
-              f"{outcome.generations - 1} done (resume with --resume {run_dir.path})",
-              file=sys.stderr)
-    print(f"results in {run_dir.path}/ (best.xml, log.jsonl, population.xml, summary.json)")
-    if best is not None:
-        print(next_steps(run_dir.path))
-    if getattr(args, "dashboard", False):
-        print(f"(the dashboard stopped with the run; `snakebot dashboard {run_dir.path}` "
-              f"shows it again)")
-    if outcome.stop_reason == "no workers":
-        return EXIT_NO_ROUTER
-    return EXIT_INTERRUPTED if outcome.stop_reason == "interrupted" else EXIT_OK
+    try:
+        return started(config, island, run_id, args.role, _dashboard(args), _after(args))
+    except DashboardError as exc:
+        print(f"snakebot {args.role}: {exc}", file=sys.stderr)
+        return EXIT_BAD_INPUT

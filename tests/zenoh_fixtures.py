@@ -18,7 +18,7 @@ import pytest
 from snakebot.common.config import TransportConfig, toml_value
 from snakebot.common.sim_config import SimConfig
 from snakebot.common.transport import client_config, free_loopback_endpoint, open_session
-from snakebot.master.cluster import snakebot_command
+from snakebot.entry import snakebot_command
 from snakebot.master.dispatch import RetryPolicy, ZenohEvaluator
 from snakebot.problems import PROBLEMS
 

@@ -30,7 +30,7 @@ from snakebot.master import prefixes
 from snakebot.master.campaign.island_records import island_run_record, island_top_programs
 from snakebot.master.campaign.records import run_record, top_programs
 from snakebot.master.campaign.spec import Campaign, Case, is_island_case
-from snakebot.master.cluster import die_with_parent_abruptly, snakebot_command
+from snakebot.master.cluster import MASTER_ENTRY, die_with_parent_abruptly, module_command
 from snakebot.master.rundir import AT_TARGET_FILE
 from snakebot.problems import PROBLEMS
 
@@ -183,9 +183,8 @@ class CampaignRunner:
             log = log_path.open("ab")
         except OSError as exc:
             raise FileWriteError(log_path, exc) from exc
-        role = ["evolve"] if is_island_case(case) else ["master", "--connect", endpoint]
         process = subprocess.Popen(
-            snakebot_command(*role, *options),
+            module_command(MASTER_ENTRY, "--connect", endpoint, *options),
             stdout=log, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
             start_new_session=True, preexec_fn=die_with_parent_abruptly)
         log.close()
@@ -193,15 +192,16 @@ class CampaignRunner:
 
     def _island_options(self, case: Case, seed: int, run_dir: Path, endpoint: str
                         ) -> list[str]:
-        """``snakebot evolve --islands K`` on the campaign's router and workers, as a user
-        starts an island run. An island run does not resume (its islands migrate
-        asynchronously, docs/islands.md): one cut short starts again from scratch."""
+        """An archipelago of K islands on the campaign's router and workers, as
+        ``snakebot evolve --islands K`` starts one. An island run does not resume (its
+        islands migrate asynchronously, docs/islands.md): one cut short starts again from
+        scratch."""
         if run_dir.exists():
             self._notify(f"{case.name}/seed-{seed}: an island run cut short starts again "
                          f"from scratch (island runs do not resume)")
             shutil.rmtree(run_dir)
-        return ["--islands", str(case.config.islands.count), "--connect", endpoint,
-                "--config", str(self.campaign.runs_dir / case.name / runfolder.CONFIG),
+        return ["--islands", str(case.config.islands.count), "--config",
+                str(self.campaign.runs_dir / case.name / runfolder.CONFIG),
                 "--seed", str(seed), "--out", str(run_dir)]
 
     def _write_failure(self, job: _Running, name: str) -> FileWriteError:

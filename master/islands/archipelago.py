@@ -25,7 +25,12 @@ from snakebot.common import runfolder
 from snakebot.common.config import Config, config_to_toml
 from snakebot.common.files import EXIT_WRITE_FAILED, write_atomic
 from snakebot.common.shutdown import GracefulStop
-from snakebot.master.cluster import LocalCluster, die_with_parent_abruptly, snakebot_command
+from snakebot.master.cluster import (
+    MASTER_ENTRY,
+    LocalCluster,
+    die_with_parent_abruptly,
+    module_command,
+)
 
 
 def island_names(count: int) -> list[str]:
@@ -71,8 +76,8 @@ def run_archipelago(config: Config, root: Path, run_id: str,
         # Each master in a session of its own: a stop reaches it once, from here, whether it
         # came from a terminal's Ctrl-C (the whole foreground group) or a kill of this
         # process alone (a service manager, a test).
-        masters = {name: subprocess.Popen(snakebot_command(
-            "master", "--island", name, "--run", run_id, "--connect", endpoint,
+        masters = {name: subprocess.Popen(module_command(
+            MASTER_ENTRY, "--island", name, "--run", run_id, "--connect", endpoint,
             "--config", str(root / runfolder.CONFIG), "--out", str(root / name)),
             stdin=subprocess.DEVNULL, start_new_session=True,
             preexec_fn=die_with_parent_abruptly) for name in names}

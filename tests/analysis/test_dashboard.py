@@ -18,7 +18,7 @@ from snakebot.analysis.dashboard.gait_view import gait_view
 from snakebot.analysis.dashboard.server import DashboardServer
 from snakebot.analysis.dashboard.state import DashboardState
 from snakebot.cli import main
-from snakebot.master.cluster import snakebot_command
+from snakebot.entry import snakebot_command
 from tests.conftest import ROOT, example
 
 CHROMIUM, CHROMEDRIVER = shutil.which("chromium"), shutil.which("chromedriver")

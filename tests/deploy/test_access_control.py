@@ -26,7 +26,7 @@ from snakebot.common.transport import (
     free_loopback_endpoint,
     open_session,
 )
-from snakebot.master.cluster import snakebot_command
+from snakebot.entry import snakebot_command
 from snakebot.master.dispatch import RetryPolicy, ZenohEvaluator
 from snakebot.master.live import LivePublisher
 from snakebot.problems import PROBLEMS

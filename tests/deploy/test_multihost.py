@@ -23,7 +23,7 @@ from pathlib import Path
 import pytest
 
 from snakebot.common.files import read_jsonl
-from snakebot.master.cluster import snakebot_command
+from snakebot.entry import snakebot_command
 
 pytestmark = pytest.mark.slow
 

@@ -23,6 +23,9 @@ def snakebot(*args: str) -> subprocess.CompletedProcess:
                           text=True, timeout=300)
 
 
+snakebot_cli = snakebot  # for tests that import the package of that name
+
+
 def log_without_timing(run_dir):
     return [{k: v for k, v in json.loads(line).items() if k not in TIMING}
             for line in (run_dir / "log.jsonl").read_text().splitlines()]
@@ -197,3 +200,32 @@ def test_a_run_records_its_software_and_a_resume_under_another_mujoco_is_refused
     (run / checkpoint.NAME).write_text(json.dumps(saved))
     with pytest.raises(checkpoint.CheckpointError, match="versions"):
         checkpoint.load(run / checkpoint.NAME)
+
+
+def test_the_api_resumes_a_killed_run_to_the_same_log_as_one_never_killed(tmp_path):
+    import snakebot
+    from snakebot.master.resume import ResumeError
+
+    reference = tmp_path / "reference"
+    assert snakebot_cli("evolve", *RUN, "--out", str(reference)).returncode == 0
+    killed = tmp_path / "killed"
+    proc = subprocess.Popen([sys.executable, "-m", "snakebot", "evolve", *RUN, "--out",
+                             str(killed)], stdout=subprocess.PIPE, stderr=subprocess.DEVNULL,
+                            text=True)
+    try:
+        for line in proc.stdout:
+            if line.startswith("gen   2 (3/"):
+                break
+        proc.send_signal(signal.SIGKILL)
+        proc.wait()
+    finally:
+        proc.kill()
+    seen = []
+    run = snakebot.resume(killed, on_generation=seen.append)
+    assert seen and seen[0]["generation"] >= 3  # it went on, it did not start again
+    assert len(run.log) == 8
+    assert log_without_timing(killed) == log_without_timing(reference)
+    assert (killed / "best.xml").read_text() == (reference / "best.xml").read_text()
+    with pytest.raises(ResumeError, match="not a run directory"):
+        snakebot.resume(tmp_path / "nothing")
+

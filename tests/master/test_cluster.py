@@ -30,10 +30,11 @@ def test_cluster_children_name_their_roles_and_stop_cleanly(tmp_path):
         cmdlines = {name: Path(f"/proc/{p.pid}/cmdline").read_bytes().replace(b"\0", b" ")
                     for name, p in [("router", cluster.router), *cluster.workers.items()]}
         comms = {name: Path(f"/proc/{p.pid}/comm").read_text().strip()
-                 for name, p in cluster.workers.items()}
-    assert b"snakebot router" in cmdlines["router"]
-    assert b"snakebot worker --id local-1" in cmdlines["local-1"]
+                 for name, p in [("router", cluster.router), *cluster.workers.items()]}
+    assert b"-m snakebot.common.router" in cmdlines["router"]  # a module entry, not the CLI
+    assert b"-m snakebot.worker.process --id local-1" in cmdlines["local-1"]
     assert comms["local-2"] == "sb-worker-local"  # the 15 bytes top shows
+    assert comms["router"] == "snakebot-router"
     assert cluster.router.returncode == 0
     assert all(p.returncode == 0 for p in cluster.workers.values())
     assert "stopped after" in (tmp_path / "worker-local-1.log").read_text()

@@ -13,8 +13,8 @@ from snakebot.common.config import IslandsConfig
 from snakebot.common.files import read_jsonl
 from snakebot.common.genotype import Genotype, const, serialise, terminal
 from snakebot.common.gp_config import GPConfig
+from snakebot.entry import snakebot_command
 from snakebot.master import engine
-from snakebot.master.cluster import snakebot_command
 from snakebot.master.islands.link import migrants_key
 from snakebot.master.islands.migrants import Migrant, migrants_document, parse_migrants, sources
 from tests.common.test_genotype import XXE

@@ -17,7 +17,7 @@ import pytest
 from snakebot.common.config import Config, RunConfig, load_config
 from snakebot.common.gp_config import GPConfig
 from snakebot.common.sim_config import SimConfig
-from snakebot.master.cluster import snakebot_command
+from snakebot.entry import snakebot_command
 from snakebot.master.rundir import RunDirectory
 from snakebot.problems import PROBLEMS
 from tests.conftest import EXAMPLES

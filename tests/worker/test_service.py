@@ -22,7 +22,7 @@ from snakebot.common.protocol import (
 )
 from snakebot.common.result import Status
 from snakebot.common.sim_config import SimConfig
-from snakebot.master.cluster import snakebot_command
+from snakebot.entry import snakebot_command
 from snakebot.worker.service import handle_payload, reply_payloads
 from snakebot.worker.side import WorkerModels
 from tests.common.test_genotype import BILLION_LAUGHS, XXE

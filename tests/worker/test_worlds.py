@@ -17,7 +17,7 @@ from snakebot.common.genotype import Genotype, Sensor, call, const, parse, seria
 from snakebot.common.result import Status
 from snakebot.common.sim_config import SimConfig
 from snakebot.common.worlds import WORLDS
-from snakebot.master.cluster import snakebot_command
+from snakebot.entry import snakebot_command
 from snakebot.worker.control import TableController, control_table
 from snakebot.worker.evaluate import evaluate_xml
 from snakebot.worker.model import ModelCache, build_model

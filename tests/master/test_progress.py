@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import io
 
-from snakebot.progress import Progress
+from snakebot.master.progress import Progress
 
 
 def record(generation: int, wall: float) -> dict:
