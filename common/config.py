@@ -30,7 +30,8 @@ import tomli_w
 from snakebot.common.genotype import GenotypeLimits
 from snakebot.common.problem_config import ProblemConfig
 from snakebot.common.protocol import PREFIX, valid_key_chunk
-from snakebot.common.settings import ConfigError, require
+from snakebot.common.settings import ConfigError as ConfigError
+from snakebot.common.settings import require
 from snakebot.common.stages import (
     STAGE_SECTIONS,
     SeedingConfig,

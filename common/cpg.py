@@ -191,7 +191,8 @@ def to_element(genotype: CpgGenotype,
 def serialise(genotype: CpgGenotype, metadata: Mapping[str, object] | None = None,
               pretty: bool = False) -> str:
     """The canonical XML text of a genotype (one line; ``pretty`` adds a newline)."""
-    return etree.tostring(to_element(genotype, metadata), encoding="unicode") + (
+    text: str = etree.tostring(to_element(genotype, metadata), encoding="unicode")
+    return text + (
         "\n" if pretty else "")
 
 

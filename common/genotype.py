@@ -429,7 +429,8 @@ def serialise(genotype: Genotype, metadata: Mapping[str, object] | None = None,
     root = to_element(genotype, metadata)
     if pretty:
         etree.indent(root, space="  ")
-    return etree.tostring(root, encoding="unicode") + ("\n" if pretty else "")
+    text: str = etree.tostring(root, encoding="unicode")
+    return text + ("\n" if pretty else "")
 
 
 def from_element(element: etree._Element, limits: GenotypeLimits = GenotypeLimits()) -> Genotype:

@@ -55,6 +55,12 @@ class ProtocolError(ValueError):
     """A payload that does not follow the protocol; the message says how."""
 
 
+
+def _packed(message: Mapping[str, Any]) -> bytes:
+    """A message as msgpack bytes."""
+    payload: bytes = msgpack.packb(message, use_bin_type=True)
+    return payload
+
 def worker_token_key(worker_id: str, zid: str, prefix: str = PREFIX) -> str:
     """The liveliness token key of a worker: its id and its session's Zenoh id.
 
@@ -146,9 +152,8 @@ def _unpack(payload: bytes, what: str, versions: tuple[int, ...] = (VERSION,)
 
 def encode_request(request: Request) -> bytes:
     """The msgpack payload of a request."""
-    return msgpack.packb({"v": VERSION, "id": request.id, "genotype": request.genotype,
-                          "sim": dict(request.sim), "problem": request.problem},
-                         use_bin_type=True)
+    return _packed({"v": VERSION, "id": request.id, "genotype": request.genotype,
+                          "sim": dict(request.sim), "problem": request.problem})
 
 
 def encode_batch_request(jobs: Sequence[tuple[str, str]], sim: Mapping[str, Any],
@@ -157,8 +162,8 @@ def encode_batch_request(jobs: Sequence[tuple[str, str]], sim: Mapping[str, Any]
     (a reply per job) or 3 (grouped replies)."""
     if version not in (BATCH_VERSION, GROUP_VERSION):
         raise ValueError(f"a batch is a version-2 or version-3 request, not version {version}")
-    return msgpack.packb({"v": version, "jobs": [list(job) for job in jobs],
-                          "sim": dict(sim), "problem": problem}, use_bin_type=True)
+    return _packed({"v": version, "jobs": [list(job) for job in jobs],
+                          "sim": dict(sim), "problem": problem})
 
 
 def _checked(request_id: Any, genotype: Any, sim: Any, problem: Any) -> Request:
@@ -240,9 +245,9 @@ def encode_reply(request_id: str, result: EvalResult, worker: str,
     """The msgpack payload of a reply (to a request of ``version``), with the request
     versions this worker serves (all of this module's unless it says fewer) and its
     simulator (``engine``; left out when empty)."""
-    return msgpack.packb({"v": version, "id": request_id, "worker": worker,
+    return _packed({"v": version, "id": request_id, "worker": worker,
                           **result.summary(), "versions": list(versions),
-                          **({"engine": engine} if engine else {})}, use_bin_type=True)
+                          **({"engine": engine} if engine else {})})
 
 
 def encode_grouped_reply(results: Sequence[tuple[str, EvalResult]], worker: str,
@@ -250,10 +255,10 @@ def encode_grouped_reply(results: Sequence[tuple[str, EvalResult]], worker: str,
     """The msgpack payload of a grouped reply (to a version-3 batch): the results of
     ``results``' (job id, result) pairs, in order, under one envelope (with the worker's
     simulator, ``engine``, where given)."""
-    return msgpack.packb({"v": GROUP_VERSION, "worker": worker, "versions": list(VERSIONS),
+    return _packed({"v": GROUP_VERSION, "worker": worker, "versions": list(VERSIONS),
                           **({"engine": engine} if engine else {}),
                           "replies": [{"id": job_id, **result.summary()}
-                                      for job_id, result in results]}, use_bin_type=True)
+                                      for job_id, result in results]})
 
 
 @dataclasses.dataclass(frozen=True)

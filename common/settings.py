@@ -83,7 +83,8 @@ class Settings:
 
     def to_map(self) -> dict[str, Any]:
         """The ``sim_map``: every key and its value (what a request carries)."""
-        return dataclasses.asdict(self)  # type: ignore[call-overload]
+        mapping: dict[str, Any] = dataclasses.asdict(self)  # type: ignore[call-overload]
+        return mapping
 
     @functools.cached_property
     def key(self) -> str:

@@ -13,6 +13,7 @@ import socket
 import sys
 import time
 from collections.abc import Callable, Sequence
+from typing import Any
 
 import zenoh
 
@@ -68,7 +69,7 @@ def zenoh_message(error: BaseException, in_file: bool = False) -> str:
     return message
 
 
-def _load(path: str, default: dict) -> zenoh.Config:
+def _load(path: str, default: dict[str, Any]) -> zenoh.Config:
     try:
         if path:
             return zenoh.Config.from_file(path)
@@ -104,7 +105,7 @@ def router_config(path: str = "", listen: Sequence[str] = ()) -> zenoh.Config:
 
 
 def open_session(config: zenoh.Config, what: str, patience_s: float = 30.0,
-                 should_stop=lambda: False) -> zenoh.Session:
+                 should_stop: Callable[[], bool] = lambda: False) -> zenoh.Session:
     """Open a session, retrying while the router is not (yet) reachable.
 
     A client's ``open`` fails at once when no router answers; this retries with a clear
@@ -174,7 +175,8 @@ def why_refused(config_text: str, probe_s: float = 1.0) -> str:
     return f"nothing accepts connections at {where}: is `snakebot router` running?"
 
 
-def direct_callback(callback: Callable, drop: Callable[[], None] | None = None):
+def direct_callback(callback: Callable[[Any], None], drop: Callable[[], None] | None = None
+                    ) -> zenoh.handlers.Callback[Any]:
     """A Zenoh callback run on Zenoh's own thread, not on a new Python thread per call.
 
     Use it only for callbacks that return at once (ours put an event on a queue); the

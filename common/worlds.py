@@ -23,7 +23,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 from lxml import etree
 
-from snakebot.common.mjcf import numbers
+from snakebot.common.numbers import numbers
 
 if TYPE_CHECKING:  # the config validates names against this catalogue
     from snakebot.common.sim_config import SimConfig
@@ -98,7 +98,7 @@ def corridor_fitness(com_path: np.ndarray, sim: SimConfig) -> float:
 
 def _left_pen(com_path: np.ndarray) -> bool:
     x, y = com_path[-1, :2].tolist()
-    return max(abs(x), abs(y)) > PEN_HALF_SIZE
+    return bool(max(abs(x), abs(y)) > PEN_HALF_SIZE)
 
 
 def pen_facts(com_path: np.ndarray, sim: SimConfig) -> Facts:

@@ -68,7 +68,7 @@ class Checkpoint:
             before they were kept).
     """
 
-    state: SearchState
+    state: SearchState[Any]
     rng_state: dict[str, Any]
     cache: FitnessCache
     stage: int = 0
@@ -83,7 +83,7 @@ class Checkpoint:
         return rng
 
 
-def _individuals_xml(individuals: tuple[Individual, ...], problem: Problem) -> str:
+def _individuals_xml(individuals: tuple[Individual[Any], ...], problem: Problem) -> str:
     root = etree.Element("population")
     for individual in individuals:
         element = problem.to_element(individual.genotype, {"generation": individual.generation})
@@ -91,11 +91,12 @@ def _individuals_xml(individuals: tuple[Individual, ...], problem: Problem) -> s
         if individual.fitness is not None:
             holder.set("fitness", repr(float(individual.fitness)))
         holder.append(element)
-    return etree.tostring(root, encoding="unicode")
+    text: str = etree.tostring(root, encoding="unicode")
+    return text
 
 
 def _individuals_from_xml(text: str, limits: GenotypeLimits,
-                          problem: Problem) -> tuple[Individual, ...]:
+                          problem: Problem) -> tuple[Individual[Any], ...]:
     root = parse_untrusted_xml(text, 1 << 31, CheckpointError)
     individuals = []
     for holder in root:
@@ -127,7 +128,7 @@ class CheckpointWriter:
         self._written: int | None = None  # journal lines this writer has put on disk
         self._versions = software_versions()
 
-    def save(self, state: SearchState, rng: np.random.Generator, cache: FitnessCache,
+    def save(self, state: SearchState[Any], rng: np.random.Generator, cache: FitnessCache,
              stage: int = 0, stage_start: int = 0, problem: str = DEFAULT_PROBLEM,
              stage_summaries: Mapping[int, Mapping[str, Any]] | None = None) -> None:
         """Append the cache's new results to the journal (synced), then write the
@@ -180,7 +181,8 @@ def _cache_entries(data: dict[str, Any], path: Path) -> list[Any]:
     """The ``[xml, sim_key, summary]`` entries a checkpoint's cache holds: inline (format
     1) or the first ``entries`` lines of its journal (format 2)."""
     if data["format"] == 1:
-        return data["cache"]["entries"]
+        inline: list[Any] = data["cache"]["entries"]
+        return inline
     wanted = int(data["cache"]["entries"])
     journal = path.with_name(JOURNAL)
     entries: list[Any] = []

@@ -16,7 +16,7 @@ import signal
 import subprocess
 import sys
 from pathlib import Path
-from typing import Any
+from typing import IO, Any
 
 from snakebot.common.config import toml_value
 from snakebot.common.files import FileWriteError
@@ -85,11 +85,11 @@ class LocalCluster:
         self._wall_limit_s = wall_limit_s
         self._log_dir = log_dir
         self._prefix = prefix
-        self.router: subprocess.Popen | None = None
-        self.workers: dict[str, subprocess.Popen] = {}
-        self._logs: list = []
+        self.router: subprocess.Popen[bytes] | None = None
+        self.workers: dict[str, subprocess.Popen[bytes]] = {}
+        self._logs: list[IO[bytes]] = []
 
-    def _spawn(self, name: str, module: str, args: list[str]) -> subprocess.Popen:
+    def _spawn(self, name: str, module: str, args: list[str]) -> subprocess.Popen[bytes]:
         out: Any = subprocess.DEVNULL
         if self._log_dir is not None:
             path = self._log_dir / f"{name}.log"
@@ -108,7 +108,7 @@ class LocalCluster:
         """Start (or restart) the router on the cluster's endpoint."""
         self.router = self._spawn("router", ROUTER_ENTRY, ["--listen", self.endpoint])
 
-    def start_worker(self, worker_id: str) -> subprocess.Popen:
+    def start_worker(self, worker_id: str) -> subprocess.Popen[bytes]:
         """Start one worker connected to the cluster's router."""
         process = self._spawn(f"worker-{worker_id}", WORKER_ENTRY, [
             "--id", worker_id, "--connect", self.endpoint,
@@ -140,13 +140,13 @@ class LocalCluster:
         self._logs.clear()
 
 
-def _signal(process: subprocess.Popen, signum: int) -> None:
+def _signal(process: subprocess.Popen[bytes], signum: int) -> None:
     if process.poll() is None:
         with contextlib.suppress(ProcessLookupError):
             process.send_signal(signum)
 
 
-def _reap(process: subprocess.Popen) -> None:
+def _reap(process: subprocess.Popen[bytes]) -> None:
     try:
         process.wait(timeout=STOP_GRACE_S)
     except subprocess.TimeoutExpired:

@@ -131,7 +131,7 @@ class ZenohEvaluator:
             worker, zid = announced
             self._events.put(_Live(worker, zid, sample.kind == zenoh.SampleKind.PUT))
 
-    def _send(self, query: Query, documents: Sequence[str], sim_map: dict,
+    def _send(self, query: Query, documents: Sequence[str], sim_map: dict[str, Any],
               problem: str) -> None:
         tag = query.tag
 

@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import dataclasses
 from collections.abc import Callable, Sequence
-from typing import Any, Generic, TypeVar
+from typing import Generic, TypeVar
 
 import numpy as np
 
@@ -70,7 +70,8 @@ class SearchState(Generic[G]):
     phase: int = 0
 
 
-def init(gp: GPConfig, seeds: Sequence[Genotype] = (), seeding: str = "canonical") -> SearchState:
+def init(gp: GPConfig, seeds: Sequence[Genotype] = (),
+         seeding: str = "canonical") -> SearchState[Genotype]:
     """The state of a new run (the first :func:`ask` draws the initial population).
 
     Args:
@@ -86,21 +87,21 @@ def init(gp: GPConfig, seeds: Sequence[Genotype] = (), seeding: str = "canonical
     return SearchState(seeds=tuple(seeds), seeding=seeding)
 
 
-def restart(state: SearchState, seeds: Sequence[Genotype],
-            seeding: str = "canonical") -> SearchState:
+def restart(state: SearchState[Genotype], seeds: Sequence[Genotype],
+            seeding: str = "canonical") -> SearchState[Genotype]:
     """The state at the start of a new stage: the generation count goes on, the next
     population is drawn anew from ``seeds`` (the previous stage's best, or all of it)."""
     return SearchState(generation=state.generation, seeds=tuple(seeds), seeding=seeding)
 
 
-def best_of(state: SearchState, count: int) -> list[Individual]:
+def best_of(state: SearchState[Genotype], count: int) -> list[Individual[Genotype]]:
     """The ``count`` best individuals of the last population by score, failures excluded."""
     candidates = [p for p in state.parents if p.score > WORST]
     order = elite_indices([p.score for p in candidates], count)
     return [candidates[i] for i in order]
 
 
-def ask(state: SearchState, gp: GPConfig, rng: np.random.Generator) -> list[Genotype]:
+def ask(state: SearchState[Genotype], gp: GPConfig, rng: np.random.Generator) -> list[Genotype]:
     """The next population to evaluate.
 
     Generation 0 (of a run or of a stage) is ramped half-and-half or seeded (see
@@ -164,8 +165,8 @@ def mutated(rng: np.random.Generator, child: Genotype, gp: GPConfig) -> Genotype
     return child
 
 
-def tell(state: SearchState, gp: GPConfig, population: Sequence[Genotype],
-         fitness: Sequence[float | None]) -> SearchState:
+def tell(state: SearchState[Genotype], gp: GPConfig, population: Sequence[Genotype],
+         fitness: Sequence[float | None]) -> SearchState[Genotype]:
     """Record the evaluated population and move to the next generation.
 
     Args:
@@ -186,8 +187,8 @@ def tell(state: SearchState, gp: GPConfig, population: Sequence[Genotype],
                      lambda value, genotype: selection_score(value, genotype, gp))
 
 
-def evaluated(state: SearchState, population: Sequence[Any], fitness: Sequence[float | None],
-              score: Callable[[float | None, Any], float]) -> SearchState:
+def evaluated(state: SearchState[G], population: Sequence[G], fitness: Sequence[float | None],
+              score: Callable[[float | None, G], float]) -> SearchState[G]:
     """The state after a generation's evaluation, for any engine over :class:`SearchState`: the
     population as the next parents, each with its ``score(fitness, genotype)``, the best kept
     (failed evaluations, scored ``WORST``, never become it), the phase unchanged."""
@@ -202,19 +203,19 @@ def evaluated(state: SearchState, population: Sequence[Any], fitness: Sequence[f
                    phase=state.phase)
 
 
-def reached_target(state: SearchState, gp: GPConfig) -> bool:
+def reached_target(state: SearchState[Genotype], gp: GPConfig) -> bool:
     """Whether an individual of the last generation reached the target raw fitness."""
     return any(p.fitness is not None and p.fitness >= gp.target_fitness for p in state.parents)
 
 
-def done(state: SearchState, gp: GPConfig) -> bool:
+def done(state: SearchState[Genotype], gp: GPConfig) -> bool:
     """Whether the run should stop: budget spent or target reached."""
     return state.generation >= gp.generations or (gp.stop_at_target
                                                    and reached_target(state, gp))
 
 
-def emigrants(state: SearchState, gp: GPConfig, count: int, policy: str,
-              rng: np.random.Generator) -> list[Individual]:
+def emigrants(state: SearchState[Genotype], gp: GPConfig, count: int, policy: str,
+              rng: np.random.Generator) -> list[Individual[Genotype]]:
     """Individuals to send to other islands: the ``count`` best, or tournament winners.
 
     Failed individuals are never sent.
@@ -239,8 +240,8 @@ def emigrants(state: SearchState, gp: GPConfig, count: int, policy: str,
             for _ in range(min(count, len(candidates)))]
 
 
-def replace_worst(state: SearchState, gp: GPConfig,
-                  immigrants: Sequence[Individual]) -> SearchState:
+def replace_worst(state: SearchState[Genotype], gp: GPConfig,
+                  immigrants: Sequence[Individual[Genotype]]) -> SearchState[Genotype]:
     """The state with immigrants in place of the worst individuals, never the elites.
 
     Args:

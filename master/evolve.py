@@ -54,14 +54,14 @@ class RunOutcome:
 
     generations: int
     stop_reason: str
-    best: engine.Individual | None
+    best: engine.Individual[Any] | None
     best_result: EvalResult | None
     records: tuple[dict[str, Any], ...]
     stop_message: str = ""
 
 
 def generation_record(generation: int, population: Sequence[Any],
-                      results: Sequence[EvalResult], state: engine.SearchState,
+                      results: Sequence[EvalResult], state: engine.SearchState[Any],
                       simulated: int, hits: int, wall: float, search: Search) -> dict[str, Any]:
     """The ``log.jsonl`` line of one generation (the problem adds its own columns)."""
     ok = [r.fitness for r in results if r.ok]
@@ -217,8 +217,8 @@ class Evolution:
             should_stop: Callable[[], bool] = lambda: False) -> RunOutcome:
         """Generations until the budget, the target or a stop; then the final files."""
         while True:
-            gp = stage_params(self.search.params(self.stage.config), self.stage, self.start)
-            if self.search.done(self.state, gp) and self.state.parents:
+            params = stage_params(self.search.params(self.stage.config), self.stage, self.start)
+            if self.search.done(self.state, params) and self.state.parents:
                 if self.last_stage:
                     break
                 self._save_snapshot()
@@ -227,16 +227,16 @@ class Evolution:
                     break
                 self.next_stage()
                 continue
-            if self.state.generation >= gp.generations:  # a resumed run's budget was spent
+            if self.state.generation >= params.generations:  # a resumed run's budget was spent
                 break
-            record = self.generation(gp)
+            record = self.generation(params)
             if record is None:
                 break
             if progress is not None:
                 progress(record)
-            if gp.stop_at_target and self.reached_at is not None and self.last_stage:
+            if params.stop_at_target and self.reached_at is not None and self.last_stage:
                 self.stop_reason = "target"
-            elif should_stop() and not self.search.done(self.state, gp):
+            elif should_stop() and not self.search.done(self.state, params):
                 self.stop_reason = "interrupted"
                 break
         return self.finish()
@@ -263,13 +263,13 @@ class Evolution:
                 and first_stage(self.config) is not None):
             save_snapshot(self.run_dir.path)
 
-    def generation(self, gp: Any) -> dict[str, Any] | None:
+    def generation(self, params: Any) -> dict[str, Any] | None:
         """Ask, evaluate, tell, migrate; the generation's record, written with the best
         program and the checkpoint (``None``: the evaluation stopped, nothing recorded)."""
         search, problem, batch = self.search, self.problem, self.batch
         started = time.monotonic()
         batch.settings = search.adjust(batch.settings, self.state)  # the hexapod's phase
-        population = search.ask(self.state, gp, self.rng)
+        population = search.ask(self.state, params, self.rng)
         try:
             results, simulated, hits = batch([problem.serialise(g) for g in population])
         except EvaluationStopped as exc:  # the checkpoint of the last whole generation stays
@@ -279,12 +279,12 @@ class Evolution:
             self.stop_reason, self.stop_message = "interrupted", "stopped during a generation"
             return None
         generation, phase_before = self.state.generation, self.state.phase
-        self.state = search.tell(self.state, gp, population,
+        self.state = search.tell(self.state, params, population,
                                  [r.fitness if r.ok else None for r in results])
         counts: dict[str, int] = {}
         if self.migration is not None:
             self.state, counts = self.migration.step(
-                self.state, gp, generation, self.rng, batch, recall=batch.recall,
+                self.state, params, generation, self.rng, batch, recall=batch.recall,
                 sim_digest=batch.settings.digest)
         record = generation_record(generation, population, results, self.state, simulated,
                                    hits, time.monotonic() - started, search)
@@ -295,7 +295,7 @@ class Evolution:
         if self.curriculum is not None:
             batch.settings, fields = self.curriculum.advance(batch.settings, results)
             record.update(fields)
-        if search.reached_target(self.state, gp) and self.reached_at is None:
+        if search.reached_target(self.state, params) and self.reached_at is None:
             self.reached_at = generation
             self._write_at_target()
         if self.stage.spec is not None:
@@ -339,7 +339,7 @@ class Evolution:
         """The current stage's line of ``summary.json``: its generations, best, target."""
         return {"name": self.stage.name, "first_generation": self.start,
                 "last_generation": self.state.generation - 1,
-                "target_fitness": self.stage.config.gp.target_fitness,
+                "target_fitness": self.search.params(self.stage.config).target_fitness,
                 "target_reached_generation": self.reached_at, "best": self._best_block()}
 
     def summary(self) -> dict[str, Any]:

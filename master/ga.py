@@ -36,7 +36,7 @@ def score(fitness: float | None) -> float:
     return WORST if fitness is None else float(fitness)
 
 
-def init(ga: GAConfig) -> SearchState:
+def init(ga: GAConfig) -> SearchState[CpgGenotype]:
     """The state of a new run, in the oscillator phase."""
     del ga
     return SearchState(phase=OSCILLATOR)
@@ -51,7 +51,8 @@ def _mutated(rng: np.random.Generator, bits: tuple[int, ...], rate: float) -> Cp
     return CpgGenotype(tuple(b ^ int(f) for b, f in zip(bits, flips, strict=True)))
 
 
-def ask(state: SearchState, ga: GAConfig, rng: np.random.Generator) -> list[CpgGenotype]:
+def ask(state: SearchState[CpgGenotype], ga: GAConfig,
+        rng: np.random.Generator) -> list[CpgGenotype]:
     """The next population to evaluate (see the module docstring)."""
     if not state.parents:
         return [_random(rng) for _ in range(ga.population)]
@@ -70,8 +71,8 @@ def ask(state: SearchState, ga: GAConfig, rng: np.random.Generator) -> list[CpgG
     return children
 
 
-def tell(state: SearchState, ga: GAConfig, population: Sequence[CpgGenotype],
-         fitness: Sequence[float | None]) -> SearchState:
+def tell(state: SearchState[CpgGenotype], ga: GAConfig, population: Sequence[CpgGenotype],
+         fitness: Sequence[float | None]) -> SearchState[CpgGenotype]:
     """Record the evaluated population; enter the walking phase when the oscillator is ready.
 
     Raises:
@@ -90,18 +91,18 @@ def tell(state: SearchState, ga: GAConfig, population: Sequence[CpgGenotype],
     return new
 
 
-def _oscillator_ready(individuals: Sequence[Individual], ga: GAConfig) -> bool:
+def _oscillator_ready(individuals: Sequence[Individual[CpgGenotype]], ga: GAConfig) -> bool:
     ready = sum(1 for i in individuals if (i.fitness or 0.0) >= ga.oscillator_score)
     return ready >= ga.oscillator_share * len(individuals)
 
 
-def reached_target(state: SearchState, ga: GAConfig) -> bool:
+def reached_target(state: SearchState[CpgGenotype], ga: GAConfig) -> bool:
     """Whether a walker of the last generation reached the target fitness."""
     return state.phase == WALKING and any(
         p.fitness is not None and p.fitness >= ga.target_fitness for p in state.parents)
 
 
-def done(state: SearchState, ga: GAConfig) -> bool:
+def done(state: SearchState[CpgGenotype], ga: GAConfig) -> bool:
     """Budget spent, or target reached (when the run stops at targets)."""
     return state.generation >= ga.generations or (ga.stop_at_target
                                                   and reached_target(state, ga))

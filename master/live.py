@@ -15,6 +15,7 @@ from typing import Any
 import zenoh
 
 from snakebot.common import live
+from snakebot.common.protocol import PREFIX
 from snakebot.common.transport import direct_callback
 from snakebot.problems import formulas_of_document, problem_named
 
@@ -34,7 +35,7 @@ class LivePublisher:
     """
 
     def __init__(self, session: zenoh.Session, run: str, config_toml: str,
-                 problem: str = "snakebot", prefix: str = live.PREFIX,
+                 problem: str = "snakebot", prefix: str = PREFIX,
                  clock: Callable[[], float] = time.monotonic) -> None:
         self._session = session
         self.run = run
@@ -43,7 +44,7 @@ class LivePublisher:
         self._prefix = prefix
         self._clock = clock
         self._publishers: dict[str, zenoh.Publisher] = {}
-        self._queryable: zenoh.Queryable | None = None
+        self._queryable: zenoh.Queryable[None] | None = None
         self._last_best: str | None = None
         self._last_workers = float("-inf")
         # What a late dashboard asks for (read from Zenoh's thread: replaced, never mutated).
@@ -137,7 +138,7 @@ class CampaignPublisher:
     """Puts a campaign's progress (:meth:`CampaignRunner.progress`) on the live key space;
     a callable for ``CampaignRunner.on_progress``, declared for one ``with`` block."""
 
-    def __init__(self, session: zenoh.Session, name: str, prefix: str = live.PREFIX) -> None:
+    def __init__(self, session: zenoh.Session, name: str, prefix: str = PREFIX) -> None:
         self._session = session
         self._key = live.campaign_key(name, prefix)
         self._publisher: zenoh.Publisher | None = None

@@ -142,7 +142,7 @@ class Progress:
             self._stream.flush()
 
 
-def _live_bar(stream: TextIO):
+def _live_bar(stream: TextIO) -> Any:
     """A rich live bar: description, bar, done/total, rate, time left (only on terminals)."""
     from rich.console import Console
     from rich.progress import (
@@ -158,7 +158,7 @@ def _live_bar(stream: TextIO):
     class RateColumn(ProgressColumn):
         """Evaluations per second of the current generation."""
 
-        def render(self, task) -> Text:
+        def render(self, task: Any) -> Text:
             speed = task.finished_speed or task.speed
             return Text("- ev/s" if speed is None else f"{speed:.1f} ev/s")
 

@@ -12,8 +12,9 @@ the same log as a run never interrupted.
 from __future__ import annotations
 
 import dataclasses
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from pathlib import Path
+from typing import Any
 
 from snakebot.common import runfolder
 from snakebot.common.config import (
@@ -56,7 +57,7 @@ class Resumption:
         return self.saved.state.generation if self.saved is not None else 0
 
 
-def resource_overrides(config_data: dict, *, generations: int | None = None,
+def resource_overrides(config_data: Mapping[str, Any], *, generations: int | None = None,
                        workers: int | None = None, connect: Sequence[str] = (),
                        zenoh_config: str = "", out: Path | None = None) -> list[Override]:
     """The overrides a resumed run may take: its budget (in its problem's engine section),

@@ -117,7 +117,7 @@ class RunDirectory:
         """
         append_text(self._log, self.path / runfolder.LOG, json.dumps(record) + "\n")
 
-    def write_best(self, best: Individual, result: EvalResult | None = None,
+    def write_best(self, best: Individual[Any], result: EvalResult | None = None,
                    name: str = BEST_FILE) -> None:
         """Write ``best.xml`` (or ``name``, such as :data:`AT_TARGET_FILE`): the best-of-run
         genotype with its fitness and generation, and its gait class and sidewinding index
@@ -132,7 +132,7 @@ class RunDirectory:
         text = self.problem.serialise(best.genotype, metadata, pretty=True)
         write_atomic(self.path / name, text)
 
-    def write_population(self, individuals: Sequence[Individual], generation: int,
+    def write_population(self, individuals: Sequence[Individual[Any]], generation: int,
                          name: str = runfolder.POPULATION,
                          results: Sequence[EvalResult | None] = ()) -> None:
         """Write ``population.xml`` (or ``name``): the individuals of a generation, with

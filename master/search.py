@@ -47,15 +47,15 @@ class Search:
     """
 
     problem: Problem
-    init: Callable[[Any, Sequence[Any], str], SearchState]
+    init: Callable[[Any, Sequence[Any], str], SearchState[Any]]
     ask: Callable[..., list[Any]]
-    tell: Callable[..., SearchState]
-    done: Callable[[SearchState, Any], bool]
-    reached_target: Callable[[SearchState, Any], bool]
+    tell: Callable[..., SearchState[Any]]
+    done: Callable[[SearchState[Any], Any], bool]
+    reached_target: Callable[[SearchState[Any], Any], bool]
     score: Callable[[float | None, Any, Any], float]
     record: Callable[[Sequence[Any], Sequence[EvalResult], int], dict[str, Any]]
     seeded: bool
-    adjust: Callable[[Any, SearchState], Any] = lambda settings, state: settings
+    adjust: Callable[[Any, SearchState[Any]], Any] = lambda settings, state: settings
     own_columns: tuple[str, ...] = ()
     counts: Callable[[Mapping[str, Sequence[Any]], int], bool] = lambda columns, generation: True
 

@@ -60,7 +60,7 @@ def stage_params(params: Any, stage: Stage, start: int) -> Any:
     return dataclasses.replace(params, generations=start + stage.generations)
 
 
-def carried(state: engine.SearchState, stage: Stage) -> list[engine.Individual]:
+def carried(state: engine.SearchState[Any], stage: Stage) -> list[engine.Individual[Any]]:
     """The individuals of the stage before ``stage`` that seed it (the whole population, or
     its ``seeds`` best), with the fitness they had there."""
     spec = stage.spec
@@ -71,7 +71,7 @@ def carried(state: engine.SearchState, stage: Stage) -> list[engine.Individual]:
     return engine.best_of(state, spec.seeds)
 
 
-def enter(state: engine.SearchState, stage: Stage) -> engine.SearchState:
+def enter(state: engine.SearchState[Any], stage: Stage) -> engine.SearchState[Any]:
     """The state at the start of ``stage``, from the last state of the stage before it."""
     if stage.spec is None:
         raise ValueError("only a stage of [[stages]] is entered")

@@ -24,7 +24,7 @@ import types
 from collections.abc import Mapping
 from typing import TYPE_CHECKING, Any
 
-from snakebot.problems.base import Problem
+from snakebot.problems.base import Problem as Problem
 
 if TYPE_CHECKING:
     from snakebot.common.config import Config

@@ -118,7 +118,7 @@ class HexapodProblem:
         from snakebot.master import ga
         from snakebot.master.search import Search
 
-        def init(params: GAConfig, seeds: Sequence[Any], seeding: str) -> SearchState:
+        def init(params: GAConfig, seeds: Sequence[Any], seeding: str) -> SearchState[Any]:
             if seeds:
                 raise ValueError("the hexapod's GA is not seeded")
             return ga.init(params)

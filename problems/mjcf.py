@@ -89,10 +89,11 @@ class MjcfProblem(GenotypeCodec):
         """The GP of ``master/engine.py``, as the Snakebot's."""
         from snakebot.master import engine
         from snakebot.master.search import Search
+        from snakebot.master.selection import selection_score
 
         return Search(problem=self, init=engine.init, ask=engine.ask, tell=engine.tell,
                       done=engine.done, reached_target=engine.reached_target,
-                      score=engine.selection_score, record=self.record, seeded=True)
+                      score=selection_score, record=self.record, seeded=True)
 
     def worker(self) -> WorkerSide:
         """``worker/mjcf.py``: the model compiled from the text the request carries."""

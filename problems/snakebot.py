@@ -72,10 +72,11 @@ class SnakebotProblem(GenotypeCodec):
         """The GP of ``master/engine.py``."""
         from snakebot.master import engine
         from snakebot.master.search import Search
+        from snakebot.master.selection import selection_score
 
         return Search(problem=self, init=engine.init, ask=engine.ask, tell=engine.tell,
                       done=engine.done, reached_target=engine.reached_target,
-                      score=engine.selection_score, record=self.record, seeded=True,
+                      score=selection_score, record=self.record, seeded=True,
                       own_columns=("best_sidewinding_index",))
 
     def worker(self) -> WorkerSide:

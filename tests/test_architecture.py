@@ -4,6 +4,7 @@ and a problem's module reaches a role's side only when that role asks for it."""
 from __future__ import annotations
 
 import ast
+import itertools
 
 import pytest
 
@@ -62,3 +63,15 @@ def test_a_problem_module_loads_only_common_code_until_a_role_asks_for_its_side(
         for imported in _top_level_imports(path):
             assert imported in ("common", "problems"), f"{path.relative_to(ROOT)} imports " \
                                                          f"{imported} when it is imported"
+
+
+def test_no_master_module_starts_the_command_line():
+    """A master starts its children through their roles' module entries (master/process.py,
+    worker/process.py, common/router.py), never through the CLI's flags."""
+    for path in sorted((ROOT / "master").rglob("*.py")):
+        tree = ast.parse(path.read_text(encoding="utf-8"))
+        for node in ast.walk(tree):
+            if isinstance(node, (ast.List, ast.Tuple)):
+                words = [e.value for e in node.elts if isinstance(e, ast.Constant)]
+                assert not any(a == "-m" and b == "snakebot" for a, b in itertools.pairwise(words)), \
+                    f"{path.relative_to(ROOT)} builds a 'python -m snakebot' command line"

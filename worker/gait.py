@@ -75,7 +75,8 @@ def _closest_pairs(positions: np.ndarray) -> np.ndarray:
     count = positions.shape[1]
     first, second = np.triu_indices(count, k=2)  # every pair but neighbours
     difference = positions[:, first] - positions[:, second]
-    return np.sqrt(np.einsum("rpk,rpk->rp", difference, difference).min(axis=1))
+    closest: np.ndarray = np.sqrt(np.einsum("rpk,rpk->rp", difference, difference).min(axis=1))
+    return closest
 
 
 def resting_contacts(positions: np.ndarray, contacts: np.ndarray, com: np.ndarray,
@@ -99,7 +100,8 @@ def resting_contacts(positions: np.ndarray, contacts: np.ndarray, com: np.ndarra
         speed[0], speed[-1] = speed[1], speed[-2]
     duration = control_dt * max(len(xy) - 1, 1)
     body_speed = float(np.linalg.norm(com[-1, :2] - com[0, :2])) / duration
-    return contacts & (speed < REST_SPEED_FRACTION * max(body_speed, 0.01))
+    resting: np.ndarray = contacts & (speed < REST_SPEED_FRACTION * max(body_speed, 0.01))
+    return resting
 
 
 def sidewinding_index(com: np.ndarray, positions: np.ndarray, overlap: np.ndarray,

@@ -34,7 +34,7 @@ import mujoco
 from lxml import etree
 
 from snakebot.common.damage import parse_damage
-from snakebot.common.mjcf import numbers
+from snakebot.common.numbers import numbers
 from snakebot.common.sim_config import SimConfig
 from snakebot.common.worlds import add_world
 from snakebot.worker.model_cache import (
@@ -221,7 +221,8 @@ def mjcf_text(sim: SimConfig, markers: bool = False) -> str:
                 _add_marker(body, radius)
     _add_sensors(root, n, actuators, f"seg{middle}")
     etree.indent(root, space="  ")
-    return etree.tostring(root, encoding="unicode")
+    text: str = etree.tostring(root, encoding="unicode")
+    return text
 
 
 def _add_marker(body: etree._Element, radius: float) -> None:

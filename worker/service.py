@@ -76,7 +76,7 @@ class SimMapCache:
 
     def __init__(self, capacity: int = 64) -> None:
         self._capacity = capacity
-        self._checked: dict[tuple, Settings] = {}
+        self._checked: dict[tuple[object, ...], Settings] = {}
 
     def get(self, sim_map: Mapping[str, Any], problem: str = DEFAULT_PROBLEM) -> Settings:
         """The settings of a request's ``sim_map`` (see :func:`sim_from_request`).

@@ -56,7 +56,8 @@ class TableController:
 
     def targets(self, step: int, sim_time: float) -> np.ndarray:
         """Row ``step`` of the table."""
-        return self.table[step]
+        row: np.ndarray = self.table[step]
+        return row
 
 
 @dataclasses.dataclass(frozen=True)

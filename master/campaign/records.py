@@ -93,4 +93,5 @@ def best_programs(populations: Sequence[Path], count: int, problem: Problem) -> 
                                                   ("gait", seed.gait)) if value is not None}
         root.append(problem.to_element(seed.genotype, metadata))
     etree.indent(root, space="  ")
-    return etree.tostring(root, encoding="unicode") + "\n"
+    document: str = etree.tostring(root, encoding="unicode")
+    return document + "\n"

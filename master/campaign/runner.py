@@ -40,7 +40,7 @@ class _Running:
     case: Case
     seed: int
     run_dir: Path
-    process: subprocess.Popen
+    process: subprocess.Popen[bytes]
     started: float
 
 

@@ -86,7 +86,8 @@ class Case:
     @property
     def generations(self) -> int:
         """The case's generation budget (``gp`` or, for the hexapod, ``ga``)."""
-        return search_of(self.config).params(self.config).generations
+        generations: int = search_of(self.config).params(self.config).generations
+        return generations
 
 
 @dataclasses.dataclass(frozen=True)

@@ -49,7 +49,7 @@ def with_island_seeds(config: Config, names: list[str]) -> Config:
 
 
 def run_archipelago(config: Config, root: Path, run_id: str,
-                    beside: Callable[[str], contextlib.AbstractContextManager] | None = None
+                    beside: Callable[[str], contextlib.AbstractContextManager[Any]] | None = None
                     ) -> int:
     """Run the islands to the end; return the exit status (130 if interrupted).
 
@@ -119,7 +119,7 @@ def _router(config: Config, root: Path) -> Iterator[str]:
         yield cluster.endpoint
 
 
-def _wait_all(masters: dict[str, subprocess.Popen]) -> dict[str, int]:
+def _wait_all(masters: dict[str, subprocess.Popen[bytes]]) -> dict[str, int]:
     """Every island master's exit status; when one stops on a file it could not write (a
     full disk, a read-only folder), the others are asked to stop at once too: their
     files are on the same disk, and an island run goes on only whole."""
@@ -139,13 +139,13 @@ def _wait_all(masters: dict[str, subprocess.Popen]) -> dict[str, int]:
     return codes
 
 
-def _interrupt_all(processes: Iterable[subprocess.Popen]) -> None:
+def _interrupt_all(processes: Iterable[subprocess.Popen[bytes]]) -> None:
     """Ask every island's master to finish its generation (from a signal handler)."""
     for process in processes:
         _interrupt(process)
 
 
-def _interrupt(process: subprocess.Popen) -> None:
+def _interrupt(process: subprocess.Popen[bytes]) -> None:
     """Ask one island's master to finish its generation (from a signal handler)."""
     with contextlib.suppress(ProcessLookupError):
         if process.poll() is None:

@@ -94,7 +94,8 @@ def migrants_document(run: str, sender: str, generation: int, sim_digest: str,
                                   heading_deg=repr(float(migrant.heading_deg)),
                                   displacement_m=repr(float(migrant.displacement_m)))
         holder.append(problem.to_element(migrant.genotype))
-    return etree.tostring(root, xml_declaration=False, encoding="utf-8")
+    payload: bytes = etree.tostring(root, xml_declaration=False, encoding="utf-8")
+    return payload
 
 
 def _finite(element: etree._Element, name: str) -> float:

@@ -32,6 +32,7 @@ from snakebot.master.islands.migrants import (
     parse_migrants,
     sources,
 )
+from snakebot.master.selection import selection_score
 from snakebot.problems import PROBLEMS, Problem
 
 SNAKEBOT = PROBLEMS["snakebot"]
@@ -106,7 +107,7 @@ class IslandMigration:
     def __init__(self, island: str, run: str, islands: IslandsConfig, channel: Channel,
                  log: MigrationLog, sim_digest: str,
                  limits: GenotypeLimits = GenotypeLimits(), problem: Problem = SNAKEBOT,
-                 score: Callable[[float | None, Any, Any], float] = engine.selection_score,
+                 score: Callable[[float | None, Any, Any], float] = selection_score,
                  notify: Callable[[str], None] = lambda line: None) -> None:
         self.island, self.run = island, run
         self._cfg, self._channel, self._log = islands, channel, log
@@ -116,10 +117,10 @@ class IslandMigration:
         self._epoch = -1
         self._taken: Counter[str] = Counter()  # immigrants taken this epoch, per sender
 
-    def step(self, state: engine.SearchState, gp: GPConfig, generation: int,
+    def step(self, state: engine.SearchState[Any], gp: GPConfig, generation: int,
              rng: np.random.Generator, evaluate: BatchEvaluate,
              recall: Callable[[str], EvalResult | None], sim_digest: str | None = None
-             ) -> tuple[engine.SearchState, dict[str, int]]:
+             ) -> tuple[engine.SearchState[Any], dict[str, int]]:
         """Emigrate if it is time, then take in whatever has arrived.
 
         Args:
@@ -157,7 +158,7 @@ class IslandMigration:
         return engine.replace_worst(state, gp, newcomers), {"emigrants": sent,
                                                              "immigrants": len(newcomers)}
 
-    def _emigrate(self, state: engine.SearchState, gp: GPConfig, generation: int,
+    def _emigrate(self, state: engine.SearchState[Any], gp: GPConfig, generation: int,
                   rng: np.random.Generator,
                   recall: Callable[[str], EvalResult | None]) -> int:
         if self._cfg.interval == 0 or (generation + 1) % self._cfg.interval != 0:

@@ -16,7 +16,7 @@ import mujoco
 from lxml import etree
 
 from snakebot.common.hexapod_config import HexapodConfig
-from snakebot.common.mjcf import numbers
+from snakebot.common.numbers import numbers
 from snakebot.worker.hexapod.network import LEG_NAMES, LEGS
 from snakebot.worker.model import add_scene_assets
 from snakebot.worker.model_cache import DEFAULT_MAX_BYTES, BoundedModels, compiled_bytes
@@ -114,7 +114,8 @@ def mjcf_text(config: HexapodConfig) -> str:
         etree.SubElement(sensor, "contact", name=f"touch{leg}", geom1=f"foot{leg}",
                          body2="world", data="found")
     etree.indent(root, space="  ")
-    return etree.tostring(root, encoding="unicode")
+    text: str = etree.tostring(root, encoding="unicode")
+    return text
 
 
 def build_model(config: HexapodConfig) -> HexapodModel:
@@ -138,7 +139,7 @@ _MODEL_KEYS = ("body_length", "body_width", "body_height", "body_mass", "leg_len
                "timestep")
 
 
-def model_key(config: HexapodConfig) -> tuple:
+def model_key(config: HexapodConfig) -> tuple[object, ...]:
     """The part of a config that decides the compiled model."""
     return tuple(getattr(config, name) for name in _MODEL_KEYS)
 

@@ -29,7 +29,8 @@ LEG_NAMES = ("L1", "R1", "L2", "R2", "L3", "R3")
 
 def ramp(x: np.ndarray) -> np.ndarray:
     """NSL's saturating nonlinearity: 0 below 0, x in [0, 1], 1 above."""
-    return np.clip(x, 0.0, 1.0)
+    clipped: np.ndarray = np.clip(x, 0.0, 1.0)
+    return clipped
 
 
 def oscillator_weights(params: CpgParameters) -> tuple[np.ndarray, np.ndarray]:

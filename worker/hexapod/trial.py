@@ -208,8 +208,8 @@ def _statically_stable(feet: np.ndarray, com: np.ndarray) -> bool:
                for i in range(len(hull)))
 
 
-def _cross(o: tuple, a: tuple, b: tuple) -> float:
-    return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
+def _cross(o: tuple[float, float], a: tuple[float, float], b: tuple[float, float]) -> float:
+    return float((a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]))
 
 
 def _stability(data: mujoco.MjData, path: np.ndarray,
