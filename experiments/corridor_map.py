@@ -91,6 +91,25 @@ def open_ground(genotype: Genotype, sim: SimConfig, models: ModelCache
     return result.displacement_m, dx, result.heading_deg
 
 
+def page_command(args: argparse.Namespace) -> int:
+    """docs/experiments/corridor-map.md: the seeds' table, the map, the discussion."""
+    from pages import discussion, publish
+
+    lines, runs = map_lines("corridor-map/p-clear.png")
+    seeds = (FOLDER / "seeds.md").read_text(encoding="utf-8").split("\n", 2)[2]
+    page = ["# The corridor map (issue 51; ours: the 2012 paper gives no width)", "",
+            "`python experiments/corridor_map.py page`. The runs: `snakebot campaign "
+            "experiments/campaigns/corridor-map.toml` (the two extreme cells of Table 2 at 15 "
+            "and 30 D, 10 runs a cell planned; its header says how the widths were chosen, "
+            "before any run) beside Table 2's own runs at 5 D "
+            "(`experiments/campaigns/bloat-transposition-paper-stage2.toml`, 20 a cell), on "
+            "the calibrated robot; the line stays the paper's 120 = 2.4 body lengths (3.6 m) "
+            "at every width. n = " + str(runs) + " runs.", "",
+            "## What slows the seeds (measured before the runs)", "", seeds, "",
+            "## P(clear) against the width", "", *lines, *discussion("corridor-map")]
+    return publish(EXPERIMENTS / "corridor-map.md", page, runs, write=True)
+
+
 def _cell(values: Sequence[float]) -> str:
     return f"{statistics.fmean(values):.2f} ({min(values):.2f}-{max(values):.2f})"
 
@@ -155,11 +174,107 @@ def table_command(args: argparse.Namespace) -> int:
     return 0
 
 
+CELLS = {  # cell: (its label, the paper's successes of 40, Table 2)
+    "canonical-pbc": ("canonical seeding, parsimonious pool (pBC)", 3),
+    "transposition-nobc": ("genetic transposition, unbloated pool (noBC)", 16),
+}
+PAPER_RUNS = 40
+FIRST_POINT = EXPERIMENTS / "bloat-transposition-paper" / "stage2"  # Table 2's runs, 5 D
+MAP = EXPERIMENTS / "corridor-map" / "results"
+FIGURE = FOLDER / "p-clear.png"
+
+
+def _runs(folder: Path) -> list[dict]:
+    import json
+
+    return [json.loads(p.read_text()) for p in sorted(folder.glob("seed-*.json"))]
+
+
+def cell_points() -> dict[str, list[tuple[int, list[dict]]]]:
+    """Per cell, the finished runs at each width (5 D: Table 2's runs)."""
+    points: dict[str, list[tuple[int, list[dict]]]] = {}
+    for cell in CELLS:
+        found = [(5, _runs(FIRST_POINT / cell))]
+        for width in (15, 30):
+            found.append((width, _runs(MAP / f"{cell}-{width}d")))
+        points[cell] = [(w, runs) for w, runs in found if runs]
+    return points
+
+
+def map_lines(figure_link: str) -> tuple[list[str], int]:
+    """The map's table and figure as page lines, and its number of runs (the 5 D point
+    included)."""
+    from pages import success_interval
+
+    from snakebot.analysis.stats import fisher_exact
+
+    points = cell_points()
+    total = sum(len(runs) for cell in points.values() for _, runs in cell)
+    if not total:
+        return [], 0
+    rows = ["| cell | width | n | cleared (95% CI) | against the paper's count, Fisher p | "
+            "best of run, mean (min-max) | generations to clear, median |",
+            "|---|---|---|---|---|---|---|"]
+    for cell, (label, paper) in CELLS.items():
+        for width, runs in points.get(cell, []):
+            cleared = [r["success_generation"] for r in runs
+                       if r.get("success_generation") is not None]
+            bests = [r["per_generation"]["best_so_far"][-1] for r in runs]
+            p = fisher_exact(len(cleared), len(runs), paper, PAPER_RUNS)
+            rows.append(f"| {label} | {width} D | {len(runs)} | "
+                        f"{success_interval(len(cleared), len(runs))} | {paper}/{PAPER_RUNS}: "
+                        f"{p:.3g} | {statistics.fmean(bests):.1f} ({min(bests):.1f}-"
+                        f"{max(bests):.1f}) | "
+                        f"{statistics.median(cleared) if cleared else '-'} |")
+    _figure(points)
+    return [*rows, "", f"![P(clear) against the corridor's width]({figure_link})", ""], total
+
+
+def _figure(points: dict[str, list[tuple[int, list[dict]]]]) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from snakebot.analysis.stats import clopper_pearson
+
+    figure, axis = plt.subplots(figsize=(7, 4.2))
+    for k, (cell, (label, paper)) in enumerate(CELLS.items()):
+        widths, shares, low, high = [], [], [], []
+        for width, runs in points.get(cell, []):
+            cleared = sum(1 for r in runs if r.get("success_generation") is not None)
+            lo, hi = clopper_pearson(cleared, len(runs))
+            widths.append(width + (k - 0.5) * 0.6)
+            shares.append(cleared / len(runs))
+            low.append(cleared / len(runs) - lo)
+            high.append(hi - cleared / len(runs))
+        color = f"C{k}"
+        axis.errorbar(widths, shares, yerr=[low, high], fmt="o-", color=color, capsize=4,
+                      label=f"{label} (ours)")
+        axis.axhline(paper / PAPER_RUNS, color=color, ls="--", lw=1,
+                     label=f"the paper's {paper}/{PAPER_RUNS} (width not given)")
+    axis.axvline(15, color="0.6", ls=":", lw=1)
+    axis.text(15.3, 0.95, "one body length", color="0.4", fontsize=8, va="top")
+    axis.set_xlabel("corridor width (segment diameters)")
+    axis.set_ylabel("P(clear the 3.6 m corridor in 80 generations)")
+    axis.set_xticks([5, 15, 30])
+    axis.set_ylim(-0.03, 1.0)
+    axis.grid(alpha=0.3)
+    axis.legend(fontsize=7, loc="upper left")
+    axis.set_title("Table 2's extreme cells against the corridor's width (95% intervals)")
+    figure.tight_layout()
+    FOLDER.mkdir(parents=True, exist_ok=True)
+    figure.savefig(FIGURE, dpi=110)
+    plt.close(figure)
+
+
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     commands = parser.add_subparsers(dest="command", required=True)
     commands.add_parser("table", help="the seeds in every width and layout").set_defaults(
         handler=table_command)
+    commands.add_parser("page", help="the map's page and figure").set_defaults(
+        handler=page_command)
     args = parser.parse_args()
     return args.handler(args)
 
