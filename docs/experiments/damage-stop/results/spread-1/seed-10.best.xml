@@ -1,0 +1,55 @@
+<genotype version="1" fitness="176.3993714834963" generation="20" gait="sidewinding" sidewinding_index="0.9986">
+  <horizontal>
+    <cos>
+      <sub>
+        <sub>
+          <cos>
+            <cos>
+              <sub>
+                <sub>
+                  <pi/>
+                  <segment/>
+                </sub>
+                <div>
+                  <time/>
+                  <cos>
+                    <const value="1.3532737594188071"/>
+                  </cos>
+                </div>
+              </sub>
+            </cos>
+          </cos>
+          <segment/>
+        </sub>
+        <div>
+          <time/>
+          <cos>
+            <const value="1.3532737594188071"/>
+          </cos>
+        </div>
+      </sub>
+    </cos>
+  </horizontal>
+  <vertical>
+    <mul>
+      <mul>
+        <cos>
+          <const value="0.1803816918861585"/>
+        </cos>
+        <div>
+          <pi/>
+          <adf/>
+        </div>
+      </mul>
+      <sub>
+        <time/>
+        <sin>
+          <sub>
+            <adf/>
+            <adf/>
+          </sub>
+        </sin>
+      </sub>
+    </mul>
+  </vertical>
+</genotype>

@@ -1,0 +1,40 @@
+<genotype version="1" fitness="206.56555049362228" generation="7" gait="sidewinding" sidewinding_index="0.9671">
+  <horizontal>
+    <mul>
+      <sin>
+        <mul>
+          <cos>
+            <const value="0.8878590428552087"/>
+          </cos>
+          <add>
+            <time/>
+            <add>
+              <time/>
+              <add>
+                <time/>
+                <add>
+                  <time/>
+                  <add>
+                    <time/>
+                    <add>
+                      <time/>
+                      <segment/>
+                    </add>
+                  </add>
+                </add>
+              </add>
+            </add>
+          </add>
+        </mul>
+      </sin>
+      <sin>
+        <const value="1.750836083830508"/>
+      </sin>
+    </mul>
+  </horizontal>
+  <vertical>
+    <sin>
+      <adf/>
+    </sin>
+  </vertical>
+</genotype>

@@ -1,0 +1,281 @@
+<population size="6">
+  <genotype version="1" fitness="280.5197017995445" gait="tumbling">
+    <horizontal>
+      <sin>
+        <sub>
+          <mul>
+            <time/>
+            <pi/>
+          </mul>
+          <sub>
+            <div>
+              <segment/>
+              <const value="1.8302423096383218"/>
+            </div>
+            <sub>
+              <time/>
+              <const value="1.8972155153142285"/>
+            </sub>
+          </sub>
+        </sub>
+      </sin>
+    </horizontal>
+    <vertical>
+      <sin>
+        <sub>
+          <adf/>
+          <pi/>
+        </sub>
+      </sin>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="280.18895133342966" gait="tumbling">
+    <horizontal>
+      <sin>
+        <sub>
+          <mul>
+            <time/>
+            <pi/>
+          </mul>
+          <sub>
+            <div>
+              <segment/>
+              <const value="1.8302423096383218"/>
+            </div>
+            <sub>
+              <time/>
+              <const value="1.8972155153142285"/>
+            </sub>
+          </sub>
+        </sub>
+      </sin>
+    </horizontal>
+    <vertical>
+      <sin>
+        <adf/>
+      </sin>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="242.07872971524588" gait="tumbling">
+    <horizontal>
+      <sin>
+        <mul>
+          <cos>
+            <const value="0.9850604941661578"/>
+          </cos>
+          <add>
+            <time/>
+            <add>
+              <time/>
+              <add>
+                <time/>
+                <add>
+                  <mul>
+                    <time/>
+                    <pi/>
+                  </mul>
+                  <sub>
+                    <segment/>
+                    <const value="1.0192025247602243"/>
+                  </sub>
+                </add>
+              </add>
+            </add>
+          </add>
+        </mul>
+      </sin>
+    </horizontal>
+    <vertical>
+      <sin>
+        <adf/>
+      </sin>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="229.48595288270477" gait="tumbling">
+    <horizontal>
+      <sin>
+        <sub>
+          <mul>
+            <time/>
+            <pi/>
+          </mul>
+          <sub>
+            <div>
+              <segment/>
+              <const value="1.8302423096383218"/>
+            </div>
+            <sub>
+              <pi/>
+              <const value="1.8972155153142285"/>
+            </sub>
+          </sub>
+        </sub>
+      </sin>
+    </horizontal>
+    <vertical>
+      <sin>
+        <sub>
+          <adf/>
+          <pi/>
+        </sub>
+      </sin>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="189.90521446625715" gait="sidewinding">
+    <horizontal>
+      <sin>
+        <add>
+          <time/>
+          <add>
+            <time/>
+            <add>
+              <mul>
+                <time/>
+                <pi/>
+              </mul>
+              <sub>
+                <div>
+                  <segment/>
+                  <const value="1.3353096873468608"/>
+                </div>
+                <sub>
+                  <time/>
+                  <const value="1.8972155153142285"/>
+                </sub>
+              </sub>
+            </add>
+          </add>
+        </add>
+      </sin>
+    </horizontal>
+    <vertical>
+      <div>
+        <add>
+          <cos>
+            <sub>
+              <cos>
+                <cos>
+                  <const value="0.1803816918861585"/>
+                </cos>
+              </cos>
+              <div>
+                <pi/>
+                <adf/>
+              </div>
+            </sub>
+          </cos>
+          <sub>
+            <div>
+              <add>
+                <cos>
+                  <segment/>
+                </cos>
+                <sub>
+                  <adf/>
+                  <pi/>
+                </sub>
+              </add>
+              <adf/>
+            </div>
+            <cos>
+              <const value="1.3209380037964829"/>
+            </cos>
+          </sub>
+        </add>
+        <add>
+          <add>
+            <sin>
+              <const value="0.09592059341197912"/>
+            </sin>
+            <sub>
+              <pi/>
+              <segment/>
+            </sub>
+          </add>
+          <segment/>
+        </add>
+      </div>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="189.64175564606285" gait="sidewinding">
+    <horizontal>
+      <sin>
+        <add>
+          <time/>
+          <add>
+            <time/>
+            <add>
+              <mul>
+                <time/>
+                <pi/>
+              </mul>
+              <sub>
+                <div>
+                  <segment/>
+                  <const value="1.3353096873468608"/>
+                </div>
+                <sub>
+                  <time/>
+                  <const value="1.8972155153142285"/>
+                </sub>
+              </sub>
+            </add>
+          </add>
+        </add>
+      </sin>
+    </horizontal>
+    <vertical>
+      <div>
+        <add>
+          <cos>
+            <sub>
+              <cos>
+                <div>
+                  <sub>
+                    <segment/>
+                    <sin>
+                      <const value="0.2146959491791849"/>
+                    </sin>
+                  </sub>
+                  <sin>
+                    <sin>
+                      <segment/>
+                    </sin>
+                  </sin>
+                </div>
+              </cos>
+              <div>
+                <add>
+                  <adf/>
+                  <const value="1.0013684946431638"/>
+                </add>
+                <add>
+                  <add>
+                    <cos>
+                      <const value="1.3209380037964829"/>
+                    </cos>
+                    <sub>
+                      <div>
+                        <const value="1.4159596372639005"/>
+                        <const value="0.8210362094344625"/>
+                      </div>
+                      <cos>
+                        <time/>
+                      </cos>
+                    </sub>
+                  </add>
+                  <segment/>
+                </add>
+              </div>
+            </sub>
+          </cos>
+          <sub>
+            <time/>
+            <time/>
+          </sub>
+        </add>
+        <adf/>
+      </div>
+    </vertical>
+  </genotype>
+</population>

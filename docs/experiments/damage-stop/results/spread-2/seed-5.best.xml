@@ -1,0 +1,40 @@
+<genotype version="1" fitness="245.9480480119502" generation="28" gait="tumbling" sidewinding_index="0.9955">
+  <horizontal>
+    <sin>
+      <mul>
+        <cos>
+          <const value="0.8878590428552087"/>
+        </cos>
+        <add>
+          <time/>
+          <add>
+            <time/>
+            <add>
+              <time/>
+              <add>
+                <time/>
+                <add>
+                  <time/>
+                  <add>
+                    <pi/>
+                    <add>
+                      <segment/>
+                      <cos>
+                        <const value="1.3532737594188071"/>
+                      </cos>
+                    </add>
+                  </add>
+                </add>
+              </add>
+            </add>
+          </add>
+        </add>
+      </mul>
+    </sin>
+  </horizontal>
+  <vertical>
+    <sin>
+      <adf/>
+    </sin>
+  </vertical>
+</genotype>

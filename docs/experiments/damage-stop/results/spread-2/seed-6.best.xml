@@ -1,0 +1,32 @@
+<genotype version="1" fitness="222.76950109288404" generation="23" gait="tumbling" sidewinding_index="0.9995">
+  <horizontal>
+    <sin>
+      <sub>
+        <mul>
+          <cos>
+            <const value="0.8878590428552087"/>
+          </cos>
+          <add>
+            <time/>
+            <add>
+              <time/>
+              <add>
+                <time/>
+                <segment/>
+              </add>
+            </add>
+          </add>
+        </mul>
+        <sub>
+          <pi/>
+          <time/>
+        </sub>
+      </sub>
+    </sin>
+  </horizontal>
+  <vertical>
+    <sin>
+      <adf/>
+    </sin>
+  </vertical>
+</genotype>

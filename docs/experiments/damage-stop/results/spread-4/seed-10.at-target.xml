@@ -1,0 +1,55 @@
+<genotype version="1" fitness="114.10268018861183" generation="6" gait="sidewinding" sidewinding_index="0.9835">
+  <horizontal>
+    <cos>
+      <mul>
+        <sub>
+          <add>
+            <segment/>
+            <time/>
+          </add>
+          <sub>
+            <sub>
+              <sub>
+                <cos>
+                  <const value="1.1961570131872994"/>
+                </cos>
+                <time/>
+              </sub>
+              <time/>
+            </sub>
+            <add>
+              <mul>
+                <time/>
+                <const value="1.3154440011289528"/>
+              </mul>
+              <div>
+                <time/>
+                <const value="1.8086015025729192"/>
+              </div>
+            </add>
+          </sub>
+        </sub>
+        <cos>
+          <mul>
+            <segment/>
+            <pi/>
+          </mul>
+        </cos>
+      </mul>
+    </cos>
+  </horizontal>
+  <vertical>
+    <sin>
+      <add>
+        <adf/>
+        <sub>
+          <time/>
+          <sub>
+            <time/>
+            <adf/>
+          </sub>
+        </sub>
+      </add>
+    </sin>
+  </vertical>
+</genotype>

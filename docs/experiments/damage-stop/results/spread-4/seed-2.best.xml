@@ -1,0 +1,65 @@
+<genotype version="1" fitness="138.42678609697245" generation="21" gait="sidewinding" sidewinding_index="0.9719">
+  <horizontal>
+    <cos>
+      <mul>
+        <sub>
+          <add>
+            <time/>
+            <add>
+              <mul>
+                <time/>
+                <const value="1.768899347376587"/>
+              </mul>
+              <sub>
+                <add>
+                  <segment/>
+                  <time/>
+                </add>
+                <sub>
+                  <sub>
+                    <time/>
+                    <div>
+                      <pi/>
+                      <const value="1.551127884945379"/>
+                    </div>
+                  </sub>
+                  <time/>
+                </sub>
+              </sub>
+            </add>
+          </add>
+          <sub>
+            <sub>
+              <const value="0.9888146914865636"/>
+              <div>
+                <segment/>
+                <add>
+                  <segment/>
+                  <pi/>
+                </add>
+              </div>
+            </sub>
+            <time/>
+          </sub>
+        </sub>
+        <cos>
+          <mul>
+            <segment/>
+            <pi/>
+          </mul>
+        </cos>
+      </mul>
+    </cos>
+  </horizontal>
+  <vertical>
+    <mul>
+      <cos>
+        <adf/>
+      </cos>
+      <mul>
+        <adf/>
+        <pi/>
+      </mul>
+    </mul>
+  </vertical>
+</genotype>

@@ -1,0 +1,22 @@
+<genotype version="1" fitness="115.73999207523825" generation="1" gait="sidewinding" sidewinding_index="0.9894">
+  <horizontal>
+    <cos>
+      <add>
+        <mul>
+          <time/>
+          <pi/>
+        </mul>
+        <sub>
+          <segment/>
+          <pi/>
+        </sub>
+      </add>
+    </cos>
+  </horizontal>
+  <vertical>
+    <mul>
+      <adf/>
+      <pi/>
+    </mul>
+  </vertical>
+</genotype>

@@ -1,0 +1,49 @@
+<genotype version="1" fitness="132.05637260069793" generation="1" gait="sidewinding" sidewinding_index="0.9702">
+  <horizontal>
+    <cos>
+      <sub>
+        <sub>
+          <pi/>
+          <segment/>
+        </sub>
+        <div>
+          <time/>
+          <cos>
+            <const value="1.3532737594188071"/>
+          </cos>
+        </div>
+      </sub>
+    </cos>
+  </horizontal>
+  <vertical>
+    <mul>
+      <mul>
+        <cos>
+          <const value="0.1803816918861585"/>
+        </cos>
+        <div>
+          <mul>
+            <adf/>
+            <time/>
+          </mul>
+          <add>
+            <time/>
+            <segment/>
+          </add>
+        </div>
+      </mul>
+      <sub>
+        <add>
+          <time/>
+          <segment/>
+        </add>
+        <sin>
+          <sub>
+            <adf/>
+            <adf/>
+          </sub>
+        </sin>
+      </sub>
+    </mul>
+  </vertical>
+</genotype>

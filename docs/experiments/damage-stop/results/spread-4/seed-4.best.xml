@@ -1,0 +1,73 @@
+<genotype version="1" fitness="144.4680334669026" generation="28" gait="sidewinding" sidewinding_index="0.9856">
+  <horizontal>
+    <cos>
+      <sub>
+        <sub>
+          <pi/>
+          <segment/>
+        </sub>
+        <div>
+          <time/>
+          <cos>
+            <const value="1.3532737594188071"/>
+          </cos>
+        </div>
+      </sub>
+    </cos>
+  </horizontal>
+  <vertical>
+    <mul>
+      <mul>
+        <cos>
+          <sin>
+            <segment/>
+          </sin>
+        </cos>
+        <div>
+          <mul>
+            <adf/>
+            <pi/>
+          </mul>
+          <add>
+            <time/>
+            <segment/>
+          </add>
+        </div>
+      </mul>
+      <sub>
+        <add>
+          <time/>
+          <add>
+            <time/>
+            <segment/>
+          </add>
+        </add>
+        <sin>
+          <sub>
+            <cos>
+              <cos>
+                <const value="1.3209380037964829"/>
+              </cos>
+            </cos>
+            <sin>
+              <sub>
+                <cos>
+                  <add>
+                    <time/>
+                    <segment/>
+                  </add>
+                </cos>
+                <sin>
+                  <sub>
+                    <const value="1.7132290031188737"/>
+                    <const value="0.37131186344653955"/>
+                  </sub>
+                </sin>
+              </sub>
+            </sin>
+          </sub>
+        </sin>
+      </sub>
+    </mul>
+  </vertical>
+</genotype>

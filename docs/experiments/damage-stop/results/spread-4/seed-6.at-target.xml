@@ -1,0 +1,38 @@
+<genotype version="1" fitness="116.47751860856037" generation="3" gait="sidewinding" sidewinding_index="0.9338">
+  <horizontal>
+    <cos>
+      <sub>
+        <sub>
+          <pi/>
+          <segment/>
+        </sub>
+        <div>
+          <time/>
+          <cos>
+            <const value="1.3532737594188071"/>
+          </cos>
+        </div>
+      </sub>
+    </cos>
+  </horizontal>
+  <vertical>
+    <mul>
+      <mul>
+        <segment/>
+        <adf/>
+      </mul>
+      <sub>
+        <add>
+          <time/>
+          <segment/>
+        </add>
+        <sin>
+          <sub>
+            <adf/>
+            <adf/>
+          </sub>
+        </sin>
+      </sub>
+    </mul>
+  </vertical>
+</genotype>

@@ -1,0 +1,38 @@
+<genotype version="1" fitness="121.39497836375216" generation="7" gait="sidewinding" sidewinding_index="0.9491">
+  <horizontal>
+    <sin>
+      <mul>
+        <cos>
+          <const value="0.8878590428552087"/>
+        </cos>
+        <add>
+          <time/>
+          <add>
+            <time/>
+            <add>
+              <time/>
+              <add>
+                <time/>
+                <segment/>
+              </add>
+            </add>
+          </add>
+        </add>
+      </mul>
+    </sin>
+  </horizontal>
+  <vertical>
+    <sin>
+      <add>
+        <adf/>
+        <sub>
+          <time/>
+          <sub>
+            <time/>
+            <adf/>
+          </sub>
+        </sub>
+      </add>
+    </sin>
+  </vertical>
+</genotype>

@@ -1,0 +1,38 @@
+<genotype version="1" fitness="136.22073867208906" generation="8" gait="sidewinding" sidewinding_index="0.9853">
+  <horizontal>
+    <cos>
+      <mul>
+        <cos>
+          <const value="0.8878590428552087"/>
+        </cos>
+        <add>
+          <time/>
+          <add>
+            <time/>
+            <add>
+              <time/>
+              <add>
+                <time/>
+                <segment/>
+              </add>
+            </add>
+          </add>
+        </add>
+      </mul>
+    </cos>
+  </horizontal>
+  <vertical>
+    <sin>
+      <add>
+        <adf/>
+        <sub>
+          <time/>
+          <sub>
+            <time/>
+            <adf/>
+          </sub>
+        </sub>
+      </add>
+    </sin>
+  </vertical>
+</genotype>

@@ -1,0 +1,46 @@
+<genotype version="1" fitness="114.46071328217562" generation="15" gait="sidewinding" sidewinding_index="0.982">
+  <horizontal>
+    <cos>
+      <mul>
+        <sub>
+          <add>
+            <segment/>
+            <time/>
+          </add>
+          <sub>
+            <sub>
+              <sub>
+                <sub>
+                  <cos>
+                    <const value="1.1961570131872994"/>
+                  </cos>
+                  <time/>
+                </sub>
+                <time/>
+              </sub>
+              <time/>
+            </sub>
+            <time/>
+          </sub>
+        </sub>
+        <cos>
+          <mul>
+            <segment/>
+            <pi/>
+          </mul>
+        </cos>
+      </mul>
+    </cos>
+  </horizontal>
+  <vertical>
+    <sin>
+      <add>
+        <adf/>
+        <sub>
+          <adf/>
+          <const value="0.6299066349388887"/>
+        </sub>
+      </add>
+    </sin>
+  </vertical>
+</genotype>

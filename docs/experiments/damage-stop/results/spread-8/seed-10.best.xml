@@ -1,0 +1,63 @@
+<genotype version="1" fitness="93.06648600674498" generation="22" gait="rolling" sidewinding_index="0.991">
+  <horizontal>
+    <sin>
+      <div>
+        <add>
+          <mul>
+            <time/>
+            <const value="1.4661089754538856"/>
+          </mul>
+          <div>
+            <cos>
+              <pi/>
+            </cos>
+            <add>
+              <mul>
+                <pi/>
+                <const value="0.5733234249649499"/>
+              </mul>
+              <mul>
+                <segment/>
+                <const value="1.7775711474310756"/>
+              </mul>
+            </add>
+          </div>
+        </add>
+        <sin>
+          <cos>
+            <const value="1.1837278690006805"/>
+          </cos>
+        </sin>
+      </div>
+    </sin>
+  </horizontal>
+  <vertical>
+    <mul>
+      <mul>
+        <segment/>
+        <pi/>
+      </mul>
+      <div>
+        <cos>
+          <sub>
+            <mul>
+              <pi/>
+              <adf/>
+            </mul>
+            <mul>
+              <sub>
+                <adf/>
+                <adf/>
+              </sub>
+              <div>
+                <segment/>
+                <segment/>
+              </div>
+            </mul>
+          </sub>
+        </cos>
+        <adf/>
+      </div>
+    </mul>
+  </vertical>
+</genotype>

@@ -1,0 +1,45 @@
+<genotype version="1" fitness="79.59539212656456" generation="24" gait="rolling" sidewinding_index="0.9976">
+  <horizontal>
+    <cos>
+      <add>
+        <time/>
+        <add>
+          <time/>
+          <add>
+            <time/>
+            <add>
+              <pi/>
+              <time/>
+            </add>
+          </add>
+        </add>
+      </add>
+    </cos>
+  </horizontal>
+  <vertical>
+    <mul>
+      <sub>
+        <add>
+          <add>
+            <adf/>
+            <time/>
+          </add>
+          <cos>
+            <segment/>
+          </cos>
+        </add>
+        <sub>
+          <adf/>
+          <sub>
+            <const value="1.9798455075184953"/>
+            <adf/>
+          </sub>
+        </sub>
+      </sub>
+      <mul>
+        <adf/>
+        <pi/>
+      </mul>
+    </mul>
+  </vertical>
+</genotype>
