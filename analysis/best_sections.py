@@ -59,14 +59,16 @@ def mjcf_best(best_run: RunData, out: Path) -> tuple[list[tuple[str, str]], str]
     summary = _best_summary(best_run)
     figures = []
     if result.com_path is not None:
-        title = f"Best trial ({best_run.name}): {result.fitness:.2f} m"
+        title = f"Best trial ({best_run.name}): fitness {result.fitness:.2f}"
         figures.append((plots.root_path(result.com_path, out / "root-path.png", title).name,
                         "Best trial from above: the root body's path"))
     gen_h, gen_v = formulas(genotype)
+    trial = html.escape(best_run.config.mjcf.describe_trial())
     text = (f"<h2>Best program</h2><p>{html.escape(best_run.name)}, generation "
-            f"{html.escape(metadata.get('generation', '?'))}, distance travelled "
-            f"{summary['fitness']:.2f} m, heading {summary['heading_deg']:.1f} deg "
-            f"(re-simulated: {html.escape(result.status.value)}, {result.fitness:.2f} m)</p>"
+            f"{html.escape(metadata.get('generation', '?'))}, fitness "
+            f"{summary['fitness']:.2f} ({trial}), travelled "
+            f"{summary['displacement_m']:.2f} m, heading {summary['heading_deg']:.1f} deg "
+            f"(re-simulated: {html.escape(result.status.value)}, {result.fitness:.2f})</p>"
             f"<pre>GenH = {html.escape(gen_h)}\nGenV = {html.escape(gen_v)}</pre>")
     return figures, text
 

@@ -94,13 +94,15 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--height", type=int, default=360)
     parser.add_argument("--problem", choices=list(PROBLEMS), default=DEFAULT_PROBLEM)
     parser.add_argument("--settings", default="{}",
-                        help="the problem's evaluation settings ([sim] or [hexapod]) as JSON")
+                        help="the problem's evaluation settings ([sim] or [hexapod]) as JSON, "
+                             "or - to read them from the standard input (a user's model)")
     args = parser.parse_args(argv)
     text = args.file.read_text(encoding="utf-8")
     try:
         problem = PROBLEMS[args.problem]
+        given = sys.stdin.read() if args.settings == "-" else args.settings
         settings: Settings = section_from_mapping(
-            problem.settings_type, json.loads(args.settings), problem.settings_section)
+            problem.settings_type, json.loads(given), problem.settings_section)
         draw = problem.views().motion
         if draw is None:
             raise ValueError(f"a {problem.name} program has no motion to render")

@@ -1,191 +1,102 @@
 """The third problem's settings: any MuJoCo robot a user gives (``[mjcf]``).
 
-A user's model comes as MJCF text (``--set problem.model=robot.xml`` reads the file into
-``mjcf.model_xml`` when the config is loaded, so that a run's ``config.toml`` holds the model
-itself and a worker gets its text in every request, never a path). The text is checked here,
-on the master and on every worker, before anything else: at most :data:`MAX_MODEL_BYTES`,
-plain XML (no entities, no DTD), no ``<include>``, no ``<plugin>`` or ``<extension>`` and no
-attribute that names a file or a folder (``file``, ``meshdir``...), so that no request can
-make a worker read its disk; no generator of bodies (``<replicate>``, ``<composite>``,
-``<flexcomp>``) and no heightfield or texture grid over :data:`MAX_GRID_CELLS`; at most
-:data:`MAX_BODIES` bodies and :data:`MAX_COMPILED_BYTES` compiled; it must compile, hold at
-least one position actuator on a joint (a ``<position>`` servo), each with a control range or
-on a joint with one, and have a free-floating root body (a child of the world with a free
-joint), whose travel is the fitness (docs/mjcf.md).
+A user's model comes as a file (``--problem mjcf --set problem.model=robot.xml``): when the
+config is loaded, the master reads it with its includes and the files it names, from the
+model's own folder and below, into a bundle (``master/model_files.py``): ``mjcf.model_xml``
+holds the MJCF text with its includes inlined and each file attribute naming an asset by its
+hash, ``mjcf.model_assets`` the assets' bytes (base64). So a run's ``config.toml`` holds the
+model itself, and a request carries the text and the assets' names only: a worker gets the
+bytes once, by hash, and never opens a file (docs/mjcf.md). The text is checked against
+``common/mjcf_rules.py`` here, on the master and on every worker; what needs MuJoCo
+(compiling, sizes, actuators, the tracked body) is ``common/mjcf_model.py``'s.
+
+The fitness (docs/mjcf.md) is gymnasium's locomotion reward integrated over the trial::
+
+    forward_reward_weight x distance + healthy_reward x healthy seconds
+        - ctrl_cost_weight x integral of sum(ctrl^2) dt
+
+where the distance is the tracked body's travel over the ground (``fitness = "travel"``, in
+any direction) or its displacement along ``forward_axis`` (``"forward"``); with a
+``healthy_z_range`` or a ``healthy_max_tilt_deg``, a trial whose tracked body leaves them
+ends there (``terminate_when_unhealthy``), or earns no healthy reward while out.
 """
 
 from __future__ import annotations
 
+import base64
+import binascii
 import dataclasses
+import functools
+import hashlib
 import math
 import types
 from collections.abc import Mapping
+from typing import Any
 
-from lxml import etree
-
+from snakebot.common.mjcf_rules import (
+    ASSET_NAME,
+    MAX_ASSET_BYTES,
+    MAX_ASSETS,
+    MAX_BUNDLE_BYTES,
+    MAX_MODEL_BYTES,
+    ModelError,
+    check_model_text,
+)
 from snakebot.common.settings import MAX_CONTROL_STEPS, Settings, check_bounds, require
 
-MAX_MODEL_BYTES = 60_000  # within a request's overhead beyond its genotype (65,536 bytes)
-MAX_BODIES = 100
-MAX_COMPILED_BYTES = 16 * 1024 * 1024  # a compiled model's buffer and its data's arena
-MAX_GRID_CELLS = 1_000_000  # a heightfield's nrow x ncol, a texture's width x height
-# Elements that read other files or code, and generators whose output the text does not
-# bound (a <replicate count="100000">, a <composite> or <flexcomp> of any size).
-REFUSED_ELEMENTS = frozenset({"include", "plugin", "extension", "instance", "replicate",
-                              "composite", "flexcomp"})
-GRIDS = {"hfield": ("nrow", "ncol"), "texture": ("width", "height")}
+__all__ = ["FITNESSES", "MJCF_BOUNDS", "MjcfConfig", "ModelError", "asset_bytes",
+           "encode_assets"]
 
+FITNESSES = ("travel", "forward")
+FORWARD_AXES = ("x", "-x", "y", "-y")
 MJCF_BOUNDS: Mapping[str, tuple[float, float]] = types.MappingProxyType({
-    "timestep": (1e-5, 0.1), "control_dt": (1e-5, 1.0), "duration": (0.001, 600.0),
-    "max_speed": (0.001, 1e4),
+    "timestep": (0.0, 0.1), "control_dt": (1e-5, 1.0), "duration": (0.001, 600.0),
+    "max_speed": (0.001, 1e4), "forward_reward_weight": (-1e6, 1e6),
+    "ctrl_cost_weight": (0.0, 1e6), "healthy_reward": (-1e6, 1e6),
+    "healthy_max_tilt_deg": (0.0, 180.0),
 })
+MIN_TIMESTEP = 1e-5
 
 
-class ModelError(ValueError):
-    """A user's MJCF model that cannot be evolved; the message says why."""
+def encode_assets(assets: Mapping[str, bytes]) -> tuple[tuple[str, str], ...]:
+    """Assets as ``mjcf.model_assets`` holds them: (name, base64) pairs, sorted by name."""
+    return tuple((name, base64.b64encode(data).decode("ascii"))
+                 for name, data in sorted(assets.items()))
 
 
-def check_model_text(text: str) -> etree._Element:
-    """The model's XML root, once its text passes the rules of the module docstring that
-    need no compiling.
-
-    Raises:
-        ModelError: Naming the rule it breaks.
-    """
-    if not text.strip():
-        raise ModelError("no model: give one with --set problem.model=FILE.xml")
-    size = len(text.encode("utf-8"))
-    if size > MAX_MODEL_BYTES:
-        raise ModelError(f"the model is {size:,} bytes, over the bound of {MAX_MODEL_BYTES:,}")
-    parser = etree.XMLParser(resolve_entities=False, no_network=True, load_dtd=False,
-                             huge_tree=False, remove_comments=True)
-    try:
-        root = etree.fromstring(text.encode("utf-8"), parser)
-    except etree.XMLSyntaxError as exc:
-        raise ModelError(f"the model is not well-formed XML: {exc}") from None
-    if root.getroottree().docinfo.internalDTD is not None or "<!ENTITY" in text:
-        raise ModelError("the model declares a DTD or entities, which are refused")
-    if root.tag != "mujoco":
-        raise ModelError(f"the model's root is <{root.tag}>, not <mujoco>")
-    bodies = 0
-    for element in root.iter():
-        if not isinstance(element.tag, str):
-            continue
-        if element.tag in REFUSED_ELEMENTS:
-            raise ModelError(f"the model has an <{element.tag}>: a worker reads no other "
-                             f"file and loads no plugin")
-        for name in element.attrib:
-            if name == "file" or name.endswith(("file", "dir")):
-                raise ModelError(f"<{element.tag} {name}=...> names a file or a folder: a "
-                                 f"model must be self-contained")
-        bodies += element.tag == "body"
-        if element.tag in GRIDS:
-            _check_grid(element, *GRIDS[element.tag])
-    if bodies > MAX_BODIES:
-        raise ModelError(f"the model has {bodies} bodies, over the bound of {MAX_BODIES}")
-    return root
-
-
-def _check_grid(element: etree._Element, rows: str, columns: str) -> None:
-    """Refuse a heightfield or texture whose grid would take more memory than its text."""
-    try:
-        cells = int(element.get(rows, "0")) * int(element.get(columns, "0"))
-    except ValueError:
-        return  # not a number: MuJoCo's compiler says so
-    if cells > MAX_GRID_CELLS:
-        raise ModelError(f"<{element.tag}> of {cells:,} cells is over the bound of "
-                         f"{MAX_GRID_CELLS:,}")
-
-
-def compile_model(text: str, timestep: float) -> object:
-    """Check, compile and inspect a model; the ``mujoco.MjModel`` (with ``timestep``).
+def asset_bytes(pairs: tuple[tuple[str, str], ...]) -> dict[str, bytes]:
+    """``mjcf.model_assets`` as bytes by name, each checked against the hash its name
+    carries.
 
     Raises:
-        ModelError: When the text breaks a rule, does not compile, has no position
-            actuator on a joint (or one without a control range and a joint range), or no
-            free-floating root body.
+        ModelError: On a bad name, bad base64, a hash that does not match, or a bundle
+            over its bounds.
     """
-    import mujoco  # on every role of this project; here only when a model is checked
-
-    check_model_text(text)
-    try:
-        model = mujoco.MjModel.from_xml_string(text)
-    except ValueError as exc:
-        raise ModelError(f"MuJoCo does not compile the model: {exc}") from None
-    if model.nbody - 1 > MAX_BODIES:
-        raise ModelError(f"the model has {model.nbody - 1} bodies, over the bound of "
-                         f"{MAX_BODIES}")
-    if model.nbuffer + model.narena > MAX_COMPILED_BYTES:
-        raise ModelError(f"the compiled model would take {model.nbuffer + model.narena:,} "
-                         f"bytes with its data (<size memory> included), over the bound of "
-                         f"{MAX_COMPILED_BYTES:,}")
-    model.opt.timestep = timestep
-    if not position_actuators(model):
-        raise ModelError("the model has no position actuator on a joint (a <position> "
-                         "servo) for the program to drive")
-    for actuator in position_actuators(model):
-        control_range(model, actuator)  # raises where there is none
-    root_body(model)
-    return model
-
-
-def model_ready(settings: MjcfConfig) -> None:
-    """Compile the settings' model once, so that a run whose model cannot be driven stops
-    before it starts.
-
-    Raises:
-        ModelError: As :func:`compile_model`.
-    """
-    compile_model(settings.model_xml, settings.timestep)
-
-
-def position_actuators(model: object) -> list[int]:
-    """The model's position servos on joints: affine bias with a negative position gain."""
-    import mujoco
-
-    m: mujoco.MjModel = model
-    return [a for a in range(m.nu)
-            if m.actuator_trntype[a] == mujoco.mjtTrn.mjTRN_JOINT
-            and m.actuator_biastype[a] == mujoco.mjtBias.mjBIAS_AFFINE
-            and m.actuator_biasprm[a, 1] < 0]
-
-
-def control_range(model: object, actuator: int) -> tuple[float, float]:
-    """An actuator's control range, else its joint's range.
-
-    Raises:
-        ModelError: When it has neither.
-    """
-    import mujoco
-
-    m: mujoco.MjModel = model
-    if m.actuator_ctrllimited[actuator]:
-        low, high = m.actuator_ctrlrange[actuator]
-        return float(low), float(high)
-    joint = m.actuator_trnid[actuator, 0]
-    if m.jnt_limited[joint]:
-        low, high = m.jnt_range[joint]
-        return float(low), float(high)
-    name = mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_ACTUATOR, actuator) or str(actuator)
-    raise ModelError(f"actuator {name} has no control range and its joint no range: the "
-                     f"program's value cannot be scaled to it")
-
-
-def root_body(model: object) -> int:
-    """The free-floating root body: a child of the world with a free joint.
-
-    Raises:
-        ModelError: When there is none.
-    """
-    import mujoco
-
-    m: mujoco.MjModel = model
-    for joint in range(m.njnt):
-        body = m.jnt_bodyid[joint]
-        if m.jnt_type[joint] == mujoco.mjtJoint.mjJNT_FREE and m.body_parentid[body] == 0:
-            return int(body)
-    raise ModelError("the model has no free-floating root body (a child of <worldbody> "
-                     "with a <freejoint/>): its travel is the fitness")
+    if len(pairs) > MAX_ASSETS:
+        raise ModelError(f"the bundle has {len(pairs):,} assets, over the bound of "
+                         f"{MAX_ASSETS:,}")
+    assets: dict[str, bytes] = {}
+    total = 0
+    for pair in pairs:
+        if len(pair) != 2:
+            raise ModelError("mjcf.model_assets holds [name, base64] pairs")
+        name, text = pair
+        if not ASSET_NAME.fullmatch(name):
+            raise ModelError(f"asset name {name[:80]!r} is not a SHA-256 and an extension")
+        if len(text) > MAX_ASSET_BYTES * 4 // 3 + 4:
+            raise ModelError(f"asset {name} is over the bound of {MAX_ASSET_BYTES:,} bytes")
+        try:
+            data = base64.b64decode(text, validate=True)
+        except (binascii.Error, ValueError):
+            raise ModelError(f"asset {name} is not base64") from None
+        if hashlib.sha256(data).hexdigest() != name[:64]:
+            raise ModelError(f"asset {name}'s bytes do not have the hash its name says")
+        total += len(data)
+        assets[name] = data
+    if total > MAX_BUNDLE_BYTES:
+        raise ModelError(f"the bundle's assets take {total:,} bytes, over the bound of "
+                         f"{MAX_BUNDLE_BYTES:,}")
+    return assets
 
 
 @dataclasses.dataclass(frozen=True)
@@ -193,30 +104,128 @@ class MjcfConfig(Settings):
     """A user's robot and its trial (``[mjcf]``).
 
     Attributes:
-        model_xml: The model's MJCF text (read from ``problem.model`` when the config is
-            loaded; see the module docstring for what it must be).
+        model_xml: The bundle's MJCF text (read from ``problem.model`` when the config is
+            loaded; see the module docstring).
+        model_assets: The bundle's assets: (name, base64) pairs; a request carries none
+            (a worker gets them by hash).
         duration: Trial length in simulated seconds.
-        control_dt: Controller period in seconds (a whole multiple of ``timestep``).
-        timestep: Physics step in seconds (it replaces the model's own).
-        max_speed: Root body speed in m/s above which the trial counts as diverged.
+        control_dt: Controller period in seconds; with the model's own physics step it is
+            rounded to a whole number of steps.
+        timestep: Physics step in seconds; 0 keeps the model's own.
+        max_speed: Tracked body speed in m/s above which the trial counts as diverged.
+        actuators: The actuators the program drives, by name, in its output order; empty:
+            every actuator, in the model's order.
+        track_body: The body whose travel is the fitness; empty: the root of the first
+            joint's tree (the torso of gymnasium's and dm_control's robots).
+        fitness: ``travel`` (over the ground, any direction) or ``forward`` (along
+            ``forward_axis``, negative backwards).
+        forward_axis: ``x``, ``-x``, ``y`` or ``-y``.
+        forward_reward_weight: Fitness per metre of distance.
+        ctrl_cost_weight: Fitness lost per second of unit squared control, summed over the
+            driven actuators.
+        healthy_reward: Fitness per second the robot is healthy.
+        healthy_z_range: The tracked body's healthy height range [low, high] in metres;
+            empty: no height rule.
+        healthy_max_tilt_deg: The tracked body's largest healthy tilt from upright (its
+            z axis from the world's), degrees; 180: no tilt rule.
+        terminate_when_unhealthy: End the trial when the robot becomes unhealthy (else it
+            only earns no healthy reward while it is).
     """
 
     model_xml: str = ""
+    model_assets: tuple[tuple[str, str], ...] = ()
     duration: float = 8.0
     control_dt: float = 0.04
-    timestep: float = 0.008
+    timestep: float = 0.0
     max_speed: float = 10.0
+    actuators: tuple[str, ...] = ()
+    track_body: str = ""
+    fitness: str = "travel"
+    forward_axis: str = "x"
+    forward_reward_weight: float = 1.0
+    ctrl_cost_weight: float = 0.0
+    healthy_reward: float = 0.0
+    healthy_z_range: tuple[float, ...] = ()
+    healthy_max_tilt_deg: float = 180.0
+    terminate_when_unhealthy: bool = True
 
     def __post_init__(self) -> None:
         check_bounds(self, "mjcf", MJCF_BOUNDS, {"model_xml": MAX_MODEL_BYTES})
-        ratio = self.control_dt / self.timestep
-        require(abs(ratio - round(ratio)) < 1e-9 and round(ratio) >= 1,
-                "mjcf.control_dt must be a whole multiple of mjcf.timestep")
+        require(self.timestep == 0.0 or self.timestep >= MIN_TIMESTEP,
+                f"mjcf.timestep must be 0 (the model's own) or at least {MIN_TIMESTEP:g} s")
+        if self.timestep:
+            ratio = self.control_dt / self.timestep
+            require(abs(ratio - round(ratio)) < 1e-9 and round(ratio) >= 1,
+                    "mjcf.control_dt must be a whole multiple of mjcf.timestep")
         steps = self.duration / self.control_dt
-        require(abs(steps - round(steps)) < 1e-9 and math.isfinite(steps),
-                "mjcf.duration must be a whole multiple of mjcf.control_dt")
-        require(self.control_steps <= MAX_CONTROL_STEPS,
-                f"a trial of {self.control_steps:,} control steps is over the bound of "
+        require(math.isfinite(steps) and self.control_steps <= MAX_CONTROL_STEPS,
+                f"a trial of {steps:,.0f} control steps is over the bound of "
                 f"{MAX_CONTROL_STEPS:,}")
+        require(self.fitness in FITNESSES,
+                f"mjcf.fitness must be one of {', '.join(FITNESSES)}, not {self.fitness!r}")
+        require(self.forward_axis in FORWARD_AXES, f"mjcf.forward_axis must be one of "
+                f"{', '.join(FORWARD_AXES)}, not {self.forward_axis!r}")
+        self._check_lists()
         if self.model_xml:
-            check_model_text(self.model_xml)
+            check_model_text(self.model_xml, self.asset_names if self.model_assets else None)
+        if self.model_assets:
+            asset_bytes(self.model_assets)
+
+    def _check_lists(self) -> None:
+        require(len(self.actuators) <= 1000 and all(0 < len(a) <= 256 for a in self.actuators),
+                "mjcf.actuators is a list of at most 1000 actuator names")
+        z = self.healthy_z_range
+        require(len(z) in (0, 2), "mjcf.healthy_z_range is [low, high] or empty")
+        require(all(math.isfinite(v) and abs(v) <= 1e4 for v in z) and (not z or z[0] < z[1]),
+                "mjcf.healthy_z_range must be two finite heights in metres, low < high")
+
+    @property
+    def asset_names(self) -> frozenset[str]:
+        """The names of the bundle's assets."""
+        return frozenset(name for name, _ in self.model_assets)
+
+    @functools.cached_property
+    def assets(self) -> dict[str, bytes]:
+        """The bundle's assets as bytes by name (checked in ``__post_init__``)."""
+        return asset_bytes(self.model_assets)
+
+    def bundle_assets(self) -> Mapping[str, bytes]:
+        """The bundle's assets, which a worker asks the master for by name."""
+        return self.assets
+
+    @property
+    def substeps(self) -> int:
+        """Physics steps per control step, where the physics step is given (with the
+        model's own, the compiled model decides: ``common/mjcf_model.Drive``)."""
+        return round(self.control_dt / self.timestep) if self.timestep else 1
+
+    @property
+    def healthy_rule(self) -> bool:
+        """Whether any healthy rule applies."""
+        return bool(self.healthy_z_range) or self.healthy_max_tilt_deg < 180.0
+
+    def describe_trial(self) -> str:
+        """The trial, its fitness and its healthy rule."""
+        what = ("travel in any direction" if self.fitness == "travel"
+                else f"displacement along {self.forward_axis}")
+        rules = []
+        if self.healthy_z_range:
+            rules.append(f"height in [{self.healthy_z_range[0]:g}, "
+                         f"{self.healthy_z_range[1]:g}] m")
+        if self.healthy_max_tilt_deg < 180.0:
+            rules.append(f"tilt under {self.healthy_max_tilt_deg:g} deg")
+        healthy = (f"; healthy: {' and '.join(rules)}"
+                   + (", else it ends" if self.terminate_when_unhealthy else "")
+                   if rules else "")
+        return (f"{self.duration:g} s of your robot, fitness {self.forward_reward_weight:g} x "
+                f"{what}" + (f" - {self.ctrl_cost_weight:g} x control cost"
+                             if self.ctrl_cost_weight else "")
+                + (f" + {self.healthy_reward:g} per healthy second" if self.healthy_reward
+                   else "") + healthy)
+
+    def to_map(self) -> dict[str, Any]:
+        """The ``sim_map`` a request carries: every key but the assets' bytes (a worker
+        gets those by the hashes the text names)."""
+        mapping = super().to_map()
+        mapping.pop("model_assets")
+        return mapping

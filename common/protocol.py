@@ -28,7 +28,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Collection, Mapping, Sequence
 from typing import Any
 
 import msgpack
@@ -49,6 +49,10 @@ _REPLY_KEYS = frozenset(REPLY_FIELDS)
 _GROUPED_KEYS = _REPLY_KEYS - {"worker"}  # the worker is named once, in the envelope
 _ADVERTISED = list(VERSIONS)
 _OLDEST = [VERSION]
+
+
+AssetFetch = Callable[[Collection[str]], Mapping[str, bytes]]
+"""A worker's means to get bundle assets it lacks from the master, by name (those it got)."""
 
 
 class ProtocolError(ValueError):
@@ -73,6 +77,17 @@ def worker_token_key(worker_id: str, zid: str, prefix: str = PREFIX) -> str:
 def worker_eval_key(worker_id: str, prefix: str = PREFIX) -> str:
     """The queryable key of a worker."""
     return f"{prefix}/worker/{worker_id}/eval"
+
+
+def asset_key(name: str, prefix: str = PREFIX) -> str:
+    """The key a master answers a bundle asset on: its content-addressed name (a worker
+    that lacks an asset a request's model names asks for it there, once)."""
+    return f"{prefix}/assets/{name}"
+
+
+def assets_selector(prefix: str = PREFIX) -> str:
+    """The key expression of every bundle asset a master serves."""
+    return f"{prefix}/assets/*"
 
 
 def worker_tokens_selector(prefix: str = PREFIX) -> str:

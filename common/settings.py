@@ -86,6 +86,21 @@ class Settings:
         mapping: dict[str, Any] = dataclasses.asdict(self)  # type: ignore[call-overload]
         return mapping
 
+    def describe_trial(self) -> str:
+        """The trial these settings run, in a line for people (``snakebot evaluate``)."""
+        return f"a {self.duration:g} s trial"
+
+    def to_fields(self) -> dict[str, Any]:
+        """Every field and its value, to rebuild the section (:meth:`to_map` may leave out
+        what a request does not carry)."""
+        fields: dict[str, Any] = dataclasses.asdict(self)  # type: ignore[call-overload]
+        return fields
+
+    def bundle_assets(self) -> Mapping[str, bytes]:
+        """The files its model's text names, by content-addressed name: what a worker may
+        ask the master for (none here: a model built from the settings alone)."""
+        return {}
+
     @functools.cached_property
     def key(self) -> str:
         """The ``sim_key``: canonical text of every setting (the fitness cache's key)."""

@@ -27,6 +27,8 @@ from snakebot.common.protocol import (
     PREFIX,
     ProtocolError,
     Request,
+    asset_key,
+    assets_selector,
     decode_replies,
     encode_batch_request,
     encode_request,
@@ -98,6 +100,8 @@ class ZenohEvaluator:
     Attributes:
         on_result: Optional ``(job index, result, worker)`` hook, called on the evaluating
             thread as each result arrives (progress displays, tests).
+        assets_served: Bundle assets sent to workers that asked for them (a user's model
+            with files: once per worker and asset, not per request).
     """
 
     def __init__(self, session: zenoh.Session, problem: Problem, settings: Settings,
@@ -115,15 +119,29 @@ class ZenohEvaluator:
         self._events: queue.SimpleQueue[_Live | _Answer | _Ended | _Cancel] = queue.SimpleQueue()
         self._cancelled = False
         self.on_result: Callable[[int, EvalResult, str], None] | None = None
+        self._assets: dict[str, bytes] = dict(settings.bundle_assets())
+        self.assets_served = 0  # bundle assets sent to workers that lacked them
         self._subscriber = session.liveliness().declare_subscriber(
             worker_tokens_selector(prefix), direct_callback(self._on_token), history=True)
+        self._asset_queryable = session.declare_queryable(assets_selector(prefix),
+                                                          direct_callback(self._on_asset))
 
     @property
     def stats(self) -> DispatchStats:
         """Counters over the evaluator's life."""
         return self._core.stats
 
-    # -- Zenoh callbacks: only queue events --------------------------------------------
+    # -- Zenoh callbacks: only queue events (or serve a bundle's bytes) ----------------
+
+    def _on_asset(self, query: zenoh.Query) -> None:
+        """A worker asks for a bundle asset it lacks: its bytes, where this master's
+        settings hold it (content-addressed: the worker checks the hash)."""
+        with query:
+            name = str(query.key_expr).rpartition("/")[2]
+            data = self._assets.get(name)
+            if data is not None:
+                query.reply(asset_key(name, self._prefix), data)
+                self.assets_served += 1
 
     def _on_token(self, sample: zenoh.Sample) -> None:
         announced = worker_id_from_token(str(sample.key_expr), self._prefix)
@@ -274,6 +292,7 @@ class ZenohEvaluator:
         """One batch through the core: the results and who gave each ("" = a failure)."""
         core = self._core
         sim_map, problem = settings.to_map(), self._problem.name
+        self._assets.update(settings.bundle_assets())  # what its workers may ask for
         self._drain()
         core.start_batch(len(documents), avoid, [len(d) for d in documents])
         workers = [""] * len(documents)
@@ -332,6 +351,8 @@ class ZenohEvaluator:
         """Stop watching worker tokens."""
         with contextlib.suppress(zenoh.ZError):  # the session may already be closed
             self._subscriber.undeclare()
+        with contextlib.suppress(zenoh.ZError):
+            self._asset_queryable.undeclare()
 
     def __enter__(self) -> ZenohEvaluator:
         return self

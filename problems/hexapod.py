@@ -138,7 +138,7 @@ class HexapodProblem:
         from snakebot.worker.hexapod.model import HexapodModels, mjcf_text
         from snakebot.worker.side import WorkerSide
 
-        return WorkerSide(evaluate_cpg_xml, lambda size: HexapodModels(max_bytes=size),
+        return WorkerSide(evaluate_cpg_xml, lambda size, fetch: HexapodModels(max_bytes=size),
                           MODEL_BYTES, mjcf_text)
 
     def views(self) -> Views:

@@ -1,16 +1,18 @@
 """A user's own MuJoCo robot, driven by the Snakebot's kind of program (``<genotype>``
-documents without range finders: GenH drives the even actuators, GenV the odd ones,
-``segment`` reads the actuator's index); ``[mjcf]`` and ``[gp]`` (docs/mjcf.md)."""
+documents without range finders: GenH drives the even outputs, GenV the odd ones,
+``segment`` reads the output pair's index); ``[mjcf]`` and ``[gp]`` (docs/mjcf.md)."""
 
 from __future__ import annotations
 
 import dataclasses
+import warnings
 from collections.abc import Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from snakebot.common.gp_config import GPConfig
-from snakebot.common.mjcf_config import MjcfConfig, model_ready
+from snakebot.common.mjcf_config import MjcfConfig, encode_assets
+from snakebot.common.mjcf_rules import ModelError
 from snakebot.common.result import EvalResult
 from snakebot.common.settings import ConfigError, Settings
 from snakebot.problems.base import GenotypeCodec
@@ -21,7 +23,7 @@ if TYPE_CHECKING:
     from snakebot.master.search import Search
     from snakebot.worker.side import WorkerSide
 
-MODEL_BYTES = 16 * 1024 * 1024  # its share of a worker's 128 MB of compiled models
+MODEL_BYTES = 320 * 1024 * 1024  # compiled user models a worker keeps (a dog: 125 MB)
 
 
 class MjcfProblem(GenotypeCodec):
@@ -33,7 +35,7 @@ class MjcfProblem(GenotypeCodec):
     settings_type: type[Settings] = MjcfConfig
     params_section = "gp"
     params_type: type[Any] = GPConfig
-    gait_classes: tuple[str, ...] = ("still", "moving")
+    gait_classes: tuple[str, ...] = ("still", "moving", "fell")
     uses_model_file = True
 
     def settings(self, config: Config) -> MjcfConfig:
@@ -47,34 +49,44 @@ class MjcfProblem(GenotypeCodec):
         return params
 
     def resolve(self, config: Config) -> Config:
-        """The config with ``problem.model``'s text read into ``mjcf.model_xml`` (where that
-        is still empty), so that a run's ``config.toml`` holds the model it ran, not its
-        path (:meth:`ready` then compiles it, before a run starts).
+        """The config with ``problem.model``'s file read into a bundle (``mjcf.model_xml``
+        and ``mjcf.model_assets``; ``master/model_files.py``) where the model is still
+        empty, so that a run's ``config.toml`` holds the model it ran, not its path
+        (:meth:`ready` then compiles it, before a run starts).
 
         Raises:
-            ConfigError: When the file cannot be read, or the model is refused.
+            ConfigError: When a file cannot be read, or the model is refused.
         """
+        from snakebot.master.model_files import load_bundle
+
         settings = self.settings(config)
         if not config.problem.model or settings.model_xml:
             return config
         path = Path(config.problem.model)
         try:
-            text = path.read_text(encoding="utf-8")
-        except (OSError, UnicodeDecodeError) as exc:
-            raise ConfigError(f"cannot read the model {path}: {exc}") from None
-        try:
-            return config.with_section(self.settings_section,
-                                       dataclasses.replace(settings, model_xml=text))
-        except ValueError as exc:
-            raise ConfigError(f"the model {path}: {exc}") from None
+            text, assets = load_bundle(path)
+            bundled = dataclasses.replace(settings, model_xml=text,
+                                          model_assets=encode_assets(assets))
+        except ValueError as exc:  # a ModelError, or a section's check
+            raise ConfigError(f"problem.model: {exc}") from None
+        return config.with_section(self.settings_section, bundled)
 
     def ready(self, settings: MjcfConfig) -> None:
-        """Compile the model once.
+        """Compile the model once, and warn of the actuators the program leaves at 0.
 
         Raises:
             ModelError: (a ``ValueError``) when it cannot be driven.
         """
-        model_ready(settings)
+        from snakebot.worker.mjcf import build_robot
+
+        if not settings.model_xml:
+            raise ModelError("no model: give one with --problem mjcf --set "
+                             "problem.model=FILE.xml")
+        robot = build_robot(settings)
+        if robot.drive.idle:
+            warnings.warn(f"mjcf: the program drives {len(robot.drive.actuators)} of the "
+                          f"model's {robot.model.nu} actuators; left at 0: "
+                          f"{', '.join(robot.drive.idle)}", stacklevel=2)
 
     def record(self, population: Sequence[Any], results: Sequence[EvalResult],
                best_index: int) -> dict[str, Any]:
@@ -100,7 +112,8 @@ class MjcfProblem(GenotypeCodec):
         from snakebot.worker.mjcf import MjcfModels, evaluate_mjcf_xml
         from snakebot.worker.side import WorkerSide
 
-        return WorkerSide(evaluate_mjcf_xml, lambda size: MjcfModels(max_bytes=size),
+        return WorkerSide(evaluate_mjcf_xml,
+                          lambda size, fetch: MjcfModels(max_bytes=size, fetch=fetch),
                           MODEL_BYTES, lambda settings: settings.model_xml)
 
     def views(self) -> Views:
@@ -109,7 +122,8 @@ class MjcfProblem(GenotypeCodec):
         from snakebot.analysis.motion import mjcf_motion
         from snakebot.analysis.views import Views
 
-        return Views(mjcf_motion, "distance travelled (m)", True, False, mjcf_best)
+        return Views(mjcf_motion, "fitness (by default the distance travelled, m)", True,
+                     False, mjcf_best)
 
 
 PROBLEM = MjcfProblem()

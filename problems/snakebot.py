@@ -85,7 +85,7 @@ class SnakebotProblem(GenotypeCodec):
         from snakebot.worker.model import ModelCache, mjcf_text
         from snakebot.worker.side import WorkerSide
 
-        return WorkerSide(evaluate_xml, lambda size: ModelCache(max_bytes=size), MODEL_BYTES,
+        return WorkerSide(evaluate_xml, lambda size, fetch: ModelCache(max_bytes=size), MODEL_BYTES,
                           mjcf_text)
 
     def views(self) -> Views:

@@ -120,7 +120,7 @@ def _settings(settings: Config | Settings | None,
     base = problem.settings(chosen) if isinstance(chosen, Config) else chosen
     if not fields:
         return problem, base
-    return problem, section_from_mapping(problem.settings_type, {**base.to_map(), **fields},
+    return problem, section_from_mapping(problem.settings_type, {**base.to_fields(), **fields},
                                          problem.settings_section)
 
 

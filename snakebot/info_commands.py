@@ -18,6 +18,7 @@ from snakebot.options import (
     config_from_args,
     output_file_problem,
     output_folder_problem,
+    use_the_runs_config,
 )
 from snakebot.problems import PROBLEMS, Problem, problem_of_document
 from snakebot.worker.side import WorkerModels, evaluate_document
@@ -180,6 +181,7 @@ def _run_report(args: argparse.Namespace) -> int:
 def _run_replay(args: argparse.Namespace) -> int:
     from snakebot.analysis.render import RenderingUnavailable, usable_backend
 
+    use_the_runs_config(args, args.file, "replay")
     try:
         config = config_from_args(args)
         text = args.file.read_bytes()
@@ -209,10 +211,11 @@ def _run_replay(args: argparse.Namespace) -> int:
     command = [sys.executable, "-m", "snakebot.analysis.replay", str(args.file),
                "--out", str(args.out), "--frames", str(args.frames or 0), "--fps", str(args.fps),
                "--width", str(args.width), "--height", str(args.height),
-               "--problem", problem.name,
-               "--settings", json.dumps(problem.settings(config).to_map())]
+               "--problem", problem.name, "--settings", "-"]
+    fields = json.dumps(problem.settings(config).to_fields())  # a model can be large
     try:
-        return subprocess.run(command, env=env, check=False).returncode
+        return subprocess.run(command, env=env, check=False,
+                              input=fields.encode("utf-8")).returncode
     except KeyboardInterrupt:  # the renderer got the same Ctrl-C and stops quietly too
         print("snakebot replay: interrupted", file=sys.stderr)
         return 130

@@ -5,7 +5,11 @@ from __future__ import annotations
 from pathlib import Path
 
 from snakebot.common.config import ConfigError, Override
-from snakebot.common.config_options import add_config_options, config_from_args
+from snakebot.common.config_options import (
+    add_config_options,
+    config_from_args,
+    use_the_runs_config,
+)
 
 
 def output_file_problem(path: Path) -> str:
@@ -30,4 +34,4 @@ def output_folder_problem(path: Path) -> str:
 
 
 __all__ = ["ConfigError", "Override", "add_config_options", "config_from_args",
-           "output_file_problem", "output_folder_problem"]
+           "output_file_problem", "output_folder_problem", "use_the_runs_config"]

@@ -17,21 +17,24 @@ then withdraws the liveliness token and the queryable.
 
 from __future__ import annotations
 
+import hashlib
 import queue
 import threading
 import time
-from collections.abc import Iterator, Mapping
+from collections.abc import Collection, Iterator, Mapping
 from typing import Any
 
 import zenoh
 
 from snakebot.common.config import ConfigError, section_from_mapping
 from snakebot.common.genotype import GenotypeLimits
+from snakebot.common.mjcf_rules import ASSET_NAME, MAX_MODEL_BYTES
 from snakebot.common.protocol import (
     GROUP_FLUSH_S,
     GROUP_VERSION,
     PREFIX,
     ProtocolError,
+    asset_key,
     bad_request,
     decode_requests,
     encode_grouped_reply,
@@ -53,7 +56,8 @@ from snakebot.worker.memory import (
 )
 from snakebot.worker.side import WorkerModels, evaluate_document
 
-REQUEST_OVERHEAD_BYTES = 65_536  # a request's bytes beyond its genotype document
+REQUEST_OVERHEAD_BYTES = MAX_MODEL_BYTES + 65_536  # beyond its genotype: a user's model too
+ASSET_TIMEOUT_S = 30.0  # to get one bundle asset from the master
 ENGINE = simulator()  # what every reply says this worker simulates with
 
 
@@ -199,7 +203,7 @@ class WorkerService:
         self._limits = limits
         self._wall_limit_s = wall_limit_s
         self._prefix = prefix
-        self._models = WorkerModels()
+        self._models = WorkerModels(fetch_assets=self._fetch_assets)
         self._sim_maps = SimMapCache()
         self._queries: queue.Queue[zenoh.Query | None] = queue.Queue()
         self.served = 0
@@ -235,6 +239,23 @@ class WorkerService:
                                     self._wall_limit_s, self._sim_maps):
             query.reply(query.key_expr, reply)  # each job's result as soon as it is done
         return len(payload)
+
+    def _fetch_assets(self, names: Collection[str]) -> dict[str, bytes]:
+        """Bundle assets this worker lacks, asked of the masters by name; those that came
+        back with the hash their name carries (the others are left out)."""
+        fetched: dict[str, bytes] = {}
+        for name in names:
+            if not ASSET_NAME.fullmatch(name):
+                continue
+            for reply in self._session.get(asset_key(name, self._prefix),
+                                           timeout=ASSET_TIMEOUT_S):
+                if reply.ok is None:
+                    continue
+                data = reply.ok.payload.to_bytes()
+                if hashlib.sha256(data).hexdigest() == name[:64]:
+                    fetched[name] = data
+                    break
+        return fetched
 
     def stop(self) -> None:
         """Finish the current evaluation, then undeclare and return from :meth:`serve`."""

@@ -125,7 +125,7 @@ class TwoLinkProblem(GenotypeCodec):
         """:func:`evaluate`, with no models to cache."""
         from snakebot.worker.side import WorkerSide
 
-        return WorkerSide(evaluate, lambda size: None, 0,
+        return WorkerSide(evaluate, lambda size, fetch: None, 0,
                           lambda settings: "<!-- the two-link arm has no MuJoCo model -->")
 
     def views(self) -> Any:

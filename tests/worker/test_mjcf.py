@@ -9,9 +9,13 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from snakebot.common import mjcf_model
 from snakebot.common.genotype import parse
-from snakebot.common.mjcf_config import MjcfConfig, ModelError, check_model_text
+from snakebot.common.mjcf_config import MjcfConfig, ModelError
+from snakebot.common.mjcf_model import biggest_item, compile_bundle
+from snakebot.common.mjcf_rules import check_model_text
 from snakebot.common.result import Status
+from snakebot.problems.mjcf import PROBLEM
 from snakebot.worker.mjcf import MjcfModels, control_table, evaluate_mjcf_xml
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -81,7 +85,10 @@ def test_a_target_is_clipped_to_its_actuators_range_or_else_its_joints():
     ("<robot/>", "not <mujoco>"),
     ("<mujoco><include file='other.xml'/></mujoco>", "<include>"),
     ("<mujoco><asset><mesh name='m' file='m.stl'/></asset></mujoco>", "names a file"),
-    ("<mujoco><compiler meshdir='/etc'/></mujoco>", "names a file"),
+    ("<mujoco><compiler meshdir='/etc'/></mujoco>", "names a folder"),
+    ("<mujoco><asset><texture name='t' type='cube' fileright='/etc/passwd'/></asset></mujoco>",
+     "names a file"),
+    ("<mujoco><asset><texture name='t' filebogus='x'/></asset></mujoco>", "not a file attribute"),
     ("<!DOCTYPE m [<!ENTITY x 'y'>]><mujoco>&x;</mujoco>", "DTD or entities"),
     ("<mujoco><extension><plugin plugin='p'/></extension></mujoco>", "<extension>"),
     ("<mujoco><worldbody>" + "<body><geom size='0.1'/></body>" * 101 + "</worldbody></mujoco>",
@@ -103,13 +110,13 @@ def test_a_model_breaking_a_rule_is_refused_before_it_is_compiled(text, words):
 
 def test_an_oversized_model_is_refused():
     with pytest.raises(ValueError, match=r"over the bound|longer than"):
-        MjcfConfig(model_xml="<mujoco>" + " " * 70_000 + "</mujoco>")
+        MjcfConfig(model_xml="<mujoco>" + " " * 300_000 + "</mujoco>")
 
 
 @pytest.mark.parametrize(("text", "words"), [
-    (robot(actuator='<motor joint="j"/>'), "no position actuator"),
-    (robot(root=""), "no free-floating root body"),
-    (robot(joint=""), "no control range"),
+    (robot(actuator=""), "no actuator"),
+    (robot(actuator='<motor joint="j"/>'), "has no ctrlrange"),
+    (robot(joint=""), "has no ctrlrange and its joint no range"),
     (robot(actuator='<position joint="nowhere"/>'), "does not compile"),
     (robot().replace("<worldbody>", "<size memory='1G'/><worldbody>"), "<size memory>"),
 ])
@@ -117,6 +124,18 @@ def test_a_model_a_program_cannot_drive_comes_back_as_a_bad_request(text, words)
     result = evaluate_mjcf_xml(SIDEWINDER, MjcfConfig(model_xml=text, duration=0.2),
                                MjcfModels())
     assert result.status is Status.BAD_REQUEST and words in result.error
+
+
+def test_a_compiled_model_over_its_bound_is_refused_naming_its_biggest_item(monkeypatch):
+    sky = robot().replace("<worldbody>", "<asset><texture name='sky' type='skybox' "
+                          "builtin='gradient' width='800' height='800'/></asset><worldbody>")
+    model = compile_bundle(sky, {})
+    assert biggest_item(model) == ("texture 'sky'", 800 * 800 * 6 * 3)
+    monkeypatch.setattr(mjcf_model, "MAX_COMPILED_BYTES", 10_000_000)
+    with pytest.raises(ModelError, match=r"over the bound of 10,000,000; its biggest item is "
+                                         r"texture 'sky' \(11,520,000 bytes\)"):
+        compile_bundle(sky, {})
+    compile_bundle(robot(), {})  # the same robot without its sky is under it
 
 
 @pytest.mark.parametrize("document", [
@@ -144,3 +163,124 @@ def test_a_trial_faster_than_its_bound_is_unstable_and_a_nan_program_is_held_at_
 def test_a_trial_past_its_wall_clock_bound_is_a_timeout():
     result = evaluate_mjcf_xml(SIDEWINDER, SHORT, MjcfModels(), wall_limit_s=0.0)
     assert result.status is Status.TIMEOUT
+
+
+# Every kind of actuator a model may have, on the two-link robot's joint (or its tendon).
+KINDS = {
+    "motor on a joint": '<motor name="a" joint="j" ctrlrange="-1 1" gear="0.05"/>',
+    "position on a joint": '<position name="a" joint="j" kp="2" ctrlrange="-0.5 0.5"/>',
+    "velocity on a joint": '<velocity name="a" joint="j" kv="0.1" ctrlrange="-2 2"/>',
+    "general on a joint": '<general name="a" joint="j" ctrlrange="-1 1" gainprm="0.05" '
+                          'dyntype="filter" dynprm="0.05"/>',
+    "motor on a tendon": '<motor name="a" tendon="t" ctrlrange="-1 1" gear="0.05"/>',
+}
+TENDON = '<tendon><fixed name="t"><joint joint="j" coef="1"/></fixed></tendon>'
+WAVE = program("<sin><mul><time/><const value='12'/></mul></sin>", "<const value='0'/>")
+
+
+@pytest.mark.parametrize("kind", sorted(KINDS))
+def test_every_kind_of_actuator_is_driven_within_its_control_range(kind):
+    text = robot(actuator=KINDS[kind]).replace("<actuator>", TENDON + "<actuator>")
+    settings = MjcfConfig(model_xml=text, duration=1.0)
+    models = MjcfModels()
+    robot_ = models.get(settings)
+    assert robot_.drive.kinds == (kind,)
+    table = control_table(parse(program("<const value='9'/>", "<const value='9'/>")), robot_,
+                          settings)
+    assert table.max() == robot_.drive.high[0] == robot_.model.actuator_ctrlrange[0, 1]
+    moving = evaluate_mjcf_xml(WAVE, settings, models)
+    still = evaluate_mjcf_xml(ZERO, settings, models)
+    assert moving.status is Status.OK and moving.fitness > still.fitness
+
+
+NAMED = robot(actuator='<position name="a" joint="j" kp="2"/>').replace(
+    "</actuator>", '<motor name="b" joint="j" ctrlrange="-1 1" gear="0.01"/></actuator>')
+
+
+def test_a_table_of_names_maps_outputs_to_actuators_and_the_rest_are_warned_of():
+    settings = MjcfConfig(model_xml=NAMED, duration=0.04, actuators=("b",))
+    robot_ = MjcfModels().get(settings)
+    assert robot_.drive.actuators.tolist() == [1] and robot_.drive.idle == ("a",)
+    with pytest.warns(UserWarning, match="drives 1 of the model's 2 actuators; left at 0: a"):
+        PROBLEM.ready(settings)
+    swapped = MjcfModels().get(dataclasses.replace(settings, actuators=("b", "a")))
+    assert swapped.drive.actuators.tolist() == [1, 0] and swapped.drive.idle == ()
+    for names, words in ((("c",), "does not have"), (("a", "a"), "twice")):
+        result = evaluate_mjcf_xml(ZERO, dataclasses.replace(settings, actuators=names),
+                                   MjcfModels())
+        assert result.status is Status.BAD_REQUEST and words in result.error
+
+
+PLANAR = robot(root='<joint name="rootx" type="slide" axis="1 0 0"/>'
+                    '<joint name="rootz" type="slide" axis="0 0 1"/>'
+                    '<joint name="rooty" type="hinge" axis="0 1 0"/>',
+               joint='range="-1 1"', actuator='<position joint="j" kp="2"/>').replace(
+                   'axis="0 0 1" range', 'axis="0 1 0" range')
+
+
+def test_a_planar_root_and_a_fixed_base_are_driven_and_tracked():
+    planar = MjcfConfig(model_xml=PLANAR, duration=2.0)
+    result = evaluate_mjcf_xml(WAVE, planar, MjcfModels())
+    assert result.status is Status.OK and result.displacement_m > 0.0
+    fixed = robot(root="").replace('<body pos="0.13 0 0">', '<body name="arm" pos="0.13 0 0">')
+    base = MjcfConfig(model_xml=fixed, duration=1.0)
+    assert evaluate_mjcf_xml(WAVE, base, MjcfModels()).facts["gait"] == "still"
+    tip = evaluate_mjcf_xml(WAVE, dataclasses.replace(base, track_body="arm"), MjcfModels())
+    assert tip.status is Status.OK and tip.displacement_m == 0.0  # its hinge is at its origin
+    unknown = evaluate_mjcf_xml(WAVE, dataclasses.replace(base, track_body="nope"),
+                                MjcfModels())
+    assert unknown.status is Status.BAD_REQUEST and "track_body names 'nope'" in unknown.error
+
+
+def test_forward_fitness_has_a_sign_and_the_control_cost_is_charged():
+    travel = MjcfConfig(model_xml=INCHWORM, duration=2.0)
+    forward = dataclasses.replace(travel, fitness="forward")
+    ahead = evaluate_mjcf_xml(SIDEWINDER, forward, MjcfModels())
+    behind = evaluate_mjcf_xml(SIDEWINDER, dataclasses.replace(forward, forward_axis="-x"),
+                               MjcfModels())
+    assert ahead.fitness == -behind.fitness != 0.0
+    assert abs(ahead.fitness) <= evaluate_mjcf_xml(SIDEWINDER, travel, MjcfModels()).fitness
+    costly = dataclasses.replace(forward, ctrl_cost_weight=0.5, forward_reward_weight=2.0)
+    charged = evaluate_mjcf_xml(SIDEWINDER, costly, MjcfModels())
+    assert charged.facts["ctrl_cost"] > 0.0
+    assert charged.fitness == pytest.approx(2.0 * ahead.fitness
+                                            - 0.5 * charged.facts["ctrl_cost"])
+
+
+# A pole on its end, a little off upright: left alone it falls over.
+POLE = """<mujoco>
+  <worldbody>
+    <geom type="plane" size="5 5 0.1"/>
+    <body name="pole" pos="0 0 0.52" euler="0 5 0"><freejoint/>
+      <geom type="capsule" fromto="0 0 -0.5 0 0 0.5" size="0.02"/>
+      <body pos="0 0 0.5"><joint name="j" axis="0 1 0" range="-1 1"/>
+        <geom type="sphere" size="0.03"/></body>
+    </body>
+  </worldbody>
+  <actuator><position joint="j" kp="1"/></actuator>
+</mujoco>"""
+
+
+def test_a_fall_is_not_travel_under_the_healthy_rule():
+    loose = MjcfConfig(model_xml=POLE, duration=3.0)
+    fallen = evaluate_mjcf_xml(ZERO, loose, MjcfModels())
+    assert fallen.status is Status.OK and fallen.fitness > 0.3  # the fall "travels"
+    healthy = dataclasses.replace(loose, healthy_z_range=(0.45, 2.0), healthy_max_tilt_deg=20.0)
+    ruled = evaluate_mjcf_xml(ZERO, healthy, MjcfModels())
+    assert ruled.facts["gait"] == "fell" and ruled.facts["unhealthy_at_s"] < 3.0
+    assert ruled.fitness < 0.5 * fallen.fitness
+    assert ruled.sim_seconds == pytest.approx(ruled.facts["unhealthy_at_s"])
+    rewarded = dataclasses.replace(healthy, healthy_reward=1.0, terminate_when_unhealthy=False)
+    staying = evaluate_mjcf_xml(ZERO, rewarded, MjcfModels())
+    assert staying.sim_seconds == pytest.approx(3.0) and staying.facts["gait"] != "fell"
+    assert staying.facts["healthy_s"] == pytest.approx(ruled.facts["unhealthy_at_s"], abs=0.05)
+
+
+def test_the_models_own_step_is_kept_and_the_control_period_rounded_to_it():
+    own = MjcfModels().get(MjcfConfig(model_xml=INCHWORM, duration=1.0))
+    assert own.model.opt.timestep == 0.008 and own.drive.substeps == 5
+    odd = INCHWORM.replace('timestep="0.008"', 'timestep="0.003"')
+    rounded = MjcfModels().get(MjcfConfig(model_xml=odd, duration=1.0))
+    assert rounded.drive.substeps == 13 and rounded.drive.control_dt == pytest.approx(0.039)
+    given = MjcfModels().get(MjcfConfig(model_xml=odd, duration=1.0, timestep=0.004))
+    assert given.model.opt.timestep == 0.004 and given.drive.substeps == 10

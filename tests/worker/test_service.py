@@ -76,7 +76,7 @@ BAD_PAYLOADS = {
                                                   "</mujoco>"), Status.BAD_REQUEST),
     "mjcf model with entities": (mjcf_request(XXE.replace("genotype", "mujoco")),
                                  Status.BAD_REQUEST),
-    "mjcf model over its bound": (mjcf_request(INCHWORM + " " * 70_000), Status.BAD_REQUEST),
+    "mjcf model over its bound": (mjcf_request(INCHWORM + " " * 300_000), Status.BAD_REQUEST),
     "mjcf model without servos": (mjcf_request("<mujoco><worldbody/></mujoco>"),
                                   Status.BAD_REQUEST),
     "mjcf model with no model": (mjcf_request(""), Status.BAD_REQUEST),
