@@ -561,7 +561,31 @@ def load_config(path: Path | Sequence[Path] | None = None,
     Raises:
         ConfigError: When a file cannot be read or parsed, or a value is refused.
     """
-    return config_from_mapping(merge_overrides(read_tomls(path), overrides))
+    overrides = list(overrides)
+    data = merge_overrides(read_tomls(path), overrides)
+    refuse_other_problems_overrides(problem_name_of(data), overrides)
+    return config_from_mapping(data)
+
+
+def refuse_other_problems_overrides(problem: str, overrides: Sequence[Override]) -> None:
+    """Refuse a ``--set`` of a section only other problems read (``mjcf.duration`` on a
+    Snakebot run): it would change nothing, silently.
+
+    Raises:
+        ConfigError: Naming the section's problems.
+    """
+    from snakebot.problems import PROBLEMS
+
+    owners: dict[str, list[str]] = {}
+    for known in PROBLEMS.values():
+        for section in dict.fromkeys((known.settings_section, known.params_section)):
+            owners.setdefault(section, []).append(known.name)
+    for override in overrides:
+        users = owners.get(override.section)
+        if users and problem not in users:
+            raise ConfigError(f"--set {override.section}.{override.key}: [{override.section}] "
+                              f"is read by problem {' and '.join(users)}, and this run "
+                              f"evolves {problem} (add --problem {users[0]}?)")
 
 
 def read_tomls(path: Path | Sequence[Path] | None = None) -> dict[str, Any]:

@@ -103,6 +103,12 @@ class HexapodConfig(Settings):
     backward_credit: float = 1.0
     max_speed: float = 5.0
 
+    def describe_trial(self) -> str:
+        """Which stage of the two-stage GA these settings score."""
+        if self.stage == 1:
+            return "stage 1: the leg oscillator alone (Table 1 score)"
+        return f"stage 2: a {self.duration:g} s walk on flat ground"
+
     def __post_init__(self) -> None:
         check_bounds(self, "hexapod", HEXAPOD_BOUNDS)
         require(self.stage in (1, 2), "hexapod.stage must be 1 or 2")

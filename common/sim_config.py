@@ -161,6 +161,12 @@ class SimConfig(Settings):
     max_com_speed: float = 10.0
     max_com_height: float = 1.0
 
+    def describe_trial(self) -> str:
+        """The world, the damage, the duration and what the fitness counts."""
+        direction = "forward only" if self.forward_only else "any direction"
+        return (f"{self.duration:g} s in world {self.env!r}, damage {self.damage or 'none'}, "
+                f"fitness in {direction}")
+
     def __post_init__(self) -> None:
         try:
             check_bounds(self, "sim", SIM_BOUNDS)

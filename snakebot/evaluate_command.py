@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import csv
+import dataclasses
 import json
 import sys
 from pathlib import Path
@@ -11,7 +12,7 @@ from typing import Any
 
 import numpy as np
 
-from snakebot.common.config import ConfigError
+from snakebot.common.config import Config, ConfigError
 from snakebot.common.gait import GaitMeasures
 from snakebot.common.result import EvalResult
 from snakebot.common.worlds import WORLDS
@@ -20,8 +21,9 @@ from snakebot.options import (
     add_config_options,
     config_from_args,
     output_file_problem,
+    use_the_runs_config,
 )
-from snakebot.problems import PROBLEMS, problem_named, problem_of_document
+from snakebot.problems import PROBLEMS, Problem, problem_named, problem_of_document
 from snakebot.worker.side import WorkerModels, evaluate_document
 
 EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT = 0, 1, 2
@@ -86,22 +88,31 @@ def gait_lines(gait: GaitMeasures) -> str:
     ])
 
 
-def trial_line(settings: Any) -> str:
-    """Which trial the result is of: the world, the damage and the duration (the
-    Snakebot), or the walk (the hexapod)."""
-    if hasattr(settings, "env"):
-        damage = settings.damage or "none"
-        direction = "forward only" if settings.forward_only else "any direction"
-        return (f"  trial         {settings.duration:g} s in world {settings.env!r}, damage "
-                f"{damage}, fitness in {direction}")
-    if getattr(settings, "stage", 2) == 1:
-        return "  trial         stage 1: the leg oscillator alone (Table 1 score)"
-    return f"  trial         stage 2: a {settings.duration:g} s walk on flat ground"
+def _with_snakebot_flags(args: argparse.Namespace, config: Config, problem: Problem) -> Config:
+    """The config with ``--forward``, ``--env`` and ``--damage`` applied: the Snakebot's
+    ``[sim]`` options, refused for a program of another problem (never quietly dropped).
+
+    Raises:
+        ConfigError: For a flag the problem has no use for, or a value ``[sim]`` refuses.
+    """
+    flags = {"forward_only": True if args.forward else None, "env": args.env,
+             "damage": args.damage}
+    given = {key: value for key, value in flags.items() if value is not None}
+    if not given:
+        return config
+    if problem.settings_section != "sim":
+        names = ", ".join(f"--{'forward' if k == 'forward_only' else k}" for k in given)
+        raise ConfigError(f"{names}: the Snakebot's options ([sim]); this program is problem "
+                          f"{problem.name}'s ([{problem.settings_section}])")
+    try:
+        return config.with_section("sim", dataclasses.replace(config.sim, **given))
+    except ValueError as exc:
+        raise ConfigError(str(exc)) from None
 
 
 def _print_human(result: EvalResult, name: str, settings: Any) -> None:
     print(f"{name}: {result.status.value}")
-    print(trial_line(settings))
+    print(f"  trial         {settings.describe_trial()}")
     if result.ok:
         print(f"  fitness       {result.fitness:10.2f}")
         print(f"  displacement  {result.displacement_m:10.3f} m")
@@ -119,6 +130,12 @@ def _print_human(result: EvalResult, name: str, settings: Any) -> None:
                 print(f"  swing phases  {', '.join(phases)} deg (relative to L1)")
             if "feet_down" in facts:
                 print(f"  support       {facts['feet_down']:10.1f} feet on the ground (mean)")
+        elif "ctrl_cost" in result.facts:  # a user's robot
+            facts = result.facts
+            ended = (f", fell at {facts['unhealthy_at_s']:.2f} s"
+                     if "unhealthy_at_s" in facts else "")
+            print(f"  gait          {facts['gait']:>10}  (healthy {facts['healthy_s']:.2f} s"
+                  f"{ended}; control cost {facts['ctrl_cost']:.3g})")
         elif "oscillator_score" in result.facts:
             print(f"  oscillator    {result.facts['oscillator_score']:10.0f}  (Table 1 score)")
     else:
@@ -128,13 +145,11 @@ def _print_human(result: EvalResult, name: str, settings: Any) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Evaluate the file named on the command line."""
-    extra = [Override("sim", "forward_only", True)] if args.forward else []
-    if args.env is not None:
-        extra.append(Override("sim", "env", args.env))
-    if args.damage is not None:
-        extra.append(Override("sim", "damage", args.damage))
+    if args.file != Path("-"):
+        use_the_runs_config(args, args.file, "evaluate")
+    named = [Override("problem", "name", args.problem)] if args.problem else []
     try:
-        config = config_from_args(args, extra)
+        config = config_from_args(args, named)
     except ConfigError as exc:
         print(f"snakebot evaluate: {exc}", file=sys.stderr)
         return EXIT_BAD_INPUT
@@ -148,6 +163,11 @@ def run(args: argparse.Namespace) -> int:
         return EXIT_BAD_INPUT
     problem = (problem_named(args.problem) if args.problem
                else problem_of_document(text, config.problem.name))
+    try:
+        config = _with_snakebot_flags(args, config, problem)
+    except ConfigError as exc:
+        print(f"snakebot evaluate: {exc}", file=sys.stderr)
+        return EXIT_BAD_INPUT
     settings = problem.settings(config)
     result = evaluate_document(text, problem, settings, WorkerModels(), config.genotype)
     if args.trajectory is not None and result.com_path is not None:

@@ -1,6 +1,6 @@
 """A user's MuJoCo robot on the Snakebot's machinery: the model read once from its file
-into the run's own config, sent to real Zenoh workers in every request, evolved the same
-with one worker or two, and refused with a clear message when it cannot be driven."""
+into the run's own config (a bundle), sent to real Zenoh workers in every request, evolved
+the same with one worker or two, and refused with a clear message when it cannot be driven."""
 
 from __future__ import annotations
 
@@ -8,6 +8,7 @@ import json
 
 from snakebot.common.config import load_config
 from snakebot.common.genotype import parse_document
+from snakebot.master.model_files import load_bundle
 from tests.conftest import EXAMPLES
 from tests.master.test_checkpoint import log_without_timing, snakebot
 
@@ -26,7 +27,8 @@ def test_the_users_robot_evolves_the_same_on_one_zenoh_worker_or_two(tmp_path):
     assert (one / "best.xml").read_text() == (two / "best.xml").read_text()
     config = load_config(one / "config.toml")
     assert config.problem.name == "mjcf"
-    assert config.mjcf.model_xml == MODEL.read_text()  # the run holds its model, not a path
+    assert config.mjcf.model_xml == load_bundle(MODEL)[0]  # the run holds its model, not a path
+    assert "yaw4" in config.mjcf.model_xml and config.mjcf.model_assets == ()
     summary = json.loads((one / "summary.json").read_text())
     assert summary["problem"] == "mjcf" and summary["best"]["fitness"] > 0
     _, metadata = parse_document((one / "best.xml").read_bytes())
@@ -68,7 +70,7 @@ def test_a_robot_written_here_walks_somewhere_over_two_zenoh_workers(tmp_path):
     records = [json.loads(line) for line in (run / "log.jsonl").read_text().splitlines()]
     assert len(records) == 3 and records[-1]["best_so_far"] > 0.0
     assert records[-1]["best_so_far"] >= records[0]["best"]
-    assert load_config(run / "config.toml").mjcf.model_xml == QUADRUPED
+    assert load_config(run / "config.toml").mjcf.model_xml == load_bundle(model)[0]
 
 
 def test_show_evaluate_and_report_read_a_users_robot_run(tmp_path):
@@ -82,7 +84,7 @@ def test_show_evaluate_and_report_read_a_users_robot_run(tmp_path):
     report = snakebot("report", str(run), "--out", str(tmp_path / "report"))
     assert report.returncode == 0, report.stderr
     page = (tmp_path / "report" / "index.html").read_text()
-    assert "distance travelled" in page and "root-path.png" in page
+    assert "travelled" in page and "root-path.png" in page
 
 
 def test_a_missing_or_undrivable_model_stops_the_run_before_it_starts(tmp_path):
@@ -93,8 +95,31 @@ def test_a_missing_or_undrivable_model_stops_the_run_before_it_starts(tmp_path):
                       "--workers", "0", "--out", str(tmp_path / "b"))
     assert unread.returncode == 2 and "cannot read the model" in unread.stderr
     motors = tmp_path / "motors.xml"
-    motors.write_text(MODEL.read_text().replace("<position joint", "<motor joint"))
+    motors.write_text(MODEL.read_text().replace("<position joint", "<motor joint")
+                      .replace('ctrllimited="true" ctrlrange="-1 1"', ""))
     refused = snakebot("evolve", "--problem", "mjcf", "--set", f"problem.model={motors}",
                        "--workers", "0", "--out", str(tmp_path / "c"))
-    assert refused.returncode == 2 and "no position actuator" in refused.stderr
+    assert refused.returncode == 2 and "(motor on a joint) has no ctrlrange" in refused.stderr
     assert not (tmp_path / "c").exists()
+
+
+def test_no_option_or_command_quietly_changes_the_robot(tmp_path):
+    run = tmp_path / "run"
+    assert snakebot("evolve", *RUN, "--workers", "0", "--out", str(run)).returncode == 0
+    best = json.loads((run / "summary.json").read_text())["best"]["fitness"]
+    own = snakebot("evaluate", str(run / "best.xml"), "--json")  # no --config: the run's
+    assert own.returncode == 0 and json.loads(own.stdout)["fitness"] == best
+    assert f"with its run's config {run / 'config.toml'}" in own.stderr
+    for flag in (["--env", "pen"], ["--damage", "spread:2"], ["--forward"]):
+        refused = snakebot("evaluate", str(run / "best.xml"), *flag)
+        assert refused.returncode == 2 and "the Snakebot's options ([sim])" in refused.stderr
+    other = snakebot("evolve", "--set", "mjcf.duration=2", "--workers", "0",
+                     "--out", str(tmp_path / "snake"))
+    assert other.returncode == 2 and "[mjcf] is read by problem mjcf" in other.stderr
+    model = snakebot("evolve", "--set", f"problem.model={MODEL}", "--workers", "0",
+                     "--out", str(tmp_path / "snake"))
+    assert model.returncode == 2 and "--problem mjcf" in model.stderr
+    assert not (tmp_path / "snake").exists()
+    shown = snakebot("evaluate", str(run / "best.xml"))
+    assert "of your robot, fitness 1 x travel in any direction" in shown.stdout
+    assert "world" not in shown.stdout and "stage" not in shown.stdout
