@@ -4,21 +4,23 @@ VENV   ?= .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
-.PHONY: run test browser bench bench-docs bench-compare fuzz lint clean
+.PHONY: run test browser strace bench bench-docs bench-compare fuzz lint clean
 
-$(STAMP): pyproject.toml
+$(STAMP): pyproject.toml constraints.txt
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
-	$(BIN)/python -m pip install --quiet -e '.[test]'
+	$(BIN)/python -m pip install --quiet -c constraints.txt -e '.[test]'
 	touch $(STAMP)
 
 run: $(STAMP)
 	$(BIN)/snakebot evaluate examples/sidewinder.xml
 	$(BIN)/snakebot evolve --config configs/quick.toml --workers 2
 
-# The type checker first (pyproject.toml's [tool.mypy]; the links under snakebot/ let it
-# resolve every snakebot.* import from here), then the tests.
-test: $(STAMP) browser
+# The environment's consistency first (pip check: the project beside gymnasium and
+# dm-control), the type checker (pyproject.toml's [tool.mypy]; the links under snakebot/
+# let it resolve every snakebot.* import from here), then the tests.
+test: $(STAMP) browser strace
+	$(BIN)/python -m pip check
 	$(BIN)/mypy -p snakebot
 	$(BIN)/python -m pytest
 
@@ -30,6 +32,15 @@ browser:
 	  apt-get update -qq && DEBIAN_FRONTEND=noninteractive \
 	  apt-get install -y -qq chromium chromium-driver >/dev/null; } || \
 	  echo "make: chromium not installed (needs root and apt); the browser test is skipped"
+
+# The test that a worker opens no file traces one with strace: installed here where missing
+# and allowed (root with apt), else that test is skipped with the reason.
+strace:
+	@command -v strace >/dev/null || { \
+	  [ "$$(id -u)" = 0 ] && command -v apt-get >/dev/null && \
+	  apt-get update -qq && DEBIAN_FRONTEND=noninteractive \
+	  apt-get install -y -qq strace >/dev/null; } || \
+	  echo "make: strace not installed (needs root and apt); the no-file-opened test is skipped"
 
 # Measures and writes bench/results.json (ignored by git); `make bench-docs` then rewrites
 # the tracked docs/benchmarks.md from it. ONLY=dispatch,worlds measures some sections only.

@@ -38,8 +38,10 @@ def test_a_record_from_before_versions_were_kept_is_not_a_change():
     assert deciding_changes({"numpy": np.__version__}, software_versions()) == []
 
 
-def test_the_project_pins_the_mujoco_release_it_runs_on():
+def test_the_project_allows_a_mujoco_range_and_installs_the_release_it_runs_on():
     dependencies = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"][
         "dependencies"]
-    pins = [d for d in dependencies if d.startswith("mujoco")]
-    assert pins == [f"mujoco=={mujoco.__version__}"]
+    assert [d for d in dependencies if d.startswith("mujoco")] == ["mujoco>=4.0.1,<5"]
+    constraints = (ROOT / "constraints.txt").read_text().split()
+    assert f"mujoco=={mujoco.__version__}" in constraints  # make installs the tested release
+    assert "-c constraints.txt" in (ROOT / "Makefile").read_text()

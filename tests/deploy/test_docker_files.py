@@ -5,6 +5,7 @@ from __future__ import annotations
 import shutil
 import subprocess
 import sys
+import tomllib
 import zipfile
 
 from tests.conftest import ROOT
@@ -22,10 +23,19 @@ def copied_paths() -> list[str]:
     return paths
 
 
+def package_folders() -> list[str]:
+    """The repository's top-level package folders, as pyproject.toml lists them."""
+    packages = tomllib.loads((ROOT / "pyproject.toml").read_text())["tool"]["setuptools"][
+        "packages"]
+    return sorted({name.split(".")[1] if "." in name else name for name in packages})
+
+
 def test_the_dockerfile_copies_every_package_folder_and_the_wheel_builds_from_them(tmp_path):
     copied = copied_paths()
-    for package in ("common", "master", "worker", "analysis", "snakebot"):
+    assert "problems" in package_folders()
+    for package in package_folders():
         assert package in copied, f"deploy/Dockerfile does not copy {package}/"
+    assert "constraints.txt" in copied and "-c constraints.txt" in DOCKERFILE.read_text()
     context = tmp_path / "context"
     context.mkdir()
     for path in copied:
@@ -42,7 +52,7 @@ def test_the_dockerfile_copies_every_package_folder_and_the_wheel_builds_from_th
     (wheel,) = out.glob("snakebot-*.whl")
     with zipfile.ZipFile(wheel) as archive:
         names = set(archive.namelist())
-    for package in ("common", "master", "worker", "analysis"):
+    for package in set(package_folders()) - {"snakebot"}:  # snakebot/ is the wheel's root
         for module in (ROOT / package).rglob("*.py"):
             assert f"snakebot/{module.relative_to(ROOT)}" in names
 
