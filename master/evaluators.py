@@ -154,6 +154,8 @@ class LocalPoolEvaluator:
                   results: list[EvalResult | None], settings: Settings | None) -> list[int]:
         """Submit the pending jobs once; return those lost to a dead process."""
         lost: list[int] = []
+        if settings is not None and settings.key == self._init_args[1].key:
+            settings = None  # the processes hold these already (a model's files can be large)
         try:
             futures = {self._pool.submit(self._process.evaluate, documents[i], settings): i
                        for i in pending}
