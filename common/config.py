@@ -28,6 +28,7 @@ from typing import Any, NamedTuple, TypeVar
 import tomli_w
 
 from snakebot.common.genotype import GenotypeLimits
+from snakebot.common.map_elites_config import MapElitesConfig
 from snakebot.common.problem_config import ProblemConfig
 from snakebot.common.protocol import PREFIX, valid_key_chunk
 from snakebot.common.settings import ConfigError as ConfigError
@@ -194,6 +195,7 @@ class Config:
     transport: TransportConfig = dataclasses.field(default_factory=TransportConfig)
     islands: IslandsConfig = dataclasses.field(default_factory=IslandsConfig)
     seeding: SeedingConfig = dataclasses.field(default_factory=SeedingConfig)
+    map_elites: MapElitesConfig = dataclasses.field(default_factory=MapElitesConfig)
     stages: tuple[StageConfig, ...] = ()
     island_overrides: Mapping[str, Mapping[str, Mapping[str, Any]]] = dataclasses.field(
         default_factory=dict)

@@ -35,6 +35,25 @@ HEXAPOD_BOUNDS: Mapping[str, tuple[float, float]] = types.MappingProxyType({
 })
 
 
+LEGS_OF = ("L1", "R1", "L2", "R2", "L3", "R3")  # leg numbers 0..5, as the model numbers them
+
+
+def dead_legs(spec: str) -> frozenset[int]:
+    """The legs (0..5) of a hexapod damage spec: ``""`` none, ``legs:L1+R3`` those named.
+
+    Raises:
+        ValueError: On a spec that is not of that form or names no leg of the six.
+    """
+    if not spec:
+        return frozenset()
+    kind, _, legs = spec.partition(":")
+    names = legs.split("+") if legs else []
+    if kind != "legs" or not names or any(n not in LEGS_OF for n in names):
+        raise ValueError(f"hexapod.damage {spec!r}: write legs:NAME[+NAME...], the legs among "
+                         f"{', '.join(LEGS_OF)}")
+    return frozenset(LEGS_OF.index(n) for n in names)
+
+
 @dataclasses.dataclass(frozen=True)
 class HexapodConfig(Settings):
     """The hexapod robot, its CPG network and its trial (``[hexapod]``).
@@ -75,6 +94,8 @@ class HexapodConfig(Settings):
         backward_credit: Walking backwards earns this share of the distance (the paper's
             alpha; 1: backwards counts as much as forwards).
         max_speed: Body speed in m/s above which the state counts as diverged.
+        damage: Legs whose two servos are dead (no torque: the leg swings free, damped),
+            ``legs:L1`` or ``legs:L1+R3``; empty: intact (docs/hexapod.md).
     """
 
     stage: int = 2
@@ -102,16 +123,19 @@ class HexapodConfig(Settings):
     turn_penalty: float = 0.1
     backward_credit: float = 1.0
     max_speed: float = 5.0
+    damage: str = ""
 
     def describe_trial(self) -> str:
         """Which stage of the two-stage GA these settings score."""
         if self.stage == 1:
             return "stage 1: the leg oscillator alone (Table 1 score)"
-        return f"stage 2: a {self.duration:g} s walk on flat ground"
+        damage = f", dead legs {self.damage[5:]}" if self.damage else ""
+        return f"stage 2: a {self.duration:g} s walk on flat ground{damage}"
 
     def __post_init__(self) -> None:
         check_bounds(self, "hexapod", HEXAPOD_BOUNDS)
         require(self.stage in (1, 2), "hexapod.stage must be 1 or 2")
+        dead_legs(self.damage)  # a spec that cannot be read is refused here
         for name in ("body_length", "body_width", "body_height", "body_mass", "leg_length",
                      "leg_mass", "kp", "torque_limit", "tau", "neuron_dt", "timestep",
                      "control_dt", "duration", "max_speed"):

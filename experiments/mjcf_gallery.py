@@ -59,12 +59,13 @@ def model_path(package: str, relative: str) -> Path:
     return Path(next(iter(spec.submodule_search_locations))) / relative
 
 
-def command(name: str) -> list[str]:
-    """The evolve command of one model (as the page prints it)."""
+def command(name: str, portable: bool = False) -> list[str]:
+    """The evolve command of one model; ``portable``: as the page prints it, the package's
+    folder written ``$GYMNASIUM`` or ``$DM_CONTROL`` (the page says how to set them)."""
     package, relative, _ = MODELS[name]
+    model = f"${package.upper()}/{relative}" if portable else str(model_path(package, relative))
     return ["snakebot", "evolve", "--config", f"examples/gallery/{name}.toml", "--set",
-            f"problem.model={model_path(package, relative)}", "--workers", "2",
-            "--out", f"runs/gallery/{name}"]
+            f"problem.model={model}", "--workers", "2", "--out", f"runs/gallery/{name}"]
 
 
 def run(names: list[str]) -> None:
@@ -104,7 +105,7 @@ def _row(name: str) -> tuple[str, str]:
            f"({zero.facts.get('gait')}) | {best.get('gait', '-')} | {watched} |")
     section = "\n".join([
         f"### {title}", "",
-        "```sh", " ".join(command(name)), "```", "",
+        "```sh", ".venv/bin/" + " ".join(command(name, portable=True)), "```", "",
         f"`{package}/{relative}` as installed; settings `examples/gallery/{name}.toml` "
         f"({config.mjcf.describe_trial()}). Best of 20 generations: fitness "
         f"{best['fitness']:.2f} (the zero program: {zero.fitness:.2f}). Watched: "
@@ -132,7 +133,13 @@ def page() -> None:
         "settings file says, for gymnasium's the task's reward integrated over the trial "
         "(= dt x return at gymnasium's dt, contact costs left out). The zero program holds "
         "every actuator at 0. One run per model shows that it evolves, not how well this GP "
-        "does on it.", "",
+        "does on it. The commands name the installed packages' folders:", "",
+        "```sh",
+        "GYMNASIUM=$(.venv/bin/python -c \"import gymnasium, pathlib; "
+        "print(pathlib.Path(gymnasium.__file__).parent)\")",
+        "DM_CONTROL=$(.venv/bin/python -c \"import importlib.util; "
+        "print(importlib.util.find_spec('dm_control').submodule_search_locations[0])\")",
+        "```", "",
         "| model | best fitness | the zero program (its gait) | best's gait class | "
         "watched |", "|---|---|---|---|---|", *rows, "", *sections])
     write_atomic(PAGE, text + "\n")

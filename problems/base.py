@@ -13,7 +13,8 @@ program (``<genotype>``), shared by ``snakebot`` and ``mjcf``.
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+import dataclasses
+from collections.abc import Callable, Mapping
 from typing import TYPE_CHECKING, Any, Protocol
 
 from lxml import etree
@@ -21,6 +22,7 @@ from lxml import etree
 from snakebot.common import genotype
 from snakebot.common.formula import formulas
 from snakebot.common.genotype import GenotypeLimits
+from snakebot.common.result import EvalResult
 from snakebot.common.settings import Settings
 
 if TYPE_CHECKING:  # the sides are imported only when a role asks for them
@@ -28,6 +30,29 @@ if TYPE_CHECKING:  # the sides are imported only when a role asks for them
     from snakebot.common.config import Config
     from snakebot.master.search import Search
     from snakebot.worker.side import WorkerSide
+
+
+@dataclasses.dataclass(frozen=True)
+class Descriptor:
+    """One behaviour descriptor of a problem's trials: a number read off a result, in a
+    known range, that files a program in a repertoire's map (``master/map_elites.py``).
+
+    Attributes:
+        name: Its name (``[map_elites] descriptors``).
+        low: The low end of its range (values below count as ``low``).
+        high: The high end (values above count as ``high``).
+        measure: ``result -> value``, ``None`` where the result does not give it (a failed
+            trial: not filed).
+        text: What it measures, for people (docs, the map's axes).
+        default: Whether a repertoire uses it when ``[map_elites] descriptors`` names none.
+    """
+
+    name: str
+    low: float
+    high: float
+    measure: Callable[[EvalResult], float | None]
+    text: str
+    default: bool = True
 
 
 class Problem(Protocol):
@@ -128,6 +153,11 @@ class Problem(Protocol):
 
     def views(self) -> Views:
         """The analysis side: how its programs are watched and its runs drawn."""
+        ...
+
+    def descriptors(self) -> Mapping[str, Descriptor]:
+        """Its behaviour descriptors, by name, the defaults of a repertoire first (empty:
+        it has none, and cannot fill a repertoire)."""
         ...
 
 

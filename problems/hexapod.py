@@ -15,6 +15,7 @@ from snakebot.common.genotype import GenotypeLimits
 from snakebot.common.hexapod_config import HEXAPOD_GAITS, GAConfig, HexapodConfig
 from snakebot.common.result import EvalResult
 from snakebot.common.settings import Settings
+from snakebot.problems.base import Descriptor
 
 if TYPE_CHECKING:
     from snakebot.analysis.views import Views
@@ -149,6 +150,24 @@ class HexapodProblem:
 
         return Views(hexapod_motion, "fitness (|L| - T/10, inches)", False, False,
                      hexapod_best)
+
+    def descriptors(self) -> Mapping[str, Descriptor]:
+        """Each leg's duty factor, Cully et al.'s six-dimensional descriptor (2015)."""
+        return DESCRIPTORS
+
+
+def _duty(leg: str) -> Any:
+    def measure(result: EvalResult) -> float | None:
+        value = result.facts.get(f"duty_{leg}") if result.ok else None
+        return float(value) if isinstance(value, (int, float)) else None
+    return measure
+
+
+LEG_ORDER = ("L1", "R1", "L2", "R2", "L3", "R3")  # worker/hexapod/network.py's LEG_NAMES
+DESCRIPTORS: Mapping[str, Descriptor] = {
+    f"duty_{leg}": Descriptor(f"duty_{leg}", 0.0, 1.0, _duty(leg),
+                              f"share of the walk leg {leg}'s foot touches the ground")
+    for leg in LEG_ORDER}
 
 
 def _walking(columns: Mapping[str, Sequence[Any]], generation: int) -> bool:

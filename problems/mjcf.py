@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import dataclasses
 import warnings
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -15,7 +15,7 @@ from snakebot.common.mjcf_config import MjcfConfig, encode_assets
 from snakebot.common.mjcf_rules import ModelError
 from snakebot.common.result import EvalResult
 from snakebot.common.settings import ConfigError, Settings
-from snakebot.problems.base import GenotypeCodec
+from snakebot.problems.base import Descriptor, GenotypeCodec
 
 if TYPE_CHECKING:
     from snakebot.analysis.views import Views
@@ -125,5 +125,32 @@ class MjcfProblem(GenotypeCodec):
         return Views(mjcf_motion, "fitness (by default the distance travelled, m)", True,
                      False, mjcf_best)
 
+    def descriptors(self) -> Mapping[str, Descriptor]:
+        """What any robot's trial gives: where the tracked body went (its heading and how
+        far), and how long it stayed healthy."""
+        return DESCRIPTORS
+
+
+def _heading(result: EvalResult) -> float | None:
+    return result.heading_deg if result.ok else None
+
+
+def _travel(result: EvalResult) -> float | None:
+    return result.displacement_m if result.ok else None
+
+
+def _healthy(result: EvalResult) -> float | None:
+    value = result.facts.get("healthy_s") if result.ok else None
+    return float(value) if isinstance(value, (int, float)) and result.sim_seconds else None
+
+
+DESCRIPTORS: Mapping[str, Descriptor] = {
+    "heading": Descriptor("heading", 0.0, 180.0, _heading,
+                          "the tracked body's heading of travel from +x, degrees"),
+    "travel_m": Descriptor("travel_m", 0.0, 5.0, _travel,
+                           "the tracked body's travel over the ground, metres"),
+    "healthy_s": Descriptor("healthy_s", 0.0, 8.0, _healthy, "healthy seconds of the trial",
+                            default=False),
+}
 
 PROBLEM = MjcfProblem()

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import collections
 import statistics
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from typing import TYPE_CHECKING, Any
 
 from snakebot.common.gait import GAIT_CLASSES
@@ -13,7 +13,7 @@ from snakebot.common.gp_config import GPConfig
 from snakebot.common.result import EvalResult
 from snakebot.common.settings import Settings
 from snakebot.common.sim_config import SimConfig
-from snakebot.problems.base import GenotypeCodec
+from snakebot.problems.base import Descriptor, GenotypeCodec
 
 if TYPE_CHECKING:
     from snakebot.analysis.views import Views
@@ -97,5 +97,43 @@ class SnakebotProblem(GenotypeCodec):
         return Views(snakebot_motion, "fitness (100 = two body lengths)", True, True,
                      snakebot_best, snakebot_traces)
 
+    def descriptors(self) -> Mapping[str, Descriptor]:
+        """The gait measures that tell its gait classes apart (docs/repertoire.md shows
+        they do on the 51 programs labelled by eye): how much the body rolls, how much of
+        its contact rests, how straight it lies; then its heading and lift."""
+        return DESCRIPTORS
+
+
+def _measure(name: str) -> Any:
+    def measure(result: EvalResult) -> float | None:
+        if not result.ok or result.gait is None:
+            return None
+        value = getattr(result.gait, name)
+        return None if value is None else float(value)
+    return measure
+
+
+def _heading(result: EvalResult) -> float | None:
+    """The heading of travel against the body's initial axis, folded into 0..90 degrees."""
+    if not result.ok or result.heading_deg is None:
+        return None
+    return min(result.heading_deg, 180.0 - result.heading_deg)
+
+
+DESCRIPTORS: Mapping[str, Descriptor] = {
+    "roll_turns": Descriptor("roll_turns", 0.0, 12.0, _measure("roll_turns"),
+                             "net turns of the body about its long axis (rolling: several)"),
+    "resting_share": Descriptor("resting_share", 0.0, 0.6, _measure("resting_share"),
+                                "share of the ground contacts at rest (sidewinding's static "
+                                "tracks)"),
+    "elongation": Descriptor("elongation", 0.3, 1.0, _measure("elongation"),
+                             "head-tail distance over the straight length (a coiled "
+                             "tumbler: low)"),
+    "heading": Descriptor("heading", 0.0, 90.0, _heading,
+                          "travel against the body's initial axis, degrees (90: sideways)",
+                          default=False),
+    "max_lift_m": Descriptor("max_lift_m", 0.0, 0.3, _measure("max_lift_m"),
+                             "highest rise of a segment above its rest, metres", default=False),
+}
 
 PROBLEM = SnakebotProblem()

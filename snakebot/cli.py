@@ -18,6 +18,7 @@ COMMAND_MODULES: dict[str, tuple[str, ...]] = {
     "snakebot.evaluate_command": ("evaluate",),
     "snakebot.evolve_command": ("evolve", "master"),
     "snakebot.campaign_command": ("campaign",),
+    "snakebot.repertoire_command": ("repertoire", "adapt"),
     "snakebot.dashboard_command": ("dashboard",),
     "snakebot.info_commands": ("schema", "show", "report", "replay", "model"),
     "snakebot.service_commands": ("router", "worker"),

@@ -70,7 +70,8 @@ def evaluate(text: str | bytes, settings: TwoLinkConfig, models: Any, limits: An
         return EvalResult(Status.OK, fitness=travel, displacement_m=travel,
                           sim_seconds=settings.duration,
                           wall_seconds=time.monotonic() - started,
-                          facts={"gait": "moving" if travel > 0.01 else "still"})
+                          facts={"gait": "moving" if travel > 0.01 else "still",
+                                 "tip_x": float(tip[-1, 0]), "tip_y": float(tip[-1, 1])})
 
     return parse_then_evaluate(text, lambda document: PROBLEM.parse_document(document, limits)[0],
                                trial)
@@ -137,6 +138,17 @@ class TwoLinkProblem(GenotypeCodec):
             return [], f"<h2>Best program</h2><p>tip travel {best.get('fitness', 0):.3f} m</p>"
 
         return Views(None, "tip travel (m)", True, False, best_section)
+
+    def descriptors(self) -> Any:
+        """Where the tip ends: x and y, metres."""
+        from snakebot.problems.base import Descriptor
+
+        def at(key: str) -> Any:
+            return lambda result: result.facts.get(key) if result.ok else None
+
+        reach = 2 * TwoLinkConfig.link_m
+        return {"tip_x": Descriptor("tip_x", -reach, reach, at("tip_x"), "tip's end x, m"),
+                "tip_y": Descriptor("tip_y", -reach, reach, at("tip_y"), "tip's end y, m")}
 
 
 PROBLEM = TwoLinkProblem()

@@ -31,7 +31,9 @@ def evaluate_cpg(genotype: CpgGenotype, config: HexapodConfig, models: HexapodMo
         pattern: ``tripod``, ``wave``, ``ripple``, ``other``, ``still``) and
         ``phase_<leg>_deg``, each leg's swing phase relative to L1, ``feet_down``, the
         mean number of feet on the ground (a tripod keeps about three), ``static_share``
-        (statically stable share of the walk) and ``airborne_share`` (no foot down).
+        (statically stable share of the walk), ``airborne_share`` (no foot down) and
+        ``duty_<leg>``, each leg's duty factor (the share of the walk its foot touches the
+        ground: Cully et al.'s behaviour descriptor).
     """
     started = time.monotonic()
     params = decode(genotype)
@@ -65,7 +67,9 @@ def evaluate_cpg(genotype: CpgGenotype, config: HexapodConfig, models: HexapodMo
                "static_share": round(result.static_share, 3),
                "airborne_share": round(result.airborne_share, 3),
                **{f"phase_{leg}_deg": round(phase, 1)
-                  for leg, phase in zip(LEG_NAMES, result.phases_deg, strict=True)}},
+                  for leg, phase in zip(LEG_NAMES, result.phases_deg, strict=True)},
+               **{f"duty_{leg}": round(float(duty), 4)
+                  for leg, duty in zip(LEG_NAMES, result.contacts.mean(axis=0), strict=True)}},
         com_path=result.body_path)
 
 

@@ -15,7 +15,7 @@ import math
 import mujoco
 from lxml import etree
 
-from snakebot.common.hexapod_config import HexapodConfig
+from snakebot.common.hexapod_config import HexapodConfig, dead_legs
 from snakebot.common.numbers import numbers
 from snakebot.worker.hexapod.network import LEG_NAMES, LEGS
 from snakebot.worker.model import add_scene_assets
@@ -105,10 +105,13 @@ def mjcf_text(config: HexapodConfig) -> str:
                          size=repr(FOOT_RADIUS), pos=_fmt(0, side * out, -down),
                          mass=repr(config.leg_mass / 4), rgba=".2 .2 .2 1")
     actuators = etree.SubElement(root, "actuator")
+    dead = dead_legs(config.damage)
     for leg in range(LEGS):
         for joint in ("swing", "lift"):
-            etree.SubElement(actuators, "position", name=f"{joint}{leg}_servo",
-                             joint=f"{joint}{leg}")
+            servo = etree.SubElement(actuators, "position", name=f"{joint}{leg}_servo",
+                                     joint=f"{joint}{leg}")
+            if leg in dead:  # a dead servo: no torque, the leg swings free (damped)
+                servo.set("kp", "0")
     sensor = etree.SubElement(root, "sensor")
     for leg in range(LEGS):
         etree.SubElement(sensor, "contact", name=f"touch{leg}", geom1=f"foot{leg}",
@@ -136,7 +139,7 @@ def build_model(config: HexapodConfig) -> HexapodModel:
 
 _MODEL_KEYS = ("body_length", "body_width", "body_height", "body_mass", "leg_length",
                "leg_mass", "kp", "torque_limit", "damping", "armature", "friction",
-               "timestep")
+               "timestep", "damage")
 
 
 def model_key(config: HexapodConfig) -> tuple[object, ...]:
