@@ -48,7 +48,19 @@ MODELS = {
 }
 # What each best does, written after watching its render (``page`` leaves "not watched"
 # where a model has no entry).
-WATCHED: dict[str, str] = {}
+WATCHED: dict[str, str] = {
+    "ant": "stands on bent legs and shuffles 0.27 m: it earns the healthy reward, not a walk",
+    "half_cheetah": "rocks on its back legs and nose, 1.8 m of travel that nets almost "
+                    "nothing forward",
+    "hopper": "balances upright, leans, and falls at the end: no hop",
+    "walker2d": "crouches on one bent leg and stays up the 8 s, 0.31 m: no walk",
+    "swimmer": "folds into a V and swims 1.6 m forward: swims",
+    "humanoid": "stoops, staggers a step and falls after about 2.5 s: falls",
+    "dm_cheetah": "bounds forward on its legs, 7.7 m in 8 s: runs",
+    "dm_walker": "steps forward and falls: falls",
+    "dm_quadruped": "rears and tumbles onto its back (2.9 m): falls",
+    "dm_dog": "curls up, rolls over and falls: falls",
+}
 
 
 def model_path(package: str, relative: str) -> Path:
@@ -102,7 +114,8 @@ def _row(name: str) -> tuple[str, str]:
                    check=True, capture_output=True)
     watched = WATCHED.get(name, "not watched")
     row = (f"| {title} ({package}) | {best['fitness']:.2f} | {zero.fitness:.2f} "
-           f"({zero.facts.get('gait')}) | {best.get('gait', '-')} | {watched} |")
+           f"({zero.facts.get('gait')}) | {(best.get('facts') or {}).get('gait', '-')} | "
+           f"{watched} |")
     section = "\n".join([
         f"### {title}", "",
         "```sh", ".venv/bin/" + " ".join(command(name, portable=True)), "```", "",
@@ -141,7 +154,15 @@ def page() -> None:
         "print(importlib.util.find_spec('dm_control').submodule_search_locations[0])\")",
         "```", "",
         "| model | best fitness | the zero program (its gait) | best's gait class | "
-        "watched |", "|---|---|---|---|---|", *rows, "", *sections])
+        "watched |", "|---|---|---|---|---|", *rows, "",
+        "**What this shows.** All ten load, compile and evolve as their packages ship them, "
+        "dm_control's dog with its 162 meshes and skin sent to the workers by hash. What they "
+        "learn in 20 generations of 60 is modest and said as it is: the swimmer swims and "
+        "dm_control's cheetah bounds forward; the legged robots with a healthy reward mostly "
+        "learn to stay up (the ant, walker2d) or fall later (hopper, humanoid), and those "
+        "without one fall over forward. The programs are open loop (functions of time and "
+        "of the actuator's index, no sensing) and the runs short; a gait here is a starting "
+        "point, not a benchmark against gymnasium's learned policies.", "", *sections])
     write_atomic(PAGE, text + "\n")
     print(f"wrote {PAGE}", file=sys.stderr)
 

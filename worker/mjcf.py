@@ -169,7 +169,7 @@ def evaluate_program(genotype: Genotype, settings: MjcfConfig, models: MjcfModel
 def record_motion(genotype: Genotype, settings: MjcfConfig,
                   models: MjcfModels) -> tuple[EvalResult, Robot, np.ndarray]:
     """A trial as :func:`evaluate_program` runs it, with the joint state at every control
-    step (rows past its end stay NaN), to render it.
+    step to its end (rows past a failure stay NaN), to render it.
 
     Raises:
         ModelError: When the model is refused.
@@ -177,6 +177,8 @@ def record_motion(genotype: Genotype, settings: MjcfConfig,
     robot = models.get(settings)
     qpos_path = np.full((robot.drive.control_steps + 1, robot.model.nq), np.nan)
     result = _trial(genotype, robot, settings, time.monotonic(), None, qpos_path)
+    if result.com_path is not None:  # a trial that ended when the robot fell is shorter
+        qpos_path = qpos_path[:len(result.com_path)]
     return result, robot, qpos_path
 
 

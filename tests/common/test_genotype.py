@@ -185,3 +185,15 @@ def test_validate_refuses_trees_built_wrongly_in_code():
 def test_comments_are_ignored():
     g = parse(doc("<!-- a note --><time/>"))
     assert g.horizontal == terminal("time")
+
+
+def test_every_gait_class_a_program_problem_names_is_a_valid_metadata_value():
+    from snakebot.problems import PROBLEMS
+
+    for problem in PROBLEMS.values():
+        if problem.root_tag != "genotype":
+            continue
+        for gait in problem.gait_classes:
+            document = (f"<genotype version='1' gait='{gait}'><horizontal><time/></horizontal>"
+                        f"<vertical><const value='1'/></vertical></genotype>")
+            assert parse_document(document)[1]["gait"] == gait, (problem.name, gait)

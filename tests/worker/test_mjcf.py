@@ -16,7 +16,7 @@ from snakebot.common.mjcf_model import biggest_item, compile_bundle
 from snakebot.common.mjcf_rules import check_model_text
 from snakebot.common.result import Status
 from snakebot.problems.mjcf import PROBLEM
-from snakebot.worker.mjcf import MjcfModels, control_table, evaluate_mjcf_xml
+from snakebot.worker.mjcf import MjcfModels, control_table, evaluate_mjcf_xml, record_motion
 
 ROOT = Path(__file__).resolve().parents[2]
 INCHWORM = (ROOT / "examples" / "robots" / "inchworm.xml").read_text()
@@ -284,3 +284,11 @@ def test_the_models_own_step_is_kept_and_the_control_period_rounded_to_it():
     assert rounded.drive.substeps == 13 and rounded.drive.control_dt == pytest.approx(0.039)
     given = MjcfModels().get(MjcfConfig(model_xml=odd, duration=1.0, timestep=0.004))
     assert given.model.opt.timestep == 0.004 and given.drive.substeps == 10
+
+
+def test_a_trial_ended_by_a_fall_records_its_motion_to_the_fall():
+    healthy = MjcfConfig(model_xml=POLE, duration=3.0, healthy_max_tilt_deg=20.0)
+    result, _, qpos_path = record_motion(parse(ZERO), healthy, MjcfModels())
+    assert result.facts["gait"] == "fell"
+    assert len(qpos_path) == len(result.com_path) < healthy.control_steps + 1
+    assert np.isfinite(qpos_path).all()
