@@ -85,6 +85,9 @@ def add_parsers(commands: argparse._SubParsersAction) -> None:
     replay.add_argument("--fps", type=float, default=12.5, help="frames per second of video")
     replay.add_argument("--width", type=int, default=480)
     replay.add_argument("--height", type=int, default=360)
+    replay.add_argument("--cell", type=int, metavar="N",
+                        help="FILE is a repertoire's archive.xml: replay the program of its "
+                             "cell N")
     replay.add_argument("--traces", action="store_true",
                         help="draw the ground-contact traces seen from above to OUT.png "
                              "instead (the 2006 paper's Fig. 5b: a sidewinder leaves "
@@ -165,8 +168,12 @@ def _run_report(args: argparse.Namespace) -> int:
     if why := output_folder_problem(args.out):
         print(f"snakebot report: cannot write --out: {why}", file=sys.stderr)
         return 2
+    from snakebot.analysis.repertoire_report import build_repertoire_report, is_repertoire
+
     try:
-        if len(args.runs) == 1 and is_campaign_results(args.runs[0]):
+        if len(args.runs) == 1 and is_repertoire(args.runs[0]):
+            index = build_repertoire_report(args.runs[0], args.out)
+        elif len(args.runs) == 1 and is_campaign_results(args.runs[0]):
             index = build_campaign_report(args.runs[0], args.out)
         else:
             index = build_report(args.runs, args.out, args.target,
@@ -185,6 +192,9 @@ def _run_replay(args: argparse.Namespace) -> int:
     try:
         config = config_from_args(args)
         text = args.file.read_bytes()
+        if args.cell is not None:
+            text = _cell_program(text, args.cell, config)
+            args.file = _program_file(text, args.out)
         problem = problem_of_document(text, config.problem.name)
         problem.parse_document(text)
     except (ConfigError, GenotypeError) as exc:
@@ -219,6 +229,37 @@ def _run_replay(args: argparse.Namespace) -> int:
     except KeyboardInterrupt:  # the renderer got the same Ctrl-C and stops quietly too
         print("snakebot replay: interrupted", file=sys.stderr)
         return 130
+
+
+def _cell_program(text: bytes, cell: int, config: Config) -> bytes:
+    """The program a repertoire's ``archive.xml`` holds in ``cell``.
+
+    Raises:
+        ConfigError: When the text is no archive or the cell is empty.
+    """
+    from snakebot.common.genotype import parse_untrusted_xml
+    from snakebot.master.repertoire import RepertoireError
+
+    try:
+        root = parse_untrusted_xml(text, 1 << 30, RepertoireError)
+    except RepertoireError as exc:
+        raise ConfigError(str(exc)) from None
+    if root.tag != "repertoire":
+        raise ConfigError("--cell: the file is not a repertoire's archive.xml")
+    for elite in root.iter("elite"):
+        if elite.get("cell") == str(cell) and len(elite) == 1:
+            problem = PROBLEMS[config.problem.name]
+            genotype = problem.from_element(elite[0])
+            return problem.serialise(genotype, {"fitness": float(elite.get("fitness", "0"))}
+                                     ).encode("utf-8")
+    raise ConfigError(f"--cell {cell}: the archive has no elite in that cell")
+
+
+def _program_file(text: bytes, out: Path) -> Path:
+    """A file beside ``out`` holding one program (what the renderer's process reads)."""
+    path = out.with_name(out.stem + ".program.xml")
+    path.write_bytes(text)
+    return path
 
 
 def _write_traces(args: argparse.Namespace, text: bytes, problem: Problem,

@@ -9,6 +9,7 @@ serves is plain JSON data.
 
 from __future__ import annotations
 
+import csv
 import dataclasses
 import json
 import threading
@@ -31,6 +32,7 @@ from snakebot.problems import (
     problem_of_document,
 )
 
+ARCHIVE_CSV = "archive.csv"  # master/repertoire.py's
 CURVE_FIELDS = ("generation", "best", "mean", "best_so_far", "mean_nodes", "evals_per_s",
                 "evaluations", "failures", "best_gait")
 
@@ -89,6 +91,7 @@ class DashboardState:
         self._version = 0  # live messages applied
         self._runs: dict[str, RunView] = {}
         self._campaigns: dict[str, dict[str, Any]] = {}
+        self._maps: dict[str, dict[str, Any]] = {}
         self._folders = tuple(Path(f) for f in folders)
         self._seen: dict[Path, float] = {}
         self._clock = clock
@@ -150,7 +153,10 @@ class DashboardState:
                 stamp = _stamp(run_dir)
                 if self._seen.get(run_dir) != stamp:
                     self._seen[run_dir] = stamp
-                    self._read_run(run_dir)
+                    if (run_dir / ARCHIVE_CSV).exists():
+                        self._read_map(run_dir)
+                    else:
+                        self._read_run(run_dir)
             if any(folder.glob("*/seed-*.json")):
                 self._read_campaign(folder)
 
@@ -172,6 +178,17 @@ class DashboardState:
             view.records = [finite(r) for r in records]
             view.best = best or view.best
             view.updated = self._clock()
+
+    def _read_map(self, run_dir: Path) -> None:
+        """A repertoire's folder: its archive (each elite's descriptor and fitness, the
+        descriptors' ranges) and its coverage and QD-score by batch."""
+        found = read_map(run_dir)
+        if found is None:
+            return
+        name = run_label(run_dir.parent.name, run_dir.name)
+        with self._lock:
+            self._maps[name] = {**found, "name": name, "source": str(run_dir),
+                                "updated": self._clock()}
 
     def _read_campaign(self, folder: Path) -> None:
         cases = {}
@@ -195,7 +212,9 @@ class DashboardState:
             runs = [view.summary() for view in sorted(self._runs.values(),
                                                       key=lambda v: v.name)]
             campaigns = [dict(c) for c in self._campaigns.values()]
-        return finite({"runs": runs, "campaigns": campaigns, "time": self._clock()})
+            maps = [dict(self._maps[name]) for name in sorted(self._maps)]
+        return finite({"runs": runs, "campaigns": campaigns, "maps": maps,
+                       "time": self._clock()})
 
     def wait_for(self, predicate: Callable[[dict[str, Any]], Any], timeout_s: float) -> bool:
         """Block until ``predicate(snapshot)`` holds after a live message, or ``timeout_s``
@@ -218,6 +237,65 @@ class DashboardState:
         with self._lock:
             view = self._runs.get(run)
             return None if view is None or view.best is None else dict(view.best)
+
+
+def read_map(run_dir: Path) -> dict[str, Any] | None:
+    """A repertoire's map as the page draws it (``None`` where it cannot be read yet): its
+    descriptors with their ranges, every elite as ``[value, ..., fitness]``, and its
+    coverage and QD-score by batch."""
+    try:
+        rows = list(csv.reader((run_dir / ARCHIVE_CSV).read_text(encoding="utf-8")
+                               .splitlines()))
+        config = tomllib.loads((run_dir / runfolder.CONFIG).read_text(encoding="utf-8"))
+    except (OSError, UnicodeDecodeError, tomllib.TOMLDecodeError):
+        return None
+    if not rows or rows[0][:1] != ["cell"] or rows[0][-2:] != ["fitness", "batch"]:
+        return None
+    names = rows[0][1:-2]
+    problem = _problem_name(config)
+    known = problem_named(problem).descriptors()
+    if any(n not in known for n in names):
+        return None
+    elites = []
+    for row in rows[1:]:
+        try:
+            elites.append([float(v) for v in row[1:-1]])
+        except ValueError:
+            continue  # a torn line of a file being written
+    batches = [r for r in read_jsonl(run_dir / runfolder.LOG) if isinstance(r, dict)
+               and isinstance(r.get("batch"), int)]
+    return {"descriptors": [{"name": n, "low": known[n].low, "high": known[n].high,
+                             "text": known[n].text} for n in names],
+            "elites": elites, "cells": _cells_of(config, len(names)),
+            "batches": [r["batch"] for r in batches],
+            "coverage": [r.get("coverage") for r in batches],
+            "qd_score": [r.get("qd_score") for r in batches],
+            "problem": problem}
+
+
+def _cells_of(config: dict[str, Any], dimensions: int) -> int | None:
+    """The map's cell count from its config's ``[map_elites]``: its tessellation's cells,
+    or its grid's bins over ``dimensions`` descriptors (``None``: not readable)."""
+    section = config.get("map_elites", {})
+    if not isinstance(section, dict):
+        return None
+    if section.get("cells"):
+        return int(section["cells"])
+    bins = section.get("bins") or [10]
+    if not isinstance(bins, list) or not all(isinstance(b, int) for b in bins):
+        return None
+    counts = bins * dimensions if len(bins) == 1 else bins
+    total = 1
+    for count in counts:
+        total *= count
+    return total
+
+
+def _problem_name(config: dict[str, Any]) -> str:
+    """A parsed config's ``problem.name`` (the default where it names no known one)."""
+    problem = config.get("problem")
+    name = problem.get("name", DEFAULT_PROBLEM) if isinstance(problem, dict) else None
+    return name if isinstance(name, str) and name in PROBLEMS else DEFAULT_PROBLEM
 
 
 def _merge_records(view: RunView, records: list[Any], replace: bool) -> None:
@@ -293,6 +371,6 @@ def _first_runs(folder: Path) -> list[dict[str, Any]]:
 
 
 def _stamp(run_dir: Path) -> float:
-    stamps = [p.stat().st_mtime for p in (run_dir / runfolder.LOG, run_dir / runfolder.BEST)
-              if p.exists()]
+    stamps = [p.stat().st_mtime for p in (run_dir / runfolder.LOG, run_dir / runfolder.BEST,
+                                          run_dir / ARCHIVE_CSV) if p.exists()]
     return max(stamps, default=0.0)

@@ -230,3 +230,71 @@ def test_an_island_run_with_its_dashboard_shows_every_island(tmp_path):
     finally:
         run.terminate()
         run.wait(timeout=60)
+
+
+def test_a_repertoire_folder_gives_its_map_with_ranges_and_coverage(tmp_path):
+    out = tmp_path / "rep"
+    assert main(["repertoire", "--workers", "0", "--set", "sim.duration=1.0", "--set",
+                 "map_elites.initial=16", "--set", "map_elites.batch_size=8", "--batches",
+                 "2", "--out", str(out)]) == 0
+    state = DashboardState((out,))
+    state.refresh()
+    (found,) = state.snapshot()["maps"]
+    assert [d["name"] for d in found["descriptors"]] == ["roll_turns", "resting_share",
+                                                         "elongation"]
+    assert found["descriptors"][0]["high"] == 12.0 and found["cells"] == 1000
+    assert found["elites"] and all(len(e) == 4 for e in found["elites"])
+    assert found["batches"] == [0, 1] and found["coverage"][-1] == len(found["elites"]) / 1000
+
+
+@pytest.mark.slow
+@pytest.mark.skipif(not (CHROMIUM and CHROMEDRIVER),
+                    reason="Debian's chromium and chromium-driver are not installed "
+                           "(make test installs them where it may)")
+def test_the_page_shows_a_repertoires_heat_map_while_it_fills(tmp_path):
+    from selenium import webdriver
+    from selenium.webdriver.chrome.service import Service
+    from selenium.webdriver.support.ui import WebDriverWait
+
+    out = tmp_path / "rep"
+    filling = subprocess.Popen(  # 500 batches: it fills until the test stops it
+        snakebot_command("repertoire", "--workers", "0", "--set", "sim.duration=1.0",
+                         "--set", "map_elites.initial=16", "--set", "map_elites.batch_size=8",
+                         "--batches", "500", "--out", str(out)),
+        stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    server = None
+    try:
+        while not (out / "archive.csv").exists():  # the first batch's archive
+            assert filling.poll() is None, "the repertoire stopped before its first batch"
+            threading.Event().wait(0.2)
+        server = DashboardServer(DashboardState((out,)), port=0).__enter__()
+        options = webdriver.ChromeOptions()
+        options.binary_location = CHROMIUM
+        for flag in ("--headless", "--no-sandbox", "--disable-gpu", "--disable-quic",
+                     "--no-first-run", "--disable-background-networking",
+                     "--disable-component-update", "--disable-sync",
+                     f"--user-data-dir={tmp_path / 'chromium'}", "--window-size=1280,1600"):
+            options.add_argument(flag)
+        options.set_capability("goog:loggingPrefs", {"browser": "ALL"})
+        driver = webdriver.Chrome(service=Service(CHROMEDRIVER), options=options)
+        try:
+            driver.get(server.url)
+            wait = WebDriverWait(driver, 120)
+            body = lambda d: d.find_element("tag name", "body")  # noqa: E731
+            wait.until(lambda d: int(body(d).get_attribute("data-map-cells") or 0) > 0)
+            first = int(body(driver).get_attribute("data-map-cells"))
+            wait.until(lambda d: int(body(d).get_attribute("data-map-cells")) > first)
+            assert "elites of 1000 cells" in driver.find_element("id", "map-caption").text
+            assert not driver.find_element("id", "map-panel").get_attribute("hidden")
+            driver.save_screenshot(str(tmp_path / "map.png"))
+            errors = [entry for entry in driver.get_log("browser")
+                      if entry["level"] == "SEVERE"]
+            assert errors == []
+        finally:
+            driver.quit()
+    finally:
+        filling.terminate()
+        filling.wait(timeout=60)
+        if server is not None:
+            server.__exit__(None, None, None)
+    assert (tmp_path / "map.png").stat().st_size > 10_000

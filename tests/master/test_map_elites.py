@@ -41,7 +41,7 @@ def test_a_tessellation_is_the_same_for_a_seed_and_covers_the_cube():
     assert first.names == tuple(f"duty_{leg}" for leg in ("L1", "R1", "L2", "R2", "L3", "R3"))
     assert np.array_equal(first.centroids, again.centroids)
     assert not np.array_equal(first.centroids, other.centroids)
-    assert first.cells == 64 and (0 <= first.centroids).all() and (first.centroids <= 1).all()
+    assert first.cells == 64 and (first.centroids >= 0).all() and (first.centroids <= 1).all()
     corner = first.cell((0.0,) * 6)
     assert corner == int(np.argmin((first.centroids ** 2).sum(axis=1)))
 

@@ -4,6 +4,7 @@ on one Zenoh worker or two, and the hexapod's tessellated map of duty factors.""
 from __future__ import annotations
 
 import csv
+import itertools
 import json
 
 from snakebot.master.repertoire import read_archive
@@ -32,7 +33,7 @@ def test_an_archive_fills_and_a_resume_goes_on_to_the_same_archive(tmp_path):
     records = without_wall(whole)
     assert [r["batch"] for r in records] == [0, 1, 2, 3]
     assert all(b["filled"] >= a["filled"] and b["qd_score"] >= a["qd_score"]
-               for a, b in zip(records, records[1:]))
+               for a, b in itertools.pairwise(records))
     rows = list(csv.DictReader((whole / "archive.csv").open()))
     names, entries = read_archive(whole, PROBLEMS["snakebot"])
     assert names == ["roll_turns", "resting_share", "elongation"]
@@ -70,3 +71,23 @@ def test_a_problem_without_descriptors_or_a_bad_map_is_refused(tmp_path):
     bad = snakebot("repertoire", "--set", "map_elites.descriptors=['lift']", "--workers", "0",
                    "--out", str(tmp_path / "bad"))
     assert bad.returncode == 2 and "this problem has roll_turns" in bad.stderr
+
+
+def test_the_report_draws_the_map_and_any_cell_can_be_watched(tmp_path):
+    out = tmp_path / "rep"
+    assert snakebot("repertoire", *SHORT, "--batches", "2", "--workers", "0",
+                    "--out", str(out)).returncode == 0
+    report = snakebot("report", str(out), "--out", str(tmp_path / "report"))
+    assert report.returncode == 0, report.stderr
+    page = (tmp_path / "report" / "index.html").read_text()
+    assert "map.png" in page and "growth.png" in page and "--cell" in page
+    assert (tmp_path / "report" / "map.png").stat().st_size > 10_000
+    _, entries = read_archive(out, PROBLEMS["snakebot"])
+    cell = entries[0].cell
+    traces = snakebot("replay", str(out / "archive.xml"), "--cell", str(cell), "--traces",
+                      "--out", str(tmp_path / "cell.png"))
+    assert traces.returncode == 0, traces.stderr
+    assert "with its run's config" in traces.stderr  # the repertoire's own robot
+    missing = snakebot("replay", str(out / "archive.xml"), "--cell", "999999", "--traces",
+                       "--out", str(tmp_path / "none.png"))
+    assert missing.returncode == 2 and "no elite in that cell" in missing.stderr

@@ -33,7 +33,7 @@ function niceTicks(low, high, count) {
 }
 
 // series: [{points: [[x, y], ...], colour, dash}]; x are generations (integer ticks).
-function lineChart(canvas, series, yLabel) {
+function lineChart(canvas, series, yLabel, xLabel = "generation") {
   const ctx = canvas.getContext("2d");
   const w = canvas.width, h = canvas.height, left = 52, right = 10, top = 16, bottom = 28;
   ctx.clearRect(0, 0, w, h);
@@ -58,7 +58,7 @@ function lineChart(canvas, series, yLabel) {
   for (const t of niceTicks(0, xMax, 8).filter(t => Number.isInteger(t))) {
     ctx.fillText(String(t), X(t) - 3, h - bottom + 14);
   }
-  ctx.fillText("generation", w - right - 60, h - 4);
+  ctx.fillText(xLabel, w - right - 60, h - 4);
   ctx.fillText(yLabel, left + 4, top - 4);
   let drawn = 0;
   for (const s of series) {
@@ -156,6 +156,78 @@ function drawCampaigns(campaigns) {
     }
   }
   el("campaigns").tBodies[0].replaceChildren(...rows);
+}
+
+// -- a repertoire's map --------------------------------------------------------------
+
+// A colour from low (dark blue) to high (yellow), a viridis-like ramp in five stops.
+function ramp(t) {
+  const stops = [[68, 1, 84], [59, 82, 139], [33, 145, 140], [94, 201, 98], [253, 231, 37]];
+  const x = Math.min(0.999, Math.max(0, t)) * (stops.length - 1);
+  const i = Math.floor(x), f = x - i, a = stops[i], b = stops[i + 1];
+  return `rgb(${a.map((v, k) => Math.round(v + f * (b[k] - v))).join(",")})`;
+}
+
+// The map's first two descriptors binned 20 x 20, each bin the fittest elite in it.
+function drawMap(canvas, map) {
+  const ctx = canvas.getContext("2d");
+  const w = canvas.width, h = canvas.height, left = 48, bottom = 34, top = 10, right = 60;
+  ctx.clearRect(0, 0, w, h);
+  const [dx, dy] = [map.descriptors[0], map.descriptors[1] || {name: "", low: 0, high: 1}];
+  const bins = 20, best = new Map();
+  for (const e of map.elites) {
+    const fit = e[e.length - 1];
+    const ix = Math.min(bins - 1, Math.max(0, Math.floor((e[0] - dx.low) / (dx.high - dx.low) * bins)));
+    const y = map.descriptors.length > 1 ? e[1] : 0;
+    const iy = Math.min(bins - 1, Math.max(0, Math.floor((y - dy.low) / (dy.high - dy.low) * bins)));
+    const key = ix * bins + iy;
+    if (!best.has(key) || best.get(key) < fit) best.set(key, fit);
+  }
+  const values = [...best.values()];
+  const lo = Math.min(0, ...values), hi = Math.max(1e-9, ...values);
+  const cw = (w - left - right) / bins, ch = (h - top - bottom) / bins;
+  ctx.fillStyle = "#f3f3f3";
+  ctx.fillRect(left, top, w - left - right, h - top - bottom);
+  for (const [key, fit] of best) {
+    const ix = Math.floor(key / bins), iy = key % bins;
+    ctx.fillStyle = ramp((fit - lo) / (hi - lo));
+    ctx.fillRect(left + ix * cw, h - bottom - (iy + 1) * ch, cw, ch);
+  }
+  ctx.fillStyle = "#333"; ctx.font = "11px system-ui";
+  ctx.fillText(`${dx.name} ${dx.low} .. ${dx.high}`, left, h - 12);
+  ctx.save(); ctx.translate(12, h - bottom); ctx.rotate(-Math.PI / 2);
+  ctx.fillText(`${dy.name} ${dy.low} .. ${dy.high}`, 0, 0); ctx.restore();
+  for (let k = 0; k <= 10; k++) {  // the colour scale
+    ctx.fillStyle = ramp(k / 10);
+    ctx.fillRect(w - right + 14, h - bottom - (k + 1) * (h - top - bottom) / 11, 14,
+                 (h - top - bottom) / 11);
+  }
+  ctx.fillStyle = "#333";
+  ctx.fillText(text(hi), w - right + 30, top + 10);
+  ctx.fillText(text(lo), w - right + 30, h - bottom);
+  canvas.dataset.cells = String(best.size);
+  return best.size;
+}
+
+function drawMaps(maps) {
+  el("map-panel").hidden = maps.length === 0;
+  if (!maps.length) return;
+  const choice = el("map-choice");
+  const names = maps.map(m => m.name);
+  if (names.join("\n") !== [...choice.options].map(o => o.value).join("\n")) {
+    const keep = choice.value;
+    choice.replaceChildren(...names.map(n => new Option(n, n)));
+    choice.value = names.includes(keep) ? keep : names[names.length - 1];
+  }
+  const map = maps.find(m => m.name === choice.value) || maps[0];
+  const painted = drawMap(el("map"), map);
+  lineChart(el("map-coverage"), [{points: map.batches.map((b, i) => [b, map.coverage[i]]),
+                                  colour: COLOURS[1]}], "coverage", "batch");
+  const last = map.batches.length - 1;
+  el("map-caption").textContent =
+    `${map.problem}: ${map.elites.length} elites` + (map.cells ? ` of ${map.cells} cells` : "") +
+    (last >= 0 ? `, batch ${map.batches[last]}, QD-score ${text(map.qd_score[last])}` : "");
+  document.body.dataset.mapCells = String(painted);
 }
 
 // -- the gait ------------------------------------------------------------------------
@@ -268,6 +340,7 @@ async function poll() {
     drawCurves(runs);
     drawRuns(runs);
     drawCampaigns(state.campaigns);
+    drawMaps(state.maps || []);
     const run = chooseRun(runs);
     drawWorkers(run);
     if (run) await loadGait(run);
