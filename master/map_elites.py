@@ -141,12 +141,15 @@ def cvt_centroids(cells: int, dimensions: int, samples: int, seed: int) -> np.nd
     rng = np.random.default_rng([seed, cells, dimensions])
     points = rng.random((samples, dimensions))
     centroids = points[rng.choice(samples, cells, replace=False)].copy()
+    squares = (points ** 2).sum(axis=1)
     for _ in range(LLOYD_ITERATIONS):
         nearest = np.empty(samples, dtype=np.int64)
-        for start in range(0, samples, 4096):  # bounded memory: 4096 x cells distances
-            chunk = points[start:start + 4096]
-            distances = ((chunk[:, None, :] - centroids[None, :, :]) ** 2).sum(axis=2)
-            nearest[start:start + 4096] = distances.argmin(axis=1)
+        centre_squares = (centroids ** 2).sum(axis=1)
+        for start in range(0, samples, 8192):  # bounded memory: 8192 x cells distances
+            chunk = points[start:start + 8192]
+            distances = (squares[start:start + 8192, None] + centre_squares[None, :]
+                         - 2.0 * chunk @ centroids.T)
+            nearest[start:start + 8192] = distances.argmin(axis=1)
         counts = np.bincount(nearest, minlength=cells)
         sums = np.zeros_like(centroids)
         np.add.at(sums, nearest, points)
