@@ -4,7 +4,7 @@ VENV   ?= .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
-.PHONY: run test browser strace bench bench-docs bench-compare fuzz lint clean
+.PHONY: run test test-warp browser strace bench bench-docs bench-compare fuzz lint clean
 
 $(STAMP): pyproject.toml constraints.txt
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
@@ -22,7 +22,15 @@ run: $(STAMP)
 test: $(STAMP) browser strace
 	$(BIN)/python -m pip check
 	$(BIN)/mypy -p snakebot
-	$(BIN)/python -m pytest
+	$(BIN)/python -m pytest -m "not warp"
+
+# The batch engine's tests on Warp's CPU device (no accelerator needed): the warp extra
+# installed, then the tests marked warp. The first run compiles Warp's kernels (about a
+# minute; cached under ~/.cache/warp). .ci/run runs it after `make test`.
+test-warp: $(STAMP)
+	$(BIN)/python -m pip install --quiet -c constraints.txt -e '.[test,warp]'
+	$(BIN)/python -m pip check
+	$(BIN)/python -m pytest -m warp
 
 # The dashboard's browser test needs Debian's chromium and chromium-driver: installed here
 # where missing and allowed (root with apt), else that one test is skipped with the reason.
@@ -46,6 +54,7 @@ strace:
 # the tracked docs/benchmarks.md from it. ONLY=dispatch,worlds measures some sections only.
 bench: $(STAMP)
 	$(BIN)/python -m pip install --quiet 'deap>=1.4'
+	$(if $(or $(findstring warp,$(ONLY)),$(if $(ONLY),,all)),$(BIN)/python -m pip install --quiet -c constraints.txt -e '.[warp]')
 	$(BIN)/python bench/run_all.py $(if $(ONLY),--only $(ONLY))
 
 bench-docs: $(STAMP)

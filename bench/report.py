@@ -115,6 +115,7 @@ def render(results: dict) -> str:
     lines += pile_lever_lines(results.get("solver-pile"))
     lines += dispatch_lines(results.get("dispatch"))
     lines += referee_lines(results.get("referee"))
+    lines += warp_lines(results.get("warp"))
     lines += TRIED
     return "\n".join(lines)
 
@@ -290,6 +291,56 @@ def dispatch_lines(dispatch: dict | None) -> list[str]:
     return [*lines, ""]
 
 
+def warp_lines(warp: dict | None) -> list[str]:
+    """The batch engine against the CPU engine (bench/bench_warp.py), if it was measured."""
+    if not warp or "skipped" in warp:
+        return []
+    speed = warp["speed"]
+    lines = [WARP_HEADING, "",
+             f"`make bench ONLY=warp` (bench/bench_warp.py) on **{warp['device']}**; its "
+             f"kernels took {warp['kernels_s']:.0f} s to compile or load. Speed: "
+             f"{speed['trial_s']:g} s trials of random programs, counted as 16 s trials "
+             f"(2,000 physics steps each), beside the CPU engine on one core in the same run "
+             f"({speed['cpu_engine_trials_16s_per_s_one_core']:.2f} trials/s):", "",
+             "| worlds | seconds | world-steps/s | 16 s trials/s |", "|---|---|---|---|"]
+    lines += [f"| {r['worlds']} | {r['seconds']:.1f} | {r['world_steps_per_s']:,.0f} | "
+              f"{r['trials_16s_per_s']:.2f} |" for r in speed["rows"]]
+    if warp["device"].split(" on ", 1)[-1].startswith("cpu"):
+        lines += ["", "On a GPU: not yet measured (no machine with an accelerator has run "
+                  "`bench/device_check.sh` for this page). Warp's CPU device is for building "
+                  "and testing the path, not for speed."]
+    fidelity = warp.get("fidelity")
+    if fidelity:
+        lines += ["", "Fidelity: whole 16 s trials on the calibrated robot (configs/paper.toml) "
+                  "on flat ground, each program on both engines (relative difference: "
+                  "|warp - cpu| / max(|cpu|, 1)); and, as the floor any engine meets, the CPU "
+                  "engine against itself with each control table rounded to float32 (the "
+                  "batch engine's controls, a change of about 1e-7):", "",
+                  "| programs | n | Spearman | largest relative difference | median | within "
+                  "5% | gait classes agreeing | unstable CPU / warp | CPU, float32 controls: "
+                  "Spearman, largest, within 5% |",
+                  "|---|---|---|---|---|---|---|---|---|"]
+        for name in ("random", "evolved", "all"):
+            f = fidelity[name]
+            worst = f.get("max_relative_at") or {}
+            floor = f.get("cpu_float32_controls")
+            floor_text = (f"{floor['spearman']:.3f}, {floor['max_relative_difference']:.2f}, "
+                          f"{floor['share_within_5_percent']:.0%}" if floor else "-")
+            lines.append(
+                f"| {name} | {f['n']} | {f['spearman']:.3f} | {f['max_relative_difference']:.2f}"
+                f" ({worst.get('cpu', 0):.1f} against {worst.get('warp', 0):.1f}) | "
+                f"{f['median_relative_difference']:.4f} | {f['share_within_5_percent']:.0%} | "
+                f"{f['gait_agreement']:.0%} | {f['unstable_cpu']} / {f['unstable_warp']} | "
+                f"{floor_text} |")
+        per_set = min(fidelity[name]["spearman"] for name in ("random", "evolved"))
+        met = "met" if fidelity["goal_met"] else "not met"
+        lines += ["", f"Goal: a rank correlation of {fidelity['goal_spearman']} or more: over "
+                  f"all programs {met} ({fidelity['all']['spearman']:.3f}); within each set "
+                  f"{'met' if per_set >= fidelity['goal_spearman'] else 'not met'} (lowest "
+                  f"{per_set:.3f})."]
+    return [*lines, ""]
+
+
 def referee_lines(referee: dict | None) -> list[str]:
     """The referee's cost (bench/bench_referee.py), if it was measured."""
     if not referee:
@@ -354,6 +405,8 @@ def where_the_time_goes(results: dict) -> list[str]:
 
 # Levers measured once and not adopted (by hand, not from results.json): kept so that
 # nobody measures them again without knowing.
+WARP_HEADING = "## The batch engine (MuJoCo Warp)"
+
 TRIED = [
     "## Levers tried and not adopted", "",
     "- **Sleeping bodies in `pile`** (MuJoCo's island sleeping, the table of the pile's "

@@ -36,6 +36,7 @@ from bench import (  # noqa: E402
     bench_physics,
     bench_referee,
     bench_timestep,
+    bench_warp,
     bench_worlds,
     report,
 )
@@ -73,6 +74,8 @@ SECTIONS = {
                  lambda docs, rounds: bench_dispatch.measure(rounds=rounds)),
     "referee": ("the referee's cost (transport.referee on and off)",
                 lambda docs, rounds: bench_referee.measure(rounds=2)),
+    "warp": ("the batch engine (MuJoCo Warp): fidelity and speed",
+             lambda docs, rounds: bench_warp.measure()),
 }
 
 
@@ -165,7 +168,7 @@ def main() -> int:
     print(f"wrote {results_path}", file=sys.stderr)
     for line in report.slowed_host_lines(results):
         print(line, file=sys.stderr)
-    optional = ("dispatch", "solver", "solver-pile", "endtoend", "referee")
+    optional = ("dispatch", "solver", "solver-pile", "endtoend", "referee", "warp")
     if all(k in results for k in SECTIONS if k not in optional):
         page = report.render(results)
         print(page)

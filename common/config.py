@@ -40,6 +40,7 @@ from snakebot.common.stages import (
     stage_from_mapping,
     stage_to_mapping,
 )
+from snakebot.common.worker_config import ENGINES, WorkerConfig
 
 T = TypeVar("T")
 
@@ -59,6 +60,10 @@ class RunConfig:
         no_worker_timeout_s: End the run (its files written, resumable) after this long
             with no live worker (0 = wait for workers for ever).
         out: Run directory ("" = runs/<date>-<time>-seed<seed>).
+        engine: ``mujoco`` (every worker on the CPU engine, bit-for-bit runs) or ``warp``:
+            workers on MuJoCo Warp are taken too, given whole batches, and the referee
+            corrects their new bests with the CPU engine's trial (docs/simulation.md);
+            the embedded default then starts one warp worker and ``workers - 1`` CPU ones.
     """
 
     seed: int = 1
@@ -68,6 +73,7 @@ class RunConfig:
     eval_retries: int = 2
     no_worker_timeout_s: float = 0.0
     out: str = ""
+    engine: str = "mujoco"
 
     def __post_init__(self) -> None:
         _require(self.workers >= 0, "run.workers must be >= 0")
@@ -75,6 +81,7 @@ class RunConfig:
         _require(self.eval_wall_limit_s > 0, "run.eval_wall_limit_s must be positive")
         _require(self.eval_retries >= 0, "run.eval_retries must be >= 0")
         _require(self.no_worker_timeout_s >= 0, "run.no_worker_timeout_s must be >= 0")
+        _require(self.engine in ENGINES, f"run.engine must be one of {', '.join(ENGINES)}")
 
 
 @dataclasses.dataclass(frozen=True)
@@ -196,6 +203,7 @@ class Config:
     islands: IslandsConfig = dataclasses.field(default_factory=IslandsConfig)
     seeding: SeedingConfig = dataclasses.field(default_factory=SeedingConfig)
     map_elites: MapElitesConfig = dataclasses.field(default_factory=MapElitesConfig)
+    worker: WorkerConfig = dataclasses.field(default_factory=WorkerConfig)
     stages: tuple[StageConfig, ...] = ()
     island_overrides: Mapping[str, Mapping[str, Mapping[str, Any]]] = dataclasses.field(
         default_factory=dict)

@@ -17,8 +17,11 @@ query), its ``v`` the request's; a version-3 batch gets grouped replies ``{"v": 
 done since the previous one (at most :data:`GROUP_FLUSH_S` of work apart, and the last job).
 ``engine`` (optional; absent from older workers) names what decides the worker's trials
 (``"mujoco 4.0.1, numpy 2.4.6"``): a master refuses a worker whose engine differs from its
-own, since their trials differ. ``versions`` lists the request versions the worker serves:
-a master sends batches only to a worker whose reply said it serves version 2 or 3
+own, since their trials differ (a run with ``run.engine = "warp"`` takes MuJoCo Warp
+workers too, whose engine is ``"mujoco-warp ... + "`` its own). ``capacity`` (optional)
+is the most jobs a batch worker takes in one query (a warp worker's worlds): a master
+sends it batches of that size from then on. ``versions`` lists the request versions the
+worker serves: a master sends batches only to a worker whose reply said it serves version 2 or 3
 (negotiation), so workers and masters of any age work together. A worker answers every
 query (status ``bad_request`` for a request it cannot read); only a dead or hung worker is
 silent.
@@ -40,7 +43,8 @@ BATCH_VERSION = 2  # a batch, one reply per job
 GROUP_VERSION = 3  # a batch answered with grouped replies
 VERSIONS = (VERSION, BATCH_VERSION, GROUP_VERSION)
 GROUP_FLUSH_S = 0.25  # a worker sends what it has done at least this often
-MAX_BATCH_JOBS = 256
+MAX_BATCH_JOBS = 8192  # a warp worker's largest batch (worker.worlds)
+JOB_BYTES = 8192  # a batch of n jobs may carry n x this of documents (beyond 1 MB)
 PREFIX = "snakebot"
 MAX_ID_LENGTH = 200
 REPLY_FIELDS = ("id", "status", "fitness", "displacement_m", "heading_deg", "sim_seconds",
@@ -256,22 +260,27 @@ def request_id_of(payload: bytes) -> str:
 
 def encode_reply(request_id: str, result: EvalResult, worker: str,
                  version: int = VERSION, versions: Sequence[int] = VERSIONS,
-                 engine: str = "") -> bytes:
+                 engine: str = "", capacity: int = 0) -> bytes:
     """The msgpack payload of a reply (to a request of ``version``), with the request
-    versions this worker serves (all of this module's unless it says fewer) and its
-    simulator (``engine``; left out when empty)."""
+    versions this worker serves (all of this module's unless it says fewer), its
+    simulator (``engine``) and its batch capacity (each left out when empty)."""
     return _packed({"v": version, "id": request_id, "worker": worker,
                           **result.summary(), "versions": list(versions),
-                          **({"engine": engine} if engine else {})})
+                          **_envelope(engine, capacity)})
+
+
+def _envelope(engine: str, capacity: int) -> dict[str, Any]:
+    return {**({"engine": engine} if engine else {}),
+            **({"capacity": capacity} if capacity else {})}
 
 
 def encode_grouped_reply(results: Sequence[tuple[str, EvalResult]], worker: str,
-                         engine: str = "") -> bytes:
+                         engine: str = "", capacity: int = 0) -> bytes:
     """The msgpack payload of a grouped reply (to a version-3 batch): the results of
     ``results``' (job id, result) pairs, in order, under one envelope (with the worker's
-    simulator, ``engine``, where given)."""
+    simulator, ``engine``, and its batch capacity, where given)."""
     return _packed({"v": GROUP_VERSION, "worker": worker, "versions": list(VERSIONS),
-                          **({"engine": engine} if engine else {}),
+                          **_envelope(engine, capacity),
                           "replies": [{"id": job_id, **result.summary()}
                                       for job_id, result in results]})
 
@@ -279,14 +288,15 @@ def encode_grouped_reply(results: Sequence[tuple[str, EvalResult]], worker: str,
 @dataclasses.dataclass(frozen=True)
 class Reply:
     """A decoded reply: the request id, the worker that answered, the result, the
-    request versions the worker serves (``(1,)`` for workers that do not say), and its
-    simulator (``""`` for workers that do not say)."""
+    request versions the worker serves (``(1,)`` for workers that do not say), its
+    simulator (``""`` for workers that do not say) and its batch capacity (0: none said)."""
 
     id: str
     worker: str
     result: EvalResult
     versions: tuple[int, ...] = (VERSION,)
     engine: str = ""
+    capacity: int = 0
 
 
 def _engine_of(data: Mapping[str, Any]) -> str:
@@ -294,6 +304,15 @@ def _engine_of(data: Mapping[str, Any]) -> str:
     if not isinstance(engine, str) or len(engine) > MAX_ID_LENGTH:
         raise ProtocolError(f"a reply's engine is text of at most {MAX_ID_LENGTH} characters")
     return engine
+
+
+def _capacity_of(data: Mapping[str, Any]) -> int:
+    capacity = data.get("capacity", 0)
+    if isinstance(capacity, bool) or not isinstance(capacity, int) \
+            or not 0 <= capacity <= MAX_BATCH_JOBS:
+        raise ProtocolError(f"a reply's capacity is a whole number of 0 to {MAX_BATCH_JOBS} "
+                            f"jobs")
+    return capacity
 
 
 def _versions_of(served: Any) -> tuple[int, ...]:
@@ -306,7 +325,7 @@ def _versions_of(served: Any) -> tuple[int, ...]:
 
 
 def _reply_of(fields: Mapping[str, Any], worker: Any, versions: tuple[int, ...],
-              engine: str) -> Reply:
+              engine: str, capacity: int = 0) -> Reply:
     """One job's reply from its fields (a map already known to hold the reply keys)."""
     try:
         result = EvalResult.from_summary(fields)
@@ -316,7 +335,7 @@ def _reply_of(fields: Mapping[str, Any], worker: Any, versions: tuple[int, ...],
             and math.isfinite(result.heading_deg)):
         raise ProtocolError("reply carries non-finite numbers")
     return Reply(id=str(fields["id"]), worker=str(worker), result=result, versions=versions,
-                 engine=engine)
+                 engine=engine, capacity=capacity)
 
 
 def decode_reply(payload: bytes) -> Reply:
@@ -334,7 +353,7 @@ def _single_reply(data: dict[str, Any]) -> Reply:
         missing = [f for f in REPLY_FIELDS if f not in data]
         raise ProtocolError(f"reply lacks {', '.join(missing)}")
     return _reply_of(data, data["worker"], _versions_of(data.get("versions", _OLDEST)),
-                     _engine_of(data))
+                     _engine_of(data), _capacity_of(data))
 
 
 def decode_replies(payload: bytes) -> list[Reply]:
@@ -354,12 +373,13 @@ def decode_replies(payload: bytes) -> list[Reply]:
     if not isinstance(worker, str):
         raise ProtocolError("a grouped reply names its worker")
     versions, engine = _versions_of(data.get("versions", _OLDEST)), _engine_of(data)
+    capacity = _capacity_of(data)
     replies = []
     for entry in entries:
         if not isinstance(entry, dict) or not entry.keys() >= _GROUPED_KEYS:
             raise ProtocolError(f"each entry of a grouped reply is a map of "
                                 f"{', '.join(f for f in REPLY_FIELDS if f != 'worker')}")
-        replies.append(_reply_of(entry, worker, versions, engine))
+        replies.append(_reply_of(entry, worker, versions, engine, capacity))
     return replies
 
 

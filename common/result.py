@@ -26,6 +26,7 @@ class Status(enum.StrEnum):
     TIMEOUT = "timeout"
     BAD_REQUEST = "bad_request"
     ERROR = "error"
+    REFUSED = "refused"  # an engine that does not simulate it as asked (a CPU worker does)
 
 
 @dataclasses.dataclass(frozen=True)

@@ -23,6 +23,7 @@ from snakebot.common.files import FileWriteError
 from snakebot.common.proctitle import linux_libc
 from snakebot.common.protocol import PREFIX
 from snakebot.common.transport import free_loopback_endpoint
+from snakebot.common.worker_config import WorkerConfig
 
 _PR_SET_PDEATHSIG = 1
 STOP_GRACE_S = 10.0
@@ -72,6 +73,8 @@ class LocalCluster:
             ``None`` discards it.
         endpoint: Router endpoint (default: a free loopback port).
         prefix: First key chunk.
+        warp: Where given, the first worker (``local-warp``) runs on MuJoCo Warp with these
+            settings (``[worker]``), the others on the CPU engine.
 
     Attributes:
         endpoint: The router's endpoint, for clients to connect to.
@@ -79,9 +82,13 @@ class LocalCluster:
     """
 
     def __init__(self, workers: int, wall_limit_s: float = 30.0, log_dir: Path | None = None,
-                 endpoint: str = "", prefix: str = PREFIX) -> None:
+                 endpoint: str = "", prefix: str = PREFIX,
+                 warp: WorkerConfig | None = None) -> None:
         self.endpoint = endpoint or free_loopback_endpoint()
         self.worker_ids = [f"local-{i + 1}" for i in range(workers)]
+        self._warp = warp
+        if warp is not None and self.worker_ids:
+            self.worker_ids[0] = "local-warp"
         self._wall_limit_s = wall_limit_s
         self._log_dir = log_dir
         self._prefix = prefix
@@ -110,10 +117,16 @@ class LocalCluster:
 
     def start_worker(self, worker_id: str) -> subprocess.Popen[bytes]:
         """Start one worker connected to the cluster's router."""
+        engine = []
+        if self._warp is not None and worker_id == "local-warp":
+            engine = [f"worker.{key}={toml_value(value)}" for key, value in (
+                ("engine", "warp"), ("worlds", self._warp.worlds),
+                ("device", self._warp.device))]
         process = self._spawn(f"worker-{worker_id}", WORKER_ENTRY, [
             "--id", worker_id, "--connect", self.endpoint,
             "--wall-limit", repr(self._wall_limit_s), "--set",
-            f"transport.key_prefix={toml_value(self._prefix)}"])
+            f"transport.key_prefix={toml_value(self._prefix)}",
+            *(arg for setting in engine for arg in ("--set", setting))])
         self.workers[worker_id] = process
         return process
 

@@ -37,7 +37,7 @@ from snakebot.common.protocol import (
     worker_tokens_selector,
 )
 from snakebot.common.provenance import simulator
-from snakebot.common.result import EvalResult
+from snakebot.common.result import EvalResult, Status
 from snakebot.common.settings import Settings
 from snakebot.common.transport import direct_callback
 from snakebot.master.dispatch_core import (
@@ -96,6 +96,9 @@ class ZenohEvaluator:
             no live worker (0 = wait for ever).
         batches: Whether several genotypes may go in one query to workers that serve
             protocol version 2 (when evaluations are short beside the round trip).
+        accept_warp: Take workers on MuJoCo Warp too (``run.engine = "warp"``): engines
+            ``"mujoco-warp ... + "`` this master's own; their results are approximate
+            (:meth:`approximate`), for the referee to correct.
 
     Attributes:
         on_result: Optional ``(job index, result, worker)`` hook, called on the evaluating
@@ -107,12 +110,15 @@ class ZenohEvaluator:
     def __init__(self, session: zenoh.Session, problem: Problem, settings: Settings,
                  policy: RetryPolicy = RetryPolicy(), prefix: str = PREFIX, name: str = "",
                  notify: Callable[[str], None] | None = None,
-                 no_worker_timeout_s: float = 0.0, batches: bool = True) -> None:
+                 no_worker_timeout_s: float = 0.0, batches: bool = True,
+                 accept_warp: bool = False) -> None:
         self._session = session
         self._no_worker_timeout_s = no_worker_timeout_s
         self._problem, self._settings = problem, settings
         self._prefix = prefix
         self._engine = simulator()  # a worker simulating otherwise is refused
+        self._accept_warp = accept_warp
+        self._approximate: set[str] = set()  # workers on an approximate engine (warp)
         self._notify = notify or (lambda line: print(line, file=sys.stderr, flush=True))
         self._core = DispatchCore(policy, name or uuid.uuid4().hex[:8],
                                   notify=lambda line: self._notify(line), batches=batches)
@@ -211,23 +217,51 @@ class ZenohEvaluator:
             return []
         engine = replies[0].engine
         if engine and engine != self._engine:  # a worker that does not say is not known
-            core.bad_reply(event.tag, f"it simulates with {engine} and this master with "
-                           f"{self._engine}, so their trials differ", refuse_worker=True)
-            return []
+            if not self._takes_warp(engine):
+                core.bad_reply(event.tag, f"it simulates with {engine} and this master with "
+                               f"{self._engine}, so their trials differ", refuse_worker=True)
+                return []
+            self._approximate.add(core.worker_of(event.tag) or replies[0].worker)
         versions = replies[0].versions
         if BATCH_VERSION in versions:
-            core.serves_batches_at(event.tag, grouped=GROUP_VERSION in versions)
+            core.serves_batches_at(event.tag, grouped=GROUP_VERSION in versions,
+                                   capacity=replies[0].capacity)
         now = time.monotonic()
         # A grouped reply's first job stands for the round trip of the whole group.
         covered = sum(r.result.wall_seconds for r in replies) if len(replies) > 1 else None
         done = []
         for reply in replies:
-            completed = core.reply(event.tag, reply.id, reply.result, event.replier, now,
-                                   covered)
+            if reply.result.status is Status.REFUSED:
+                completed = core.refused(event.tag, reply.id, reply.result.error,
+                                         event.replier)
+            else:
+                completed = core.reply(event.tag, reply.id, reply.result, event.replier, now,
+                                       covered)
             covered = None
             if completed is not None:
                 done.append(completed)
         return done
+
+    def _takes_warp(self, engine: str) -> bool:
+        """Whether this master takes a worker simulating with ``engine`` as a warp worker
+        over its own CPU engine (its referee's)."""
+        return (self._accept_warp and engine.startswith("mujoco-warp ")
+                and engine.endswith(f" + {self._engine}"))
+
+    def approximate(self, worker: str) -> bool:
+        """Whether ``worker`` simulates on an approximate engine (MuJoCo Warp): its
+        results are close to the CPU engine's, not equal, and the referee corrects them
+        without quarantining it."""
+        return worker in self._approximate
+
+    def engine_counts(self) -> dict[str, int]:
+        """Counts over the evaluator's life for a warp run's log: results from warp
+        workers, jobs refused, would-be bests refereed, warp results corrected."""
+        stats = self._core.stats
+        return {"warp_results": sum(n for worker, n in stats.per_worker.items()
+                                    if worker in self._approximate),
+                "refused": stats.refused, "refereed": stats.refereed,
+                "corrected": stats.corrected}
 
     def _drain(self) -> None:
         while True:

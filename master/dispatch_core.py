@@ -39,7 +39,13 @@ The rules:
   The worker answers each job of a batch as it finishes (version 2), or, where it said it
   serves version 3, in grouped replies of the jobs done since its last one (at least every
   ``GROUP_FLUSH_S``); when the query ends, its jobs without a result are failed attempts
-  like a single job's. A batch query's timeout is the query timeout per job.
+  like a single job's. A batch query's timeout is the query timeout per job;
+- a worker whose reply gave its batch capacity (a warp worker's worlds) gets batches of
+  that size, whatever the measures and the share of the other workers, up to
+  ``JOB_BYTES`` of documents a job;
+- a job a worker answers ``refused`` (its engine does not simulate it as asked: a warp
+  worker given a program that reads its sensors) is a failed attempt by that worker and
+  goes at once to another worker; a job every live worker refuses scores worst, ``refused``.
 """
 
 from __future__ import annotations
@@ -51,6 +57,7 @@ import math
 from collections import deque
 from collections.abc import Callable
 
+from snakebot.common.protocol import JOB_BYTES
 from snakebot.common.result import EvalResult, Status
 
 # A query ended this close to its timeout counts as timed out (clock granularity).
@@ -149,7 +156,10 @@ class DispatchStats:
         disputes: Checks where the two workers disagreed.
         refereed: Would-be new bests checked by the master's own trial (the referee).
         refuted: Of those, the results the master's trial did not confirm (each one's
-            worker quarantined).
+            worker quarantined, but for an approximate engine's).
+        corrected: Of those, the results of an approximate engine (MuJoCo Warp) replaced
+            by the master's trial (their workers are not quarantined).
+        refused: Jobs a worker answered ``refused`` (sent on to another worker).
         quarantined: Workers given no more work because they were outvoted or refuted.
         per_worker: Results received from each worker.
     """
@@ -165,6 +175,8 @@ class DispatchStats:
     disputes: int = 0
     refereed: int = 0
     refuted: int = 0
+    corrected: int = 0
+    refused: int = 0
     quarantined: int = 0
     per_worker: dict[str, int] = dataclasses.field(default_factory=dict)
 
@@ -219,6 +231,7 @@ class _Worker:
         backoff: Its last rest after a query lost without a reply (``None``: none).
         batching: It said it serves version-2 (batch) requests.
         grouping: ... and version 3 (grouped replies).
+        capacity: The batch size it asked for (0: none, the measures decide).
     """
 
     zid: str = ""
@@ -232,6 +245,7 @@ class _Worker:
     backoff: float | None = None
     batching: bool = False
     grouping: bool = False
+    capacity: int = 0
 
 
 class DispatchCore:
@@ -327,6 +341,7 @@ class DispatchCore:
         if known and record.zid != zid:  # the same id, another process: no record yet
             self._set_live(worker, False)
             record.proven = record.batching = record.grouping = False
+            record.capacity = 0
         record.zid = zid
         self._set_live(worker, True)
         record.rest_until = record.backoff = None
@@ -339,14 +354,16 @@ class DispatchCore:
         if record is not None and record.zid == zid:
             self._set_live(worker, False)  # its queue entry, if any, is skipped when reached
 
-    def serves_batches_at(self, tag: str, grouped: bool = False) -> None:
-        """The worker of query ``tag`` said it serves version-2 (batch) requests, and with
-        ``grouped`` version 3 (batches answered in grouped replies) as well."""
+    def serves_batches_at(self, tag: str, grouped: bool = False, capacity: int = 0) -> None:
+        """The worker of query ``tag`` said it serves version-2 (batch) requests, with
+        ``grouped`` version 3 (batches answered in grouped replies) as well, and with a
+        ``capacity`` the batch size it takes."""
         flight = self._flights.get(tag)
         if flight is not None:
             record = self._worker(flight.worker)
             record.batching = True
             record.grouping = record.grouping or grouped
+            record.capacity = capacity if self.batching else 0
 
     def _make_idle(self, worker: str) -> None:
         record = self._worker(worker)
@@ -441,9 +458,14 @@ class DispatchCore:
                     kept.append(worker)
                     continue
                 indices = [index]
-                limit, size = min(self._batch_size(worker), share), self._batch.sizes[index]
+                limit, size = self._batch_size(worker), self._batch.sizes[index]
+                room = BATCH_BYTES
+                if record.capacity:  # as many as it asked for, whatever the others' share
+                    room = max(BATCH_BYTES, limit * JOB_BYTES)
+                else:
+                    limit = min(limit, share)
                 while len(indices) < limit and self._batch.waiting:
-                    more = self._job_for(worker, BATCH_BYTES - size)
+                    more = self._job_for(worker, room - size)
                     if more is None:
                         break
                     indices.append(more)
@@ -479,7 +501,10 @@ class DispatchCore:
 
     def _batch_size(self, worker: str) -> int:
         """How many jobs the next query to ``worker`` carries (see the module's rules)."""
-        if (not self.batching or not self._worker(worker).batching
+        record = self._worker(worker)
+        if self.batching and record.capacity:
+            return record.capacity
+        if (not self.batching or not record.batching
                 or self._measures < MIN_MEASURES
                 or self._eval_s is None or self._overhead_s is None):
             return 1
@@ -531,14 +556,11 @@ class DispatchCore:
         query's end, which follows, changes nothing. A reply stamped with any other
         session's id is refused.
         """
-        flight = self._flights.get(tag)
-        if flight is None or reply_id not in flight.pending:
-            self.stats.ignored += 1
+        taken = self._take(tag, reply_id, replier)
+        if taken is None:
             return None
-        if not self.from_addressed(tag, replier):
-            return None
+        flight, index = taken
         worker = flight.worker
-        index = flight.pending.pop(reply_id)
         if now is not None:
             self._measure(flight, result, now, evaluated_s)
         flight.answered = True
@@ -548,13 +570,53 @@ class DispatchCore:
         record.proven = True
         if record.live:
             self._proven_live.add(worker)
-        if not flight.pending:
-            del self._flights[tag]
-            record.busy = False
-            self._answered[tag] = self._batch.number
-            self._make_idle(worker)
+        self._release_if_answered(tag, flight)
         self.stats.per_worker[worker] = self.stats.per_worker.get(worker, 0) + 1
         return self._complete(index, result, worker)
+
+    def _take(self, tag: str, reply_id: str, replier: str) -> tuple[_Flight, int] | None:
+        """The flight and job index of an answer from the addressed worker's session;
+        ``None`` (counted) for a foreign or late one."""
+        flight = self._flights.get(tag)
+        if flight is None or reply_id not in flight.pending:
+            self.stats.ignored += 1
+            return None
+        if not self.from_addressed(tag, replier):
+            return None
+        return flight, flight.pending.pop(reply_id)
+
+    def _release_if_answered(self, tag: str, flight: _Flight) -> None:
+        """Once every job of a query is answered, its worker takes the next."""
+        if not flight.pending:
+            del self._flights[tag]
+            self._worker(flight.worker).busy = False
+            self._answered[tag] = self._batch.number
+            self._make_idle(flight.worker)
+
+    def refused(self, tag: str, reply_id: str, reason: str, replier: str = "") -> Completed | None:
+        """Job ``reply_id`` of query ``tag`` came back ``refused`` (the worker's engine does
+        not simulate it as asked): a failed attempt by that worker, the job sent on at once
+        to another (see the module's rules).
+
+        Returns:
+            The job's failure, once every live worker has refused or failed it and its
+            retries are used up; else ``None``.
+        """
+        taken = self._take(tag, reply_id, replier)
+        if taken is None:
+            return None
+        flight, index = taken
+        worker = flight.worker
+        flight.answered = True  # it is alive and answering: not a lost query
+        self.stats.refused += 1
+        self._release_if_answered(tag, flight)
+        return self._failed_attempt(index, worker, flight, False, f"refused: {reason}",
+                                    Status.REFUSED)
+
+    def worker_of(self, tag: str) -> str:
+        """The worker query ``tag`` went to (``""``: not in flight)."""
+        flight = self._flights.get(tag)
+        return flight.worker if flight is not None else ""
 
     def from_addressed(self, tag: str, replier: str) -> bool:
         """Whether a reply to query ``tag`` comes from the session of the worker it was
@@ -661,9 +723,10 @@ class DispatchCore:
                 failures.append(failure)
         return failures
 
-    def _failed_attempt(self, index: int, worker: str, flight: _Flight,
-                        timed_out: bool) -> Completed | None:
-        """Job ``index`` went without a result from ``worker``: resubmit it or fail it."""
+    def _failed_attempt(self, index: int, worker: str, flight: _Flight, timed_out: bool,
+                        why: str = "", status: Status | None = None) -> Completed | None:
+        """Job ``index`` went without a result from ``worker`` (``why``, where it said):
+        resubmit it or fail it (with ``status``, where given)."""
         self._batch.attempts[index] += 1
         failed = self._batch.failed_by[index]
         failed.add(worker)
@@ -671,11 +734,11 @@ class DispatchCore:
             self.stats.resubmitted += 1
             self._batch.waiting.appendleft(index)
             return None
-        reason = flight.error or (f"worker {worker} did not answer in "
+        reason = why or flight.error or (f"worker {worker} did not answer in "
                                   f"{flight.timeout_s:g} s" if timed_out else
                                   f"worker {worker} ended the query without a reply")
         failure = EvalResult.failure(
-            Status.TIMEOUT if timed_out else Status.ERROR,
+            status or (Status.TIMEOUT if timed_out else Status.ERROR),
             f"no result after {self._batch.attempts[index]} attempts (last: {reason})")
         return self._complete(index, failure, "")
 

@@ -8,7 +8,7 @@ from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import Any
 
-from snakebot.common.config import Config
+from snakebot.common.config import Config, ConfigError
 from snakebot.common.result import EvalResult
 from snakebot.common.settings import Settings
 from snakebot.common.transport import client_config, open_session
@@ -53,6 +53,11 @@ def open_evaluator(config: Config, log_dir: Path | None = None, name: str = "",
         TransportError: When no router can be reached.
     """
     run, transport = config.run, config.transport
+    if run.engine == "warp" and not transport.connect and (run.workers == 0
+                                                           or run.evaluator == "pool"):
+        raise ConfigError("run.engine = \"warp\" evaluates on Zenoh workers: give "
+                          "run.workers >= 1 with run.evaluator = \"zenoh\", or "
+                          "transport.connect")
     problem = problem_of(config)
     settings = problem.settings(config)
     policy = VerifyPolicy(transport.verify_fraction, transport.verify_best,
@@ -89,7 +94,8 @@ def _zenoh_evaluator(config: Config, problem: Problem, settings: Settings,
         endpoints = list(transport.connect)
         if not endpoints:
             cluster = stack.enter_context(LocalCluster(
-                run.workers, run.eval_wall_limit_s, log_dir, prefix=transport.key_prefix))
+                run.workers, run.eval_wall_limit_s, log_dir, prefix=transport.key_prefix,
+                warp=config.worker if run.engine == "warp" else None))
             endpoints = [cluster.endpoint]
         session = stack.enter_context(open_session(client_config(transport, endpoints),
                                                    f"master {name}".strip(),
@@ -98,7 +104,7 @@ def _zenoh_evaluator(config: Config, problem: Problem, settings: Settings,
             session, problem, settings, RetryPolicy(transport.query_timeout_s,
                                                     run.eval_retries),
             transport.key_prefix, name=name, notify=notify,
-            no_worker_timeout_s=run.no_worker_timeout_s))
+            no_worker_timeout_s=run.no_worker_timeout_s, accept_warp=run.engine == "warp"))
         if not transport.connect and not evaluator.wait_for_workers(
                 run.workers, WORKER_START_PATIENCE_S):
             notify(f"only {len(evaluator.live_workers)} of {run.workers} local workers "

@@ -157,6 +157,8 @@ class Evolution:
                  resume: checkpoint.Checkpoint | None = None,
                  on_batch_start: Callable[[int], None] | None = None) -> None:
         self.config, self.run_dir, self.migration = config, run_dir, migration
+        self.evaluator = evaluator
+        self._engine_counts: dict[str, int] = {}  # a warp run's counts at the last record
         self.search = search = search_of(config)
         self.problem = search.problem
         if run_dir is not None and run_dir.problem is not self.problem:
@@ -291,6 +293,8 @@ class Evolution:
         if self.stage.spec is not None:
             record.update(stage=self.stage.name, stage_index=self.index)
         record.update(counts)
+        if self.config.run.engine == "warp":
+            record.update(self._engine_columns())
         self._follow_best(phase_before)
         if self.curriculum is not None:
             batch.settings, fields = self.curriculum.advance(batch.settings, results)
@@ -303,6 +307,16 @@ class Evolution:
         self.records.append(record)
         self._write_generation(record)
         return record
+
+    def _engine_columns(self) -> dict[str, int]:
+        """A warp run's log columns of the generation: results from warp workers, jobs
+        they refused (sent on to CPU workers), would-be bests refereed on the CPU engine
+        and warp results the referee corrected."""
+        counts = getattr(self.evaluator, "engine_counts", None)
+        now: dict[str, int] = counts() if counts is not None else {}
+        columns = {name: value - self._engine_counts.get(name, 0) for name, value in now.items()}
+        self._engine_counts = now
+        return columns
 
     def _follow_best(self, phase_before: int) -> None:
         """The best's result, looked up before a curriculum changes the settings."""

@@ -131,6 +131,7 @@ class LivePublisher:
             "per_worker": dict(stats.per_worker), "sent": stats.sent, "lost": stats.lost,
             "resubmitted": stats.resubmitted, "timeouts": stats.timeouts,
             "refereed": stats.refereed, "refuted": stats.refuted,
+            "corrected": stats.corrected, "refused": stats.refused,
             "quarantined": stats.quarantined})
 
 

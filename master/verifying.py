@@ -9,7 +9,10 @@ whatever that is (the master's own process, a local pool, Zenoh workers):
 - with a referee (the master's own trial, the one evaluation a run trusts), every result
   that would raise the best fitness seen under its settings is accepted only once the
   referee agrees; one that does not is replaced by the referee's, its worker quarantined
-  and that worker's other results of the batch redone, until a candidate holds.
+  and that worker's other results of the batch redone, until a candidate holds; a result
+  of a worker on an approximate engine (MuJoCo Warp: the wrapped evaluator's
+  ``approximate(worker)`` says) is corrected instead, replaced by the referee's and counted
+  (``corrected``), its worker kept, so that a run's best is always the CPU engine's fitness.
 
 The wrapped evaluator says who gave each result (:class:`Attributing`); an evaluator
 with one worker (the master's own process) or anonymous ones (a pool) names them all
@@ -65,10 +68,11 @@ class VerificationStats:
         disputes: Checks where the two workers disagreed.
         refereed: Would-be new bests checked by the referee.
         refuted: Of those, the results the referee did not confirm.
+        corrected: Of those, an approximate engine's results replaced by the referee's.
     """
 
     def __init__(self) -> None:
-        self.verified = self.disputes = self.refereed = self.refuted = 0
+        self.verified = self.disputes = self.refereed = self.refuted = self.corrected = 0
 
 
 class VerifyingEvaluator:
@@ -147,6 +151,13 @@ class VerifyingEvaluator:
                 self._confirmed[key] = results[i].fitness
                 return results
             culprit = workers[i]
+            approximate = getattr(self.inner, "approximate", None)
+            if approximate is not None and approximate(culprit):
+                self.stats.corrected += 1  # close, not equal: the CPU's fitness stands
+                results[i], workers[i] = trusted, ""
+                if trusted.ok and trusted.fitness > best:
+                    best = self._confirmed[key] = trusted.fitness
+                continue
             self.stats.refuted += 1
             self.inner.quarantine(culprit, f"its fitness {results[i].fitness:.6g} for a new "
                                            f"best is not what the master's own trial gives "

@@ -16,8 +16,8 @@ from snakebot.common.sim_config import SimConfig
 from snakebot.worker.control import controller_for
 from snakebot.worker.fitness import measure
 from snakebot.worker.gait import measure_gait
-from snakebot.worker.model import ModelCache
-from snakebot.worker.trial import run_trial
+from snakebot.worker.model import ModelCache, SnakeModel
+from snakebot.worker.trial import TrialOutcome, run_trial
 
 
 def evaluate_genotype(genotype: Genotype, sim: SimConfig, models: ModelCache,
@@ -44,15 +44,32 @@ def evaluate_genotype(genotype: Genotype, sim: SimConfig, models: ModelCache,
     except (ValueError, RuntimeError, FloatingPointError, MemoryError, RecursionError) as exc:
         return EvalResult.failure(Status.ERROR, f"{type(exc).__name__}: {exc}",
                                   wall_seconds=time.monotonic() - started)
-    wall = time.monotonic() - started
+    return score_outcome(outcome, snake, sim, time.monotonic() - started)
+
+
+def score_outcome(outcome: TrialOutcome, snake: SnakeModel, sim: SimConfig,
+                  wall_seconds: float) -> EvalResult:
+    """The result of a trial: its fitness, facts and gait measures when it ended ``ok``,
+    else its status and why (any engine's trial, scored the same way).
+
+    Args:
+        outcome: The trial.
+        snake: The model it ran on (its sensor layout).
+        sim: The world's fitness rule, body size, control period.
+        wall_seconds: What the trial cost in wall-clock time.
+
+    Returns:
+        The result.
+    """
     if outcome.status is not Status.OK:
         return EvalResult(status=outcome.status, sim_seconds=outcome.sim_seconds,
-                          wall_seconds=wall, error=outcome.error, com_path=outcome.com_path)
+                          wall_seconds=wall_seconds, error=outcome.error,
+                          com_path=outcome.com_path)
     movement = measure(outcome.com_path, sim)
     gait = measure_gait(outcome.com_path, outcome.sensor_path, snake, sim)
     return EvalResult(status=Status.OK, fitness=movement.fitness,
                       displacement_m=movement.displacement_m, heading_deg=movement.heading_deg,
-                      sim_seconds=outcome.sim_seconds, wall_seconds=time.monotonic() - started,
+                      sim_seconds=outcome.sim_seconds, wall_seconds=wall_seconds,
                       facts=movement.facts, gait=gait, com_path=outcome.com_path)
 
 

@@ -61,6 +61,19 @@ def run_worker(args: argparse.Namespace) -> int:
     except (ConfigError, TransportError) as exc:
         print(f"snakebot worker: {exc}", file=sys.stderr)
         return EXIT_BAD_INPUT
+    batch_engine = None
+    if config.worker.engine == "warp":
+        from snakebot.worker.warp_engine import WarpEngine, WarpUnavailable
+
+        try:
+            batch_engine = WarpEngine(config.worker.worlds, config.worker.device)
+        except WarpUnavailable as exc:
+            print(f"snakebot worker: worker.engine = \"warp\": {exc}", file=sys.stderr)
+            return EXIT_BAD_INPUT
+        print(f"snakebot worker {worker_id}: {batch_engine.name}, up to "
+              f"{batch_engine.capacity} worlds a batch; compiling its kernels...", flush=True)
+        print(f"snakebot worker {worker_id}: kernels ready in {batch_engine.warm():.1f} s",
+              flush=True)
     with GracefulStop("finishing the current evaluation (Ctrl-C again to exit at once)") \
             as stop:
         try:
@@ -72,7 +85,8 @@ def run_worker(args: argparse.Namespace) -> int:
             return EXIT_NO_ROUTER
         with session:
             service = WorkerService(session, worker_id, config.genotype,
-                                    config.run.eval_wall_limit_s, config.transport.key_prefix)
+                                    config.run.eval_wall_limit_s, config.transport.key_prefix,
+                                    batch_engine)
             ready = threading.Event()
             thread = threading.Thread(target=_serve_then_signal, args=(service, ready, stop),
                                       name=f"worker-{worker_id}")

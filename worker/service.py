@@ -9,7 +9,9 @@ one reply per job (one for a version-1 request, one per job of a version-2 batch
 as soon as its job is done) or, for a version-3 batch, grouped replies (what is done, at
 least every ``GROUP_FLUSH_S``, and at the end), an error status for anything it cannot
 read. Queries are taken from Zenoh's FIFO channel on one thread: one evaluation at a time,
-as the master's credit (one query per worker) expects.
+as the master's credit (one query per worker) expects. A worker on the batch engine
+(``worker.engine = "warp"``, :class:`~snakebot.worker.warp_engine.WarpEngine`) simulates a
+query's whole batch at once and says so in its replies: its engine and its capacity.
 
 Stopping: :meth:`WorkerService.stop` lets the evaluation under way finish and be answered,
 then withdraws the liveliness token and the queryable.
@@ -22,7 +24,7 @@ import queue
 import threading
 import time
 from collections.abc import Collection, Iterator, Mapping
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import zenoh
 
@@ -32,6 +34,7 @@ from snakebot.common.mjcf_rules import ASSET_NAME, MAX_MODEL_BYTES
 from snakebot.common.protocol import (
     GROUP_FLUSH_S,
     GROUP_VERSION,
+    JOB_BYTES,
     PREFIX,
     ProtocolError,
     asset_key,
@@ -55,6 +58,9 @@ from snakebot.worker.memory import (
     return_freed_memory_soon,
 )
 from snakebot.worker.side import WorkerModels, evaluate_document
+
+if TYPE_CHECKING:
+    from snakebot.worker.warp_engine import WarpEngine
 
 REQUEST_OVERHEAD_BYTES = MAX_MODEL_BYTES + 65_536  # beyond its genotype: a user's model too
 ASSET_TIMEOUT_S = 30.0  # to get one bundle asset from the master
@@ -105,7 +111,8 @@ class SimMapCache:
 def reply_payloads(payload: bytes, worker_id: str, models: WorkerModels,
                    limits: GenotypeLimits, wall_limit_s: float,
                    sim_maps: SimMapCache | None = None,
-                   flush_s: float = GROUP_FLUSH_S) -> Iterator[bytes]:
+                   flush_s: float = GROUP_FLUSH_S,
+                   batch_engine: WarpEngine | None = None) -> Iterator[bytes]:
     """The replies to one request payload (pure: no Zenoh), never raising: one per job,
     each yielded as its job is done (a version-2 batch gets one per job, in order), or
     for a version-3 batch grouped replies of the jobs done since the last one, yielded
@@ -120,6 +127,8 @@ def reply_payloads(payload: bytes, worker_id: str, models: WorkerModels,
         sim_maps: Checked ``sim_map``s of earlier requests.
         flush_s: Longest a version-3 batch holds a finished job's result back (0: a
             grouped reply per job).
+        batch_engine: Simulate the whole batch at once on this engine (its replies name
+            it and its capacity; a batch may then carry ``JOB_BYTES`` a job).
 
     Yields:
         The msgpack reply payloads; a request that cannot be read gets one
@@ -127,14 +136,19 @@ def reply_payloads(payload: bytes, worker_id: str, models: WorkerModels,
         stops once it has run for ``wall_limit_s`` (its later jobs get no reply: the master
         resubmits them), so that one query costs at most about one evaluation's bound.
     """
+    engine = ENGINE if batch_engine is None else batch_engine.name
+    capacity = 0 if batch_engine is None else batch_engine.capacity
+
     def refused(error: str) -> Iterator[bytes]:
         for job_id in job_ids_of(payload) or [""]:
-            yield encode_reply(job_id, bad_request(error), worker_id, engine=ENGINE)
+            yield encode_reply(job_id, bad_request(error), worker_id, engine=engine,
+                               capacity=capacity)
 
-    if len(payload) > limits.max_bytes + REQUEST_OVERHEAD_BYTES:
+    bound = max(limits.max_bytes, capacity * JOB_BYTES) + REQUEST_OVERHEAD_BYTES
+    if len(payload) > bound:
         yield from refused(f"a request of {len(payload):,} bytes is over this worker's bound "
-                           f"of {limits.max_bytes + REQUEST_OVERHEAD_BYTES:,} "
-                           f"(genotype.max_bytes plus {REQUEST_OVERHEAD_BYTES:,})")
+                           f"of {bound:,} (genotype.max_bytes, or its capacity x "
+                           f"{JOB_BYTES:,}, plus {REQUEST_OVERHEAD_BYTES:,})")
         return
     try:
         version, requests = decode_requests(payload)
@@ -145,6 +159,18 @@ def reply_payloads(payload: bytes, worker_id: str, models: WorkerModels,
         return
     except Exception as exc:  # whatever a hostile payload provokes is its own fault
         yield from refused(f"{type(exc).__name__}: {exc}")
+        return
+    if batch_engine is not None:
+        results = batch_engine.evaluate_documents(
+            [r.genotype for r in requests], sim, models.side(problem)[1], limits, wall_limit_s)
+        if version == GROUP_VERSION:
+            yield encode_grouped_reply([(r.id, result) for r, result in
+                                        zip(requests, results, strict=True)],
+                                       worker_id, engine, capacity)
+            return
+        for request, result in zip(requests, results, strict=True):
+            yield encode_reply(request.id, result, worker_id, version, engine=engine,
+                               capacity=capacity)
         return
     batch_started = flushed = time.monotonic()
     held: list[tuple[str, EvalResult]] = []  # a version-3 batch's results not yet sent
@@ -193,11 +219,12 @@ class WorkerService:
         limits: Genotype document bounds.
         wall_limit_s: Wall-clock bound of one evaluation.
         prefix: First key chunk.
+        batch_engine: Simulate each query's batch at once on this engine (a warp worker).
     """
 
     def __init__(self, session: zenoh.Session, worker_id: str,
                  limits: GenotypeLimits = GenotypeLimits(), wall_limit_s: float = 30.0,
-                 prefix: str = PREFIX) -> None:
+                 prefix: str = PREFIX, batch_engine: WarpEngine | None = None) -> None:
         self._session = session
         self.worker_id = worker_id
         self._limits = limits
@@ -205,6 +232,7 @@ class WorkerService:
         self._prefix = prefix
         self._models = WorkerModels(fetch_assets=self._fetch_assets)
         self._sim_maps = SimMapCache()
+        self._batch_engine = batch_engine
         self._queries: queue.Queue[zenoh.Query | None] = queue.Queue()
         self.served = 0
 
@@ -236,7 +264,8 @@ class WorkerService:
         """Reply to one query; the size of its payload."""
         payload = query.payload.to_bytes() if query.payload is not None else b""
         for reply in reply_payloads(payload, self.worker_id, self._models, self._limits,
-                                    self._wall_limit_s, self._sim_maps):
+                                    self._wall_limit_s, self._sim_maps,
+                                    batch_engine=self._batch_engine):
             query.reply(query.key_expr, reply)  # each job's result as soon as it is done
         return len(payload)
 

@@ -271,8 +271,24 @@ def _check_stability(data: mujoco.MjData, path: np.ndarray,
     for warning in _DIVERGENCE_WARNINGS:
         if data.warning[warning].number > 0:
             return Status.UNSTABLE, f"simulation diverged ({warning.name})"
-    if not (np.isfinite(path).all() and np.isfinite(data.qpos).all()
-            and np.isfinite(data.qvel).all()):
+    return check_path(path, data.qpos, data.qvel, sim)
+
+
+def check_path(path: np.ndarray, qpos: np.ndarray, qvel: np.ndarray,
+               sim: SimConfig) -> tuple[Status, str]:
+    """Whether a trial's recorded path and final state are physically possible.
+
+    Args:
+        path: The centre of mass at every control instant, (steps + 1, 3).
+        qpos: The final joint positions.
+        qvel: The final joint velocities.
+        sim: The speed and height bounds.
+
+    Returns:
+        ``ok``, or ``unstable`` and why: a non-finite state, or the centre of mass moving
+        faster than ``sim.max_com_speed`` or rising over ``sim.max_com_height``.
+    """
+    if not (np.isfinite(path).all() and np.isfinite(qpos).all() and np.isfinite(qvel).all()):
         return Status.UNSTABLE, "simulation state became non-finite"
     speeds = np.linalg.norm(np.diff(path, axis=0), axis=1) / sim.control_dt
     if speeds.max() > sim.max_com_speed:

@@ -457,3 +457,40 @@ def test_a_batch_is_bounded_by_its_documents_bytes():
     core.start_batch(10, sizes=[400_000] * 10)
     (q,) = core.queries(1.0)
     assert len(q.indices) == 2  # 800 KB of the 1 MB bound
+
+
+def test_a_worker_that_gives_its_capacity_gets_batches_of_that_size_whatever_the_share():
+    core, _ = core_with("warp", "cpu")
+    core.start_batch(300)
+    first = {q.worker: q for q in core.queries(0.0)}
+    assert all(len(q.indices) == 1 for q in first.values())  # nothing said yet
+    core.serves_batches_at(first["warp"].tag, grouped=True, capacity=200)
+    core.reply(first["warp"].tag, first["warp"].tag, ok(1.0))
+    (big,) = core.queries(0.1)
+    assert big.worker == "warp" and len(big.indices) == 200 and big.grouped
+    assert big.timeout_s == POLICY.query_timeout_s * 200
+
+
+def test_a_refused_job_goes_at_once_to_another_worker_and_the_count_says_so():
+    core, _ = core_with("warp", "cpu")
+    core.start_batch(2)
+    qw, qc = core.queries(0.0)
+    assert (qw.worker, qc.worker) == ("warp", "cpu")
+    assert core.refused(qw.tag, qw.tag, "it reads its range finders") is None
+    core.reply(qc.tag, qc.tag, ok(2.0))
+    queries = core.queries(0.1)
+    assert [(q.worker, q.index) for q in queries] == [("cpu", qw.index)]  # not back to warp
+    done = core.reply(queries[0].tag, queries[0].tag, ok(3.0))
+    assert done.worker == "cpu" and core.done
+    assert core.stats.refused == 1 and [r.fitness for r in core.results()] == [3.0, 2.0]
+
+
+def test_a_job_every_live_worker_refuses_scores_worst_as_refused_after_its_retries():
+    core, _ = core_with("warp")
+    core.start_batch(1)
+    failure = None
+    for attempt in range(POLICY.retries + 1):
+        (query,) = core.queries(float(attempt))
+        failure = core.refused(query.tag, query.tag, "a world other than flat ground")
+    assert failure is not None and failure.result.status is Status.REFUSED
+    assert "a world other than flat ground" in failure.result.error and core.done

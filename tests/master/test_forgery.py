@@ -276,3 +276,35 @@ def test_the_referee_refutes_a_forged_best_whatever_evaluates(kind, deployment):
     assert forging.forged and forging.quarantined == ["rogue"]
     assert [(r.status, r.fitness) for r in results] == reference(docs, SIM)
     assert evaluator.stats.refuted == 1 and evaluator.stats.refereed == 2
+
+
+class Approximate(Forging):
+    """An evaluator whose "warp" worker gives every result a little off (as float32 does),
+    and says that worker's engine is approximate."""
+
+    def evaluate_attributed(self, documents, settings=None, avoid=None):
+        results, _ = self.inner.evaluate_attributed(documents, settings, avoid)
+        results = [dataclasses.replace(r, fitness=r.fitness * 1.01) if r.ok else r
+                   for r in results]
+        return results, ["warp"] * len(results)
+
+    def approximate(self, worker):
+        return worker == "warp"
+
+
+def test_the_referee_corrects_an_approximate_engines_bests_and_keeps_its_worker():
+    from snakebot.master.evaluators import InProcessEvaluator
+
+    docs = documents(6)
+    with InProcessEvaluator(SNAKEBOT, SIM) as inner, InProcessEvaluator(SNAKEBOT, SIM) as own:
+        approximate = Approximate(inner)
+        evaluator = VerifyingEvaluator(approximate, SIM,
+                                       referee=lambda d, s: own.evaluate([d], s)[0])
+        results = evaluator.evaluate(docs)
+    truth = reference(docs, SIM)
+    best = max(range(len(docs)), key=lambda i: truth[i][1])
+    assert (results[best].status, results[best].fitness) == truth[best]  # the CPU's fitness
+    assert max(r.fitness for r in results) == truth[best][1]  # no warp result above it
+    assert approximate.quarantined == []
+    assert evaluator.stats.corrected == evaluator.stats.refereed >= 1
+    assert evaluator.stats.refuted == 0

@@ -1,0 +1,243 @@
+"""The batch engine (MuJoCo Warp) against the CPU engine: fidelity and speed.
+
+Fidelity: 200 random programs (the engine's fixed-seed initial population) and the 51
+evolved programs labelled by eye (docs/experiments/gait-check/: best-of-run and top
+programs of every gait class), each a whole 16 s trial on the calibrated robot
+(configs/paper.toml) on flat ground, on both engines: Spearman's rank correlation of
+fitness, the largest relative difference, the share of gait classes that agree, the
+trials unstable on either side. Speed: 16 s-equivalent trials per second against the number
+of worlds on whatever device Warp finds (the device named), beside the CPU engine on one
+core in the same run.
+
+Usage::
+
+    python bench/bench_warp.py [--device cpu] [--worlds 16,64,256] [--trial-s 2]
+                               [--skip-fidelity] [--out bench/warp.json]
+
+(``make bench ONLY=warp`` runs it as a section of bench/run_all.py with the defaults.)
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import json
+import sys
+import time
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))
+sys.path.insert(0, str(ROOT / "experiments"))
+
+from snakebot.analysis.stats import rank_correlation  # noqa: E402
+from snakebot.common.compiler import compile_genotype  # noqa: E402
+from snakebot.common.config import load_config  # noqa: E402
+from snakebot.common.genotype import Genotype  # noqa: E402
+from snakebot.common.gp_config import GPConfig  # noqa: E402
+from snakebot.common.result import EvalResult  # noqa: E402
+from snakebot.common.sim_config import SimConfig  # noqa: E402
+from snakebot.master import engine as gp_engine  # noqa: E402
+from snakebot.worker.control import control_table  # noqa: E402
+from snakebot.worker.evaluate import evaluate_genotype  # noqa: E402
+from snakebot.worker.model import ModelCache  # noqa: E402
+from snakebot.worker.trial import TableController  # noqa: E402
+
+RANDOM = 200
+RANK_GOAL = 0.95  # issue 55: Spearman's rank correlation on the calibrated robot, flat ground
+
+
+def calibrated() -> SimConfig:
+    """The calibrated robot on flat ground, 16 s trials."""
+    return load_config([ROOT / "configs" / "paper.toml"]).sim
+
+
+def random_programs(count: int = RANDOM, seed: int = 2024) -> list[Genotype]:
+    """The engine's fixed-seed initial population (ramped half-and-half)."""
+    gp = GPConfig(population=max(count, 2))
+    return list(gp_engine.ask(gp_engine.init(gp), gp, np.random.default_rng(seed)))[:count]
+
+
+def evolved_programs() -> list[tuple[Genotype, str]]:
+    """The programs labelled by eye (issue 51), with the label a person gave each."""
+    import csv
+
+    import gait_check
+
+    labels = {row["id"]: row["label"] for row in
+              csv.DictReader((ROOT / "docs/experiments/gait-check/labels.csv").open())}
+    chosen = []
+    for number, (_, item) in enumerate(gait_check._all(), start=1):
+        if str(number) in labels:
+            chosen.append((gait_check._program(item), labels[str(number)]))
+    return chosen
+
+
+def compare(cpu: list[EvalResult], warp: list[EvalResult]) -> dict[str, Any]:
+    """The fidelity figures of one set of programs."""
+    both = [i for i, (c, w) in enumerate(zip(cpu, warp, strict=True)) if c.ok and w.ok]
+    fc = [cpu[i].fitness for i in both]
+    fw = [warp[i].fitness for i in both]
+    relative = [abs(w - c) / max(abs(c), 1.0) for c, w in zip(fc, fw, strict=True)]
+    gaits = [i for i in both if cpu[i].gait is not None and warp[i].gait is not None]
+    agree = sum(1 for i in gaits if cpu[i].gait.gait == warp[i].gait.gait)
+    worst = int(np.argmax(relative)) if relative else None
+    return {
+        "n": len(cpu), "compared": len(both),
+        "spearman": round(rank_correlation(fc, fw), 4) if len(both) > 2 else None,
+        "max_relative_difference": round(max(relative), 4) if relative else None,
+        "max_relative_at": ({"cpu": round(fc[worst], 3), "warp": round(fw[worst], 3)}
+                            if worst is not None else None),
+        "median_relative_difference": round(float(np.median(relative)), 5) if relative else None,
+        "share_within_5_percent": round(float(np.mean(np.asarray(relative) <= 0.05)), 3)
+        if relative else None,
+        "gait_agreement": round(agree / len(gaits), 3) if gaits else None,
+        "unstable_cpu": sum(1 for r in cpu if r.status.value == "unstable"),
+        "unstable_warp": sum(1 for r in warp if r.status.value == "unstable"),
+        "refused_warp": sum(1 for r in warp if r.status.value == "refused"),
+    }
+
+
+def rounded_cpu(genotype: Genotype, sim: SimConfig, models: ModelCache) -> EvalResult:
+    """The CPU engine's trial of a program whose control table is rounded to float32 (the
+    batch engine's controls): how far the trial itself moves for a change that small."""
+    from snakebot.worker.evaluate import score_outcome
+    from snakebot.worker.trial import run_trial
+
+    snake = models.get(sim)
+    table = control_table(compile_genotype(genotype), sim).astype(np.float32).astype(float)
+    started = time.monotonic()
+    outcome = run_trial(snake, sim, TableController(table))
+    return score_outcome(outcome, snake, sim, time.monotonic() - started)
+
+
+def fidelity(engine: Any, sim: SimConfig) -> dict[str, Any]:
+    """Random and evolved programs on both engines, whole trials; and the CPU engine
+    against itself with float32-rounded controls (the chaos of the trials themselves)."""
+    models = ModelCache()
+    sets = {"random": random_programs(), "evolved": [g for g, _ in evolved_programs()]}
+    out: dict[str, Any] = {}
+    every_cpu: list[EvalResult] = []
+    every_warp: list[EvalResult] = []
+    every_rounded: list[EvalResult] = []
+    for name, programs in sets.items():
+        started = time.monotonic()
+        cpu = [evaluate_genotype(g, sim, models) for g in programs]
+        cpu_s = time.monotonic() - started
+        warp: list[EvalResult] = []
+        started = time.monotonic()
+        for first in range(0, len(programs), engine.capacity):
+            warp += engine.evaluate(programs[first:first + engine.capacity], sim, models)
+        warp_s = time.monotonic() - started
+        rounded = [rounded_cpu(g, sim, models) for g in programs]
+        out[name] = {**compare(cpu, warp), "cpu_s": round(cpu_s, 2), "warp_s": round(warp_s, 2),
+                     "cpu_float32_controls": compare(cpu, rounded)}
+        print(f"  fidelity {name}: {out[name]}", file=sys.stderr, flush=True)
+        every_cpu += cpu
+        every_warp += warp
+        every_rounded += rounded
+    out["all"] = {**compare(every_cpu, every_warp),
+                  "cpu_float32_controls": compare(every_cpu, every_rounded)}
+    out["goal_spearman"] = RANK_GOAL
+    out["goal_met"] = bool(out["all"]["spearman"] is not None
+                           and out["all"]["spearman"] >= RANK_GOAL)
+    return out
+
+
+def speed(engine: Any, sim: SimConfig, worlds: list[int], trial_s: float) -> dict[str, Any]:
+    """Trials per second against worlds (16 s-equivalent: physics steps / 2,000)."""
+    short = dataclasses.replace(sim, duration=trial_s)
+    models = ModelCache()
+    snake = models.get(short)
+    programs = random_programs(max(worlds))
+    tables = np.stack([control_table(compile_genotype(g), short) for g in programs])
+    steps_per_16s = calibrated().control_steps * calibrated().substeps
+    rows = []
+    for count in worlds:
+        engine.run_tables(snake, short, tables[:count])  # allocation (and any compile) first
+        started = time.monotonic()
+        engine.run_tables(snake, short, tables[:count])
+        seconds = time.monotonic() - started
+        world_steps = count * short.control_steps * short.substeps
+        rows.append({"worlds": count, "seconds": round(seconds, 3),
+                     "world_steps_per_s": round(world_steps / seconds, 1),
+                     "trials_16s_per_s": round(world_steps / seconds / steps_per_16s, 3)})
+        print(f"  speed {rows[-1]}", file=sys.stderr, flush=True)
+    started = time.monotonic()
+    cpu_programs = programs[:20]
+    for genotype in cpu_programs:
+        evaluate_genotype(genotype, sim, models)
+    cpu_trials_per_s = len(cpu_programs) / (time.monotonic() - started)
+    return {"trial_s": trial_s, "rows": rows,
+            "cpu_engine_trials_16s_per_s_one_core": round(cpu_trials_per_s, 3)}
+
+
+def measure(device: str = "", worlds: list[int] | None = None, trial_s: float | None = None,
+            with_fidelity: bool = True) -> dict[str, Any]:
+    """Both measurements on one device (the bench section's entry)."""
+    from snakebot.worker.warp_engine import WarpEngine, unavailable
+
+    reason = unavailable()
+    if reason:
+        return {"skipped": reason}
+    capacity = max(worlds or [256])
+    engine = WarpEngine(capacity=max(capacity, 256), device=device)
+    on_cpu = engine.device.alias == "cpu"
+    worlds = worlds or ([16, 64, 256] if on_cpu else [256, 1024, 4096, 8192])
+    trial_s = trial_s or (2.0 if on_cpu else 16.0)
+    sim = calibrated()
+    started = time.monotonic()
+    compile_s = engine.warm(sim)
+    result: dict[str, Any] = {"device": engine.name, "kernels_s": round(compile_s, 1),
+                              "speed": speed(engine, sim, worlds, trial_s)}
+    if with_fidelity:
+        result["fidelity"] = fidelity(engine, sim)
+    result["seconds"] = round(time.monotonic() - started, 1)
+    return result
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--device", default="", help="a Warp device (default: Warp's own)")
+    parser.add_argument("--worlds", default="", help="comma-separated world counts")
+    parser.add_argument("--trial-s", type=float, default=None,
+                        help="trial length for the speed rows (default: 2 on CPU, 16 else)")
+    parser.add_argument("--skip-fidelity", action="store_true")
+    parser.add_argument("--out", default="", help="also write the figures to this JSON file")
+    parser.add_argument("--docs", action="store_true",
+                        help="also write its section of docs/benchmarks.md")
+    args = parser.parse_args()
+    worlds = [int(w) for w in args.worlds.split(",") if w.strip()] or None
+    result = measure(args.device, worlds, args.trial_s, not args.skip_fidelity)
+    text = json.dumps(result, indent=2)
+    print(text)
+    if args.out:
+        Path(args.out).write_text(text + "\n")
+    if args.docs:
+        write_section(result)
+    return 0
+
+
+def write_section(result: dict[str, Any]) -> None:
+    """Put this measurement's section into docs/benchmarks.md (in place of the last one,
+    else before "Levers tried and not adopted")."""
+    from bench import report
+
+    page = report.PAGE.read_text()
+    section = "\n".join(report.warp_lines(result))
+    if report.WARP_HEADING in page:
+        start = page.index(report.WARP_HEADING)
+        end = page.find("\n## ", start + 1)
+        page = page[:start] + section + (page[end + 1:] if end >= 0 else "")
+    else:
+        anchor = page.index("## Levers tried and not adopted")
+        page = page[:anchor] + section + "\n" + page[anchor:]
+    report.PAGE.write_text(page)
+    print(f"wrote {report.PAGE}", file=sys.stderr)
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
