@@ -26,6 +26,16 @@ WARP = ("--set", 'worker.engine="warp"', "--set", "worker.worlds=32",
         "--set", 'worker.device="cpu"')
 
 
+@pytest.fixture(scope="module", autouse=True)
+def compiled_kernels():
+    """Warp's kernels compiled (or loaded) once, before a worker process needs them: on a
+    fresh machine the first compile takes about a minute, longer than a worker is waited for;
+    the worker processes then load them from Warp's cache."""
+    from snakebot.worker.warp_engine import WarpEngine
+
+    WarpEngine(1, "cpu").warm(SIM)
+
+
 def test_a_mixed_pool_sends_batches_to_warp_and_what_it_refuses_to_the_cpu(deployment):
     deployment.start_worker("warp", *WARP)
     deployment.start_worker("cpu")
