@@ -215,12 +215,14 @@ def _sized(params: Any, count: int) -> Any:
 
 
 def ask(archive: Archive[G], search: Search, params: Any, config: MapElitesConfig,
-        rng: np.random.Generator) -> list[G]:
-    """The next batch: the problem's initial population first, then variants bred by its
-    own operators from elites drawn uniformly (see the module docstring)."""
+        rng: np.random.Generator, seeds: Sequence[G] = (),
+        method: str = "canonical") -> list[G]:
+    """The next batch: the problem's initial population first (with ``seeds`` in it, as
+    its engine seeds a run, by ``method``), then variants bred by its own operators from
+    elites drawn uniformly (see the module docstring)."""
     if not archive.elites:
         initial = _sized(params, config.initial)
-        return list(search.ask(search.init(initial, (), "canonical"), initial, rng))
+        return list(search.ask(search.init(initial, tuple(seeds), method), initial, rng))
     cells = sorted(archive.elites)
     drawn = rng.integers(len(cells), size=config.batch_size)
     parents = tuple(Individual(genotype=archive.elites[cells[i]].genotype,

@@ -31,6 +31,7 @@ from snakebot.master.cache import BatchEvaluation, FitnessCache
 from snakebot.master.engine import Individual, SearchState
 from snakebot.master.evaluators import EvaluationStopped, Evaluator
 from snakebot.master.map_elites import Archive, Elite, Geometry, RepertoireError
+from snakebot.master.pool import choose_seeds
 from snakebot.master.rundir import RunDirectory
 from snakebot.master.search import search_of
 from snakebot.problems import problem_of
@@ -52,6 +53,7 @@ class Repertoire:
 
     Raises:
         RepertoireError: When the problem cannot fill one as configured.
+        PoolError: When ``[seeding]`` names a pool that cannot be read.
     """
 
     def __init__(self, config: Config, evaluator: Evaluator, run_dir: RunDirectory | None = None,
@@ -62,6 +64,10 @@ class Repertoire:
         self.params = self.search.params(config)
         self.map = map_elites.geometry(self.problem.descriptors(), config.map_elites,
                                        config.run.seed)
+        # [seeding]: the first batch holds the pool's best, as a seeded run's first
+        # generation does (the same programs each time: a restart asks for the same batch).
+        self.seeds = (tuple(s.genotype for s in choose_seeds(config.seeding, config.genotype))
+                      if config.seeding.active and self.search.seeded else ())
         settings = self.problem.settings(config)
         if resume is None:
             self.rng, cache = np.random.default_rng(config.run.seed), FitnessCache()
@@ -123,7 +129,7 @@ class Repertoire:
         started = time.monotonic()
         before = self.archive
         variants = map_elites.ask(before, self.search, self.params, self.config.map_elites,
-                                  self.rng)
+                                  self.rng, self.seeds, self.config.seeding.method)
         try:
             results, simulated, hits = self.batch([self.problem.serialise(v) for v in variants])
         except EvaluationStopped as exc:

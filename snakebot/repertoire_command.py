@@ -16,6 +16,7 @@ from snakebot.common.shutdown import GracefulStop
 from snakebot.common.transport import TransportError
 from snakebot.master import checkpoint
 from snakebot.master.evaluation import open_evaluator
+from snakebot.master.pool import PoolError
 from snakebot.master.repertoire import Repertoire, RepertoireError
 from snakebot.master.rundir import RunDirectory, RunDirectoryError
 from snakebot.options import add_config_options, config_from_args
@@ -91,7 +92,7 @@ def run_repertoire(args: argparse.Namespace) -> int:
             repertoire = Repertoire(config, evaluator, run_dir, resume)
             summary = repertoire.run(_progress(settings.batches),
                                      should_stop=lambda: stop.requested)
-    except RepertoireError as exc:
+    except (RepertoireError, PoolError) as exc:
         print(f"snakebot repertoire: {exc}", file=sys.stderr)
         return EXIT_BAD_INPUT
     except TransportError as exc:

@@ -91,3 +91,26 @@ def test_the_report_draws_the_map_and_any_cell_can_be_watched(tmp_path):
     missing = snakebot("replay", str(out / "archive.xml"), "--cell", "999999", "--traces",
                        "--out", str(tmp_path / "none.png"))
     assert missing.returncode == 2 and "no elite in that cell" in missing.stderr
+
+
+def test_a_seeded_repertoire_starts_from_its_pools_programs(tmp_path):
+    from snakebot.common.sim_config import SimConfig
+    from snakebot.master.evaluators import InProcessEvaluator
+    from tests.conftest import example
+
+    seeded, plain = tmp_path / "seeded", tmp_path / "plain"
+    pool = ["--set", 'seeding.pool=["examples/sidewinder.xml"]', "--set", "seeding.count=1"]
+    for out, extra in ((seeded, pool), (plain, [])):
+        proc = snakebot("repertoire", *SHORT, *extra, "--batches", "1", "--workers", "0",
+                        "--out", str(out))
+        assert proc.returncode == 0, proc.stderr
+    with InProcessEvaluator(PROBLEMS["snakebot"], SimConfig(duration=1.0)) as own:
+        sidewinder = own.evaluate([example("sidewinder")])[0].fitness
+    fitness = {round(e.fitness, 9) for e in read_archive(seeded, PROBLEMS["snakebot"])[1]}
+    assert round(sidewinder, 9) in fitness
+    assert round(sidewinder, 9) not in {
+        round(e.fitness, 9) for e in read_archive(plain, PROBLEMS["snakebot"])[1]}
+    bad = snakebot("repertoire", *SHORT, "--set", 'seeding.pool=["no/such/folder"]',
+                   "--set", "seeding.count=1",
+                   "--batches", "1", "--workers", "0", "--out", str(tmp_path / "bad"))
+    assert bad.returncode == 2 and "no/such/folder" in bad.stderr and "Traceback" not in bad.stderr
