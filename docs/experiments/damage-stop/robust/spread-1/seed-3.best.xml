@@ -1,0 +1,58 @@
+<genotype version="1" fitness="219.60660424705225" generation="25" gait="sidewinding" sidewinding_index="0.9971">
+  <horizontal>
+    <sin>
+      <add>
+        <time/>
+        <add>
+          <time/>
+          <add>
+            <sub>
+              <add>
+                <mul>
+                  <pi/>
+                  <time/>
+                </mul>
+                <mul>
+                  <const value="0.5852426829227912"/>
+                  <pi/>
+                </mul>
+              </add>
+              <mul>
+                <const value="0.7427194345546417"/>
+                <segment/>
+              </mul>
+            </sub>
+            <div>
+              <cos>
+                <cos>
+                  <sub>
+                    <sin>
+                      <time/>
+                    </sin>
+                    <sub>
+                      <pi/>
+                      <segment/>
+                    </sub>
+                  </sub>
+                </cos>
+              </cos>
+              <sub>
+                <segment/>
+                <div>
+                  <pi/>
+                  <pi/>
+                </div>
+              </sub>
+            </div>
+          </add>
+        </add>
+      </add>
+    </sin>
+  </horizontal>
+  <vertical>
+    <mul>
+      <adf/>
+      <const value="0.5865597836000342"/>
+    </mul>
+  </vertical>
+</genotype>

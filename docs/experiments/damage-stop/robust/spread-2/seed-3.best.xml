@@ -1,0 +1,74 @@
+<genotype version="1" fitness="256.66300487168263" generation="27" gait="sidewinding" sidewinding_index="0.99">
+  <horizontal>
+    <sin>
+      <add>
+        <time/>
+        <add>
+          <sub>
+            <add>
+              <mul>
+                <time/>
+                <pi/>
+              </mul>
+              <mul>
+                <const value="0.5852426829227912"/>
+                <pi/>
+              </mul>
+            </add>
+            <mul>
+              <const value="0.7427194345546417"/>
+              <segment/>
+            </mul>
+          </sub>
+          <div>
+            <cos>
+              <sub>
+                <mul>
+                  <time/>
+                  <pi/>
+                </mul>
+                <sub>
+                  <div>
+                    <cos>
+                      <sub>
+                        <add>
+                          <pi/>
+                          <mul>
+                            <segment/>
+                            <pi/>
+                          </mul>
+                        </add>
+                        <sub>
+                          <pi/>
+                          <segment/>
+                        </sub>
+                      </sub>
+                    </cos>
+                    <pi/>
+                  </div>
+                  <sub>
+                    <time/>
+                    <add>
+                      <pi/>
+                      <mul>
+                        <pi/>
+                        <const value="1.0747726072669814"/>
+                      </mul>
+                    </add>
+                  </sub>
+                </sub>
+              </sub>
+            </cos>
+            <pi/>
+          </div>
+        </add>
+      </add>
+    </sin>
+  </horizontal>
+  <vertical>
+    <mul>
+      <adf/>
+      <const value="0.5865597836000342"/>
+    </mul>
+  </vertical>
+</genotype>

@@ -1,0 +1,69 @@
+<genotype version="1" fitness="271.0064238652887" generation="21" gait="tumbling" sidewinding_index="0.9369">
+  <horizontal>
+    <sin>
+      <add>
+        <mul>
+          <pi/>
+          <time/>
+        </mul>
+        <sub>
+          <mul>
+            <sub>
+              <mul>
+                <time/>
+                <pi/>
+              </mul>
+              <sub>
+                <add>
+                  <pi/>
+                  <mul>
+                    <pi/>
+                    <time/>
+                  </mul>
+                </add>
+                <mul>
+                  <mul>
+                    <const value="0.5733234249649499"/>
+                    <segment/>
+                  </mul>
+                  <cos>
+                    <cos>
+                      <pi/>
+                    </cos>
+                  </cos>
+                </mul>
+              </sub>
+            </sub>
+            <div>
+              <cos>
+                <const value="1.3603257241315843"/>
+              </cos>
+              <pi/>
+            </div>
+          </mul>
+          <sub>
+            <div>
+              <segment/>
+              <const value="1.782254574746251"/>
+            </div>
+            <sub>
+              <time/>
+              <const value="1.8972155153142285"/>
+            </sub>
+          </sub>
+        </sub>
+      </add>
+    </sin>
+  </horizontal>
+  <vertical>
+    <sin>
+      <sub>
+        <time/>
+        <sub>
+          <time/>
+          <adf/>
+        </sub>
+      </sub>
+    </sin>
+  </vertical>
+</genotype>

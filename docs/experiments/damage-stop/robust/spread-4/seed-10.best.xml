@@ -1,0 +1,72 @@
+<genotype version="1" fitness="148.5059028806501" generation="7" gait="sidewinding" sidewinding_index="0.9821">
+  <horizontal>
+    <cos>
+      <mul>
+        <sub>
+          <add>
+            <sub>
+              <add>
+                <time/>
+                <add>
+                  <time/>
+                  <segment/>
+                </add>
+              </add>
+              <mul>
+                <mul>
+                  <const value="0.5733234249649499"/>
+                  <segment/>
+                </mul>
+                <cos>
+                  <cos>
+                    <pi/>
+                  </cos>
+                </cos>
+              </mul>
+            </sub>
+            <div>
+              <cos>
+                <cos>
+                  <segment/>
+                </cos>
+              </cos>
+              <sin>
+                <div>
+                  <pi/>
+                  <pi/>
+                </div>
+              </sin>
+            </div>
+          </add>
+          <sub>
+            <sub>
+              <const value="0.4183669872174569"/>
+              <pi/>
+            </sub>
+            <time/>
+          </sub>
+        </sub>
+        <cos>
+          <mul>
+            <const value="1.3532737594188071"/>
+            <const value="0.28470312052972946"/>
+          </mul>
+        </cos>
+      </mul>
+    </cos>
+  </horizontal>
+  <vertical>
+    <sin>
+      <add>
+        <adf/>
+        <sub>
+          <time/>
+          <sub>
+            <time/>
+            <adf/>
+          </sub>
+        </sub>
+      </add>
+    </sin>
+  </vertical>
+</genotype>

@@ -1,0 +1,74 @@
+<genotype version="1" fitness="153.0735319383016" generation="19" gait="sidewinding" sidewinding_index="0.9901">
+  <horizontal>
+    <sin>
+      <add>
+        <sub>
+          <sub>
+            <add>
+              <sub>
+                <add>
+                  <time/>
+                  <add>
+                    <time/>
+                    <segment/>
+                  </add>
+                </add>
+                <mul>
+                  <mul>
+                    <const value="0.5733234249649499"/>
+                    <segment/>
+                  </mul>
+                  <cos>
+                    <cos>
+                      <pi/>
+                    </cos>
+                  </cos>
+                </mul>
+              </sub>
+              <div>
+                <time/>
+                <cos>
+                  <const value="1.3532737594188071"/>
+                </cos>
+              </div>
+            </add>
+            <sub>
+              <sub>
+                <sin>
+                  <cos>
+                    <time/>
+                  </cos>
+                </sin>
+                <sin>
+                  <sub>
+                    <segment/>
+                    <segment/>
+                  </sub>
+                </sin>
+              </sub>
+              <time/>
+            </sub>
+          </sub>
+          <div>
+            <time/>
+            <cos>
+              <const value="1.3532737594188071"/>
+            </cos>
+          </div>
+        </sub>
+        <pi/>
+      </add>
+    </sin>
+  </horizontal>
+  <vertical>
+    <mul>
+      <sin>
+        <mul>
+          <adf/>
+          <const value="0.5352697355046776"/>
+        </mul>
+      </sin>
+      <pi/>
+    </mul>
+  </vertical>
+</genotype>

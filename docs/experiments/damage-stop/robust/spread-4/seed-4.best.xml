@@ -1,0 +1,49 @@
+<genotype version="1" fitness="145.07046236530954" generation="26" gait="sidewinding" sidewinding_index="0.9796">
+  <horizontal>
+    <cos>
+      <sub>
+        <sub>
+          <pi/>
+          <segment/>
+        </sub>
+        <div>
+          <time/>
+          <cos>
+            <const value="1.3532737594188071"/>
+          </cos>
+        </div>
+      </sub>
+    </cos>
+  </horizontal>
+  <vertical>
+    <mul>
+      <mul>
+        <adf/>
+        <pi/>
+      </mul>
+      <sub>
+        <cos>
+          <cos>
+            <sub>
+              <div>
+                <sin>
+                  <sin>
+                    <pi/>
+                  </sin>
+                </sin>
+                <add>
+                  <time/>
+                  <segment/>
+                </add>
+              </div>
+              <cos>
+                <const value="0.5865597836000342"/>
+              </cos>
+            </sub>
+          </cos>
+        </cos>
+        <pi/>
+      </sub>
+    </mul>
+  </vertical>
+</genotype>

@@ -1,0 +1,284 @@
+<population size="6">
+  <genotype version="1" fitness="145.07046236530954" gait="sidewinding">
+    <horizontal>
+      <cos>
+        <sub>
+          <sub>
+            <pi/>
+            <segment/>
+          </sub>
+          <div>
+            <time/>
+            <cos>
+              <const value="1.3532737594188071"/>
+            </cos>
+          </div>
+        </sub>
+      </cos>
+    </horizontal>
+    <vertical>
+      <mul>
+        <mul>
+          <adf/>
+          <pi/>
+        </mul>
+        <sub>
+          <cos>
+            <cos>
+              <sub>
+                <div>
+                  <sin>
+                    <sin>
+                      <pi/>
+                    </sin>
+                  </sin>
+                  <add>
+                    <time/>
+                    <segment/>
+                  </add>
+                </div>
+                <cos>
+                  <const value="0.5865597836000342"/>
+                </cos>
+              </sub>
+            </cos>
+          </cos>
+          <pi/>
+        </sub>
+      </mul>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="144.98186846906233" gait="sidewinding">
+    <horizontal>
+      <cos>
+        <sub>
+          <sub>
+            <pi/>
+            <segment/>
+          </sub>
+          <div>
+            <time/>
+            <cos>
+              <const value="1.3532737594188071"/>
+            </cos>
+          </div>
+        </sub>
+      </cos>
+    </horizontal>
+    <vertical>
+      <div>
+        <adf/>
+        <const value="0.22421255164343212"/>
+      </div>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="144.330320430037" gait="sidewinding">
+    <horizontal>
+      <cos>
+        <sub>
+          <sub>
+            <pi/>
+            <segment/>
+          </sub>
+          <div>
+            <time/>
+            <cos>
+              <const value="1.3532737594188071"/>
+            </cos>
+          </div>
+        </sub>
+      </cos>
+    </horizontal>
+    <vertical>
+      <mul>
+        <mul>
+          <adf/>
+          <pi/>
+        </mul>
+        <sub>
+          <cos>
+            <cos>
+              <sub>
+                <pi/>
+                <cos>
+                  <const value="0.5865597836000342"/>
+                </cos>
+              </sub>
+            </cos>
+          </cos>
+          <pi/>
+        </sub>
+      </mul>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="144.330320430037" gait="sidewinding">
+    <horizontal>
+      <cos>
+        <sub>
+          <sub>
+            <pi/>
+            <segment/>
+          </sub>
+          <div>
+            <time/>
+            <cos>
+              <const value="1.3532737594188071"/>
+            </cos>
+          </div>
+        </sub>
+      </cos>
+    </horizontal>
+    <vertical>
+      <mul>
+        <mul>
+          <adf/>
+          <pi/>
+        </mul>
+        <sub>
+          <cos>
+            <cos>
+              <sub>
+                <div>
+                  <sin>
+                    <sin>
+                      <pi/>
+                    </sin>
+                  </sin>
+                  <add>
+                    <sub>
+                      <cos>
+                        <cos>
+                          <sub>
+                            <add>
+                              <const value="1.188501777649596"/>
+                              <pi/>
+                            </add>
+                            <sin>
+                              <const value="0.5865597836000342"/>
+                            </sin>
+                          </sub>
+                        </cos>
+                      </cos>
+                      <div>
+                        <const value="1.4159596372639005"/>
+                        <const value="0.8210362094344625"/>
+                      </div>
+                    </sub>
+                    <cos>
+                      <segment/>
+                    </cos>
+                  </add>
+                </div>
+                <cos>
+                  <const value="0.5865597836000342"/>
+                </cos>
+              </sub>
+            </cos>
+          </cos>
+          <pi/>
+        </sub>
+      </mul>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="144.3120951145409" gait="sidewinding">
+    <horizontal>
+      <cos>
+        <sub>
+          <sub>
+            <pi/>
+            <segment/>
+          </sub>
+          <div>
+            <time/>
+            <cos>
+              <const value="1.3532737594188071"/>
+            </cos>
+          </div>
+        </sub>
+      </cos>
+    </horizontal>
+    <vertical>
+      <mul>
+        <mul>
+          <adf/>
+          <pi/>
+        </mul>
+        <sub>
+          <pi/>
+          <cos>
+            <adf/>
+          </cos>
+        </sub>
+      </mul>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="143.07852278557843" gait="sidewinding">
+    <horizontal>
+      <cos>
+        <sub>
+          <sub>
+            <pi/>
+            <segment/>
+          </sub>
+          <div>
+            <time/>
+            <cos>
+              <const value="1.3532737594188071"/>
+            </cos>
+          </div>
+        </sub>
+      </cos>
+    </horizontal>
+    <vertical>
+      <mul>
+        <mul>
+          <adf/>
+          <pi/>
+        </mul>
+        <sub>
+          <cos>
+            <cos>
+              <sub>
+                <cos>
+                  <cos>
+                    <sub>
+                      <cos>
+                        <sub>
+                          <add>
+                            <time/>
+                            <time/>
+                          </add>
+                          <sub>
+                            <add>
+                              <time/>
+                              <const value="1.6958824251994769"/>
+                            </add>
+                            <sin>
+                              <sub>
+                                <segment/>
+                                <const value="0.5865597836000342"/>
+                              </sub>
+                            </sin>
+                          </sub>
+                        </sub>
+                      </cos>
+                      <div>
+                        <const value="0.16745752198296526"/>
+                        <const value="0.8210362094344625"/>
+                      </div>
+                    </sub>
+                  </cos>
+                </cos>
+                <div>
+                  <const value="1.4159596372639005"/>
+                  <const value="0.8210362094344625"/>
+                </div>
+              </sub>
+            </cos>
+          </cos>
+          <pi/>
+        </sub>
+      </mul>
+    </vertical>
+  </genotype>
+</population>

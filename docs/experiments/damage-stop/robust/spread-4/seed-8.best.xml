@@ -1,0 +1,66 @@
+<genotype version="1" fitness="146.64820631190892" generation="26" gait="sidewinding" sidewinding_index="0.984">
+  <horizontal>
+    <sin>
+      <add>
+        <sub>
+          <sub>
+            <pi/>
+            <segment/>
+          </sub>
+          <div>
+            <time/>
+            <cos>
+              <const value="1.3532737594188071"/>
+            </cos>
+          </div>
+        </sub>
+        <div>
+          <cos>
+            <cos>
+              <const value="1.3532737594188071"/>
+            </cos>
+          </cos>
+          <sin>
+            <div>
+              <pi/>
+              <pi/>
+            </div>
+          </sin>
+        </div>
+      </add>
+    </sin>
+  </horizontal>
+  <vertical>
+    <mul>
+      <adf/>
+      <sub>
+        <cos>
+          <sub>
+            <add>
+              <sub>
+                <time/>
+                <time/>
+              </sub>
+              <sin>
+                <sub>
+                  <segment/>
+                  <const value="1.3924319933403109"/>
+                </sub>
+              </sin>
+            </add>
+            <sub>
+              <add>
+                <const value="1.6644673168191522"/>
+                <segment/>
+              </add>
+              <sin>
+                <segment/>
+              </sin>
+            </sub>
+          </sub>
+        </cos>
+        <pi/>
+      </sub>
+    </mul>
+  </vertical>
+</genotype>

@@ -1,0 +1,63 @@
+<genotype version="1" fitness="146.39666354566015" generation="28" gait="sidewinding" sidewinding_index="0.9854">
+  <horizontal>
+    <cos>
+      <sub>
+        <sub>
+          <const value="1.7610928359150455"/>
+          <segment/>
+        </sub>
+        <div>
+          <add>
+            <add>
+              <add>
+                <const value="1.917416762404819"/>
+                <time/>
+              </add>
+              <cos>
+                <pi/>
+              </cos>
+            </add>
+            <cos>
+              <const value="1.3532737594188071"/>
+            </cos>
+          </add>
+          <cos>
+            <const value="1.3532737594188071"/>
+          </cos>
+        </div>
+      </sub>
+    </cos>
+  </horizontal>
+  <vertical>
+    <mul>
+      <adf/>
+      <sub>
+        <cos>
+          <sub>
+            <add>
+              <sub>
+                <cos>
+                  <segment/>
+                </cos>
+                <mul>
+                  <segment/>
+                  <adf/>
+                </mul>
+              </sub>
+              <sin>
+                <adf/>
+              </sin>
+            </add>
+            <sub>
+              <cos>
+                <segment/>
+              </cos>
+              <pi/>
+            </sub>
+          </sub>
+        </cos>
+        <pi/>
+      </sub>
+    </mul>
+  </vertical>
+</genotype>

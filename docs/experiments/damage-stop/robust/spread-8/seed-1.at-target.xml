@@ -1,0 +1,67 @@
+<genotype version="1" fitness="117.02754452615504" generation="26" gait="rolling" sidewinding_index="0.9802">
+  <horizontal>
+    <sin>
+      <add>
+        <sub>
+          <add>
+            <sub>
+              <add>
+                <sub>
+                  <cos>
+                    <pi/>
+                  </cos>
+                  <pi/>
+                </sub>
+                <mul>
+                  <pi/>
+                  <div>
+                    <time/>
+                    <cos>
+                      <const value="1.3532737594188071"/>
+                    </cos>
+                  </div>
+                </mul>
+              </add>
+              <time/>
+            </sub>
+            <div>
+              <cos>
+                <const value="1.3532737594188071"/>
+              </cos>
+              <pi/>
+            </div>
+          </add>
+          <mul>
+            <const value="0.9417493898175942"/>
+            <segment/>
+          </mul>
+        </sub>
+        <div>
+          <cos>
+            <cos>
+              <sub>
+                <time/>
+                <time/>
+              </sub>
+            </cos>
+          </cos>
+          <pi/>
+        </div>
+      </add>
+    </sin>
+  </horizontal>
+  <vertical>
+    <sin>
+      <sin>
+        <sin>
+          <sin>
+            <mul>
+              <adf/>
+              <const value="0.5865597836000342"/>
+            </mul>
+          </sin>
+        </sin>
+      </sin>
+    </sin>
+  </vertical>
+</genotype>

@@ -1,0 +1,22 @@
+<genotype version="1" fitness="74.1060503753359" generation="5" gait="rolling" sidewinding_index="0.9986">
+  <horizontal>
+    <cos>
+      <mul>
+        <time/>
+        <pi/>
+      </mul>
+    </cos>
+  </horizontal>
+  <vertical>
+    <sub>
+      <div>
+        <pi/>
+        <adf/>
+      </div>
+      <mul>
+        <adf/>
+        <pi/>
+      </mul>
+    </sub>
+  </vertical>
+</genotype>
