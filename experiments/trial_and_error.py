@@ -4,6 +4,7 @@ Usage (from the repository's root)::
 
     python experiments/trial_and_error.py archives [--robots snakebot,hexapod] [--seeds 1,2,3]
     python experiments/trial_and_error.py adapt                # every archive, every damage
+    python experiments/trial_and_error.py renders              # strips of the gaits found
     python experiments/trial_and_error.py page                 # the page and its figures
 
 ``archives`` fills (or resumes, or skips when done) one repertoire per robot and seed in
@@ -91,15 +92,37 @@ def adapt(workers: int) -> None:
         robot = folder.name.split("-seed-")[0]
         for key, value in DAMAGES[robot]:
             case = value.replace(":", "-")
-            for way, alpha in (("stop", "0.9"), ("budget", "1.0")):
+            for way, how in (("stop", ["--alpha", "0.9"]), ("budget", ["--no-stop"])):
                 out = DOCS / "adapt" / folder.name / f"{case}-{way}"
                 if (out / "summary.json").exists():
                     continue
                 snakebot("adapt", str(folder), "--set", f"{key}={value}", "--trials",
-                         str(BUDGET), "--alpha", alpha, "--workers", str(workers),
-                         "--out", str(out))
+                         str(BUDGET), *how, "--workers", str(workers), "--out", str(out))
                 if way == "budget":
                     (out / "trials.png").unlink(missing_ok=True)  # the stop run's is kept
+
+
+def renders() -> None:
+    """A strip of the best gait trial and error found for each damage, on the damaged
+    robot, from each robot's first archive (to watch before believing its fitness)."""
+    out = DOCS / "renders"
+    out.mkdir(parents=True, exist_ok=True)
+    for robot in ROBOTS:
+        name = f"{robot}-seed-1"
+        folder = DOCS / "archives" / name
+        if not folder.exists():
+            continue
+        for key, value in DAMAGES[robot]:
+            case = value.replace(":", "-")
+            trials_dir = DOCS / "adapt" / name / f"{case}-budget"
+            if not (trials_dir / "trials.jsonl").exists():
+                continue
+            scored = [t for t in _trials(trials_dir) if t["fitness"] is not None]
+            best = max(scored, key=lambda t: t["fitness"])
+            target = out / f"{name}-{case}.png"
+            if not target.exists():
+                snakebot("replay", str(folder / "archive.xml"), "--cell", str(best["cell"]),
+                         "--set", f"{key}={value}", "--out", str(target))
 
 
 def _trials(folder: Path) -> list[dict[str, Any]]:
@@ -203,7 +226,7 @@ def _adaptation_lines(robot: str, names: list[str]) -> list[str]:
     lines = [f"## {robot}: trial and error after damage", "",
              "Shares are of the archive's own intact best (Cully et al.'s measure), as mean "
              "(min-max) over the archives; a stop run stops at alpha 0.9 of the best "
-             "prediction, a budget run (alpha 1) goes on to 150 trials.", "", head, rule]
+             "prediction, a budget run (`--no-stop`) tries all 150.", "", head, rule]
     for _, value in DAMAGES[robot]:
         case = value.replace(":", "-")
         stops, at_stop, early, late, firsts, of_line = [], [], [], [], [], []
@@ -286,7 +309,7 @@ PROTOCOL = [
     "`snakebot adapt ARCHIVE --set sim.damage=spread:K` (K = 1, 2, 4, 8, the damage "
     "campaigns' cases) or `--set hexapod.damage=legs:LEG` (each of six legs dead), twice: "
     "Cully et al.'s stop (a trial at 0.9 of the best prediction; `--alpha 0.9`) and the whole "
-    "budget (`--alpha 1 --trials 150`, for the shares after 17 and 150 trials, the figures "
+    "budget (`--no-stop --trials 150`, for the shares after 17 and 150 trials, the figures "
     "Cully et al. report). kappa 0.05, rho 0.4 (their values).",
     "- n: an adaptation is deterministic given its archive and damage (the Gaussian process, "
     "the UCB choice and the CPU engine's trials all are), so 10 adaptation runs of one "
@@ -326,12 +349,15 @@ def main() -> None:
     build.add_argument("--workers", type=int, default=2)
     run = commands.add_parser("adapt")
     run.add_argument("--workers", type=int, default=0)
+    commands.add_parser("renders")
     commands.add_parser("page")
     args = parser.parse_args()
     if args.command == "archives":
         archives(args.robots.split(","), [int(s) for s in args.seeds.split(",")], args.workers)
     elif args.command == "adapt":
         adapt(args.workers)
+    elif args.command == "renders":
+        renders()
     else:
         page()
 

@@ -34,6 +34,8 @@ class AdaptSettings:
         rho: The kernel's length scale, in the unit cube of the descriptors.
         noise: The observations' noise variance (in the scaled fitness).
         budget: Most trials.
+        stop_early: Stop at ``alpha`` (Cully et al.'s criterion); ``False``: try the whole
+            budget whatever the trials give (to read the best after 17 and 150 trials).
     """
 
     alpha: float = 0.9
@@ -41,6 +43,7 @@ class AdaptSettings:
     rho: float = 0.4
     noise: float = 0.001
     budget: int = 150
+    stop_early: bool = True
 
     def __post_init__(self) -> None:
         if not (0 < self.alpha <= 1 and self.kappa >= 0 and self.rho > 0 and self.noise > 0
@@ -146,6 +149,6 @@ def adapt(points: np.ndarray, prior: np.ndarray, trial: Callable[[int], float | 
         tried.append(cell)
         observed.append((fitness or 0.0) / scale)
         mean, _ = posterior(points, scaled, tried, observed, settings)
-        if max(observed) >= settings.alpha * float(np.max(mean)):
+        if settings.stop_early and max(observed) >= settings.alpha * float(np.max(mean)):
             break
     return trials

@@ -43,6 +43,9 @@ def add_parser(commands: argparse._SubParsersAction) -> None:
     parser.add_argument("--trials", type=int, default=150, help="most trials (150)")
     parser.add_argument("--alpha", type=float, default=0.9,
                         help="stop at this share of the best prediction (0.9)")
+    parser.add_argument("--no-stop", action="store_true",
+                        help="try all --trials, whatever the trials give (the best after "
+                             "17 and 150 trials, as Cully et al. report)")
     parser.add_argument("--kappa", type=float, default=0.05, help="UCB weight (0.05)")
     parser.add_argument("--rho", type=float, default=0.4, help="kernel length scale (0.4)")
     parser.add_argument("--workers", type=int, help="local workers, 0 = in this process")
@@ -68,7 +71,8 @@ def run_adapt(args: argparse.Namespace) -> int:
         problem = problem_of(config)
         map_ = map_elites.geometry(problem.descriptors(), config.map_elites, config.run.seed)
         names, entries = read_archive(args.repertoire, problem)
-        settings = AdaptSettings(args.alpha, args.kappa, args.rho, budget=args.trials)
+        settings = AdaptSettings(args.alpha, args.kappa, args.rho, budget=args.trials,
+                                 stop_early=not args.no_stop)
     except (ConfigError, RepertoireError, ValueError) as exc:
         print(f"snakebot adapt: {exc}", file=sys.stderr)
         return EXIT_BAD_INPUT
@@ -124,7 +128,7 @@ def _summary(trials: list[Trial], entries: list[Any], settings: AdaptSettings,
             "stop_reason": "budget" if len(trials) >= settings.budget else "criterion",
             "settings": {"alpha": settings.alpha, "kappa": settings.kappa,
                          "rho": settings.rho, "noise": settings.noise,
-                         "budget": settings.budget},
+                         "budget": settings.budget, "stop_early": settings.stop_early},
             "best": {"trial": best.number, "cell": entries[best.cell].cell,
                      "fitness": best.fitness or 0.0, "prior": best.prior},
             "map_best": max(e.fitness for e in entries),

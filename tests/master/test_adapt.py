@@ -32,6 +32,13 @@ def test_the_first_trial_is_the_maps_best_and_a_good_one_stops_the_search():
     assert trials[0].prior == 100.0 and trials[0].predicted == pytest.approx(100.0)
 
 
+def test_without_the_stop_a_good_first_trial_still_spends_the_whole_budget():
+    trials = adapt(POINTS, PRIOR * 100, lambda cell: 95.0,
+                   AdaptSettings(budget=3, stop_early=False))
+    assert len(trials) == 3 and len({t.cell for t in trials}) == 3  # all 3, none twice
+    assert trials[0].cell == 0 and trials[0].fitness == 95.0
+
+
 def test_a_robot_that_never_recovers_spends_the_budget_and_tries_no_cell_twice():
     grid = np.array([[x, y] for x in np.linspace(0, 1, 10) for y in np.linspace(0, 1, 10)])
     prior = np.linspace(1.0, 0.5, len(grid))
