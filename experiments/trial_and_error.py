@@ -122,7 +122,8 @@ def renders() -> None:
             target = out / f"{name}-{case}.png"
             if not target.exists():
                 snakebot("replay", str(folder / "archive.xml"), "--cell", str(best["cell"]),
-                         "--set", f"{key}={value}", "--out", str(target))
+                         "--set", f"{key}={value}", "--width", "240", "--height", "180",
+                         "--out", str(target))
 
 
 def _trials(folder: Path) -> list[dict[str, Any]]:
@@ -293,9 +294,45 @@ def page() -> None:
         lines += _adaptation_lines(robot, names)
         if robot == "snakebot":
             lines += _reevolution_lines()
+    lines += _watched_lines()
     lines += PAPERS
+    lines += ["The reading of these tables: [trial-and-error/discussion.md]"
+              "(trial-and-error/discussion.md).", ""]
     PAGE.write_text("\n".join(lines) + "\n", encoding="utf-8")
     print(f"wrote {PAGE}", file=sys.stderr)
+
+
+# What each render shows, watched (issue 54: "Watch the chosen gaits before you celebrate
+# them"); the class and fitness are `snakebot evaluate` of the rendered program on the
+# damaged robot.
+WATCHED = {
+    "snakebot-seed-1-spread-1": "sliding, 70.3: an S-shaped body creeping diagonally",
+    "snakebot-seed-1-spread-2": "sidewinding, 86.2",
+    "snakebot-seed-1-spread-4": "tumbling, 61.0: coils into a knot and flails its way along",
+    "snakebot-seed-1-spread-8": "rolling, 24.2: a nearly straight body rolling slowly sideways",
+    "snakebot-seeded-seed-1-spread-1": "sidewinding, 166.5: an S-wave travelling across the "
+                                       "body, round the dead centre joint",
+    "snakebot-seeded-seed-1-spread-2": "sidewinding, 221.6",
+    "snakebot-seeded-seed-1-spread-4": "sidewinding, 130.6: a long S moving across itself",
+    "snakebot-seeded-seed-1-spread-8": "rolling, 69.5",
+    "hexapod-seed-1-legs-L3": "walks: the body moves steadily across the floor on its five "
+                              "working legs",
+    "hexapod-seed-1-legs-R2": "turns and shuffles on five legs: the worst of the six cases",
+}
+
+
+def _watched_lines() -> list[str]:
+    """The renders of the best gait found for each damage (first archive of each robot)."""
+    lines = ["## Watched: the best gait found for each damage", "",
+             "`python experiments/trial_and_error.py renders`: the best trial of each budget "
+             "run of each robot's first archive, replayed on the damaged robot (`snakebot "
+             "replay ARCHIVE/archive.xml --cell N --set <damage>`), six stills over the 16 s "
+             "(the hexapod's 10 s).", ""]
+    for path in sorted((DOCS / "renders").glob("*.png")):
+        note = WATCHED.get(path.stem, "")
+        lines += [f"- {path.stem}{': ' + note if note else ''}",
+                  f"  ![{path.stem}](trial-and-error/renders/{path.name})"]
+    return [*lines, ""]
 
 
 PROTOCOL = [

@@ -1,0 +1,1 @@
+<genotype version="1" fitness="45.845827681203694"><horizontal><div><sin><mul><add><pi/><segment/></add><sin><time/></sin></mul></sin><segment/></div></horizontal><vertical><mul><sub><pi/><sub><adf/><adf/></sub></sub><adf/></mul></vertical></genotype>

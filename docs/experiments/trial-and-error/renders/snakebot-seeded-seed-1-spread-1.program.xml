@@ -1,0 +1,1 @@
+<genotype version="1" fitness="167.6325159264468"><horizontal><cos><sub><sub><pi/><segment/></sub><div><time/><cos><const value="1.3532737594188071"/></cos></div></sub></cos></horizontal><vertical><mul><mul><adf/><pi/></mul><sub><add><time/><segment/></add><sin><div><segment/><pi/></div></sin></sub></mul></vertical></genotype>

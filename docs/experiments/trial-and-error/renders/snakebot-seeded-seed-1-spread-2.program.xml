@@ -1,0 +1,1 @@
+<genotype version="1" fitness="152.66252255080207"><horizontal><mul><sin><mul><cos><const value="0.8878590428552087"/></cos><add><time/><add><time/><add><time/><add><time/><segment/></add></add></add></add></mul></sin><sin><const value="1.2832862050824163"/></sin></mul></horizontal><vertical><sin><sub><adf/><pi/></sub></sin></vertical></genotype>

@@ -1,0 +1,1 @@
+<genotype version="1" fitness="172.72589316050366"><horizontal><cos><sub><sub><pi/><segment/></sub><div><time/><cos><const value="1.3532737594188071"/></cos></div></sub></cos></horizontal><vertical><mul><mul><adf/><const value="0.7727211075953195"/></mul><sub><add><time/><segment/></add><sin><div><segment/><pi/></div></sin></sub></mul></vertical></genotype>
