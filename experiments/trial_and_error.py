@@ -341,7 +341,9 @@ PROTOCOL = [
     "1, 2, 3, `snakebot repertoire` with `experiments/repertoires/<robot>.toml` (the Snakebot "
     "on the calibrated robot, `configs/paper.toml`, a 10 x 10 x 10 grid over roll_turns, "
     "resting_share, elongation; the hexapod a 1,000-cell CVT over its six duty factors), 400 "
-    "random programs then 29 batches of 200 variants, in the master's process on one core.",
+    "random programs then 29 batches of 200 variants, in the master's process on one core "
+    "(the wall times below were measured while other campaigns shared the machine's 2 "
+    "cores: read them as an upper bound).",
     "- Adaptation: `python experiments/trial_and_error.py adapt` = for each archive and damage, "
     "`snakebot adapt ARCHIVE --set sim.damage=spread:K` (K = 1, 2, 4, 8, the damage "
     "campaigns' cases) or `--set hexapod.damage=legs:LEG` (each of six legs dead), twice: "
