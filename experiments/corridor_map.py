@@ -226,8 +226,14 @@ def map_lines(figure_link: str) -> tuple[list[str], int]:
                         f"{p:.3g} | {statistics.fmean(bests):.1f} ({min(bests):.1f}-"
                         f"{max(bests):.1f}) | "
                         f"{statistics.median(cleared) if cleared else '-'} |")
+    pending = [f"{width} D" for width in (15, 30)
+               if not any(w == width for cell in points.values() for w, _ in cell)]
+    note = ([f"Not run yet: {' and '.join(pending)} (`snakebot campaign "
+             f"experiments/campaigns/corridor-map.toml`, 10 runs a cell planned); the map "
+             f"so far is the 5 D point alone.", ""] if pending else [])
     _figure(points)
-    return [*rows, "", f"![P(clear) against the corridor's width]({figure_link})", ""], total
+    return [*rows, "", *note, f"![P(clear) against the corridor's width]({figure_link})",
+            ""], total
 
 
 def _figure(points: dict[str, list[tuple[int, list[dict]]]]) -> None:
