@@ -175,6 +175,34 @@ def speed(engine: Any, sim: SimConfig, worlds: list[int], trial_s: float) -> dic
             "cpu_engine_trials_16s_per_s_one_core": round(cpu_trials_per_s, 3)}
 
 
+# Solver settings of the batch engine's device copy tried by --sweep (the CPU engine keeps
+# its own: Newton, 100 iterations, 50 line-search iterations, tolerance 1e-8).
+CANDIDATES: dict[str, dict[str, float]] = {
+    "as the CPU model": {},
+    "iterations x2": {"iterations": 200, "ls_iterations": 100},
+    "tolerance 1e-6": {"tolerance": 1e-6},
+}
+
+
+def sweep(device: str = "") -> dict[str, Any]:
+    """The random programs' fidelity under each candidate solver setting (the CPU trials
+    computed once)."""
+    from snakebot.worker.warp_engine import WarpEngine
+
+    sim, models = calibrated(), ModelCache()
+    programs = random_programs()
+    cpu = [evaluate_genotype(g, sim, models) for g in programs]
+    rows = {}
+    for name, solver in CANDIDATES.items():
+        engine = WarpEngine(capacity=len(programs), device=device, solver=solver)
+        started = time.monotonic()
+        warp = engine.evaluate(programs, sim, models)
+        rows[name] = {**compare(cpu, warp), "solver": solver,
+                      "warp_s": round(time.monotonic() - started, 1)}
+        print(f"  sweep {name}: {rows[name]}", file=sys.stderr, flush=True)
+    return {"device": WarpEngine(1, device).name, "programs": "random", "rows": rows}
+
+
 def measure(device: str = "", worlds: list[int] | None = None, trial_s: float | None = None,
             with_fidelity: bool = True) -> dict[str, Any]:
     """Both measurements on one device (the bench section's entry)."""
@@ -206,11 +234,16 @@ def main() -> int:
     parser.add_argument("--trial-s", type=float, default=None,
                         help="trial length for the speed rows (default: 2 on CPU, 16 else)")
     parser.add_argument("--skip-fidelity", action="store_true")
+    parser.add_argument("--sweep", action="store_true",
+                        help="only the solver candidates' fidelity on the random programs")
     parser.add_argument("--out", default="", help="also write the figures to this JSON file")
     parser.add_argument("--docs", action="store_true",
                         help="also write its section of docs/benchmarks.md")
     args = parser.parse_args()
     worlds = [int(w) for w in args.worlds.split(",") if w.strip()] or None
+    if args.sweep:
+        print(json.dumps(sweep(args.device), indent=2))
+        return 0
     result = measure(args.device, worlds, args.trial_s, not args.skip_fidelity)
     text = json.dumps(result, indent=2)
     print(text)

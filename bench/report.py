@@ -334,6 +334,15 @@ def warp_lines(warp: dict | None) -> list[str]:
                 f"{floor_text} |")
         per_set = min(fidelity[name]["spearman"] for name in ("random", "evolved"))
         met = "met" if fidelity["goal_met"] else "not met"
+        sweep = warp.get("sweep")
+        if sweep:
+            lines += ["", "Solver settings of the device copy (`bench/bench_warp.py --sweep`, the "
+                      "random programs; the CPU engine keeps its own):", "",
+                      "| setting | Spearman | largest relative difference | within 5% | "
+                      "warp seconds |", "|---|---|---|---|---|"]
+            lines += [f"| {name} | {row['spearman']:.4f} | {row['max_relative_difference']:.2f} "
+                      f"| {row['share_within_5_percent']:.0%} | {row['warp_s']:.0f} |"
+                      for name, row in sweep["rows"].items()]
         lines += ["", f"Goal: a rank correlation of {fidelity['goal_spearman']} or more: over "
                   f"all programs {met} ({fidelity['all']['spearman']:.3f}); within each set "
                   f"{'met' if per_set >= fidelity['goal_spearman'] else 'not met'} (lowest "

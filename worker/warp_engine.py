@@ -24,9 +24,10 @@ cannot start.
 
 from __future__ import annotations
 
+import copy
 import dataclasses
 import time
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from importlib import metadata
 from typing import Any
 
@@ -108,12 +109,16 @@ class WarpEngine:
     Args:
         capacity: The most worlds (programs) one batch holds (the worker advertises it).
         device: A Warp device name (``"cpu"``, ``"cuda:0"``; ``""``: Warp's default).
+        solver: MuJoCo ``opt`` fields set on the device copy only (``iterations``,
+            ``ls_iterations``, ``tolerance``...): the benchmark's candidates
+            (``bench/bench_warp.py --sweep``); none by default, the CPU model's own.
 
     Raises:
         WarpUnavailable: When mujoco-warp cannot run here (:func:`unavailable`).
     """
 
-    def __init__(self, capacity: int, device: str = "") -> None:
+    def __init__(self, capacity: int, device: str = "",
+                 solver: Mapping[str, float] | None = None) -> None:
         reason = unavailable()
         if reason:
             raise WarpUnavailable(reason)
@@ -126,6 +131,7 @@ class WarpEngine:
         except (RuntimeError, ValueError) as exc:
             raise WarpUnavailable(f"Warp has no device {device!r} here: {exc}") from None
         self.capacity = capacity
+        self._solver = dict(solver or {})
         self._worlds: dict[tuple[object, ...], _Worlds] = {}
 
     @property
@@ -311,7 +317,12 @@ class WarpEngine:
             import mujoco_warp as mjw
 
             with self._wp.ScopedDevice(self.device):
-                model = mjw.put_model(snake.model)
+                source = snake.model
+                if self._solver:
+                    source = copy.copy(snake.model)
+                    for name, value in self._solver.items():
+                        setattr(source.opt, name, value)
+                model = mjw.put_model(source)
                 nconmax = CONTACTS_PER_WORLD
                 # Pyramidal cones: 2 (condim - 1) = 4 rows per contact, plus joint limits.
                 njmax = 4 * nconmax + snake.model.njnt + snake.model.neq
