@@ -42,8 +42,8 @@ sys.path.insert(0, str(ROOT))
 
 from bench.genotypes import benchmark_documents  # noqa: E402
 from snakebot.common.compiler import compile_genotype  # noqa: E402
-from snakebot.common.config import SimConfig  # noqa: E402
 from snakebot.common.genotype import parse  # noqa: E402
+from snakebot.common.sim_config import SimConfig  # noqa: E402
 from snakebot.worker.control import control_table  # noqa: E402
 from snakebot.worker.evaluate import evaluate_xml  # noqa: E402
 from snakebot.worker.model import ModelCache  # noqa: E402
