@@ -201,6 +201,9 @@ def cell_points() -> dict[str, list[tuple[int, list[dict]]]]:
     return points
 
 
+PLANNED = 10  # runs a cell at each new width (corridor-map.toml)
+
+
 def map_lines(figure_link: str) -> tuple[list[str], int]:
     """The map's table and figure as page lines, and its number of runs (the 5 D point
     included)."""
@@ -228,9 +231,16 @@ def map_lines(figure_link: str) -> tuple[list[str], int]:
                         f"{statistics.median(cleared) if cleared else '-'} |")
     pending = [f"{width} D" for width in (15, 30)
                if not any(w == width for cell in points.values() for w, _ in cell)]
-    note = ([f"Not run yet: {' and '.join(pending)} (`snakebot campaign "
-             f"experiments/campaigns/corridor-map.toml`, 10 runs a cell planned); the map "
-             f"so far is the 5 D point alone.", ""] if pending else [])
+    short = any(0 < len(runs) < PLANNED for cell in points.values() for w, runs in cell
+                if w != 5)
+    note = []
+    if pending or short:
+        note = [" ".join(filter(None, [
+            f"Not run yet: {' and '.join(pending)}." if pending else "",
+            f"A width with fewer than {PLANNED} runs a cell is a campaign still under way "
+            f"(`snakebot campaign experiments/campaigns/corridor-map.toml`)." if short
+            else "(`snakebot campaign experiments/campaigns/corridor-map.toml`, "
+                 f"{PLANNED} runs a cell planned.)"])), ""]
     _figure(points)
     return [*rows, "", *note, f"![P(clear) against the corridor's width]({figure_link})",
             ""], total

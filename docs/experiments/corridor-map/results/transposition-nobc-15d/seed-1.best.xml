@@ -1,0 +1,84 @@
+<genotype version="1" fitness="82.76663462364291" generation="63" gait="undulation" sidewinding_index="0.625">
+  <horizontal>
+    <div>
+      <cos>
+        <sub>
+          <sub>
+            <pi/>
+            <segment/>
+          </sub>
+          <div>
+            <time/>
+            <cos>
+              <const value="1.3532737594188071"/>
+            </cos>
+          </div>
+        </sub>
+      </cos>
+      <cos>
+        <mul>
+          <time/>
+          <const value="0.0"/>
+        </mul>
+      </cos>
+    </div>
+  </horizontal>
+  <vertical>
+    <mul>
+      <mul>
+        <adf/>
+        <pi/>
+      </mul>
+      <cos>
+        <mul>
+          <mul>
+            <div>
+              <mul>
+                <adf/>
+                <pi/>
+              </mul>
+              <div>
+                <mul>
+                  <segment/>
+                  <time/>
+                </mul>
+                <div>
+                  <adf/>
+                  <segment/>
+                </div>
+              </div>
+            </div>
+            <cos>
+              <mul>
+                <mul>
+                  <div>
+                    <mul>
+                      <adf/>
+                      <time/>
+                    </mul>
+                    <div>
+                      <pi/>
+                      <div>
+                        <mul>
+                          <segment/>
+                          <time/>
+                        </mul>
+                        <adf/>
+                      </div>
+                    </div>
+                  </div>
+                  <cos>
+                    <adf/>
+                  </cos>
+                </mul>
+                <const value="0.5865597836000342"/>
+              </mul>
+            </cos>
+          </mul>
+          <const value="0.5865597836000342"/>
+        </mul>
+      </cos>
+    </mul>
+  </vertical>
+  <sensor orientation="-0.37645790826301506" range="1.5383334623416136" threshold="0.3397622117805866"/>
+</genotype>
