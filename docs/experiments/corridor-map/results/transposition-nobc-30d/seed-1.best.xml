@@ -1,0 +1,39 @@
+<genotype version="1" fitness="83.87098765984871" generation="58" gait="sidewinding" sidewinding_index="0.8781">
+  <horizontal>
+    <div>
+      <sin>
+        <add>
+          <add>
+            <time/>
+            <segment/>
+          </add>
+          <mul>
+            <time/>
+            <pi/>
+          </mul>
+        </add>
+      </sin>
+      <cos>
+        <add>
+          <sin>
+            <mul>
+              <time/>
+              <segment/>
+            </mul>
+          </sin>
+          <lrf/>
+        </add>
+      </cos>
+    </div>
+  </horizontal>
+  <vertical>
+    <mul>
+      <mul>
+        <segment/>
+        <time/>
+      </mul>
+      <adf/>
+    </mul>
+  </vertical>
+  <sensor orientation="-0.5349135885857963" range="1.2755917381714859" threshold="0.6851782948774412"/>
+</genotype>
