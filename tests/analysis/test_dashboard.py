@@ -42,6 +42,23 @@ def _get(url: str) -> tuple[int, bytes]:
         return exc.code, exc.read()
 
 
+
+def headless_chromium(tmp_path, height: int):
+    """Debian's Chromium, headless, with the flags a closed network needs, its console
+    log kept."""
+    from selenium import webdriver
+    from selenium.webdriver.chrome.service import Service
+
+    options = webdriver.ChromeOptions()
+    options.binary_location = CHROMIUM
+    for flag in ("--headless", "--no-sandbox", "--disable-gpu", "--disable-quic",
+                 "--no-first-run", "--disable-background-networking",
+                 "--disable-component-update", "--disable-sync",
+                 f"--user-data-dir={tmp_path / 'chromium'}", f"--window-size=1280,{height}"):
+        options.add_argument(flag)
+    options.set_capability("goog:loggingPrefs", {"browser": "ALL"})
+    return webdriver.Chrome(service=Service(CHROMEDRIVER), options=options)
+
 def test_a_finished_run_folder_is_read_with_its_curves_and_best(finished_run):
     state = DashboardState((finished_run,))
     state.refresh()
@@ -119,8 +136,6 @@ def test_the_dashboard_command_needs_something_to_show(capsys, tmp_path):
                     reason="Debian's chromium and chromium-driver are not installed "
                            "(make test installs them where it may)")
 def test_the_page_follows_a_live_run_in_headless_chromium(tmp_path):
-    from selenium import webdriver
-    from selenium.webdriver.chrome.service import Service
     from selenium.webdriver.support.ui import WebDriverWait
 
     run = subprocess.Popen(  # 1,000 generations: it runs until the test stops it
@@ -138,15 +153,7 @@ def test_the_page_follows_a_live_run_in_headless_chromium(tmp_path):
                 break
         assert url, "the run printed no dashboard URL"
         threading.Thread(target=run.stdout.read, daemon=True).start()  # keep the pipe open
-        options = webdriver.ChromeOptions()
-        options.binary_location = CHROMIUM
-        for flag in ("--headless", "--no-sandbox", "--disable-gpu", "--disable-quic",
-                     "--no-first-run", "--disable-background-networking",
-                     "--disable-component-update", "--disable-sync",
-                     f"--user-data-dir={tmp_path / 'chromium'}", "--window-size=1280,1400"):
-            options.add_argument(flag)
-        options.set_capability("goog:loggingPrefs", {"browser": "ALL"})
-        driver = webdriver.Chrome(service=Service(CHROMEDRIVER), options=options)
+        driver = headless_chromium(tmp_path, 1400)
         try:
             driver.get(url)
             wait = WebDriverWait(driver, 120)
@@ -252,8 +259,6 @@ def test_a_repertoire_folder_gives_its_map_with_ranges_and_coverage(tmp_path):
                     reason="Debian's chromium and chromium-driver are not installed "
                            "(make test installs them where it may)")
 def test_the_page_shows_a_repertoires_heat_map_while_it_fills(tmp_path):
-    from selenium import webdriver
-    from selenium.webdriver.chrome.service import Service
     from selenium.webdriver.support.ui import WebDriverWait
 
     out = tmp_path / "rep"
@@ -268,15 +273,7 @@ def test_the_page_shows_a_repertoires_heat_map_while_it_fills(tmp_path):
             assert filling.poll() is None, "the repertoire stopped before its first batch"
             threading.Event().wait(0.2)
         server = DashboardServer(DashboardState((out,)), port=0).__enter__()
-        options = webdriver.ChromeOptions()
-        options.binary_location = CHROMIUM
-        for flag in ("--headless", "--no-sandbox", "--disable-gpu", "--disable-quic",
-                     "--no-first-run", "--disable-background-networking",
-                     "--disable-component-update", "--disable-sync",
-                     f"--user-data-dir={tmp_path / 'chromium'}", "--window-size=1280,1600"):
-            options.add_argument(flag)
-        options.set_capability("goog:loggingPrefs", {"browser": "ALL"})
-        driver = webdriver.Chrome(service=Service(CHROMEDRIVER), options=options)
+        driver = headless_chromium(tmp_path, 1600)
         try:
             driver.get(server.url)
             wait = WebDriverWait(driver, 120)
