@@ -36,6 +36,7 @@ from snakebot.common.genotype import size
 from snakebot.master.campaign import load_campaign
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
+from corridor_map import map_section
 from pages import CAMPAIGNS, EXPERIMENTS, ROOT, Section, success_interval, write_robot_sections
 
 from snakebot.master.pool import PoolError, choose_seeds
@@ -284,7 +285,8 @@ def main() -> int:
         Section(CALIBRATED, current, n_current, PAPER_EXPERIMENT.folder),
         Section(EARLIER, earlier, n_earlier, EARLIER_EXPERIMENT.folder),
         missing="campaigns (`experiments/campaigns/bloat-transposition-paper-stage1.toml`, "
-        "`-stage2.toml`) have", superseded="its pools, its transposition and its corridor are")
+        "`-stage2.toml`) have", superseded="its pools, its transposition and its corridor are",
+        records=[map_section()])
 
 
 if __name__ == "__main__":

@@ -36,7 +36,7 @@ from snakebot.worker.evaluate import evaluate_genotype
 from snakebot.worker.model import ModelCache
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from pages import CAMPAIGNS, EXPERIMENTS
+from pages import CAMPAIGNS, EXPERIMENTS, Section
 
 STAGE2 = CAMPAIGNS / "bloat-transposition-paper-stage2.toml"
 POOLS = {"pbc": "canonical-pbc", "nobc": "transposition-nobc"}  # a case seeded from each pool
@@ -244,6 +244,29 @@ def map_lines(figure_link: str) -> tuple[list[str], int]:
     _figure(points)
     return [*rows, "", *note, f"![P(clear) against the corridor's width]({figure_link})",
             ""], total
+
+
+MAP_HEADING = "The corridor map: Table 2's extreme cells in wider corridors (issue 51; ours)"
+MAP_NOTE = (
+    "The 2012 paper's corridor is \"narrow\" and its text gives no width; ours is 5 D "
+    "(0.5 m), which the seeds' 1.5 m body cannot lie across. The two extreme cells of Table "
+    "2, again at 15 D (one body length) and 30 D, widths fixed before any run from the seeds' "
+    "table (corridor-map.md, which holds the whole map); the 5 D rows are Table 2's own runs "
+    "(bloat-transposition.md). `snakebot campaign experiments/campaigns/corridor-map.toml`; "
+    "`python experiments/corridor_map.py page`.")
+
+
+def map_section() -> Section:
+    """The map as a section of another page (range-finders.md, bloat-transposition.md).
+
+    Returns:
+        The section; its ``runs`` counts the map's own runs (15 and 30 D), not Table 2's
+        5 D runs, which the page's own sections hold.
+    """
+    lines, total = map_lines("corridor-map/p-clear.png")
+    first = sum(len(runs) for cell in cell_points().values() for width, runs in cell
+                if width == 5)
+    return Section(MAP_HEADING, lines, total - first, "corridor-map", MAP_NOTE)
 
 
 def _figure(points: dict[str, list[tuple[int, list[dict]]]]) -> None:

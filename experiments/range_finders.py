@@ -40,6 +40,7 @@ from snakebot.worker.evaluate import evaluate_xml
 from snakebot.worker.model import ModelCache
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
+from corridor_map import map_section
 from pages import CAMPAIGNS, EXPERIMENTS, ROOT, Section, success_interval, write_robot_sections
 
 PAGE = EXPERIMENTS / "range-finders.md"
@@ -265,7 +266,8 @@ def main() -> int:
         missing="campaigns (`experiments/campaigns/range-finders-paper.toml`, "
         "`bloat-transposition-paper-stage2.toml`'s canonical-pbc cell) have",
         superseded="its corridor (cleared by walking 3 m, which the seeds did in the open) "
-        "and its pool are")
+        "and its pool are",
+        records=[map_section()])
 
 
 if __name__ == "__main__":
