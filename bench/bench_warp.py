@@ -5,14 +5,17 @@ evolved programs labelled by eye (docs/experiments/gait-check/: best-of-run and 
 programs of every gait class), each a whole 16 s trial on the calibrated robot
 (configs/paper.toml) on flat ground, on both engines: Spearman's rank correlation of
 fitness, the largest relative difference, the share of gait classes that agree, the
-trials unstable on either side. Speed: 16 s-equivalent trials per second against the number
-of worlds on whatever device Warp finds (the device named), beside the CPU engine on one
-core in the same run.
+trials unstable on either side; beside them, the CPU engine against itself with float32
+controls and with its state rounded to float32 every physics step (the trials' own chaos
+under float32's errors: the floor a float32 engine meets). Speed: 16 s-equivalent trials
+per second against the number of worlds on whatever device Warp finds (the device named),
+beside the CPU engine on one core in the same run.
 
 Usage::
 
     python bench/bench_warp.py [--device cpu] [--worlds 16,64,256] [--trial-s 2]
-                               [--skip-fidelity] [--out bench/warp.json]
+                               [--skip-fidelity] [--sweep] [--docs]
+                               [--out bench/warp.json]
 
 (``make bench ONLY=warp`` runs it as a section of bench/run_all.py with the defaults.)
 """
@@ -114,15 +117,78 @@ def rounded_cpu(genotype: Genotype, sim: SimConfig, models: ModelCache) -> EvalR
     return score_outcome(outcome, snake, sim, time.monotonic() - started)
 
 
+def float32_state_cpu(genotype: Genotype, sim: SimConfig, models: ModelCache) -> EvalResult:
+    """The CPU engine's trial with its state (positions, velocities, the solver's warm
+    start) rounded to float32 at every physics step, through MuJoCo's control callback:
+    errors of float32's size injected as the batch engine's float32 state and arithmetic
+    inject them, so the trial's own chaos under them is the floor any float32 engine meets.
+    """
+    from snakebot.worker.evaluate import score_outcome
+
+    snake = models.get(sim)
+    started = time.monotonic()
+    outcome = _float32_state_trial(snake, sim, control_table(compile_genotype(genotype), sim))
+    return score_outcome(outcome, snake, sim, time.monotonic() - started)
+
+
+def _float32_state_trial(snake: Any, sim: SimConfig, table: np.ndarray) -> Any:
+    """The trial of ``table`` stepped with its state rounded to float32 every physics step
+    (MuJoCo's control callback is global: it is put back afterwards)."""
+    import mujoco
+
+    from snakebot.worker.trial import step_through
+
+    def rounded(model: Any, data: Any) -> None:
+        for values in (data.qpos, data.qvel, data.qacc_warmstart):
+            values[:] = values.astype(np.float32)
+
+    mujoco.set_mjcb_control(rounded)
+    try:
+        return step_through(snake, sim, TableController(table))
+    finally:
+        mujoco.set_mjcb_control(None)
+
+
+DIVERGENCE_AT_S = (0.04, 0.4, 1.0, 2.0, 4.0, 8.0, 12.0, 16.0)  # simulated seconds
+
+
+def divergence(engine: Any, sim: SimConfig, count: int = 6) -> dict[str, Any]:
+    """When the engines part: the distance between the centres of mass of the CPU trial
+    and the batch engine's (and the float32-state CPU trial's) over time, for the first
+    ``count`` evolved programs; the median over them at each time of DIVERGENCE_AT_S."""
+    from snakebot.worker.trial import roll_out
+
+    models = ModelCache()
+    snake = models.get(sim)
+    tables = np.stack([control_table(compile_genotype(g), sim)
+                       for g, _ in evolved_programs()[:count]])
+    warp = engine.run_tables(snake, sim, tables)
+    at = [round(t / sim.control_dt) for t in DIVERGENCE_AT_S]
+    apart: dict[str, list[list[float]]] = {"warp": [], "cpu_float32_state": []}
+    for table, batch in zip(tables, warp, strict=True):
+        cpu = roll_out(snake, sim, table)
+        if cpu is None:  # MuJoCo warned: no rollout reference for this one
+            continue
+        state = _float32_state_trial(snake, sim, table)
+        for name, path in (("warp", batch.com_path), ("cpu_float32_state", state.com_path)):
+            gap = np.linalg.norm(path - cpu.com_path, axis=1)
+            apart[name].append([float(gap[i]) for i in at])
+    return {"programs": len(apart["warp"]), "seconds": list(DIVERGENCE_AT_S),
+            **{name: [float(np.median(column)) for column in zip(*rows, strict=True)]
+               for name, rows in apart.items()}}
+
+
 def fidelity(engine: Any, sim: SimConfig) -> dict[str, Any]:
     """Random and evolved programs on both engines, whole trials; and the CPU engine
-    against itself with float32-rounded controls (the chaos of the trials themselves)."""
+    against itself with float32-rounded controls, and with its state rounded to float32
+    every physics step (the chaos of the trials themselves)."""
     models = ModelCache()
     sets = {"random": random_programs(), "evolved": [g for g, _ in evolved_programs()]}
     out: dict[str, Any] = {}
     every_cpu: list[EvalResult] = []
     every_warp: list[EvalResult] = []
     every_rounded: list[EvalResult] = []
+    every_state: list[EvalResult] = []
     for name, programs in sets.items():
         started = time.monotonic()
         cpu = [evaluate_genotype(g, sim, models) for g in programs]
@@ -133,14 +199,18 @@ def fidelity(engine: Any, sim: SimConfig) -> dict[str, Any]:
             warp += engine.evaluate(programs[first:first + engine.capacity], sim, models)
         warp_s = time.monotonic() - started
         rounded = [rounded_cpu(g, sim, models) for g in programs]
+        state = [float32_state_cpu(g, sim, models) for g in programs]
         out[name] = {**compare(cpu, warp), "cpu_s": round(cpu_s, 2), "warp_s": round(warp_s, 2),
-                     "cpu_float32_controls": compare(cpu, rounded)}
+                     "cpu_float32_controls": compare(cpu, rounded),
+                     "cpu_float32_state": compare(cpu, state)}
         print(f"  fidelity {name}: {out[name]}", file=sys.stderr, flush=True)
         every_cpu += cpu
         every_warp += warp
         every_rounded += rounded
+        every_state += state
     out["all"] = {**compare(every_cpu, every_warp),
-                  "cpu_float32_controls": compare(every_cpu, every_rounded)}
+                  "cpu_float32_controls": compare(every_cpu, every_rounded),
+                  "cpu_float32_state": compare(every_cpu, every_state)}
     out["goal_spearman"] = RANK_GOAL
     out["goal_met"] = bool(out["all"]["spearman"] is not None
                            and out["all"]["spearman"] >= RANK_GOAL)
@@ -223,6 +293,7 @@ def measure(device: str = "", worlds: list[int] | None = None, trial_s: float | 
                               "speed": speed(engine, sim, worlds, trial_s)}
     if with_fidelity:
         result["fidelity"] = fidelity(engine, sim)
+        result["divergence"] = divergence(engine, sim)
     result["seconds"] = round(time.monotonic() - started, 1)
     return result
 
@@ -235,16 +306,15 @@ def main() -> int:
                         help="trial length for the speed rows (default: 2 on CPU, 16 else)")
     parser.add_argument("--skip-fidelity", action="store_true")
     parser.add_argument("--sweep", action="store_true",
-                        help="only the solver candidates' fidelity on the random programs")
+                        help="also the solver candidates' fidelity on the random programs")
     parser.add_argument("--out", default="", help="also write the figures to this JSON file")
     parser.add_argument("--docs", action="store_true",
                         help="also write its section of docs/benchmarks.md")
     args = parser.parse_args()
     worlds = [int(w) for w in args.worlds.split(",") if w.strip()] or None
-    if args.sweep:
-        print(json.dumps(sweep(args.device), indent=2))
-        return 0
     result = measure(args.device, worlds, args.trial_s, not args.skip_fidelity)
+    if args.sweep and "skipped" not in result:
+        result["sweep"] = sweep(args.device)
     text = json.dumps(result, indent=2)
     print(text)
     if args.out:
@@ -260,14 +330,14 @@ def write_section(result: dict[str, Any]) -> None:
     from bench import report
 
     page = report.PAGE.read_text()
-    section = "\n".join(report.warp_lines(result))
+    section = "\n".join(report.warp_lines(result)).rstrip("\n") + "\n\n"
     if report.WARP_HEADING in page:
         start = page.index(report.WARP_HEADING)
         end = page.find("\n## ", start + 1)
         page = page[:start] + section + (page[end + 1:] if end >= 0 else "")
     else:
         anchor = page.index("## Levers tried and not adopted")
-        page = page[:anchor] + section + "\n" + page[anchor:]
+        page = page[:anchor] + section + page[anchor:]
     report.PAGE.write_text(page)
     print(f"wrote {report.PAGE}", file=sys.stderr)
 

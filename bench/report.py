@@ -313,27 +313,41 @@ def warp_lines(warp: dict | None) -> list[str]:
     if fidelity:
         lines += ["", "Fidelity: whole 16 s trials on the calibrated robot (configs/paper.toml) "
                   "on flat ground, each program on both engines (relative difference: "
-                  "|warp - cpu| / max(|cpu|, 1)); and, as the floor any engine meets, the CPU "
-                  "engine against itself with each control table rounded to float32 (the "
-                  "batch engine's controls, a change of about 1e-7):", "",
+                  "|warp - cpu| / max(|cpu|, 1)); and two controls, the CPU engine against "
+                  "itself: with each control table rounded to float32 (the batch engine's "
+                  "controls: a change of about 1e-7, once, at the inputs), and with its state "
+                  "rounded to float32 at every physics step (errors of the size a float32 "
+                  "engine makes at every step: the floor such an engine meets on these "
+                  "trials):", "",
                   "| programs | n | Spearman | largest relative difference | median | within "
                   "5% | gait classes agreeing | unstable CPU / warp | CPU, float32 controls: "
-                  "Spearman, largest, within 5% |",
-                  "|---|---|---|---|---|---|---|---|---|"]
+                  "Spearman, largest, within 5% | CPU, float32 state: Spearman, largest, "
+                  "within 5% |",
+                  "|---|---|---|---|---|---|---|---|---|---|"]
         for name in ("random", "evolved", "all"):
             f = fidelity[name]
             worst = f.get("max_relative_at") or {}
-            floor = f.get("cpu_float32_controls")
-            floor_text = (f"{floor['spearman']:.3f}, {floor['max_relative_difference']:.2f}, "
-                          f"{floor['share_within_5_percent']:.0%}" if floor else "-")
+            floors = [_floor_text(f.get(key))
+                      for key in ("cpu_float32_controls", "cpu_float32_state")]
             lines.append(
                 f"| {name} | {f['n']} | {f['spearman']:.3f} | {f['max_relative_difference']:.2f}"
                 f" ({worst.get('cpu', 0):.1f} against {worst.get('warp', 0):.1f}) | "
                 f"{f['median_relative_difference']:.4f} | {f['share_within_5_percent']:.0%} | "
                 f"{f['gait_agreement']:.0%} | {f['unstable_cpu']} / {f['unstable_warp']} | "
-                f"{floor_text} |")
+                f"{floors[0]} | {floors[1]} |")
         per_set = min(fidelity[name]["spearman"] for name in ("random", "evolved"))
         met = "met" if fidelity["goal_met"] else "not met"
+        apart = warp.get("divergence")
+        if apart:
+            lines += ["", f"When the engines part (median over {apart['programs']} evolved "
+                      "programs of the distance between the two trials' centres of mass, "
+                      "metres):", "",
+                      "| simulated s | " + " | ".join(f"{t:g}" for t in apart["seconds"])
+                      + " |", "|---|" + "---|" * len(apart["seconds"]),
+                      "| warp against CPU | " + " | ".join(f"{d:.0e}" for d in apart["warp"])
+                      + " |",
+                      "| CPU float32 state against CPU | "
+                      + " | ".join(f"{d:.0e}" for d in apart["cpu_float32_state"]) + " |"]
         sweep = warp.get("sweep")
         if sweep:
             lines += ["", "Solver settings of the device copy (`bench/bench_warp.py --sweep`, the "
@@ -347,7 +361,21 @@ def warp_lines(warp: dict | None) -> list[str]:
                   f"all programs {met} ({fidelity['all']['spearman']:.3f}); within each set "
                   f"{'met' if per_set >= fidelity['goal_spearman'] else 'not met'} (lowest "
                   f"{per_set:.3f})."]
+        state = [fidelity[name].get("cpu_float32_state") for name in ("random", "evolved")]
+        if all(state):
+            lines[-1] += (" The CPU engine itself, with float32's errors in its state, reaches "
+                          + " and ".join(f"{name} {floor['spearman']:.3f}" for name, floor in
+                                         zip(("random", "evolved"), state, strict=True))
+                          + ".")
     return [*lines, ""]
+
+
+def _floor_text(floor: dict | None) -> str:
+    """A control's Spearman, largest relative difference and share within 5%, or "-"."""
+    if not floor:
+        return "-"
+    return (f"{floor['spearman']:.3f}, {floor['max_relative_difference']:.2f}, "
+            f"{floor['share_within_5_percent']:.0%}")
 
 
 def referee_lines(referee: dict | None) -> list[str]:
