@@ -1,0 +1,60 @@
+<genotype version="1" fitness="86.87479213097146" generation="32" gait="rolling" sidewinding_index="0.8414">
+  <horizontal>
+    <sin>
+      <mul>
+        <add>
+          <div>
+            <segment/>
+            <const value="1.8067916485164015"/>
+          </div>
+          <mul>
+            <pi/>
+            <time/>
+          </mul>
+        </add>
+        <add>
+          <cos>
+            <mul>
+              <sin>
+                <div>
+                  <div>
+                    <pi/>
+                    <lrf/>
+                  </div>
+                  <lrf/>
+                </div>
+              </sin>
+              <cos>
+                <const value="0.9535062809101702"/>
+              </cos>
+            </mul>
+          </cos>
+          <cos>
+            <div>
+              <lrf/>
+              <lrf/>
+            </div>
+          </cos>
+        </add>
+      </mul>
+    </sin>
+  </horizontal>
+  <vertical>
+    <sub>
+      <mul>
+        <time/>
+        <adf/>
+      </mul>
+      <div>
+        <cos>
+          <time/>
+        </cos>
+        <add>
+          <const value="1.8197552222891589"/>
+          <adf/>
+        </add>
+      </div>
+    </sub>
+  </vertical>
+  <sensor orientation="0.9261825120726184" range="1.5720487581913767" threshold="0.21596043654395958"/>
+</genotype>
