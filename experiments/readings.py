@@ -4,12 +4,12 @@ the emergence protocol and on the terrain protocol of the paper's-stop seeds.
 Readings (docs/gp.md, "The other readings"): ``today`` (a draw is a crossover with
 probability 0.9, a child mutated with probability 0.01), ``copy`` (Koza's reproduction: 90%
 of the non-elite places copied, 10% crossover children) and ``node`` (mutation at 0.01 per
-node). Campaigns: ``experiments/campaigns/readings-emergence.toml`` (all three readings;
-its ``today`` case retraces emergence-paper.toml's runs with the distinct programs logged)
-and ``readings-terrain.toml`` (``copy``, ``node``; today's reading is terrain-stop.toml's
-runs). Per protocol and reading: n, success with its 95% Clopper-Pearson interval (the
-campaign's own rule), the generations to the line, the final best and the distinct programs
-per generation, each reading against today's by Fisher's exact test (success) and the exact
+node). Campaigns: ``experiments/campaigns/readings-emergence.toml`` and
+``readings-terrain.toml`` (``copy`` and ``node`` each); today's reading is each protocol's
+own committed runs (emergence-paper.toml's, terrain-stop.toml's). Per protocol and reading:
+n, success with its 95% Clopper-Pearson interval (the campaign's own rule), the generations
+to the line, the final best and the distinct programs per generation, each reading against
+today's by Fisher's exact test (success) and the exact
 two-sided Mann-Whitney test (the rest).
 
 Usage (from the repository's root)::
@@ -34,7 +34,7 @@ from pages import CAMPAIGNS, EXPERIMENTS, ROOT, discussion, publish, success_int
 PAGE = EXPERIMENTS / "readings.md"
 READINGS = ("today", "copy", "node")
 PROTOCOLS = {  # protocol: (campaign of the other readings, where today's runs are)
-    "emergence": ("readings-emergence.toml", ("readings-emergence.toml", "today")),
+    "emergence": ("readings-emergence.toml", ("emergence-paper.toml", "paper")),
     "terrain": ("readings-terrain.toml", ("terrain-stop.toml", "terrain")),
 }
 
@@ -158,8 +158,9 @@ def main() -> int:
         "- **emergence** (`snakebot campaign experiments/campaigns/readings-emergence.toml`): "
         "the emergence protocol of emergence-paper.toml, 80 generations on flat ground, no "
         "stop; success = a generation's best of 100 or more classed sidewinding (the class "
-        "the workers recorded during the run); today's runs are emergence-paper.toml's again "
-        "(they retrace them) with the distinct programs logged;",
+        "the workers recorded during the run); today's runs are emergence-paper.toml's (the "
+        "same configuration and seeds; their summaries predate the count of distinct "
+        "programs);",
         "- **terrain** (`snakebot campaign experiments/campaigns/readings-terrain.toml`): "
         "the terrain protocol of terrain-stop.toml (the 20 paper's-stop seeds + 180 random, "
         "40 generations on the terrain); success = the fastest seed's intact flat level "
