@@ -277,9 +277,11 @@ def _figure(points: dict[str, list[tuple[int, list[dict]]]]) -> None:
 
     from snakebot.analysis.stats import clopper_pearson
 
-    figure, axis = plt.subplots(figsize=(7, 4.2))
+    figure, (axis, fitness) = plt.subplots(1, 2, figsize=(11, 4.2),
+                                           gridspec_kw={"width_ratios": [1.25, 1]})
     for k, (cell, (label, paper)) in enumerate(CELLS.items()):
         widths, shares, low, high = [], [], [], []
+        color = f"C{k}"
         for width, runs in points.get(cell, []):
             cleared = sum(1 for r in runs if r.get("success_generation") is not None)
             lo, hi = clopper_pearson(cleared, len(runs))
@@ -287,20 +289,31 @@ def _figure(points: dict[str, list[tuple[int, list[dict]]]]) -> None:
             shares.append(cleared / len(runs))
             low.append(cleared / len(runs) - lo)
             high.append(hi - cleared / len(runs))
-        color = f"C{k}"
+            bests = [r["per_generation"]["best_so_far"][-1] for r in runs]
+            fitness.scatter([width + (k - 0.5) * 1.2] * len(bests), bests, s=14, color=color,
+                            alpha=0.6, label=label if width == 5 else None)
+            fitness.plot([width + (k - 0.5) * 1.2 - 0.5, width + (k - 0.5) * 1.2 + 0.5],
+                         [statistics.median(bests)] * 2, color=color, lw=2)
         axis.errorbar(widths, shares, yerr=[low, high], fmt="o-", color=color, capsize=4,
                       label=f"{label} (ours)")
         axis.axhline(paper / PAPER_RUNS, color=color, ls="--", lw=1,
                      label=f"the paper's {paper}/{PAPER_RUNS} (width not given)")
-    axis.axvline(15, color="0.6", ls=":", lw=1)
-    axis.text(15.3, 0.95, "one body length", color="0.4", fontsize=8, va="top")
-    axis.set_xlabel("corridor width (segment diameters)")
+    for panel in (axis, fitness):
+        panel.axvline(15, color="0.6", ls=":", lw=1)
+        panel.set_xlabel("corridor width (segment diameters)")
+        panel.set_xticks([5, 15, 30])
+        panel.grid(alpha=0.3)
+    axis.text(15.3, 0.5, "one body length", color="0.4", fontsize=8, va="center")
     axis.set_ylabel("P(clear the 3.6 m corridor in 80 generations)")
-    axis.set_xticks([5, 15, 30])
     axis.set_ylim(-0.03, 1.0)
-    axis.grid(alpha=0.3)
-    axis.legend(fontsize=7, loc="upper left")
-    axis.set_title("Table 2's extreme cells against the corridor's width (95% intervals)")
+    axis.legend(fontsize=7, loc="upper right")
+    axis.set_title("P(clear) per cell (95% intervals)", fontsize=10)
+    fitness.axhline(120, color="0.3", ls="--", lw=1, label="120: the corridor cleared")
+    fitness.set_ylabel("best-of-run fitness (a dot a run, bar the median)")
+    fitness.set_ylim(0, 130)
+    fitness.legend(fontsize=7, loc="lower right")
+    fitness.set_title("How far the runs get", fontsize=10)
+    figure.suptitle("Table 2's extreme cells against the corridor's width", fontsize=11)
     figure.tight_layout()
     FOLDER.mkdir(parents=True, exist_ok=True)
     figure.savefig(FIGURE, dpi=110)
