@@ -290,7 +290,11 @@ def measure(device: str = "", worlds: list[int] | None = None, trial_s: float | 
     started = time.monotonic()
     compile_s = engine.warm(sim)
     result: dict[str, Any] = {"device": engine.name, "kernels_s": round(compile_s, 1),
-                              "speed": speed(engine, sim, worlds, trial_s)}
+                              "speed": speed(engine, sim, worlds, trial_s),
+                              "graphs": engine.graphs}
+    if engine.graphs:  # the same worlds, each step's kernels launched one by one
+        launched = WarpEngine(capacity=engine.capacity, device=device, graphs=False)
+        result["speed_without_graphs"] = speed(launched, sim, worlds, trial_s)
     if with_fidelity:
         result["fidelity"] = fidelity(engine, sim)
         result["divergence"] = divergence(engine, sim)

@@ -303,8 +303,15 @@ def warp_lines(warp: dict | None) -> list[str]:
              f"(2,000 physics steps each), beside the CPU engine on one core in the same run "
              f"({speed['cpu_engine_trials_16s_per_s_one_core']:.2f} trials/s):", "",
              "| worlds | seconds | world-steps/s | 16 s trials/s |", "|---|---|---|---|"]
+    plain = {r["worlds"]: r for r in (warp.get("speed_without_graphs") or {}).get("rows", [])}
+    if plain:  # each physics step replayed as a captured graph, beside it launched
+        lines[-2:] = ["| worlds | seconds | world-steps/s | 16 s trials/s (each physics step "
+                      "replayed as a captured graph, the default) | the same, each step's "
+                      "kernels launched one by one: 16 s trials/s |", "|---|---|---|---|---|"]
     lines += [f"| {r['worlds']} | {r['seconds']:.1f} | {r['world_steps_per_s']:,.0f} | "
-              f"{r['trials_16s_per_s']:.2f} |" for r in speed["rows"]]
+              f"{r['trials_16s_per_s']:.2f} |"
+              + (f" {plain[r['worlds']]['trials_16s_per_s']:.2f} |" if r["worlds"] in plain
+                 else "") for r in speed["rows"]]
     if warp["device"].split(" on ", 1)[-1].startswith("cpu"):
         lines += ["", "On a GPU: not yet measured (no machine with an accelerator has run "
                   "`bench/device_check.sh` for this page). Warp's CPU device is for building "

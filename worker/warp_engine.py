@@ -27,7 +27,8 @@ from __future__ import annotations
 import copy
 import dataclasses
 import time
-from collections.abc import Mapping, Sequence
+import warnings
+from collections.abc import Callable, Mapping, Sequence
 from importlib import metadata
 from typing import Any
 
@@ -96,11 +97,13 @@ def refusal(genotype: Genotype, sim: SimConfig) -> str:
 
 @dataclasses.dataclass
 class _Worlds:
-    """One model's device copy and the data of ``count`` worlds."""
+    """One model's device copy, the data of ``count`` worlds and the captured graph of
+    one physics step of them (captured on first use; ``None`` without graphs)."""
 
     model: Any
     data: Any
     count: int
+    step_graph: Any = None
 
 
 class WarpEngine:
@@ -112,13 +115,17 @@ class WarpEngine:
         solver: MuJoCo ``opt`` fields set on the device copy only (``iterations``,
             ``ls_iterations``, ``tolerance``...): the benchmark's candidates
             (``bench/bench_warp.py --sweep``); none by default, the CPU model's own.
+        graphs: Replay one physics step as a captured graph (MuJoCo Warp's own way of
+            stepping fast: on a GPU a CUDA graph, one launch in place of each of its
+            kernels'; Warp's CPU device records and replays the launches too, with the
+            same results); :attr:`graphs` says whether it is on.
 
     Raises:
         WarpUnavailable: When mujoco-warp cannot run here (:func:`unavailable`).
     """
 
     def __init__(self, capacity: int, device: str = "",
-                 solver: Mapping[str, float] | None = None) -> None:
+                 solver: Mapping[str, float] | None = None, graphs: bool = True) -> None:
         reason = unavailable()
         if reason:
             raise WarpUnavailable(reason)
@@ -133,6 +140,7 @@ class WarpEngine:
         self.capacity = capacity
         self._solver = dict(solver or {})
         self._worlds: dict[tuple[object, ...], _Worlds] = {}
+        self.graphs = graphs
 
     @property
     def name(self) -> str:
@@ -266,6 +274,7 @@ class WarpEngine:
                              f"steps, {model.nu} actuators and at most {self.capacity} worlds")
         worlds = self._worlds_for(snake, sim, count)
         m, d = worlds.model, worlds.data
+        physics_step = self._stepper(worlds)
         with wp.ScopedDevice(self.device):
             mjw.reset_data(m, d)
             mjw.forward(m, d)
@@ -282,10 +291,10 @@ class WarpEngine:
                     return [_timed_out(step, steps, model.nsensordata)
                             for _ in range(count)]
                 wp.copy(d.ctrl, controls[step])
-                mjw.step(m, d)  # its sensors: the state at the start of the control step
+                physics_step()  # its sensors: the state at the start of the control step
                 wp.copy(first[step], d.sensordata)
                 for _ in range(substeps - 1):
-                    mjw.step(m, d)
+                    physics_step()
                 wp.copy(last[step], d.sensordata)
             mjw.forward(m, d)  # the final state, sensors included
             wp.copy(first[steps], d.sensordata)
@@ -308,6 +317,28 @@ class WarpEngine:
                                          sim_seconds=sim.duration, error=error,
                                          sensor_path=sensors[world]))
         return outcomes
+
+    def _stepper(self, worlds: _Worlds) -> Callable[[], None]:
+        """One physics step of every world: with :attr:`graphs` on, the captured graph of
+        ``mujoco_warp.step`` replayed (captured once per worlds, as MuJoCo Warp's own
+        viewer and benchmark do; if capture fails, graphs are switched off with a warning
+        and the step is launched kernel by kernel), else the step itself."""
+        import mujoco_warp as mjw
+
+        wp, m, d = self._wp, worlds.model, worlds.data
+        if self.graphs and worlds.step_graph is None:
+            try:
+                with wp.ScopedDevice(self.device), wp.ScopedCapture() as capture:
+                    mjw.step(m, d)
+                worlds.step_graph = capture.graph
+            except RuntimeError as exc:
+                warnings.warn(f"CUDA graph capture failed, stepping without graphs: {exc}",
+                              RuntimeWarning, stacklevel=2)
+                self.graphs = False
+        if self.graphs and worlds.step_graph is not None:
+            graph = worlds.step_graph
+            return lambda: wp.capture_launch(graph)
+        return lambda: mjw.step(m, d)
 
     def _worlds_for(self, snake: SnakeModel, sim: SimConfig, count: int) -> _Worlds:
         """The device model and data for ``count`` worlds of ``snake`` (kept for reuse)."""

@@ -68,6 +68,19 @@ def test_a_world_alone_and_in_a_batch_gives_the_same_trial(engine):
     assert together.fitness == pytest.approx(alone.fitness, rel=1e-4, abs=1e-4)
 
 
+def test_a_step_replayed_as_a_captured_graph_gives_the_launched_steps_trial(engine):
+    genotypes = programs(4)
+    models = ModelCache()
+    assert engine.graphs  # the default, on Warp's CPU device too
+    replayed = engine.evaluate(genotypes, SIM, models)
+    launched = warp_engine.WarpEngine(capacity=16, device="cpu", graphs=False)
+    assert not launched.graphs
+    stepped = launched.evaluate(genotypes, SIM, models)
+    for graph, kernels in zip(replayed, stepped, strict=True):
+        assert graph.ok and kernels.ok
+        np.testing.assert_array_equal(graph.com_path, kernels.com_path)
+
+
 def test_what_it_does_not_simulate_as_the_cpu_engine_does_is_refused_with_the_reason(engine):
     models = ModelCache()
     sensing = parse(Path(SENSING).read_text())
