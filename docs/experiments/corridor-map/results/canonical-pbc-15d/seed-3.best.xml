@@ -1,0 +1,62 @@
+<genotype version="1" fitness="79.37481573184351" generation="77" gait="undulation" sidewinding_index="0.6928">
+  <horizontal>
+    <sin>
+      <mul>
+        <add>
+          <sub>
+            <div>
+              <time/>
+              <const value="0.6098456747951388"/>
+            </div>
+            <div>
+              <segment/>
+              <pi/>
+            </div>
+          </sub>
+          <add>
+            <time/>
+            <segment/>
+          </add>
+        </add>
+        <add>
+          <cos>
+            <div>
+              <div>
+                <mul>
+                  <time/>
+                  <pi/>
+                </mul>
+                <lrf/>
+              </div>
+              <time/>
+            </div>
+          </cos>
+          <cos>
+            <div>
+              <pi/>
+              <pi/>
+            </div>
+          </cos>
+        </add>
+      </mul>
+    </sin>
+  </horizontal>
+  <vertical>
+    <sub>
+      <mul>
+        <time/>
+        <adf/>
+      </mul>
+      <div>
+        <cos>
+          <lrf/>
+        </cos>
+        <add>
+          <const value="1.8197552222891589"/>
+          <adf/>
+        </add>
+      </div>
+    </sub>
+  </vertical>
+  <sensor orientation="-1.0343654104401394" range="0.15569803997802334" threshold="0.4196619432642233"/>
+</genotype>
