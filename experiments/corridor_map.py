@@ -229,6 +229,7 @@ def map_lines(figure_link: str) -> tuple[list[str], int]:
                         f"{p:.3g} | {statistics.fmean(bests):.1f} ({min(bests):.1f}-"
                         f"{max(bests):.1f}) | "
                         f"{statistics.median(cleared) if cleared else '-'} |")
+    rows += ["", *_between_cells(points)]
     pending = [f"{width} D" for width in (15, 30)
                if not any(w == width for cell in points.values() for w, _ in cell)]
     short = any(0 < len(runs) < PLANNED for cell in points.values() for w, runs in cell
@@ -244,6 +245,30 @@ def map_lines(figure_link: str) -> tuple[list[str], int]:
     _figure(points)
     return [*rows, "", *note, f"![P(clear) against the corridor's width]({figure_link})",
             ""], total
+
+
+def _between_cells(points: dict[str, list[tuple[int, list[dict]]]]) -> list[str]:
+    """Does seeding and bloat control matter at a width: the two cells against each other
+    (Fisher's exact test on the runs that clear, the exact Mann-Whitney test on the
+    best-of-run fitness, U as the share of pairs the transposition run wins)."""
+    from snakebot.analysis.stats import fisher_exact, mann_whitney
+
+    canonical, transposition = (dict(points.get(cell, [])) for cell in CELLS)
+    rows = ["| width | runs (pBC / noBC) | cleared, Fisher p | best of run, median pBC / noBC | "
+            "pairs noBC wins, Mann-Whitney p |", "|---|---|---|---|---|"]
+    for width in sorted(set(canonical) & set(transposition)):
+        first, second = canonical[width], transposition[width]
+        clear = [sum(1 for r in runs if r.get("success_generation") is not None)
+                 for runs in (first, second)]
+        bests = [[r["per_generation"]["best_so_far"][-1] for r in runs]
+                 for runs in (first, second)]
+        u, p = mann_whitney(bests[1], bests[0])
+        rows.append(f"| {width} D | {len(first)} / {len(second)} | {clear[0]} / {clear[1]}: "
+                    f"{fisher_exact(clear[0], len(first), clear[1], len(second)):.3g} | "
+                    f"{statistics.median(bests[0]):.1f} / {statistics.median(bests[1]):.1f} | "
+                    f"{u / (len(first) * len(second)):.0%}: {p:.3g} |")
+    return ["The two cells against each other at each width (does seeding and bloat control "
+            "matter there?):", "", *rows]
 
 
 MAP_HEADING = "The corridor map: Table 2's extreme cells in wider corridors (issue 51; ours)"
