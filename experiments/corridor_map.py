@@ -204,14 +204,25 @@ def cell_points() -> dict[str, list[tuple[int, list[dict]]]]:
 PLANNED = 10  # runs a cell at each new width (corridor-map.toml)
 
 
-def map_lines(figure_link: str) -> tuple[list[str], int]:
+def _bests(runs: list[dict]) -> list[float]:
+    """The runs' best-of-run fitness."""
+    return [r["per_generation"]["best_so_far"][-1] for r in runs]
+
+
+def _cleared(runs: list[dict]) -> int:
+    """How many of the runs cleared the corridor."""
+    return sum(1 for r in runs if r.get("success_generation") is not None)
+
+
+def map_lines(figure_link: str, points: dict[str, list[tuple[int, list[dict]]]] | None = None
+              ) -> tuple[list[str], int]:
     """The map's table and figure as page lines, and its number of runs (the 5 D point
-    included)."""
+    included), from ``points`` (default: :func:`cell_points`)."""
     from pages import success_interval
 
     from snakebot.analysis.stats import fisher_exact
 
-    points = cell_points()
+    points = cell_points() if points is None else points
     total = sum(len(runs) for cell in points.values() for _, runs in cell)
     if not total:
         return [], 0
@@ -222,7 +233,7 @@ def map_lines(figure_link: str) -> tuple[list[str], int]:
         for width, runs in points.get(cell, []):
             cleared = [r["success_generation"] for r in runs
                        if r.get("success_generation") is not None]
-            bests = [r["per_generation"]["best_so_far"][-1] for r in runs]
+            bests = _bests(runs)
             p = fisher_exact(len(cleared), len(runs), paper, PAPER_RUNS)
             rows.append(f"| {label} | {width} D | {len(runs)} | "
                         f"{success_interval(len(cleared), len(runs))} | {paper}/{PAPER_RUNS}: "
@@ -258,10 +269,8 @@ def _between_cells(points: dict[str, list[tuple[int, list[dict]]]]) -> list[str]
             "pairs noBC wins, Mann-Whitney p |", "|---|---|---|---|---|"]
     for width in sorted(set(canonical) & set(transposition)):
         first, second = canonical[width], transposition[width]
-        clear = [sum(1 for r in runs if r.get("success_generation") is not None)
-                 for runs in (first, second)]
-        bests = [[r["per_generation"]["best_so_far"][-1] for r in runs]
-                 for runs in (first, second)]
+        clear = [_cleared(runs) for runs in (first, second)]
+        bests = [_bests(runs) for runs in (first, second)]
         u, p = mann_whitney(bests[1], bests[0])
         rows.append(f"| {width} D | {len(first)} / {len(second)} | {clear[0]} / {clear[1]}: "
                     f"{fisher_exact(clear[0], len(first), clear[1], len(second)):.3g} | "
@@ -288,9 +297,9 @@ def map_section() -> Section:
         The section; its ``runs`` counts the map's own runs (15 and 30 D), not Table 2's
         5 D runs, which the page's own sections hold.
     """
-    lines, total = map_lines("corridor-map/p-clear.png")
-    first = sum(len(runs) for cell in cell_points().values() for width, runs in cell
-                if width == 5)
+    points = cell_points()
+    lines, total = map_lines("corridor-map/p-clear.png", points)
+    first = sum(len(runs) for cell in points.values() for width, runs in cell if width == 5)
     return Section(MAP_HEADING, lines, total - first, "corridor-map", MAP_NOTE)
 
 
@@ -308,13 +317,13 @@ def _figure(points: dict[str, list[tuple[int, list[dict]]]]) -> None:
         widths, shares, low, high = [], [], [], []
         color = f"C{k}"
         for width, runs in points.get(cell, []):
-            cleared = sum(1 for r in runs if r.get("success_generation") is not None)
+            cleared = _cleared(runs)
             lo, hi = clopper_pearson(cleared, len(runs))
             widths.append(width + (k - 0.5) * 0.6)
             shares.append(cleared / len(runs))
             low.append(cleared / len(runs) - lo)
             high.append(hi - cleared / len(runs))
-            bests = [r["per_generation"]["best_so_far"][-1] for r in runs]
+            bests = _bests(runs)
             fitness.scatter([width + (k - 0.5) * 1.2] * len(bests), bests, s=14, color=color,
                             alpha=0.6, label=label if width == 5 else None)
             fitness.plot([width + (k - 0.5) * 1.2 - 0.5, width + (k - 0.5) * 1.2 + 0.5],
