@@ -209,6 +209,14 @@ def _bests(runs: list[dict]) -> list[float]:
     return [r["per_generation"]["best_so_far"][-1] for r in runs]
 
 
+def _gaits(runs: list[dict]) -> str:
+    """The gait classes of the runs' best-of-run programs, most common first."""
+    from collections import Counter
+
+    classes = Counter((r.get("best") or {}).get("gait", {}).get("gait", "?") for r in runs)
+    return ", ".join(f"{name} {count}" for name, count in classes.most_common())
+
+
 def _cleared(runs: list[dict]) -> int:
     """How many of the runs cleared the corridor."""
     return sum(1 for r in runs if r.get("success_generation") is not None)
@@ -227,8 +235,9 @@ def map_lines(figure_link: str, points: dict[str, list[tuple[int, list[dict]]]] 
     if not total:
         return [], 0
     rows = ["| cell | width | n | cleared (95% CI) | against the paper's count, Fisher p | "
-            "best of run, mean (min-max) | generations to clear, median |",
-            "|---|---|---|---|---|---|---|"]
+            "best of run, mean (min-max) | generations to clear, median | the best-of-run "
+            "programs' gait classes |",
+            "|---|---|---|---|---|---|---|---|"]
     for cell, (label, paper) in CELLS.items():
         for width, runs in points.get(cell, []):
             cleared = [r["success_generation"] for r in runs
@@ -239,7 +248,8 @@ def map_lines(figure_link: str, points: dict[str, list[tuple[int, list[dict]]]] 
                         f"{success_interval(len(cleared), len(runs))} | {paper}/{PAPER_RUNS}: "
                         f"{p:.3g} | {statistics.fmean(bests):.1f} ({min(bests):.1f}-"
                         f"{max(bests):.1f}) | "
-                        f"{statistics.median(cleared) if cleared else '-'} |")
+                        f"{statistics.median(cleared) if cleared else '-'} | "
+                        f"{_gaits(runs)} |")
     rows += ["", *_between_cells(points)]
     pending = [f"{width} D" for width in (15, 30)
                if not any(w == width for cell in points.values() for w, _ in cell)]
