@@ -14,7 +14,7 @@ beside the CPU engine on one core in the same run.
 Usage::
 
     python bench/bench_warp.py [--device cpu] [--worlds 16,64,256] [--trial-s 2]
-                               [--skip-fidelity] [--sweep] [--docs]
+                               [--skip-fidelity] [--skip-controls] [--sweep] [--docs]
                                [--out bench/warp.json]
 
 (``make bench ONLY=warp`` runs it as a section of bench/run_all.py with the defaults.)
@@ -178,10 +178,11 @@ def divergence(engine: Any, sim: SimConfig, count: int = 6) -> dict[str, Any]:
                for name, rows in apart.items()}}
 
 
-def fidelity(engine: Any, sim: SimConfig) -> dict[str, Any]:
-    """Random and evolved programs on both engines, whole trials; and the CPU engine
-    against itself with float32-rounded controls, and with its state rounded to float32
-    every physics step (the chaos of the trials themselves)."""
+def fidelity(engine: Any, sim: SimConfig, controls: bool = True) -> dict[str, Any]:
+    """Random and evolved programs on both engines, whole trials; and, with ``controls``,
+    the CPU engine against itself with float32-rounded controls, and with its state rounded
+    to float32 every physics step (the chaos of the trials themselves: the same on every
+    machine, so a device check may leave them out)."""
     models = ModelCache()
     sets = {"random": random_programs(), "evolved": [g for g, _ in evolved_programs()]}
     out: dict[str, Any] = {}
@@ -198,19 +199,21 @@ def fidelity(engine: Any, sim: SimConfig) -> dict[str, Any]:
         for first in range(0, len(programs), engine.capacity):
             warp += engine.evaluate(programs[first:first + engine.capacity], sim, models)
         warp_s = time.monotonic() - started
-        rounded = [rounded_cpu(g, sim, models) for g in programs]
-        state = [float32_state_cpu(g, sim, models) for g in programs]
-        out[name] = {**compare(cpu, warp), "cpu_s": round(cpu_s, 2), "warp_s": round(warp_s, 2),
-                     "cpu_float32_controls": compare(cpu, rounded),
-                     "cpu_float32_state": compare(cpu, state)}
+        out[name] = {**compare(cpu, warp), "cpu_s": round(cpu_s, 2), "warp_s": round(warp_s, 2)}
+        if controls:
+            rounded = [rounded_cpu(g, sim, models) for g in programs]
+            state = [float32_state_cpu(g, sim, models) for g in programs]
+            out[name] |= {"cpu_float32_controls": compare(cpu, rounded),
+                          "cpu_float32_state": compare(cpu, state)}
+            every_rounded += rounded
+            every_state += state
         print(f"  fidelity {name}: {out[name]}", file=sys.stderr, flush=True)
         every_cpu += cpu
         every_warp += warp
-        every_rounded += rounded
-        every_state += state
-    out["all"] = {**compare(every_cpu, every_warp),
-                  "cpu_float32_controls": compare(every_cpu, every_rounded),
-                  "cpu_float32_state": compare(every_cpu, every_state)}
+    out["all"] = compare(every_cpu, every_warp)
+    if controls:
+        out["all"] |= {"cpu_float32_controls": compare(every_cpu, every_rounded),
+                       "cpu_float32_state": compare(every_cpu, every_state)}
     out["goal_spearman"] = RANK_GOAL
     out["goal_met"] = bool(out["all"]["spearman"] is not None
                            and out["all"]["spearman"] >= RANK_GOAL)
@@ -274,7 +277,7 @@ def sweep(device: str = "") -> dict[str, Any]:
 
 
 def measure(device: str = "", worlds: list[int] | None = None, trial_s: float | None = None,
-            with_fidelity: bool = True) -> dict[str, Any]:
+            with_fidelity: bool = True, controls: bool = True) -> dict[str, Any]:
     """Both measurements on one device (the bench section's entry)."""
     from snakebot.worker.warp_engine import WarpEngine, unavailable
 
@@ -296,7 +299,7 @@ def measure(device: str = "", worlds: list[int] | None = None, trial_s: float | 
         launched = WarpEngine(capacity=engine.capacity, device=device, graphs=False)
         result["speed_without_graphs"] = speed(launched, sim, worlds, trial_s)
     if with_fidelity:
-        result["fidelity"] = fidelity(engine, sim)
+        result["fidelity"] = fidelity(engine, sim, controls)
         result["divergence"] = divergence(engine, sim)
     result["seconds"] = round(time.monotonic() - started, 1)
     return result
@@ -309,6 +312,8 @@ def main() -> int:
     parser.add_argument("--trial-s", type=float, default=None,
                         help="trial length for the speed rows (default: 2 on CPU, 16 else)")
     parser.add_argument("--skip-fidelity", action="store_true")
+    parser.add_argument("--skip-controls", action="store_true",
+                        help="leave out the CPU-against-CPU controls (the same on any device)")
     parser.add_argument("--sweep", action="store_true",
                         help="also the solver candidates' fidelity on the random programs")
     parser.add_argument("--out", default="", help="also write the figures to this JSON file")
@@ -316,7 +321,8 @@ def main() -> int:
                         help="also write its section of docs/benchmarks.md")
     args = parser.parse_args()
     worlds = [int(w) for w in args.worlds.split(",") if w.strip()] or None
-    result = measure(args.device, worlds, args.trial_s, not args.skip_fidelity)
+    result = measure(args.device, worlds, args.trial_s, not args.skip_fidelity,
+                     not args.skip_controls)
     if args.sweep and "skipped" not in result:
         result["sweep"] = sweep(args.device)
     text = json.dumps(result, indent=2)

@@ -18,4 +18,5 @@ if ! "$PYTHON" -c "import mujoco_warp, snakebot" 2>/dev/null; then
   fi
 fi
 "$PYTHON" -c "import warp as wp; wp.config.quiet = True; wp.init(); d = wp.get_device(); print('device:', d.alias, getattr(d, 'name', ''))"
-exec timeout 290 "$PYTHON" bench/bench_warp.py --worlds "$WORLDS" --out "$OUT"
+# The CPU-against-CPU controls are the same on every machine (docs/benchmarks.md has them).
+exec timeout 290 "$PYTHON" bench/bench_warp.py --worlds "$WORLDS" --skip-controls --out "$OUT"
