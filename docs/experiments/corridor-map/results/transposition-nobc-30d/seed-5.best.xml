@@ -1,0 +1,46 @@
+<genotype version="1" fitness="86.82689194115098" generation="73" gait="sidewinding" sidewinding_index="0.8224">
+  <horizontal>
+    <div>
+      <sin>
+        <add>
+          <add>
+            <time/>
+            <segment/>
+          </add>
+          <mul>
+            <time/>
+            <pi/>
+          </mul>
+        </add>
+      </sin>
+      <cos>
+        <add>
+          <cos>
+            <lrf/>
+          </cos>
+          <div>
+            <sin>
+              <sub>
+                <pi/>
+                <pi/>
+              </sub>
+            </sin>
+            <sin>
+              <mul>
+                <time/>
+                <segment/>
+              </mul>
+            </sin>
+          </div>
+        </add>
+      </cos>
+    </div>
+  </horizontal>
+  <vertical>
+    <mul>
+      <adf/>
+      <time/>
+    </mul>
+  </vertical>
+  <sensor orientation="-0.78604671319773" range="1.7669661709899207" threshold="0.6798137917954552"/>
+</genotype>
