@@ -1,0 +1,200 @@
+<population size="6">
+  <genotype version="1" fitness="79.20856240050368" gait="rolling">
+    <horizontal>
+      <cos>
+        <sub>
+          <sub>
+            <pi/>
+            <segment/>
+          </sub>
+          <div>
+            <time/>
+            <cos>
+              <const value="1.3532737594188071"/>
+            </cos>
+          </div>
+        </sub>
+      </cos>
+    </horizontal>
+    <vertical>
+      <mul>
+        <mul>
+          <adf/>
+          <div>
+            <time/>
+            <pi/>
+          </div>
+        </mul>
+        <cos>
+          <lrf/>
+        </cos>
+      </mul>
+    </vertical>
+    <sensor orientation="0.6243371761263905" range="0.8182249271083258" threshold="0.6495266576024172"/>
+  </genotype>
+  <genotype version="1" fitness="79.20856240050368" gait="rolling">
+    <horizontal>
+      <cos>
+        <sub>
+          <sub>
+            <pi/>
+            <segment/>
+          </sub>
+          <div>
+            <time/>
+            <cos>
+              <const value="1.3532737594188071"/>
+            </cos>
+          </div>
+        </sub>
+      </cos>
+    </horizontal>
+    <vertical>
+      <mul>
+        <mul>
+          <adf/>
+          <div>
+            <time/>
+            <pi/>
+          </div>
+        </mul>
+        <cos>
+          <lrf/>
+        </cos>
+      </mul>
+    </vertical>
+    <sensor orientation="0.6243371761263905" range="0.8182249271083258" threshold="0.6362119482824727"/>
+  </genotype>
+  <genotype version="1" fitness="78.06830765323986" gait="rolling">
+    <horizontal>
+      <cos>
+        <sub>
+          <sub>
+            <pi/>
+            <segment/>
+          </sub>
+          <div>
+            <time/>
+            <cos>
+              <const value="1.3532737594188071"/>
+            </cos>
+          </div>
+        </sub>
+      </cos>
+    </horizontal>
+    <vertical>
+      <mul>
+        <mul>
+          <adf/>
+          <div>
+            <time/>
+            <pi/>
+          </div>
+        </mul>
+        <cos>
+          <lrf/>
+        </cos>
+      </mul>
+    </vertical>
+    <sensor orientation="-0.11987514978610103" range="0.6382419676692709" threshold="0.5060549729471641"/>
+  </genotype>
+  <genotype version="1" fitness="77.67523237089026" gait="rolling">
+    <horizontal>
+      <cos>
+        <sub>
+          <sub>
+            <pi/>
+            <segment/>
+          </sub>
+          <div>
+            <time/>
+            <cos>
+              <const value="1.3532737594188071"/>
+            </cos>
+          </div>
+        </sub>
+      </cos>
+    </horizontal>
+    <vertical>
+      <mul>
+        <mul>
+          <adf/>
+          <div>
+            <time/>
+            <pi/>
+          </div>
+        </mul>
+        <cos>
+          <lrf/>
+        </cos>
+      </mul>
+    </vertical>
+    <sensor orientation="0.6243371761263905" range="0.6382419676692709" threshold="0.48912006349943904"/>
+  </genotype>
+  <genotype version="1" fitness="77.18168616757954" gait="rolling">
+    <horizontal>
+      <cos>
+        <sub>
+          <sub>
+            <pi/>
+            <segment/>
+          </sub>
+          <div>
+            <time/>
+            <cos>
+              <const value="1.3532737594188071"/>
+            </cos>
+          </div>
+        </sub>
+      </cos>
+    </horizontal>
+    <vertical>
+      <mul>
+        <mul>
+          <adf/>
+          <div>
+            <time/>
+            <pi/>
+          </div>
+        </mul>
+        <cos>
+          <lrf/>
+        </cos>
+      </mul>
+    </vertical>
+    <sensor orientation="-0.11987514978610103" range="0.6382419676692709" threshold="0.1981295479731564"/>
+  </genotype>
+  <genotype version="1" fitness="77.03605950018233" gait="rolling">
+    <horizontal>
+      <cos>
+        <sub>
+          <sub>
+            <pi/>
+            <segment/>
+          </sub>
+          <div>
+            <time/>
+            <cos>
+              <const value="1.3532737594188071"/>
+            </cos>
+          </div>
+        </sub>
+      </cos>
+    </horizontal>
+    <vertical>
+      <mul>
+        <mul>
+          <adf/>
+          <div>
+            <time/>
+            <pi/>
+          </div>
+        </mul>
+        <cos>
+          <lrf/>
+        </cos>
+      </mul>
+    </vertical>
+    <sensor orientation="-0.5015779745365061" range="0.1557384048952771" threshold="0.48912006349943904"/>
+  </genotype>
+</population>
