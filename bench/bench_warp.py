@@ -220,8 +220,10 @@ def fidelity(engine: Any, sim: SimConfig, controls: bool = True) -> dict[str, An
     return out
 
 
-def speed(engine: Any, sim: SimConfig, worlds: list[int], trial_s: float) -> dict[str, Any]:
-    """Trials per second against worlds (16 s-equivalent: physics steps / 2,000)."""
+def speed(engine: Any, sim: SimConfig, worlds: list[int], trial_s: float,
+          cpu_reference: bool = True) -> dict[str, Any]:
+    """Trials per second against worlds (16 s-equivalent: physics steps / 2,000); with
+    ``cpu_reference``, the CPU engine's on one core beside them."""
     short = dataclasses.replace(sim, duration=trial_s)
     models = ModelCache()
     snake = models.get(short)
@@ -239,6 +241,8 @@ def speed(engine: Any, sim: SimConfig, worlds: list[int], trial_s: float) -> dic
                      "world_steps_per_s": round(world_steps / seconds, 1),
                      "trials_16s_per_s": round(world_steps / seconds / steps_per_16s, 3)})
         print(f"  speed {rows[-1]}", file=sys.stderr, flush=True)
+    if not cpu_reference:
+        return {"trial_s": trial_s, "rows": rows}
     started = time.monotonic()
     cpu_programs = programs[:20]
     for genotype in cpu_programs:
@@ -297,7 +301,8 @@ def measure(device: str = "", worlds: list[int] | None = None, trial_s: float | 
                               "graphs": engine.graphs}
     if engine.graphs:  # the same worlds, each step's kernels launched one by one
         launched = WarpEngine(capacity=engine.capacity, device=device, graphs=False)
-        result["speed_without_graphs"] = speed(launched, sim, worlds, trial_s)
+        result["speed_without_graphs"] = speed(launched, sim, worlds, trial_s,
+                                               cpu_reference=False)
     if with_fidelity:
         result["fidelity"] = fidelity(engine, sim, controls)
         result["divergence"] = divergence(engine, sim)
