@@ -60,7 +60,7 @@ def calibrated() -> SimConfig:
 
 def random_programs(count: int = RANDOM, seed: int = 2024) -> list[Genotype]:
     """The engine's fixed-seed initial population (ramped half-and-half)."""
-    gp = GPConfig(population=max(count, 2))
+    gp = GPConfig(population=max(count, RANDOM))  # a population the default elites fit
     return list(gp_engine.ask(gp_engine.init(gp), gp, np.random.default_rng(seed)))[:count]
 
 
