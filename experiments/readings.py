@@ -12,9 +12,13 @@ to the line, the final best and the distinct programs per generation, each readi
 today's by Fisher's exact test (success) and the exact
 two-sided Mann-Whitney test (the rest).
 
+The figure ``docs/experiments/readings/curves.png``: per protocol, each reading's best so far
+per generation (median over its runs, the band from the lowest to the highest run) beside the
+line, and the new programs simulated per generation (median).
+
 Usage (from the repository's root)::
 
-    python experiments/readings.py        # writes docs/experiments/readings.md
+    python experiments/readings.py        # writes docs/experiments/readings.md and the figure
 """
 
 from __future__ import annotations
@@ -32,6 +36,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from pages import CAMPAIGNS, EXPERIMENTS, ROOT, discussion, publish, success_interval
 
 PAGE = EXPERIMENTS / "readings.md"
+FIGURE = EXPERIMENTS / "readings" / "curves.png"
 READINGS = ("today", "copy", "node")
 PROTOCOLS = {  # protocol: (campaign of the other readings, where today's runs are)
     "emergence": ("readings-emergence.toml", ("emergence-paper.toml", "paper")),
@@ -142,9 +147,65 @@ def protocol_lines(protocol: str) -> tuple[list[str], int]:
     return [*rows, ""], sum(len(case.runs) for case in runs.values())
 
 
+def _per_generation(runs: Sequence[dict], key: str) -> list[list[float]]:
+    """One list a generation of the runs' values of ``key`` (the runs that have it)."""
+    columns: list[list[float]] = []
+    for run in runs:
+        for generation, value in enumerate(run["per_generation"][key]):
+            while len(columns) <= generation:
+                columns.append([])
+            if value is not None:
+                columns[generation].append(float(value))
+    return columns
+
+
+def _figure(protocols: dict[str, tuple[dict[str, CaseResults], float]]) -> None:
+    """The readings' curves, a row a protocol (``FIGURE``)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    figure, axes = plt.subplots(len(protocols), 2, figsize=(11, 4 * len(protocols)),
+                                squeeze=False)
+    for (protocol, (runs, line)), (best, new) in zip(protocols.items(), axes, strict=True):
+        for k, name in enumerate(READINGS):
+            case = runs.get(name)
+            if case is None:
+                continue
+            color = f"C{k}"
+            columns = _per_generation(case.runs, "best_so_far")
+            generations = range(len(columns))
+            best.plot(generations, [statistics.median(c) for c in columns], color=color,
+                      lw=2, label=f"{name} (n = {len(case.runs)}, median)")
+            best.fill_between(generations, [min(c) for c in columns],
+                              [max(c) for c in columns], color=color, alpha=0.15)
+            simulated = _per_generation(case.runs, "evaluations")[1:]
+            new.plot(range(1, len(simulated) + 1),
+                     [statistics.median(c) if c else float("nan") for c in simulated],
+                     color=color, lw=1.5, label=name)
+        best.axhline(line, color="0.3", ls="--", lw=1, label=f"the line, {line:.1f}")
+        best.set_ylabel("best fitness so far")
+        best.set_title(f"{protocol}: best so far (band: lowest to highest run)", fontsize=10)
+        new.set_ylabel("new programs simulated (of 200), median")
+        new.set_ylim(0, 205)
+        new.set_title(f"{protocol}: exploration per generation", fontsize=10)
+        for axis in (best, new):
+            axis.set_xlabel("generation")
+            axis.grid(alpha=0.3)
+            axis.legend(fontsize=7, loc="lower right")
+    figure.suptitle("Table 1's readings: today, copy (Koza's reproduction), node (mutation "
+                    "per node)", fontsize=11)
+    figure.tight_layout()
+    FIGURE.parent.mkdir(parents=True, exist_ok=True)
+    figure.savefig(FIGURE, dpi=100)
+    plt.close(figure)
+
+
 def main() -> int:
     emergence, n_emergence = protocol_lines("emergence")
     terrain, n_terrain = protocol_lines("terrain")
+    _figure({protocol: (_runs(protocol), _line(protocol)) for protocol in PROTOCOLS})
     lines = [
         "# Table 1's readings tested (issue 51)", "",
         "The papers' Table 1 gives \"Binary Selection ratio: 0.1, Reproduction ratio: 0.9\" "
@@ -173,6 +234,8 @@ def main() -> int:
         "already chosen is mutated until it is new, `gp.duplicate_retries`), so the "
         "exploration is read from the programs never simulated before in the run, per "
         "generation after the first (the fitness cache answers for the rest).", "",
+        "![Each reading's best so far and new programs per generation, per protocol]"
+        "(readings/curves.png)", "",
         "## Emergence", "", *emergence,
         "## Terrain (the paper's-stop seeds)", "", *terrain,
         *discussion("readings"),
