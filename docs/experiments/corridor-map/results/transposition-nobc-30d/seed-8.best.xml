@@ -1,0 +1,55 @@
+<genotype version="1" fitness="71.06010931523207" generation="35" gait="sidewinding" sidewinding_index="0.8212">
+  <horizontal>
+    <mul>
+      <div>
+        <sin>
+          <add>
+            <add>
+              <time/>
+              <segment/>
+            </add>
+            <mul>
+              <time/>
+              <pi/>
+            </mul>
+          </add>
+        </sin>
+        <cos>
+          <add>
+            <sub>
+              <segment/>
+              <segment/>
+            </sub>
+            <div>
+              <sin>
+                <pi/>
+              </sin>
+              <sin>
+                <mul>
+                  <time/>
+                  <segment/>
+                </mul>
+              </sin>
+            </div>
+          </add>
+        </cos>
+      </div>
+      <cos>
+        <sub>
+          <div>
+            <segment/>
+            <pi/>
+          </div>
+          <time/>
+        </sub>
+      </cos>
+    </mul>
+  </horizontal>
+  <vertical>
+    <div>
+      <adf/>
+      <const value="0.8518342403885859"/>
+    </div>
+  </vertical>
+  <sensor orientation="-1.4764054030839908" range="0.2242537639522501" threshold="0.46502168609112665"/>
+</genotype>
