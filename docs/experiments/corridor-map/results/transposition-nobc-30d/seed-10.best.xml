@@ -1,0 +1,40 @@
+<genotype version="1" fitness="68.51300417562824" generation="67" gait="rolling" sidewinding_index="0.7506">
+  <horizontal>
+    <div>
+      <sin>
+        <add>
+          <add>
+            <time/>
+            <segment/>
+          </add>
+          <mul>
+            <time/>
+            <pi/>
+          </mul>
+        </add>
+      </sin>
+      <cos>
+        <mul>
+          <add>
+            <lrf/>
+            <const value="0.46967951923396467"/>
+          </add>
+          <sub>
+            <div>
+              <segment/>
+              <segment/>
+            </div>
+            <segment/>
+          </sub>
+        </mul>
+      </cos>
+    </div>
+  </horizontal>
+  <vertical>
+    <mul>
+      <adf/>
+      <pi/>
+    </mul>
+  </vertical>
+  <sensor orientation="-1.0061683668363117" range="0.8571441389822839" threshold="0.7170602395754331"/>
+</genotype>

@@ -1,0 +1,75 @@
+<genotype version="1" fitness="84.2388070719059" generation="79" gait="rolling" sidewinding_index="0.6958">
+  <horizontal>
+    <div>
+      <cos>
+        <sub>
+          <sub>
+            <pi/>
+            <segment/>
+          </sub>
+          <div>
+            <time/>
+            <cos>
+              <const value="1.3532737594188071"/>
+            </cos>
+          </div>
+        </sub>
+      </cos>
+      <cos>
+        <mul>
+          <cos>
+            <lrf/>
+          </cos>
+          <cos>
+            <sub>
+              <sub>
+                <pi/>
+                <segment/>
+              </sub>
+              <div>
+                <cos>
+                  <sub>
+                    <sub>
+                      <pi/>
+                      <segment/>
+                    </sub>
+                    <div>
+                      <time/>
+                      <cos>
+                        <const value="1.3532737594188071"/>
+                      </cos>
+                    </div>
+                  </sub>
+                </cos>
+                <cos>
+                  <mul>
+                    <const value="0.0"/>
+                    <div>
+                      <pi/>
+                      <time/>
+                    </div>
+                  </mul>
+                </cos>
+              </div>
+            </sub>
+          </cos>
+        </mul>
+      </cos>
+    </div>
+  </horizontal>
+  <vertical>
+    <div>
+      <mul>
+        <adf/>
+        <time/>
+      </mul>
+      <cos>
+        <mul>
+          <const value="0.0"/>
+          <segment/>
+        </mul>
+      </cos>
+    </div>
+  </vertical>
+  <sensor orientation="-1.3859825888696133" range="0.943283507636313" threshold="0.3570765886158172"/>
+</genotype>
