@@ -184,10 +184,72 @@ MAP = EXPERIMENTS / "corridor-map" / "results"
 FIGURE = FOLDER / "p-clear.png"
 
 
+GAITS = FOLDER / "gaits.json"  # today's classes of the best-of-run programs (a cache)
+
+
 def _runs(folder: Path) -> list[dict]:
+    """The finished runs' summaries in ``folder``, each best-of-run program's gait class
+    (``run["best"]["gait"]["gait"]``) replaced by today's classifier's (:func:`today_gaits`;
+    the class the run recorded is kept as ``"recorded_gait"``)."""
     import json
 
-    return [json.loads(p.read_text()) for p in sorted(folder.glob("seed-*.json"))]
+    runs = [json.loads(p.read_text()) for p in sorted(folder.glob("seed-*.json"))]
+    classes = today_gaits(folder, runs)
+    for run in runs:
+        gait = (run.get("best") or {}).get("gait")
+        if gait is not None and run["seed"] in classes:
+            gait["recorded_gait"] = gait.get("gait")
+            gait.update(classes[run["seed"]])
+    return runs
+
+
+def today_gaits(folder: Path, runs: list[dict]) -> dict[int, dict]:
+    """The gait measures of each run's best-of-run program (``seed-N.best.xml``),
+    re-simulated in its run's settings (``config.toml``) and classed by today's classifier
+    (docs/gaits.md; the frozen install that ran the campaign predates its mending in issue
+    51). Kept in ``docs/experiments/corridor-map/gaits.json`` by program hash, so each is
+    simulated once.
+
+    Raises:
+        ValueError: When a program re-simulated does not give its recorded fitness.
+    """
+    import hashlib
+    import json
+
+    from snakebot.common.config import load_config
+    from snakebot.common.genotype import parse_document
+
+    cache = json.loads(GAITS.read_text()) if GAITS.exists() else {}
+    found: dict[int, dict] = {}
+    sim: SimConfig | None = None
+    models = ModelCache()
+    changed = False
+    for run in runs:
+        best = folder / f"seed-{run['seed']}.best.xml"
+        if not best.exists():
+            continue
+        text = best.read_bytes()
+        key = hashlib.sha256(text).hexdigest()[:16]
+        if key not in cache:
+            sim = sim or load_config(folder / "config.toml").sim
+            genotype, _ = parse_document(text)
+            result = evaluate_genotype(genotype, sim, models)
+            recorded = float(run["per_generation"]["best_so_far"][-1])
+            if abs(result.fitness - recorded) > 1e-6 * max(recorded, 1.0):
+                raise ValueError(f"{best}: gives {result.fitness:.4f} here, recorded "
+                                 f"{recorded:.4f} (the settings are not the run's)")
+            gait = result.gait
+            cache[key] = {"program": str(best.relative_to(EXPERIMENTS)),
+                          "gait": gait.gait if gait else result.status.value,
+                          "sidewinding_index": gait.sidewinding_index if gait else None,
+                          "resting_share": gait.resting_share if gait else None,
+                          "roll_turns": gait.roll_turns if gait else None}
+            changed = True
+        found[int(run["seed"])] = {k: v for k, v in cache[key].items() if k != "program"}
+    if changed:
+        write_atomic(GAITS, json.dumps(dict(sorted(cache.items(), key=lambda kv:
+                                                   kv[1]["program"])), indent=1) + "\n")
+    return found
 
 
 def cell_points() -> dict[str, list[tuple[int, list[dict]]]]:
@@ -210,7 +272,8 @@ def _bests(runs: list[dict]) -> list[float]:
 
 
 def _gaits(runs: list[dict]) -> str:
-    """The gait classes of the runs' best-of-run programs, most common first."""
+    """The gait classes of the runs' best-of-run programs (today's classifier), most common
+    first."""
     from collections import Counter
 
     classes = Counter((r.get("best") or {}).get("gait", {}).get("gait", "?") for r in runs)
@@ -236,7 +299,7 @@ def map_lines(figure_link: str, points: dict[str, list[tuple[int, list[dict]]]] 
         return [], 0
     rows = ["| cell | width | n | cleared (95% CI) | against the paper's count, Fisher p | "
             "best of run, mean (min-max) | generations to clear, median | the best-of-run "
-            "programs' gait classes |",
+            "programs' gait classes (re-simulated, today's classifier) |",
             "|---|---|---|---|---|---|---|---|"]
     for cell, (label, paper) in CELLS.items():
         for width, runs in points.get(cell, []):
