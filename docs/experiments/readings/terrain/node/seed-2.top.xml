@@ -1,0 +1,241 @@
+<population size="6">
+  <genotype version="1" fitness="185.06208270766294" gait="sidewinding">
+    <horizontal>
+      <cos>
+        <mul>
+          <sub>
+            <sub>
+              <const value="0.7019995071566338"/>
+              <segment/>
+            </sub>
+            <div>
+              <time/>
+              <cos>
+                <const value="1.3532737594188071"/>
+              </cos>
+            </div>
+          </sub>
+          <cos>
+            <const value="0.5937442491056559"/>
+          </cos>
+        </mul>
+      </cos>
+    </horizontal>
+    <vertical>
+      <sin>
+        <add>
+          <adf/>
+          <sub>
+            <adf/>
+            <pi/>
+          </sub>
+        </add>
+      </sin>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="182.03712996292597" gait="sidewinding">
+    <horizontal>
+      <cos>
+        <mul>
+          <sub>
+            <sub>
+              <const value="0.7019995071566338"/>
+              <segment/>
+            </sub>
+            <div>
+              <time/>
+              <cos>
+                <const value="1.3532737594188071"/>
+              </cos>
+            </div>
+          </sub>
+          <cos>
+            <const value="0.5937442491056559"/>
+          </cos>
+        </mul>
+      </cos>
+    </horizontal>
+    <vertical>
+      <mul>
+        <adf/>
+        <sub>
+          <add>
+            <adf/>
+            <div>
+              <segment/>
+              <sub>
+                <sub>
+                  <div>
+                    <segment/>
+                    <adf/>
+                  </div>
+                  <mul>
+                    <adf/>
+                    <add>
+                      <add>
+                        <time/>
+                        <adf/>
+                      </add>
+                      <div>
+                        <segment/>
+                        <time/>
+                      </div>
+                    </add>
+                  </mul>
+                </sub>
+                <cos>
+                  <const value="0.5012203620113118"/>
+                </cos>
+              </sub>
+            </div>
+          </add>
+          <pi/>
+        </sub>
+      </mul>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="181.31359853573363" gait="sidewinding">
+    <horizontal>
+      <cos>
+        <mul>
+          <sub>
+            <sub>
+              <const value="0.7019995071566338"/>
+              <segment/>
+            </sub>
+            <div>
+              <time/>
+              <cos>
+                <const value="1.3532737594188071"/>
+              </cos>
+            </div>
+          </sub>
+          <cos>
+            <const value="0.39803419986712907"/>
+          </cos>
+        </mul>
+      </cos>
+    </horizontal>
+    <vertical>
+      <sin>
+        <add>
+          <adf/>
+          <sub>
+            <adf/>
+            <pi/>
+          </sub>
+        </add>
+      </sin>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="177.71027238291182" gait="sidewinding">
+    <horizontal>
+      <cos>
+        <mul>
+          <sub>
+            <sub>
+              <const value="0.7019995071566338"/>
+              <segment/>
+            </sub>
+            <div>
+              <time/>
+              <cos>
+                <const value="1.3532737594188071"/>
+              </cos>
+            </div>
+          </sub>
+          <cos>
+            <const value="0.5937442491056559"/>
+          </cos>
+        </mul>
+      </cos>
+    </horizontal>
+    <vertical>
+      <mul>
+        <adf/>
+        <sub>
+          <adf/>
+          <pi/>
+        </sub>
+      </mul>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="171.25164947498047" gait="sidewinding">
+    <horizontal>
+      <cos>
+        <sub>
+          <sub>
+            <pi/>
+            <segment/>
+          </sub>
+          <div>
+            <time/>
+            <cos>
+              <const value="1.3532737594188071"/>
+            </cos>
+          </div>
+        </sub>
+      </cos>
+    </horizontal>
+    <vertical>
+      <mul>
+        <adf/>
+        <sub>
+          <add>
+            <adf/>
+            <div>
+              <segment/>
+              <sub>
+                <adf/>
+                <adf/>
+              </sub>
+            </div>
+          </add>
+          <pi/>
+        </sub>
+      </mul>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="166.95263907602182" gait="sidewinding">
+    <horizontal>
+      <cos>
+        <add>
+          <mul>
+            <const value="0.5937442491056559"/>
+            <time/>
+          </mul>
+          <sub>
+            <sub>
+              <pi/>
+              <segment/>
+            </sub>
+            <div>
+              <time/>
+              <cos>
+                <const value="1.3532737594188071"/>
+              </cos>
+            </div>
+          </sub>
+        </add>
+      </cos>
+    </horizontal>
+    <vertical>
+      <mul>
+        <adf/>
+        <sub>
+          <add>
+            <adf/>
+            <div>
+              <segment/>
+              <sub>
+                <adf/>
+                <adf/>
+              </sub>
+            </div>
+          </add>
+          <pi/>
+        </sub>
+      </mul>
+    </vertical>
+  </genotype>
+</population>
