@@ -1,0 +1,43 @@
+<genotype version="1" fitness="216.65125913360316" generation="32" gait="sidewinding" sidewinding_index="0.9712">
+  <horizontal>
+    <cos>
+      <sub>
+        <sub>
+          <mul>
+            <const value="0.31639102729775037"/>
+            <mul>
+              <div>
+                <mul>
+                  <time/>
+                  <pi/>
+                </mul>
+                <sin>
+                  <pi/>
+                </sin>
+              </div>
+              <segment/>
+            </mul>
+          </mul>
+          <segment/>
+        </sub>
+        <div>
+          <time/>
+          <cos>
+            <const value="1.3532737594188071"/>
+          </cos>
+        </div>
+      </sub>
+    </cos>
+  </horizontal>
+  <vertical>
+    <mul>
+      <adf/>
+      <sub>
+        <pi/>
+        <sin>
+          <time/>
+        </sin>
+      </sub>
+    </mul>
+  </vertical>
+</genotype>

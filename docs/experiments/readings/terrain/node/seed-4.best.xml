@@ -1,0 +1,30 @@
+<genotype version="1" fitness="261.55071536572933" generation="35" gait="tumbling" sidewinding_index="0.8856">
+  <horizontal>
+    <sin>
+      <sub>
+        <mul>
+          <time/>
+          <pi/>
+        </mul>
+        <sub>
+          <div>
+            <segment/>
+            <const value="1.6829178524684838"/>
+          </div>
+          <sub>
+            <time/>
+            <div>
+              <segment/>
+              <segment/>
+            </div>
+          </sub>
+        </sub>
+      </sub>
+    </sin>
+  </horizontal>
+  <vertical>
+    <sin>
+      <adf/>
+    </sin>
+  </vertical>
+</genotype>
