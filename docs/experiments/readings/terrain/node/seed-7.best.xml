@@ -1,0 +1,72 @@
+<genotype version="1" fitness="207.03935949669892" generation="37" gait="sidewinding" sidewinding_index="0.9879">
+  <horizontal>
+    <cos>
+      <sub>
+        <sub>
+          <sub>
+            <add>
+              <mul>
+                <pi/>
+                <mul>
+                  <time/>
+                  <const value="1.7996308579690568"/>
+                </mul>
+              </mul>
+              <mul>
+                <const value="1.6754582011711359"/>
+                <sin>
+                  <div>
+                    <sin>
+                      <pi/>
+                    </sin>
+                    <segment/>
+                  </div>
+                </sin>
+              </mul>
+            </add>
+            <mul>
+              <const value="0.7427194345546417"/>
+              <segment/>
+            </mul>
+          </sub>
+          <div>
+            <time/>
+            <cos>
+              <const value="1.3532737594188071"/>
+            </cos>
+          </div>
+        </sub>
+        <div>
+          <time/>
+          <cos>
+            <const value="1.3532737594188071"/>
+          </cos>
+        </div>
+      </sub>
+    </cos>
+  </horizontal>
+  <vertical>
+    <mul>
+      <mul>
+        <cos>
+          <pi/>
+        </cos>
+        <div>
+          <adf/>
+          <segment/>
+        </div>
+      </mul>
+      <sub>
+        <add>
+          <time/>
+          <segment/>
+        </add>
+        <sin>
+          <sin>
+            <pi/>
+          </sin>
+        </sin>
+      </sub>
+    </mul>
+  </vertical>
+</genotype>
