@@ -106,7 +106,8 @@ def _median(values: Sequence[float]) -> str:
 def _p(values: Sequence[float], reference: Sequence[float]) -> str:
     if not values or not reference:
         return "-"
-    return f"{mann_whitney(list(values), list(reference))[1]:.3f}"
+    p = mann_whitney(list(values), list(reference))[1]
+    return f"{p:.3f}" if p >= 0.001 else f"{p:.1g}"
 
 
 def protocol_lines(protocol: str) -> tuple[list[str], int]:
