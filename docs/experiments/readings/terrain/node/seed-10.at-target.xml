@@ -1,0 +1,43 @@
+<genotype version="1" fitness="135.81882276986642" generation="0" gait="sidewinding" sidewinding_index="0.9399">
+  <horizontal>
+    <cos>
+      <sub>
+        <sub>
+          <pi/>
+          <segment/>
+        </sub>
+        <div>
+          <time/>
+          <cos>
+            <const value="1.3532737594188071"/>
+          </cos>
+        </div>
+      </sub>
+    </cos>
+  </horizontal>
+  <vertical>
+    <mul>
+      <mul>
+        <cos>
+          <const value="0.1803816918861585"/>
+        </cos>
+        <div>
+          <pi/>
+          <adf/>
+        </div>
+      </mul>
+      <sub>
+        <add>
+          <time/>
+          <segment/>
+        </add>
+        <sin>
+          <sub>
+            <adf/>
+            <adf/>
+          </sub>
+        </sin>
+      </sub>
+    </mul>
+  </vertical>
+</genotype>
