@@ -220,7 +220,8 @@ def main() -> int:
         "- **emergence** (`snakebot campaign experiments/campaigns/readings-emergence.toml`): "
         "the emergence protocol of emergence-paper.toml, 80 generations on flat ground, no "
         "stop; success = a generation's best of 100 or more classed sidewinding (the class "
-        "the workers recorded during the run); today's runs are emergence-paper.toml's (the "
+        "the workers recorded during the run: the classifier before its mending in issue 51, "
+        "the same for every reading); today's runs are emergence-paper.toml's (the "
         "same configuration and seeds; their summaries predate the count of distinct "
         "programs);",
         "- **terrain** (`snakebot campaign experiments/campaigns/readings-terrain.toml`): "
