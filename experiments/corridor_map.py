@@ -207,8 +207,8 @@ def today_gaits(folder: Path, runs: list[dict]) -> dict[int, dict]:
     """The gait measures of each run's best-of-run program (``seed-N.best.xml``),
     re-simulated in its run's settings (``config.toml``) and classed by today's classifier
     (docs/gaits.md; the frozen install that ran the campaign predates its mending in issue
-    51). Kept in ``docs/experiments/corridor-map/gaits.json`` by program hash, so each is
-    simulated once.
+    51). Kept in ``docs/experiments/corridor-map/gaits.json`` by the hash of the program
+    and its run's settings, so each is simulated once.
 
     Raises:
         ValueError: When a program re-simulated does not give its recorded fitness.
@@ -229,7 +229,8 @@ def today_gaits(folder: Path, runs: list[dict]) -> dict[int, dict]:
         if not best.exists():
             continue
         text = best.read_bytes()
-        key = hashlib.sha256(text).hexdigest()[:16]
+        settings = (folder / "config.toml").read_bytes()
+        key = hashlib.sha256(settings + b"\0" + text).hexdigest()[:16]
         if key not in cache:
             sim = sim or load_config(folder / "config.toml").sim
             genotype, _ = parse_document(text)
