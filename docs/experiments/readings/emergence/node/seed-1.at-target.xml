@@ -1,0 +1,36 @@
+<genotype version="1" fitness="103.20767088974263" generation="43" gait="rolling" sidewinding_index="0.9965">
+  <horizontal>
+    <div>
+      <sin>
+        <add>
+          <mul>
+            <time/>
+            <time/>
+          </mul>
+          <cos>
+            <sin>
+              <add>
+                <segment/>
+                <cos>
+                  <sin>
+                    <mul>
+                      <segment/>
+                      <const value="1.5467093867448745"/>
+                    </mul>
+                  </sin>
+                </cos>
+              </add>
+            </sin>
+          </cos>
+        </add>
+      </sin>
+      <time/>
+    </div>
+  </horizontal>
+  <vertical>
+    <mul>
+      <adf/>
+      <pi/>
+    </mul>
+  </vertical>
+</genotype>

@@ -1,0 +1,29 @@
+<genotype version="1" fitness="232.96444844989716" generation="79" gait="rolling" sidewinding_index="1.0">
+  <horizontal>
+    <div>
+      <sin>
+        <add>
+          <mul>
+            <mul>
+              <pi/>
+              <pi/>
+            </mul>
+            <time/>
+          </mul>
+          <cos>
+            <time/>
+          </cos>
+        </add>
+      </sin>
+      <time/>
+    </div>
+  </horizontal>
+  <vertical>
+    <mul>
+      <adf/>
+      <cos>
+        <adf/>
+      </cos>
+    </mul>
+  </vertical>
+</genotype>
