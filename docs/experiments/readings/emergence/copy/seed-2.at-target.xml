@@ -1,0 +1,34 @@
+<genotype version="1" fitness="100.12359191469916" generation="17" gait="tumbling" sidewinding_index="0.7115">
+  <horizontal>
+    <cos>
+      <sub>
+        <mul>
+          <time/>
+          <pi/>
+        </mul>
+        <div>
+          <segment/>
+          <div>
+            <time/>
+            <pi/>
+          </div>
+        </div>
+      </sub>
+    </cos>
+  </horizontal>
+  <vertical>
+    <mul>
+      <cos>
+        <sin>
+          <pi/>
+        </sin>
+      </cos>
+      <sin>
+        <sub>
+          <adf/>
+          <pi/>
+        </sub>
+      </sin>
+    </mul>
+  </vertical>
+</genotype>
