@@ -46,7 +46,16 @@ from snakebot.worker.evaluate import evaluate_genotype
 from snakebot.worker.model import ModelCache
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from pages import CAMPAIGNS, EXPERIMENTS, ROOT, Section, success_interval, write_robot_sections
+from pages import (
+    CAMPAIGNS,
+    EXPERIMENTS,
+    ROOT,
+    Section,
+    gait_name,
+    resimulated,
+    success_interval,
+    write_robot_sections,
+)
 
 UNSEEN = ("pile", "burial", "high-pen")
 CENTRAL_SEGMENT = 7  # of 0..14
@@ -179,10 +188,10 @@ def _gait_counts(results: Path, case: CaseResults, sim: SimConfig, models: Model
     """The best-of-run programs' gait classes, each re-simulated in its run's own settings
     and classed by today's classifier (docs/gaits.md; the summaries keep the class of the
     classifier that ran, which issue 51 mended)."""
-    counts = Counter()
-    for genotype in _best_programs(results, case):
-        result = evaluate_genotype(genotype, sim, models)
-        counts[result.gait.gait if result.gait is not None else result.status.value] += 1
+    counts = Counter(
+        gait_name(resimulated(genotype, sim, models, run["per_generation"]["best_so_far"][-1],
+                              f"{case.name} seed {run['seed']}'s best-of-run program"))
+        for genotype, run in zip(_best_programs(results, case), case.runs, strict=True))
     return ", ".join(f"{name} {count}" for name, count in counts.most_common())
 
 

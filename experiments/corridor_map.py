@@ -36,7 +36,7 @@ from snakebot.worker.evaluate import evaluate_genotype
 from snakebot.worker.model import ModelCache
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from pages import CAMPAIGNS, EXPERIMENTS, Section
+from pages import CAMPAIGNS, EXPERIMENTS, Section, gait_name, resimulated
 
 STAGE2 = CAMPAIGNS / "bloat-transposition-paper-stage2.toml"
 POOLS = {"pbc": "canonical-pbc", "nobc": "transposition-nobc"}  # a case seeded from each pool
@@ -234,14 +234,11 @@ def today_gaits(folder: Path, runs: list[dict]) -> dict[int, dict]:
         if key not in cache:
             sim = sim or load_config(folder / "config.toml").sim
             genotype, _ = parse_document(text)
-            result = evaluate_genotype(genotype, sim, models)
-            recorded = float(run["per_generation"]["best_so_far"][-1])
-            if abs(result.fitness - recorded) > 1e-6 * max(recorded, 1.0):
-                raise ValueError(f"{best}: gives {result.fitness:.4f} here, recorded "
-                                 f"{recorded:.4f} (the settings are not the run's)")
+            result = resimulated(genotype, sim, models,
+                                 float(run["per_generation"]["best_so_far"][-1]), str(best))
             gait = result.gait
             cache[key] = {"program": str(best.relative_to(EXPERIMENTS)),
-                          "gait": gait.gait if gait else result.status.value,
+                          "gait": gait_name(result),
                           "sidewinding_index": gait.sidewinding_index if gait else None,
                           "resting_share": gait.resting_share if gait else None,
                           "roll_turns": gait.roll_turns if gait else None}

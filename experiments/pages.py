@@ -10,7 +10,8 @@ from pathlib import Path
 from snakebot.analysis.readings import RunHistory
 from snakebot.analysis.stats import clopper_pearson
 from snakebot.common.files import write_atomic
-from snakebot.common.genotype import parse_document
+from snakebot.common.genotype import Genotype, parse_document
+from snakebot.common.result import EvalResult
 from snakebot.common.sim_config import SimConfig
 from snakebot.master.pool import read_programs
 from snakebot.problems import PROBLEMS
@@ -51,13 +52,43 @@ def reclassified(history: RunHistory, folder: Path, sim: SimConfig,
         final = read_programs(top, PROBLEMS["snakebot"])[0]
         kept.append((len(history.best) - 1, final.genotype, final.fitness))
     for generation, genotype, recorded in kept:
-        result = evaluate_genotype(genotype, sim, models)
-        if recorded is not None and abs(result.fitness - recorded) > 1e-6 * max(recorded, 1):
-            raise ValueError(f"{folder.name} seed {history.seed}: generation {generation}'s "
-                             f"best gives {result.fitness:.4f} here, recorded {recorded:.4f}")
+        result = resimulated(genotype, sim, models, recorded,
+                             f"{folder.name} seed {history.seed}: generation {generation}'s best")
         if result.gait is not None:
             classes[generation] = result.gait.gait
     return history.with_classes(classes)
+
+
+def resimulated(genotype: Genotype, sim: SimConfig, models: ModelCache,
+                recorded: float | None, where: str) -> EvalResult:
+    """A recorded program simulated again in its run's settings, so that today's gait
+    classifier (docs/gaits.md; mended in issue 51) classes it: the frozen installs that ran
+    the campaigns recorded the classes of the classifier before its mending.
+
+    Args:
+        genotype: The program.
+        sim: Its run's simulation settings.
+        models: The compiled models to reuse.
+        recorded: The fitness its run recorded for it (None: not checked).
+        where: Names the program in the error.
+
+    Returns:
+        The evaluation's result (its ``gait`` holds today's measures and class).
+
+    Raises:
+        ValueError: When it does not give its recorded fitness (the settings are not the
+            run's).
+    """
+    result = evaluate_genotype(genotype, sim, models)
+    if recorded is not None and abs(result.fitness - recorded) > 1e-6 * max(recorded, 1.0):
+        raise ValueError(f"{where} gives {result.fitness:.4f} here, recorded {recorded:.4f} "
+                         "(the settings are not the run's)")
+    return result
+
+
+def gait_name(result: EvalResult) -> str:
+    """Its gait class, or its status where it has no gait measures (a failed evaluation)."""
+    return result.gait.gait if result.gait is not None else result.status.value
 
 
 def discussion(name: str) -> list[str]:
