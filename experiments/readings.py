@@ -30,10 +30,22 @@ from pathlib import Path
 
 from snakebot.analysis.campaign_report import CaseResults, load_results
 from snakebot.analysis.stats import fisher_exact, mann_whitney
+from snakebot.common.config import load_config
+from snakebot.common.genotype import parse_document
 from snakebot.master.campaign import load_campaign
+from snakebot.worker.model import ModelCache
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from pages import CAMPAIGNS, EXPERIMENTS, ROOT, discussion, publish, success_interval
+from pages import (
+    CAMPAIGNS,
+    EXPERIMENTS,
+    ROOT,
+    discussion,
+    gait_name,
+    publish,
+    resimulated,
+    success_interval,
+)
 
 PAGE = EXPERIMENTS / "readings.md"
 FIGURE = EXPERIMENTS / "readings" / "curves.png"
@@ -44,8 +56,12 @@ PROTOCOLS = {  # protocol: (campaign of the other readings, where today's runs a
 }
 
 
+def _results(file: str) -> Path:
+    return ROOT / load_campaign(CAMPAIGNS / file).spec.results
+
+
 def _cases(file: str) -> dict[str, CaseResults]:
-    results = ROOT / load_campaign(CAMPAIGNS / file).spec.results
+    results = _results(file)
     if not any(results.glob("*/seed-*.json")):
         return {}
     return {case.name: case for case in load_results(results)}
@@ -67,8 +83,6 @@ def _line(protocol: str) -> float:
     if protocol == "terrain":
         from adaptation import campaign_seeds, intact_fitness
 
-        from snakebot.worker.model import ModelCache
-
         seeds, sim = campaign_seeds(CAMPAIGNS / PROTOCOLS[protocol][0])
         return max(intact_fitness(seeds, sim, ModelCache()))
     spec = load_campaign(CAMPAIGNS / PROTOCOLS[protocol][0]).spec
@@ -81,6 +95,32 @@ def _succeeded(protocol: str, run: dict, line: float) -> bool:
     if protocol == "terrain":
         return _reached(run, line) is not None
     return run.get("success_generation") is not None
+
+
+def _folder(protocol: str, reading: str) -> Path:
+    """Where a reading's runs of a protocol are (their summaries and kept programs)."""
+    others, (today_file, today_case) = PROTOCOLS[protocol]
+    return (_results(today_file) / today_case if reading == "today"
+            else _results(others) / reading)
+
+
+def _paper_read_sidewinds(folder: Path, runs: Sequence[dict], models: ModelCache) -> int:
+    """How many runs' paper's read best (the first generation's best of 100 or more,
+    ``seed-N.at-target.xml``: the best at which the paper's run stops) is sidewinding by
+    today's classifier, re-simulated in the run's settings (a run that never reached 100
+    counts as no)."""
+    sim = load_config(folder / "config.toml").sim
+    count = 0
+    for run in runs:
+        kept = folder / f"seed-{run['seed']}.at-target.xml"
+        if not kept.exists():
+            continue
+        genotype, metadata = parse_document(kept.read_bytes())
+        if float(metadata["fitness"]) < 100.0:
+            continue
+        result = resimulated(genotype, sim, models, float(metadata["fitness"]), str(kept))
+        count += gait_name(result) == "sidewinding"
+    return count
 
 
 def _reached(run: dict, line: float) -> int | None:
@@ -117,14 +157,21 @@ def protocol_lines(protocol: str) -> tuple[list[str], int]:
         return [f"No run of the {protocol} protocol has finished yet.", ""], 0
     line = _line(protocol)
     today = runs.get("today")
-    rows = [f"| reading | n | success (95% CI) | p (Fisher) against today's | generations to "
-            f"{line:.1f}, median (reached) | p | final best, median | p | new programs "
-            "simulated per generation, median | p | distinct programs per generation, "
-            "median |", "|---|---|---|---|---|---|---|---|---|---|---|"]
+    reread = protocol == "emergence"  # its success also read at the paper's stop, today
+    models = ModelCache()
+    rows = ["| reading | n | success (95% CI) | p (Fisher) against today's | "
+            + ("the paper's read best sidewinding by today's classifier (95% CI) | p | "
+               if reread else "")
+            + f"generations to {line:.1f}, median (reached) | p | final best, median | p | "
+            "new programs simulated per generation, median | p | distinct programs per "
+            "generation, median |", "|---|---|---|---|" + "---|---|" * reread
+            + "---|---|---|---|---|---|---|"]
+    ref_read = (_paper_read_sidewinds(_folder(protocol, "today"), today.runs, models)
+                if reread and today is not None else 0)
     for name in READINGS:
         case = runs.get(name)
         if case is None:
-            rows.append(f"| {name} | 0 | not run yet | | | | | | | | |")
+            rows.append(f"| {name} | 0 | not run yet |" + " |" * (8 + 2 * reread))
             continue
         successes = sum(1 for r in case.runs if _succeeded(protocol, r, line))
         reached = [g for g in (_reached(r, line) for r in case.runs) if g is not None]
@@ -139,9 +186,15 @@ def protocol_lines(protocol: str) -> tuple[list[str], int]:
         ref_final = [r["per_generation"]["best_so_far"][-1] for r in ref]
         ref_diversity = [_new(r) for r in ref]
         other = name != "today"
+        read = ""
+        if reread:
+            k = _paper_read_sidewinds(_folder(protocol, name), case.runs, models)
+            read_p = (f"{fisher_exact(k, len(case.runs), ref_read, len(ref)):.3f}"
+                      if ref and other else "-")
+            read = f"{success_interval(k, len(case.runs))} | {read_p} | "
         rows.append(
             f"| {name} | {len(case.runs)} | {success_interval(successes, len(case.runs))} | "
-            f"{fisher} | {_median(reached)} ({len(reached)} of {len(case.runs)}) | "
+            f"{fisher} | {read}{_median(reached)} ({len(reached)} of {len(case.runs)}) | "
             f"{_p(reached, ref_reached) if other else '-'} | {_median(final)} | "
             f"{_p(final, ref_final) if other else '-'} | {_median(diversity)} | "
             f"{_p(diversity, ref_diversity) if other else '-'} | {_median(distinct)} |")
@@ -221,9 +274,11 @@ def main() -> int:
         "the emergence protocol of emergence-paper.toml, 80 generations on flat ground, no "
         "stop; success = a generation's best of 100 or more classed sidewinding (the class "
         "the workers recorded during the run: the classifier before its mending in issue 51, "
-        "the same for every reading); today's runs are emergence-paper.toml's (the "
-        "same configuration and seeds; their summaries predate the count of distinct "
-        "programs);",
+        "the same for every reading), and beside it the paper's own read (its run stops at "
+        "its first best of 100 or more, so that best must sidewind; emergence.md's reading): "
+        "that best re-simulated and classed by today's classifier; today's runs are "
+        "emergence-paper.toml's (the same configuration and seeds; their summaries predate "
+        "the count of distinct programs);",
         "- **terrain** (`snakebot campaign experiments/campaigns/readings-terrain.toml`): "
         "the terrain protocol of terrain-stop.toml (the 20 paper's-stop seeds + 180 random, "
         "40 generations on the terrain); success = the fastest seed's intact flat level "

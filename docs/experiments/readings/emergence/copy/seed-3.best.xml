@@ -1,0 +1,32 @@
+<genotype version="1" fitness="208.0547690149596" generation="60" gait="tumbling" sidewinding_index="0.9516">
+  <horizontal>
+    <cos>
+      <add>
+        <add>
+          <time/>
+          <time/>
+        </add>
+        <div>
+          <add>
+            <time/>
+            <segment/>
+          </add>
+          <const value="1.894588752973193"/>
+        </div>
+      </add>
+    </cos>
+  </horizontal>
+  <vertical>
+    <sin>
+      <div>
+        <adf/>
+        <add>
+          <pi/>
+          <cos>
+            <pi/>
+          </cos>
+        </add>
+      </div>
+    </sin>
+  </vertical>
+</genotype>

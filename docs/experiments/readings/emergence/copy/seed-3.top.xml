@@ -1,0 +1,230 @@
+<population size="6">
+  <genotype version="1" fitness="208.0547690149596" gait="tumbling">
+    <horizontal>
+      <cos>
+        <add>
+          <add>
+            <time/>
+            <time/>
+          </add>
+          <div>
+            <add>
+              <time/>
+              <segment/>
+            </add>
+            <const value="1.894588752973193"/>
+          </div>
+        </add>
+      </cos>
+    </horizontal>
+    <vertical>
+      <sin>
+        <div>
+          <adf/>
+          <add>
+            <pi/>
+            <cos>
+              <pi/>
+            </cos>
+          </add>
+        </div>
+      </sin>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="207.0141106836147" gait="tumbling">
+    <horizontal>
+      <cos>
+        <add>
+          <add>
+            <add>
+              <sub>
+                <time/>
+                <const value="1.477508973577402"/>
+              </sub>
+              <pi/>
+            </add>
+            <div>
+              <add>
+                <time/>
+                <sub>
+                  <segment/>
+                  <pi/>
+                </sub>
+              </add>
+              <const value="1.894588752973193"/>
+            </div>
+          </add>
+          <time/>
+        </add>
+      </cos>
+    </horizontal>
+    <vertical>
+      <sin>
+        <div>
+          <adf/>
+          <const value="1.8064558920504987"/>
+        </div>
+      </sin>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="206.8493627319497" gait="tumbling">
+    <horizontal>
+      <cos>
+        <add>
+          <add>
+            <add>
+              <sub>
+                <time/>
+                <add>
+                  <div>
+                    <segment/>
+                    <segment/>
+                  </div>
+                  <const value="0.12395777557856746"/>
+                </add>
+              </sub>
+              <const value="0.4498121548177634"/>
+            </add>
+            <div>
+              <add>
+                <time/>
+                <sub>
+                  <segment/>
+                  <pi/>
+                </sub>
+              </add>
+              <const value="1.894588752973193"/>
+            </div>
+          </add>
+          <time/>
+        </add>
+      </cos>
+    </horizontal>
+    <vertical>
+      <sin>
+        <div>
+          <adf/>
+          <sub>
+            <cos>
+              <pi/>
+            </cos>
+            <sin>
+              <const value="1.7410078049503517"/>
+            </sin>
+          </sub>
+        </div>
+      </sin>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="204.2358994375269" gait="tumbling">
+    <horizontal>
+      <sin>
+        <add>
+          <add>
+            <add>
+              <time/>
+              <time/>
+            </add>
+            <div>
+              <add>
+                <time/>
+                <segment/>
+              </add>
+              <const value="1.894588752973193"/>
+            </div>
+          </add>
+          <div>
+            <pi/>
+            <pi/>
+          </div>
+        </add>
+      </sin>
+    </horizontal>
+    <vertical>
+      <sin>
+        <div>
+          <adf/>
+          <const value="1.8064558920504987"/>
+        </div>
+      </sin>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="201.02175513127364" gait="tumbling">
+    <horizontal>
+      <cos>
+        <add>
+          <add>
+            <add>
+              <time/>
+              <pi/>
+            </add>
+            <div>
+              <add>
+                <time/>
+                <sub>
+                  <segment/>
+                  <const value="0.5967467037087255"/>
+                </sub>
+              </add>
+              <const value="1.894588752973193"/>
+            </div>
+          </add>
+          <time/>
+        </add>
+      </cos>
+    </horizontal>
+    <vertical>
+      <sin>
+        <div>
+          <adf/>
+          <sub>
+            <cos>
+              <pi/>
+            </cos>
+            <sin>
+              <const value="1.7410078049503517"/>
+            </sin>
+          </sub>
+        </div>
+      </sin>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="196.996791759301" gait="tumbling">
+    <horizontal>
+      <cos>
+        <add>
+          <add>
+            <add>
+              <time/>
+              <pi/>
+            </add>
+            <div>
+              <add>
+                <time/>
+                <sub>
+                  <segment/>
+                  <const value="0.5967467037087255"/>
+                </sub>
+              </add>
+              <const value="1.894588752973193"/>
+            </div>
+          </add>
+          <time/>
+        </add>
+      </cos>
+    </horizontal>
+    <vertical>
+      <sin>
+        <div>
+          <adf/>
+          <add>
+            <pi/>
+            <cos>
+              <pi/>
+            </cos>
+          </add>
+        </div>
+      </sin>
+    </vertical>
+  </genotype>
+</population>
