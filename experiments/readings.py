@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import statistics
 import sys
+from collections import Counter
 from collections.abc import Sequence
 from pathlib import Path
 
@@ -123,6 +124,20 @@ def _paper_read_sidewinds(folder: Path, runs: Sequence[dict], models: ModelCache
     return count
 
 
+def _best_gaits(folder: Path, runs: Sequence[dict], models: ModelCache) -> str:
+    """The best-of-run programs' gait classes (``seed-N.best.xml``), each re-simulated in
+    its run's settings and classed by today's classifier."""
+    sim = load_config(folder / "config.toml").sim
+    counts: Counter[str] = Counter()
+    for run in runs:
+        kept = folder / f"seed-{run['seed']}.best.xml"
+        genotype, _ = parse_document(kept.read_bytes())
+        counts[gait_name(resimulated(genotype, sim, models,
+                                     float(run["per_generation"]["best_so_far"][-1]),
+                                     str(kept)))] += 1
+    return ", ".join(f"{name} {count}" for name, count in counts.most_common())
+
+
 def _reached(run: dict, line: float) -> int | None:
     return next((g for g, f in enumerate(run["per_generation"]["best"])
                  if f is not None and f >= line), None)
@@ -164,14 +179,14 @@ def protocol_lines(protocol: str) -> tuple[list[str], int]:
                if reread else "")
             + f"generations to {line:.1f}, median (reached) | p | final best, median | p | "
             "new programs simulated per generation, median | p | distinct programs per "
-            "generation, median |", "|---|---|---|---|" + "---|---|" * reread
-            + "---|---|---|---|---|---|---|"]
+            "generation, median | gaits of the best-of-run programs (today's classifier) |",
+            "|---|---|---|---|" + "---|---|" * reread + "---|---|---|---|---|---|---|---|"]
     ref_read = (_paper_read_sidewinds(_folder(protocol, "today"), today.runs, models)
                 if reread and today is not None else 0)
     for name in READINGS:
         case = runs.get(name)
         if case is None:
-            rows.append(f"| {name} | 0 | not run yet |" + " |" * (8 + 2 * reread))
+            rows.append(f"| {name} | 0 | not run yet |" + " |" * (9 + 2 * reread))
             continue
         successes = sum(1 for r in case.runs if _succeeded(protocol, r, line))
         reached = [g for g in (_reached(r, line) for r in case.runs) if g is not None]
@@ -197,7 +212,8 @@ def protocol_lines(protocol: str) -> tuple[list[str], int]:
             f"{fisher} | {read}{_median(reached)} ({len(reached)} of {len(case.runs)}) | "
             f"{_p(reached, ref_reached) if other else '-'} | {_median(final)} | "
             f"{_p(final, ref_final) if other else '-'} | {_median(diversity)} | "
-            f"{_p(diversity, ref_diversity) if other else '-'} | {_median(distinct)} |")
+            f"{_p(diversity, ref_diversity) if other else '-'} | {_median(distinct)} | "
+            f"{_best_gaits(_folder(protocol, name), case.runs, models)} |")
     return [*rows, ""], sum(len(case.runs) for case in runs.values())
 
 
