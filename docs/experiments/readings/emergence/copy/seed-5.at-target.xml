@@ -1,0 +1,67 @@
+<genotype version="1" fitness="131.04913068706108" generation="17" gait="rolling" sidewinding_index="0.9861">
+  <horizontal>
+    <div>
+      <mul>
+        <sin>
+          <cos>
+            <mul>
+              <time/>
+              <time/>
+            </mul>
+          </cos>
+        </sin>
+        <cos>
+          <div>
+            <segment/>
+            <pi/>
+          </div>
+        </cos>
+      </mul>
+      <add>
+        <sin>
+          <time/>
+        </sin>
+        <div>
+          <time/>
+          <cos>
+            <pi/>
+          </cos>
+        </div>
+      </add>
+    </div>
+  </horizontal>
+  <vertical>
+    <mul>
+      <sin>
+        <sin>
+          <div>
+            <adf/>
+            <pi/>
+          </div>
+        </sin>
+      </sin>
+      <div>
+        <mul>
+          <div>
+            <const value="0.49625443010571635"/>
+            <sin>
+              <const value="1.301742232579924"/>
+            </sin>
+          </div>
+          <div>
+            <segment/>
+            <const value="0.38222556180547573"/>
+          </div>
+        </mul>
+        <add>
+          <cos>
+            <pi/>
+          </cos>
+          <sin>
+            <const value="0.5878927423765086"/>
+          </sin>
+        </add>
+      </div>
+    </mul>
+  </vertical>
+</genotype>
