@@ -1,0 +1,52 @@
+<genotype version="1" fitness="107.69959851798878" generation="14" gait="sidewinding" sidewinding_index="0.9935">
+  <horizontal>
+    <sin>
+      <sub>
+        <div>
+          <add>
+            <time/>
+            <segment/>
+          </add>
+          <cos>
+            <pi/>
+          </cos>
+        </div>
+        <time/>
+      </sub>
+    </sin>
+  </horizontal>
+  <vertical>
+    <sub>
+      <mul>
+        <mul>
+          <sin>
+            <adf/>
+          </sin>
+          <const value="1.683035174910018"/>
+        </mul>
+        <div>
+          <pi/>
+          <cos>
+            <const value="1.762578388897878"/>
+          </cos>
+        </div>
+      </mul>
+      <sub>
+        <mul>
+          <add>
+            <pi/>
+            <adf/>
+          </add>
+          <sin>
+            <adf/>
+          </sin>
+        </mul>
+        <sin>
+          <cos>
+            <segment/>
+          </cos>
+        </sin>
+      </sub>
+    </sub>
+  </vertical>
+</genotype>

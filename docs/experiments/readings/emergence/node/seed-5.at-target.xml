@@ -1,0 +1,21 @@
+<genotype version="1" fitness="109.82752210562899" generation="13" gait="rolling" sidewinding_index="0.9963">
+  <horizontal>
+    <sin>
+      <sub>
+        <add>
+          <segment/>
+          <add>
+            <segment/>
+            <segment/>
+          </add>
+        </add>
+        <time/>
+      </sub>
+    </sin>
+  </horizontal>
+  <vertical>
+    <sin>
+      <adf/>
+    </sin>
+  </vertical>
+</genotype>

@@ -1,0 +1,45 @@
+<genotype version="1" fitness="265.6531160482021" generation="67" gait="rolling" sidewinding_index="0.9934">
+  <horizontal>
+    <sin>
+      <sub>
+        <div>
+          <time/>
+          <div>
+            <segment/>
+            <segment/>
+          </div>
+        </div>
+        <sub>
+          <add>
+            <segment/>
+            <add>
+              <segment/>
+              <segment/>
+            </add>
+          </add>
+          <mul>
+            <time/>
+            <pi/>
+          </mul>
+        </sub>
+      </sub>
+    </sin>
+  </horizontal>
+  <vertical>
+    <div>
+      <mul>
+        <sub>
+          <pi/>
+          <const value="0.28337195378039826"/>
+        </sub>
+        <sin>
+          <mul>
+            <const value="0.7805925341040512"/>
+            <adf/>
+          </mul>
+        </sin>
+      </mul>
+      <time/>
+    </div>
+  </vertical>
+</genotype>

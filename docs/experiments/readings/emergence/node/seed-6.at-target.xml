@@ -1,0 +1,57 @@
+<genotype version="1" fitness="107.55472630441083" generation="9" gait="sidewinding" sidewinding_index="0.8732">
+  <horizontal>
+    <sin>
+      <div>
+        <add>
+          <time/>
+          <segment/>
+        </add>
+        <sin>
+          <cos>
+            <const value="1.3735703754593798"/>
+          </cos>
+        </sin>
+      </div>
+    </sin>
+  </horizontal>
+  <vertical>
+    <mul>
+      <mul>
+        <sub>
+          <cos>
+            <time/>
+          </cos>
+          <mul>
+            <cos>
+              <pi/>
+            </cos>
+            <pi/>
+          </mul>
+        </sub>
+        <cos>
+          <sin>
+            <pi/>
+          </sin>
+        </cos>
+      </mul>
+      <div>
+        <add>
+          <sin>
+            <adf/>
+          </sin>
+          <mul>
+            <adf/>
+            <pi/>
+          </mul>
+        </add>
+        <add>
+          <mul>
+            <pi/>
+            <const value="1.4777117313399262"/>
+          </mul>
+          <segment/>
+        </add>
+      </div>
+    </mul>
+  </vertical>
+</genotype>

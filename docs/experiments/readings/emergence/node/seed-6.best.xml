@@ -1,0 +1,79 @@
+<genotype version="1" fitness="265.36670806926793" generation="66" gait="rolling" sidewinding_index="0.9999">
+  <horizontal>
+    <div>
+      <const value="1.9753199934607772"/>
+      <div>
+        <add>
+          <add>
+            <sub>
+              <pi/>
+              <sin>
+                <const value="0.6957102157905286"/>
+              </sin>
+            </sub>
+            <time/>
+          </add>
+          <div>
+            <sin>
+              <cos>
+                <add>
+                  <time/>
+                  <segment/>
+                </add>
+              </cos>
+            </sin>
+            <sub>
+              <segment/>
+              <time/>
+            </sub>
+          </div>
+        </add>
+        <cos>
+          <mul>
+            <add>
+              <const value="1.378695783079522"/>
+              <pi/>
+            </add>
+            <div>
+              <time/>
+              <sin>
+                <const value="0.4523134236646045"/>
+              </sin>
+            </div>
+          </mul>
+        </cos>
+      </div>
+    </div>
+  </horizontal>
+  <vertical>
+    <div>
+      <adf/>
+      <mul>
+        <sub>
+          <adf/>
+          <mul>
+            <sub>
+              <cos>
+                <pi/>
+              </cos>
+              <mul>
+                <segment/>
+                <const value="1.4777117313399262"/>
+              </mul>
+            </sub>
+            <cos>
+              <sin>
+                <pi/>
+              </sin>
+            </cos>
+          </mul>
+        </sub>
+        <cos>
+          <sin>
+            <segment/>
+          </sin>
+        </cos>
+      </mul>
+    </div>
+  </vertical>
+</genotype>

@@ -1,0 +1,680 @@
+<population size="6">
+  <genotype version="1" fitness="265.36670806926793" gait="rolling">
+    <horizontal>
+      <div>
+        <const value="1.9753199934607772"/>
+        <div>
+          <add>
+            <add>
+              <sub>
+                <pi/>
+                <sin>
+                  <const value="0.6957102157905286"/>
+                </sin>
+              </sub>
+              <time/>
+            </add>
+            <div>
+              <sin>
+                <cos>
+                  <add>
+                    <time/>
+                    <segment/>
+                  </add>
+                </cos>
+              </sin>
+              <sub>
+                <segment/>
+                <time/>
+              </sub>
+            </div>
+          </add>
+          <cos>
+            <mul>
+              <add>
+                <const value="1.378695783079522"/>
+                <pi/>
+              </add>
+              <div>
+                <time/>
+                <sin>
+                  <const value="0.4523134236646045"/>
+                </sin>
+              </div>
+            </mul>
+          </cos>
+        </div>
+      </div>
+    </horizontal>
+    <vertical>
+      <div>
+        <adf/>
+        <mul>
+          <sub>
+            <adf/>
+            <mul>
+              <sub>
+                <cos>
+                  <pi/>
+                </cos>
+                <mul>
+                  <segment/>
+                  <const value="1.4777117313399262"/>
+                </mul>
+              </sub>
+              <cos>
+                <sin>
+                  <pi/>
+                </sin>
+              </cos>
+            </mul>
+          </sub>
+          <cos>
+            <sin>
+              <segment/>
+            </sin>
+          </cos>
+        </mul>
+      </div>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="264.4539419211064" gait="rolling">
+    <horizontal>
+      <div>
+        <sub>
+          <pi/>
+          <cos>
+            <sin>
+              <pi/>
+            </sin>
+          </cos>
+        </sub>
+        <div>
+          <add>
+            <add>
+              <add>
+                <add>
+                  <const value="1.4432475915801106"/>
+                  <pi/>
+                </add>
+                <add>
+                  <cos>
+                    <const value="1.7178637583591287"/>
+                  </cos>
+                  <time/>
+                </add>
+              </add>
+              <div>
+                <sin>
+                  <cos>
+                    <add>
+                      <time/>
+                      <cos>
+                        <mul>
+                          <add>
+                            <add>
+                              <mul>
+                                <const value="0.5113426462054642"/>
+                                <segment/>
+                              </mul>
+                              <cos>
+                                <div>
+                                  <time/>
+                                  <sin>
+                                    <const value="0.4523134236646045"/>
+                                  </sin>
+                                </div>
+                              </cos>
+                            </add>
+                            <add>
+                              <cos>
+                                <div>
+                                  <time/>
+                                  <sin>
+                                    <const value="0.4523134236646045"/>
+                                  </sin>
+                                </div>
+                              </cos>
+                              <time/>
+                            </add>
+                          </add>
+                          <div>
+                            <time/>
+                            <sin>
+                              <const value="0.6957102157905286"/>
+                            </sin>
+                          </div>
+                        </mul>
+                      </cos>
+                    </add>
+                  </cos>
+                </sin>
+                <sub>
+                  <pi/>
+                  <mul>
+                    <const value="1.3898868013333343"/>
+                    <sin>
+                      <pi/>
+                    </sin>
+                  </mul>
+                </sub>
+              </div>
+            </add>
+            <div>
+              <const value="0.02059591508639924"/>
+              <const value="0.010724370979550146"/>
+            </div>
+          </add>
+          <cos>
+            <mul>
+              <add>
+                <const value="1.4432475915801106"/>
+                <pi/>
+              </add>
+              <div>
+                <time/>
+                <sin>
+                  <const value="0.4523134236646045"/>
+                </sin>
+              </div>
+            </mul>
+          </cos>
+        </div>
+      </div>
+    </horizontal>
+    <vertical>
+      <div>
+        <adf/>
+        <mul>
+          <sub>
+            <sin>
+              <sin>
+                <adf/>
+              </sin>
+            </sin>
+            <mul>
+              <pi/>
+              <const value="1.4777117313399262"/>
+            </mul>
+          </sub>
+          <cos>
+            <sin>
+              <adf/>
+            </sin>
+          </cos>
+        </mul>
+      </div>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="264.40568294481096" gait="rolling">
+    <horizontal>
+      <div>
+        <sub>
+          <pi/>
+          <cos>
+            <sin>
+              <pi/>
+            </sin>
+          </cos>
+        </sub>
+        <div>
+          <add>
+            <add>
+              <add>
+                <add>
+                  <const value="1.4432475915801106"/>
+                  <pi/>
+                </add>
+                <add>
+                  <cos>
+                    <const value="1.7178637583591287"/>
+                  </cos>
+                  <time/>
+                </add>
+              </add>
+              <div>
+                <sin>
+                  <cos>
+                    <mul>
+                      <add>
+                        <const value="1.4432475915801106"/>
+                        <pi/>
+                      </add>
+                      <div>
+                        <time/>
+                        <sin>
+                          <const value="0.4523134236646045"/>
+                        </sin>
+                      </div>
+                    </mul>
+                  </cos>
+                </sin>
+                <sub>
+                  <pi/>
+                  <mul>
+                    <const value="1.3898868013333343"/>
+                    <sin>
+                      <pi/>
+                    </sin>
+                  </mul>
+                </sub>
+              </div>
+            </add>
+            <div>
+              <const value="0.02059591508639924"/>
+              <const value="0.010724370979550146"/>
+            </div>
+          </add>
+          <cos>
+            <mul>
+              <add>
+                <const value="1.4432475915801106"/>
+                <pi/>
+              </add>
+              <div>
+                <time/>
+                <sin>
+                  <const value="0.4523134236646045"/>
+                </sin>
+              </div>
+            </mul>
+          </cos>
+        </div>
+      </div>
+    </horizontal>
+    <vertical>
+      <div>
+        <adf/>
+        <sub>
+          <pi/>
+          <cos>
+            <sin>
+              <adf/>
+            </sin>
+          </cos>
+        </sub>
+      </div>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="264.2959989843075" gait="rolling">
+    <horizontal>
+      <div>
+        <sub>
+          <pi/>
+          <cos>
+            <sin>
+              <pi/>
+            </sin>
+          </cos>
+        </sub>
+        <div>
+          <add>
+            <add>
+              <add>
+                <add>
+                  <const value="1.4432475915801106"/>
+                  <pi/>
+                </add>
+                <add>
+                  <cos>
+                    <const value="1.7178637583591287"/>
+                  </cos>
+                  <time/>
+                </add>
+              </add>
+              <div>
+                <sin>
+                  <cos>
+                    <add>
+                      <time/>
+                      <cos>
+                        <mul>
+                          <add>
+                            <add>
+                              <mul>
+                                <const value="0.5113426462054642"/>
+                                <segment/>
+                              </mul>
+                              <cos>
+                                <sub>
+                                  <pi/>
+                                  <cos>
+                                    <sin>
+                                      <pi/>
+                                    </sin>
+                                  </cos>
+                                </sub>
+                              </cos>
+                            </add>
+                            <add>
+                              <cos>
+                                <div>
+                                  <time/>
+                                  <sin>
+                                    <const value="0.4523134236646045"/>
+                                  </sin>
+                                </div>
+                              </cos>
+                              <time/>
+                            </add>
+                          </add>
+                          <div>
+                            <time/>
+                            <sin>
+                              <const value="0.6957102157905286"/>
+                            </sin>
+                          </div>
+                        </mul>
+                      </cos>
+                    </add>
+                  </cos>
+                </sin>
+                <sub>
+                  <pi/>
+                  <mul>
+                    <const value="1.3898868013333343"/>
+                    <sin>
+                      <pi/>
+                    </sin>
+                  </mul>
+                </sub>
+              </div>
+            </add>
+            <div>
+              <const value="0.02059591508639924"/>
+              <const value="0.010724370979550146"/>
+            </div>
+          </add>
+          <cos>
+            <mul>
+              <add>
+                <const value="1.4432475915801106"/>
+                <pi/>
+              </add>
+              <div>
+                <time/>
+                <sin>
+                  <const value="0.4523134236646045"/>
+                </sin>
+              </div>
+            </mul>
+          </cos>
+        </div>
+      </div>
+    </horizontal>
+    <vertical>
+      <div>
+        <adf/>
+        <mul>
+          <sub>
+            <sin>
+              <sin>
+                <adf/>
+              </sin>
+            </sin>
+            <mul>
+              <pi/>
+              <const value="1.4777117313399262"/>
+            </mul>
+          </sub>
+          <cos>
+            <sin>
+              <adf/>
+            </sin>
+          </cos>
+        </mul>
+      </div>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="264.28803387985147" gait="rolling">
+    <horizontal>
+      <div>
+        <sub>
+          <pi/>
+          <cos>
+            <sin>
+              <pi/>
+            </sin>
+          </cos>
+        </sub>
+        <div>
+          <add>
+            <add>
+              <add>
+                <add>
+                  <const value="1.4432475915801106"/>
+                  <pi/>
+                </add>
+                <add>
+                  <cos>
+                    <const value="1.7178637583591287"/>
+                  </cos>
+                  <time/>
+                </add>
+              </add>
+              <div>
+                <sin>
+                  <cos>
+                    <add>
+                      <time/>
+                      <cos>
+                        <mul>
+                          <add>
+                            <add>
+                              <mul>
+                                <const value="0.5113426462054642"/>
+                                <segment/>
+                              </mul>
+                              <cos>
+                                <segment/>
+                              </cos>
+                            </add>
+                            <add>
+                              <cos>
+                                <div>
+                                  <time/>
+                                  <sin>
+                                    <const value="0.4523134236646045"/>
+                                  </sin>
+                                </div>
+                              </cos>
+                              <time/>
+                            </add>
+                          </add>
+                          <div>
+                            <time/>
+                            <sin>
+                              <const value="0.6957102157905286"/>
+                            </sin>
+                          </div>
+                        </mul>
+                      </cos>
+                    </add>
+                  </cos>
+                </sin>
+                <sub>
+                  <pi/>
+                  <mul>
+                    <const value="1.3898868013333343"/>
+                    <sin>
+                      <pi/>
+                    </sin>
+                  </mul>
+                </sub>
+              </div>
+            </add>
+            <div>
+              <const value="0.02059591508639924"/>
+              <const value="0.010724370979550146"/>
+            </div>
+          </add>
+          <cos>
+            <mul>
+              <add>
+                <const value="1.4432475915801106"/>
+                <pi/>
+              </add>
+              <div>
+                <time/>
+                <sin>
+                  <const value="0.4523134236646045"/>
+                </sin>
+              </div>
+            </mul>
+          </cos>
+        </div>
+      </div>
+    </horizontal>
+    <vertical>
+      <div>
+        <adf/>
+        <mul>
+          <sub>
+            <sin>
+              <sin>
+                <adf/>
+              </sin>
+            </sin>
+            <mul>
+              <pi/>
+              <const value="1.4777117313399262"/>
+            </mul>
+          </sub>
+          <cos>
+            <sin>
+              <adf/>
+            </sin>
+          </cos>
+        </mul>
+      </div>
+    </vertical>
+  </genotype>
+  <genotype version="1" fitness="263.25460495858664" gait="rolling">
+    <horizontal>
+      <div>
+        <sub>
+          <pi/>
+          <cos>
+            <sin>
+              <pi/>
+            </sin>
+          </cos>
+        </sub>
+        <div>
+          <add>
+            <add>
+              <add>
+                <add>
+                  <const value="1.4432475915801106"/>
+                  <pi/>
+                </add>
+                <add>
+                  <cos>
+                    <const value="1.7178637583591287"/>
+                  </cos>
+                  <time/>
+                </add>
+              </add>
+              <div>
+                <sin>
+                  <cos>
+                    <add>
+                      <time/>
+                      <cos>
+                        <mul>
+                          <add>
+                            <add>
+                              <mul>
+                                <const value="0.5113426462054642"/>
+                                <segment/>
+                              </mul>
+                              <cos>
+                                <sin>
+                                  <sub>
+                                    <segment/>
+                                    <const value="1.9597642850269414"/>
+                                  </sub>
+                                </sin>
+                              </cos>
+                            </add>
+                            <add>
+                              <cos>
+                                <div>
+                                  <time/>
+                                  <sin>
+                                    <const value="0.4523134236646045"/>
+                                  </sin>
+                                </div>
+                              </cos>
+                              <time/>
+                            </add>
+                          </add>
+                          <div>
+                            <time/>
+                            <sin>
+                              <const value="0.6957102157905286"/>
+                            </sin>
+                          </div>
+                        </mul>
+                      </cos>
+                    </add>
+                  </cos>
+                </sin>
+                <sub>
+                  <pi/>
+                  <mul>
+                    <const value="1.3898868013333343"/>
+                    <sin>
+                      <pi/>
+                    </sin>
+                  </mul>
+                </sub>
+              </div>
+            </add>
+            <div>
+              <const value="0.02059591508639924"/>
+              <const value="0.010724370979550146"/>
+            </div>
+          </add>
+          <cos>
+            <mul>
+              <add>
+                <const value="1.4432475915801106"/>
+                <pi/>
+              </add>
+              <div>
+                <time/>
+                <sin>
+                  <const value="0.4523134236646045"/>
+                </sin>
+              </div>
+            </mul>
+          </cos>
+        </div>
+      </div>
+    </horizontal>
+    <vertical>
+      <div>
+        <adf/>
+        <mul>
+          <sub>
+            <sin>
+              <sin>
+                <adf/>
+              </sin>
+            </sin>
+            <mul>
+              <pi/>
+              <const value="1.4777117313399262"/>
+            </mul>
+          </sub>
+          <cos>
+            <sin>
+              <adf/>
+            </sin>
+          </cos>
+        </mul>
+      </div>
+    </vertical>
+  </genotype>
+</population>
