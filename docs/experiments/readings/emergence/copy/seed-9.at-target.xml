@@ -1,0 +1,64 @@
+<genotype version="1" fitness="132.13906355120073" generation="35" gait="sidewinding" sidewinding_index="0.9912">
+  <horizontal>
+    <sub>
+      <div>
+        <div>
+          <mul>
+            <sub>
+              <segment/>
+              <mul>
+                <add>
+                  <time/>
+                  <time/>
+                </add>
+                <time/>
+              </mul>
+            </sub>
+            <sin>
+              <pi/>
+            </sin>
+          </mul>
+          <sin>
+            <pi/>
+          </sin>
+        </div>
+        <add>
+          <sin>
+            <pi/>
+          </sin>
+          <add>
+            <const value="1.8690462675519948"/>
+            <time/>
+          </add>
+        </add>
+      </div>
+      <mul>
+        <add>
+          <const value="0.9566905506111079"/>
+          <segment/>
+        </add>
+        <cos>
+          <add>
+            <mul>
+              <sub>
+                <time/>
+                <pi/>
+              </sub>
+              <add>
+                <const value="1.3817719947417522"/>
+                <pi/>
+              </add>
+            </mul>
+            <segment/>
+          </add>
+        </cos>
+      </mul>
+    </sub>
+  </horizontal>
+  <vertical>
+    <add>
+      <adf/>
+      <adf/>
+    </add>
+  </vertical>
+</genotype>

@@ -1,0 +1,62 @@
+<genotype version="1" fitness="271.50430517281427" generation="76" gait="tumbling" sidewinding_index="0.9954">
+  <horizontal>
+    <sub>
+      <div>
+        <div>
+          <cos>
+            <pi/>
+          </cos>
+          <pi/>
+        </div>
+        <add>
+          <sin>
+            <pi/>
+          </sin>
+          <mul>
+            <pi/>
+            <const value="1.2581207422642486"/>
+          </mul>
+        </add>
+      </div>
+      <mul>
+        <add>
+          <const value="0.9566905506111079"/>
+          <segment/>
+        </add>
+        <cos>
+          <add>
+            <mul>
+              <sub>
+                <time/>
+                <mul>
+                  <const value="1.4795811675181614"/>
+                  <segment/>
+                </mul>
+              </sub>
+              <add>
+                <const value="1.3817719947417522"/>
+                <pi/>
+              </add>
+            </mul>
+            <segment/>
+          </add>
+        </cos>
+      </mul>
+    </sub>
+  </horizontal>
+  <vertical>
+    <add>
+      <mul>
+        <segment/>
+        <adf/>
+      </mul>
+      <mul>
+        <mul>
+          <time/>
+          <pi/>
+        </mul>
+        <adf/>
+      </mul>
+    </add>
+  </vertical>
+</genotype>

@@ -1,0 +1,64 @@
+<genotype version="1" fitness="102.47818484342856" generation="20" gait="rolling" sidewinding_index="0.8184">
+  <horizontal>
+    <div>
+      <cos>
+        <sub>
+          <segment/>
+          <sub>
+            <div>
+              <sub>
+                <segment/>
+                <sub>
+                  <div>
+                    <time/>
+                    <cos>
+                      <const value="1.4661089754538856"/>
+                    </cos>
+                  </div>
+                  <segment/>
+                </sub>
+              </sub>
+              <const value="1.416183024490033"/>
+            </div>
+            <segment/>
+          </sub>
+        </sub>
+      </cos>
+      <pi/>
+    </div>
+  </horizontal>
+  <vertical>
+    <mul>
+      <add>
+        <add>
+          <segment/>
+          <time/>
+        </add>
+        <sub>
+          <div>
+            <adf/>
+            <add>
+              <add>
+                <pi/>
+                <const value="0.32869970157840944"/>
+              </add>
+              <div>
+                <mul>
+                  <pi/>
+                  <pi/>
+                </mul>
+                <segment/>
+              </div>
+            </add>
+          </div>
+          <pi/>
+        </sub>
+      </add>
+      <sin>
+        <sin>
+          <adf/>
+        </sin>
+      </sin>
+    </mul>
+  </vertical>
+</genotype>

@@ -1,0 +1,58 @@
+<genotype version="1" fitness="290.11338759368135" generation="75" gait="sidewinding" sidewinding_index="0.9991">
+  <horizontal>
+    <div>
+      <cos>
+        <sub>
+          <segment/>
+          <sub>
+            <div>
+              <sub>
+                <segment/>
+                <sub>
+                  <div>
+                    <time/>
+                    <cos>
+                      <const value="1.4661089754538856"/>
+                    </cos>
+                  </div>
+                  <segment/>
+                </sub>
+              </sub>
+              <const value="1.4661089754538856"/>
+            </div>
+            <segment/>
+          </sub>
+        </sub>
+      </cos>
+      <pi/>
+    </div>
+  </horizontal>
+  <vertical>
+    <mul>
+      <add>
+        <add>
+          <add>
+            <adf/>
+            <const value="0.8647579136362495"/>
+          </add>
+          <div>
+            <adf/>
+            <add>
+              <segment/>
+              <segment/>
+            </add>
+          </div>
+        </add>
+        <div>
+          <segment/>
+          <segment/>
+        </div>
+      </add>
+      <sin>
+        <sin>
+          <adf/>
+        </sin>
+      </sin>
+    </mul>
+  </vertical>
+</genotype>
