@@ -1,0 +1,30 @@
+<genotype version="1" fitness="101.37522845425606" generation="25" gait="rolling" sidewinding_index="0.8237">
+  <horizontal>
+    <cos>
+      <add>
+        <mul>
+          <sub>
+            <const value="0.19337366026625147"/>
+            <time/>
+          </sub>
+          <pi/>
+        </mul>
+        <segment/>
+      </add>
+    </cos>
+  </horizontal>
+  <vertical>
+    <mul>
+      <sub>
+        <cos>
+          <segment/>
+        </cos>
+        <pi/>
+      </sub>
+      <add>
+        <adf/>
+        <adf/>
+      </add>
+    </mul>
+  </vertical>
+</genotype>

@@ -1,0 +1,22 @@
+<genotype version="1" fitness="102.14062486656034" generation="15" gait="sidewinding" sidewinding_index="0.9939">
+  <horizontal>
+    <cos>
+      <add>
+        <time/>
+        <add>
+          <add>
+            <pi/>
+            <time/>
+          </add>
+          <segment/>
+        </add>
+      </add>
+    </cos>
+  </horizontal>
+  <vertical>
+    <mul>
+      <pi/>
+      <adf/>
+    </mul>
+  </vertical>
+</genotype>

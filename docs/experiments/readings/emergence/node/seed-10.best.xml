@@ -1,0 +1,34 @@
+<genotype version="1" fitness="195.3196964038448" generation="79" gait="sidewinding" sidewinding_index="0.9957">
+  <horizontal>
+    <cos>
+      <add>
+        <time/>
+        <add>
+          <add>
+            <time/>
+            <add>
+              <add>
+                <add>
+                  <time/>
+                  <time/>
+                </add>
+                <time/>
+              </add>
+              <div>
+                <const value="0.3579858343290403"/>
+                <segment/>
+              </div>
+            </add>
+          </add>
+          <segment/>
+        </add>
+      </add>
+    </cos>
+  </horizontal>
+  <vertical>
+    <mul>
+      <pi/>
+      <adf/>
+    </mul>
+  </vertical>
+</genotype>

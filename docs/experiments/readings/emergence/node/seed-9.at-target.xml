@@ -1,0 +1,19 @@
+<genotype version="1" fitness="143.54724969811022" generation="15" gait="sidewinding" sidewinding_index="0.9977">
+  <horizontal>
+    <cos>
+      <add>
+        <segment/>
+        <mul>
+          <time/>
+          <pi/>
+        </mul>
+      </add>
+    </cos>
+  </horizontal>
+  <vertical>
+    <mul>
+      <adf/>
+      <segment/>
+    </mul>
+  </vertical>
+</genotype>

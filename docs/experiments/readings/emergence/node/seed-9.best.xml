@@ -1,0 +1,55 @@
+<genotype version="1" fitness="231.7308343777652" generation="79" gait="sidewinding" sidewinding_index="0.9903">
+  <horizontal>
+    <cos>
+      <add>
+        <sub>
+          <pi/>
+          <add>
+            <sub>
+              <pi/>
+              <add>
+                <time/>
+                <mul>
+                  <const value="0.8258181392335875"/>
+                  <segment/>
+                </mul>
+              </add>
+            </sub>
+            <mul>
+              <cos>
+                <add>
+                  <sub>
+                    <segment/>
+                    <sin>
+                      <pi/>
+                    </sin>
+                  </sub>
+                  <mul>
+                    <time/>
+                    <pi/>
+                  </mul>
+                </add>
+              </cos>
+              <mul>
+                <sin>
+                  <pi/>
+                </sin>
+                <pi/>
+              </mul>
+            </mul>
+          </add>
+        </sub>
+        <mul>
+          <time/>
+          <pi/>
+        </mul>
+      </add>
+    </cos>
+  </horizontal>
+  <vertical>
+    <mul>
+      <adf/>
+      <const value="1.4283659344850923"/>
+    </mul>
+  </vertical>
+</genotype>
