@@ -51,8 +51,7 @@ from pages import (
     EXPERIMENTS,
     ROOT,
     Section,
-    gait_name,
-    resimulated,
+    best_of_run_gaits,
     success_interval,
     write_robot_sections,
 )
@@ -184,17 +183,6 @@ def _first_generation(curve: Sequence[float], line: float) -> int | None:
     return next((g for g, value in enumerate(curve) if value >= line), None)
 
 
-def _gait_counts(results: Path, case: CaseResults, sim: SimConfig, models: ModelCache) -> str:
-    """The best-of-run programs' gait classes, each re-simulated in its run's own settings
-    and classed by today's classifier (docs/gaits.md; the summaries keep the class of the
-    classifier that ran, which issue 51 mended)."""
-    counts = Counter(
-        gait_name(resimulated(genotype, sim, models, run["per_generation"]["best_so_far"][-1],
-                              f"{case.name} seed {run['seed']}'s best-of-run program"))
-        for genotype, run in zip(_best_programs(results, case), case.runs, strict=True))
-    return ", ".join(f"{name} {count}" for name, count in counts.most_common())
-
-
 def _success_line(campaign_file: Path) -> float:
     """The campaign's success line; an adaptation campaign without one is an error."""
     line = load_campaign(campaign_file).spec.success_fitness
@@ -303,7 +291,7 @@ def _terrain_section(campaign_file: Path, out: Path, setup: str,
         f"P(success) by generation (every 5): "
         f"{', '.join(f'{g}: {p:.2f}' for g, p in enumerate(probability) if g % 5 == 0)}.",
         "Gait classes of the best-of-run programs (re-simulated, today's classifier): "
-        f"{_gait_counts(results, case, sim, models)}.",
+        f"{best_of_run_gaits(results / case.name, case.runs, sim, models)}.",
         "",
         *_run_rows(case, reached),
         "",
@@ -416,7 +404,7 @@ def _damage_rows(results: Path, cases: list[CaseResults], line: float, fastest: 
             f"({100 * statistics.fmean(final) / fastest:.0f}%) | {paper.get(case.name, '-')} | "
             f"{'-' if recovered is None else recovered} | {_success_cell(k, n, reached)} | "
             f"{_success_cell(k_fastest, n, to_fastest)} | "
-            f"{_gait_counts(results, case, settings[case.name], models)} |")
+            f"{best_of_run_gaits(results / case.name, case.runs, settings[case.name], models)} |")
     return rows
 
 

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import dataclasses
 import sys
+from collections import Counter
 from collections.abc import Sequence
 from pathlib import Path
 
@@ -89,6 +90,26 @@ def resimulated(genotype: Genotype, sim: SimConfig, models: ModelCache,
 def gait_name(result: EvalResult) -> str:
     """Its gait class, or its status where it has no gait measures (a failed evaluation)."""
     return result.gait.gait if result.gait is not None else result.status.value
+
+
+def best_of_run_gaits(folder: Path, runs: Sequence[dict], sim: SimConfig,
+                      models: ModelCache) -> str:
+    """The best-of-run programs' gait classes, counted: each run's ``seed-N.best.xml`` in
+    ``folder`` re-simulated in ``sim`` (its run's settings) and classed by today's
+    classifier (:func:`resimulated`; the summaries keep the class of the classifier that
+    ran).
+
+    Raises:
+        ValueError: When a program does not give its run's final best.
+    """
+    counts: Counter[str] = Counter()
+    for run in runs:
+        kept = folder / f"seed-{run['seed']}.best.xml"
+        genotype, _ = parse_document(kept.read_bytes())
+        counts[gait_name(resimulated(genotype, sim, models,
+                                     float(run["per_generation"]["best_so_far"][-1]),
+                                     str(kept)))] += 1
+    return ", ".join(f"{name} {count}" for name, count in counts.most_common())
 
 
 def discussion(name: str) -> list[str]:

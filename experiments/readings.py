@@ -25,7 +25,6 @@ from __future__ import annotations
 
 import statistics
 import sys
-from collections import Counter
 from collections.abc import Sequence
 from pathlib import Path
 
@@ -41,6 +40,7 @@ from pages import (
     CAMPAIGNS,
     EXPERIMENTS,
     ROOT,
+    best_of_run_gaits,
     discussion,
     gait_name,
     publish,
@@ -105,11 +105,12 @@ def _folder(protocol: str, reading: str) -> Path:
             else _results(others) / reading)
 
 
-def _paper_read_sidewinds(folder: Path, runs: Sequence[dict], models: ModelCache) -> int:
-    """How many runs' paper's read best (the first generation's best of 100 or more,
+def _paper_read_sidewinds(folder: Path, runs: Sequence[dict], line: float,
+                          models: ModelCache) -> int:
+    """How many runs' paper's read best (the first generation's best at ``line`` or over,
     ``seed-N.at-target.xml``: the best at which the paper's run stops) is sidewinding by
-    today's classifier, re-simulated in the run's settings (a run that never reached 100
-    counts as no)."""
+    today's classifier, re-simulated in the run's settings (a run that never reached the
+    line counts as no)."""
     sim = load_config(folder / "config.toml").sim
     count = 0
     for run in runs:
@@ -117,25 +118,16 @@ def _paper_read_sidewinds(folder: Path, runs: Sequence[dict], models: ModelCache
         if not kept.exists():
             continue
         genotype, metadata = parse_document(kept.read_bytes())
-        if float(metadata["fitness"]) < 100.0:
+        if float(metadata["fitness"]) < line:
             continue
         result = resimulated(genotype, sim, models, float(metadata["fitness"]), str(kept))
         count += gait_name(result) == "sidewinding"
     return count
 
 
-def _best_gaits(folder: Path, runs: Sequence[dict], models: ModelCache) -> str:
-    """The best-of-run programs' gait classes (``seed-N.best.xml``), each re-simulated in
-    its run's settings and classed by today's classifier."""
-    sim = load_config(folder / "config.toml").sim
-    counts: Counter[str] = Counter()
-    for run in runs:
-        kept = folder / f"seed-{run['seed']}.best.xml"
-        genotype, _ = parse_document(kept.read_bytes())
-        counts[gait_name(resimulated(genotype, sim, models,
-                                     float(run["per_generation"]["best_so_far"][-1]),
-                                     str(kept)))] += 1
-    return ", ".join(f"{name} {count}" for name, count in counts.most_common())
+def _gaits(protocol: str, reading: str, case: CaseResults, models: ModelCache) -> str:
+    folder = _folder(protocol, reading)
+    return best_of_run_gaits(folder, case.runs, load_config(folder / "config.toml").sim, models)
 
 
 def _reached(run: dict, line: float) -> int | None:
@@ -181,7 +173,7 @@ def protocol_lines(protocol: str) -> tuple[list[str], int]:
             "new programs simulated per generation, median | p | distinct programs per "
             "generation, median | gaits of the best-of-run programs (today's classifier) |",
             "|---|---|---|---|" + "---|---|" * reread + "---|---|---|---|---|---|---|---|"]
-    ref_read = (_paper_read_sidewinds(_folder(protocol, "today"), today.runs, models)
+    ref_read = (_paper_read_sidewinds(_folder(protocol, "today"), today.runs, line, models)
                 if reread and today is not None else 0)
     for name in READINGS:
         case = runs.get(name)
@@ -203,7 +195,7 @@ def protocol_lines(protocol: str) -> tuple[list[str], int]:
         other = name != "today"
         read = ""
         if reread:
-            k = _paper_read_sidewinds(_folder(protocol, name), case.runs, models)
+            k = _paper_read_sidewinds(_folder(protocol, name), case.runs, line, models)
             read_p = (f"{fisher_exact(k, len(case.runs), ref_read, len(ref)):.3f}"
                       if ref and other else "-")
             read = f"{success_interval(k, len(case.runs))} | {read_p} | "
@@ -213,7 +205,7 @@ def protocol_lines(protocol: str) -> tuple[list[str], int]:
             f"{_p(reached, ref_reached) if other else '-'} | {_median(final)} | "
             f"{_p(final, ref_final) if other else '-'} | {_median(diversity)} | "
             f"{_p(diversity, ref_diversity) if other else '-'} | {_median(distinct)} | "
-            f"{_best_gaits(_folder(protocol, name), case.runs, models)} |")
+            f"{_gaits(protocol, name, case, models)} |")
     return [*rows, ""], sum(len(case.runs) for case in runs.values())
 
 
