@@ -224,12 +224,12 @@ def today_gaits(folder: Path, runs: list[dict]) -> dict[int, dict]:
     sim: SimConfig | None = None
     models = ModelCache()
     changed = False
+    settings = (folder / "config.toml").read_bytes()
     for run in runs:
         best = folder / f"seed-{run['seed']}.best.xml"
         if not best.exists():
             continue
         text = best.read_bytes()
-        settings = (folder / "config.toml").read_bytes()
         key = hashlib.sha256(settings + b"\0" + text).hexdigest()[:16]
         if key not in cache:
             sim = sim or load_config(folder / "config.toml").sim

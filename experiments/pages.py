@@ -45,7 +45,7 @@ def reclassified(history: RunHistory, folder: Path, sim: SimConfig,
     classes: dict[int, str] = {}
     at_target = folder / f"seed-{history.seed}.at-target.xml"
     top = folder / f"seed-{history.seed}.top.xml"
-    kept = []
+    kept: list[tuple[int, Genotype, float | None]] = []
     if at_target.exists():
         genotype, metadata = parse_document(at_target.read_bytes())
         kept.append((int(metadata["generation"]), genotype, float(metadata["fitness"])))

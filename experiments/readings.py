@@ -32,6 +32,7 @@ from snakebot.analysis.campaign_report import CaseResults, load_results
 from snakebot.analysis.stats import fisher_exact, mann_whitney
 from snakebot.common.config import load_config
 from snakebot.common.genotype import parse_document
+from snakebot.common.sim_config import SimConfig
 from snakebot.master.campaign import load_campaign
 from snakebot.worker.model import ModelCache
 
@@ -105,13 +106,12 @@ def _folder(protocol: str, reading: str) -> Path:
             else _results(others) / reading)
 
 
-def _paper_read_sidewinds(folder: Path, runs: Sequence[dict], line: float,
+def _paper_read_sidewinds(folder: Path, runs: Sequence[dict], line: float, sim: SimConfig,
                           models: ModelCache) -> int:
     """How many runs' paper's read best (the first generation's best at ``line`` or over,
     ``seed-N.at-target.xml``: the best at which the paper's run stops) is sidewinding by
     today's classifier, re-simulated in the run's settings (a run that never reached the
     line counts as no)."""
-    sim = load_config(folder / "config.toml").sim
     count = 0
     for run in runs:
         kept = folder / f"seed-{run['seed']}.at-target.xml"
@@ -123,11 +123,6 @@ def _paper_read_sidewinds(folder: Path, runs: Sequence[dict], line: float,
         result = resimulated(genotype, sim, models, float(metadata["fitness"]), str(kept))
         count += gait_name(result) == "sidewinding"
     return count
-
-
-def _gaits(protocol: str, reading: str, case: CaseResults, models: ModelCache) -> str:
-    folder = _folder(protocol, reading)
-    return best_of_run_gaits(folder, case.runs, load_config(folder / "config.toml").sim, models)
 
 
 def _reached(run: dict, line: float) -> int | None:
@@ -157,12 +152,12 @@ def _p(values: Sequence[float], reference: Sequence[float]) -> str:
     return f"{p:.3f}" if p >= 0.001 else f"{p:.1g}"
 
 
-def protocol_lines(protocol: str) -> tuple[list[str], int]:
-    """The table of one protocol and its number of runs."""
-    runs = _runs(protocol)
+def protocol_lines(protocol: str, runs: dict[str, CaseResults],
+                   line: float) -> tuple[list[str], int]:
+    """The table of one protocol (its readings' ``runs``, success at ``line``) and its
+    number of runs."""
     if not runs:
         return [f"No run of the {protocol} protocol has finished yet.", ""], 0
-    line = _line(protocol)
     today = runs.get("today")
     reread = protocol == "emergence"  # its success also read at the paper's stop, today
     models = ModelCache()
@@ -173,8 +168,11 @@ def protocol_lines(protocol: str) -> tuple[list[str], int]:
             "new programs simulated per generation, median | p | distinct programs per "
             "generation, median | gaits of the best-of-run programs (today's classifier) |",
             "|---|---|---|---|" + "---|---|" * reread + "---|---|---|---|---|---|---|---|"]
-    ref_read = (_paper_read_sidewinds(_folder(protocol, "today"), today.runs, line, models)
-                if reread and today is not None else 0)
+    ref_read = 0
+    if reread and today is not None:
+        folder = _folder(protocol, "today")
+        ref_read = _paper_read_sidewinds(folder, today.runs, line,
+                                         load_config(folder / "config.toml").sim, models)
     for name in READINGS:
         case = runs.get(name)
         if case is None:
@@ -193,9 +191,11 @@ def protocol_lines(protocol: str) -> tuple[list[str], int]:
         ref_final = [r["per_generation"]["best_so_far"][-1] for r in ref]
         ref_diversity = [_new(r) for r in ref]
         other = name != "today"
+        folder = _folder(protocol, name)
+        sim = load_config(folder / "config.toml").sim
         read = ""
         if reread:
-            k = _paper_read_sidewinds(_folder(protocol, name), case.runs, line, models)
+            k = _paper_read_sidewinds(folder, case.runs, line, sim, models)
             read_p = (f"{fisher_exact(k, len(case.runs), ref_read, len(ref)):.3f}"
                       if ref and other else "-")
             read = f"{success_interval(k, len(case.runs))} | {read_p} | "
@@ -205,7 +205,7 @@ def protocol_lines(protocol: str) -> tuple[list[str], int]:
             f"{_p(reached, ref_reached) if other else '-'} | {_median(final)} | "
             f"{_p(final, ref_final) if other else '-'} | {_median(diversity)} | "
             f"{_p(diversity, ref_diversity) if other else '-'} | {_median(distinct)} | "
-            f"{_gaits(protocol, name, case, models)} |")
+            f"{best_of_run_gaits(folder, case.runs, sim, models)} |")
     return [*rows, ""], sum(len(case.runs) for case in runs.values())
 
 
@@ -265,9 +265,10 @@ def _figure(protocols: dict[str, tuple[dict[str, CaseResults], float]]) -> None:
 
 
 def main() -> int:
-    emergence, n_emergence = protocol_lines("emergence")
-    terrain, n_terrain = protocol_lines("terrain")
-    _figure({protocol: (_runs(protocol), _line(protocol)) for protocol in PROTOCOLS})
+    found = {protocol: (_runs(protocol), _line(protocol)) for protocol in PROTOCOLS}
+    emergence, n_emergence = protocol_lines("emergence", *found["emergence"])
+    terrain, n_terrain = protocol_lines("terrain", *found["terrain"])
+    _figure(found)
     lines = [
         "# Table 1's readings tested (issue 51)", "",
         "The papers' Table 1 gives \"Binary Selection ratio: 0.1, Reproduction ratio: 0.9\" "
